@@ -1,0 +1,36 @@
+// Reads a demonstration recording (CSV) into host-side tables.
+//
+// Columns, by header name, in any order (SI units):
+//   t                  time (s), strictly increasing
+//   x y z              position (m)
+//   qw qx qy qz        orientation, unit quaternion (normalized on load if |q| is within 1e-3 of 1)
+//   fx fy fz tx ty tz  wrench exerted by the robot on the environment (N, Nm)
+//   vx vy vz wx wy wz  optional: linear (m/s) and angular (rad/s, world frame) velocity
+// Lines starting with '#' and blank lines are ignored. When velocities are absent they are
+// central differences of the positions and orientations (wrapping on a closed loop).
+// Errors throw std::runtime_error naming the file, line and field.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace tandem::codegen {
+
+struct DemonstrationRecording {
+  std::vector<double> time;
+  std::vector<std::array<double, 3>> position;
+  std::vector<std::array<double, 4>> orientation;  // w, x, y, z
+  std::vector<std::array<double, 6>> wrench;
+  std::vector<std::array<double, 3>> velocity;
+  std::vector<std::array<double, 3>> angular_velocity;
+  bool has_velocities = false;  // as read from the file
+};
+
+DemonstrationRecording readDemonstrationCsv(const std::string& path);
+
+// Fills velocity and angular_velocity by central differences (closed: the last sample
+// repeats the first and the differences wrap around).
+void differentiate(DemonstrationRecording& demo, bool closed);
+
+}  // namespace tandem::codegen

@@ -1,0 +1,35 @@
+// Host-side owner of a demonstration's tables and kd-tree: what code generation emits as
+// `const` arrays, built at run time so that host tools load any demonstration.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "tandem/demonstration.hpp"
+#include "tandem_codegen/demonstration_csv.hpp"
+
+namespace tandem::codegen {
+
+class TaskTables {
+ public:
+  // Builds the tables (velocities by differentiation when the recording has none).
+  // Throws std::invalid_argument if a closed demonstration does not close.
+  TaskTables(DemonstrationRecording recording, bool closed);
+
+  // A view for the core; valid while this object lives (not copyable for that reason).
+  const Demonstration& demonstration() const { return view_; }
+  const DemonstrationRecording& recording() const { return recording_; }
+
+  TaskTables(const TaskTables&) = delete;
+  TaskTables& operator=(const TaskTables&) = delete;
+
+ private:
+  DemonstrationRecording recording_;
+  std::vector<std::array<double, 3>> tree_point_;
+  std::vector<std::int32_t> tree_index_;
+  std::vector<std::uint8_t> tree_split_;
+  Demonstration view_;
+};
+
+}  // namespace tandem::codegen

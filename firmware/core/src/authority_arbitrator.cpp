@@ -1,0 +1,38 @@
+#include "tandem/authority_arbitrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tandem {
+
+Check validate(const ArbitratorParams& p) {
+  if (!(p.a > 0.0) || !std::isfinite(p.a)) return fail("arbitrator.a", "must be finite and > 0");
+  if (!(p.b >= 0.0) || !std::isfinite(p.b)) return fail("arbitrator.b", "must be finite and >= 0");
+  if (!(p.c1 >= 0.0) || !std::isfinite(p.c1)) return fail("arbitrator.c1", "must be finite and >= 0");
+  if (!(p.c2 >= 0.0) || !std::isfinite(p.c2)) return fail("arbitrator.c2", "must be finite and >= 0");
+  if (!(p.c1 + p.c2 > 0.0)) return fail("arbitrator.c1", "c1 + c2 must be > 0");
+  if (!(p.g_plus > 0.0 && p.g_plus <= 1.0)) return fail("arbitrator.g_plus", "must be in (0, 1]");
+  if (!(p.g_minus > 0.0 && p.g_minus <= 0.5)) {
+    return fail("arbitrator.g_minus", "must be in (0, 0.5] so that g_alpha of eq (19) stays <= 1");
+  }
+  return Check{};
+}
+
+double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est,
+                        const Vec6& w_ref) {
+  return p.c1 * (w_s - w_est).norm() + p.c2 * (w_ref - w_s).norm();  // eq (17)
+}
+
+double authorityTarget(const ArbitratorParams& p, double w_diff) {
+  return 0.5 * (1.0 + std::tanh(3.0 / p.a * (w_diff - p.a - p.b)));  // eq (17)
+}
+
+double updateAuthority(const ArbitratorParams& p, double alpha_previous, double alpha_target) {
+  const double rest = 1.0 - alpha_previous;
+  const double g = alpha_target > alpha_previous ? p.g_plus
+                                                 : p.g_minus + p.g_minus * rest * rest;  // eq (19)
+  const double alpha = alpha_previous + g * (alpha_target - alpha_previous);        // eq (18)
+  return std::min(1.0, std::max(0.0, alpha));
+}
+
+}  // namespace tandem

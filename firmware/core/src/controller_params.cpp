@@ -1,0 +1,48 @@
+#include "tandem/controller_params.hpp"
+
+#include <cmath>
+
+namespace tandem {
+namespace {
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool nonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+}  // namespace
+
+Check validate(const MotionParams& p) {
+  if (!p.lambda_linear.allFinite() || !(p.lambda_linear.array() > 0.0).all()) {
+    return fail("motion.lambda_linear", "must be finite and > 0 (positive definite)");
+  }
+  if (!p.lambda_angular.allFinite() || !(p.lambda_angular.array() > 0.0).all()) {
+    return fail("motion.lambda_angular", "must be finite and > 0 (positive definite)");
+  }
+  if (!positive(p.v_th)) return fail("motion.v_th", "must be finite and > 0");
+  if (!positive(p.omega_th)) return fail("motion.omega_th", "must be finite and > 0");
+  if (!nonNegative(p.w_th)) return fail("motion.w_th", "must be finite and >= 0");
+  if (!nonNegative(p.k_obs)) return fail("motion.k_obs", "must be finite and >= 0");
+  if (!(p.rho > 0.0)) return fail("motion.rho", "must be > 0");
+  if (!positive(p.clearance_min)) return fail("motion.clearance_min", "must be finite and > 0");
+  if (!p.v_dir.allFinite()) return fail("motion.v_dir", "must be finite");
+  if (!positive(p.v_ff_min)) return fail("motion.v_ff_min", "must be finite and > 0");
+  return Check{};
+}
+
+Check validate(const InputLimits& p) {
+  if (!nonNegative(p.joint_margin)) return fail("input.joint_margin", "must be finite and >= 0");
+  if (!positive(p.velocity_factor)) return fail("input.velocity_factor", "must be finite and > 0");
+  if (!positive(p.wrench_max)) return fail("input.wrench_max", "must be finite and > 0");
+  if (!positive(p.position_max)) return fail("input.position_max", "must be finite and > 0");
+  if (p.recovery_ticks < 1) return fail("input.recovery_ticks", "must be >= 1");
+  return Check{};
+}
+
+Check validateCommon(double dt, double task_regularization) {
+  if (!(dt > 0.0 && dt <= 0.1)) return fail("dt", "must be in (0, 0.1] s");
+  if (!nonNegative(task_regularization)) {
+    return fail("task_regularization", "must be finite and >= 0");
+  }
+  return Check{};
+}
+
+}  // namespace tandem

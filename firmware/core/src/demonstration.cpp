@@ -1,0 +1,44 @@
+#include "tandem/demonstration.hpp"
+
+#include <cmath>
+
+namespace tandem {
+namespace {
+
+template <int N>
+bool finiteRows(const double (*rows)[N], std::int32_t n) {
+  for (std::int32_t i = 0; i < n; ++i) {
+    for (int k = 0; k < N; ++k) {
+      if (!std::isfinite(rows[i][k])) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool isValid(const Demonstration& demo) {
+  if (demo.count < 1 || demo.tree.count != demo.count) return false;
+  if (!demo.position || !demo.velocity || !demo.orientation || !demo.angular_velocity ||
+      !demo.wrench || !demo.tree.point || !demo.tree.index || !demo.tree.split) {
+    return false;
+  }
+  if (!finiteRows(demo.position, demo.count) || !finiteRows(demo.velocity, demo.count) ||
+      !finiteRows(demo.orientation, demo.count) ||
+      !finiteRows(demo.angular_velocity, demo.count) || !finiteRows(demo.wrench, demo.count)) {
+    return false;
+  }
+  for (std::int32_t i = 0; i < demo.count; ++i) {
+    const double* q = demo.orientation[i];
+    const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    if (std::fabs(n2 - 1.0) > 1e-6) return false;
+    const std::int32_t j = demo.tree.index[i];
+    if (j < 0 || j >= demo.count) return false;
+    for (int k = 0; k < 3; ++k) {
+      if (demo.tree.point[i][k] != demo.position[j][k]) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace tandem

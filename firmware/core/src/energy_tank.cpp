@@ -1,0 +1,32 @@
+#include "tandem/energy_tank.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tandem {
+
+Check validate(const TankParams& p) {
+  if (!std::isfinite(p.psi_low) || !(p.psi_low > 0.0)) {
+    return fail("tank.psi_low", "must be finite and > 0 (s(0) > 0)");
+  }
+  if (!std::isfinite(p.psi_high) || !(p.psi_high > p.psi_low)) {
+    return fail("tank.psi_high", "must be finite and > psi_low");
+  }
+  if (!(p.psi_initial >= p.psi_low && p.psi_initial <= p.psi_high)) {
+    return fail("tank.psi_initial", "must be in [psi_low, psi_high]");
+  }
+  return Check{};
+}
+
+TankStep stepTank(const TankParams& p, double psi, double dt, double power_in, double power_u) {
+  TankStep step;
+  step.gamma = psi <= p.psi_high ? 1.0 : 0.0;  // eq (26)
+  const double inflow = dt * (step.gamma * power_in);
+  const double candidate = psi + (inflow - dt * power_u);
+  step.zeta = candidate >= p.psi_low ? 1.0 : 0.0;  // eq (27), discrete
+  const double next = step.zeta == 1.0 ? candidate : psi + inflow;
+  step.psi_next = std::min(p.psi_high, next);
+  return step;
+}
+
+}  // namespace tandem

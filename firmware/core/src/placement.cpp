@@ -1,0 +1,97 @@
+#include "tandem/placement.hpp"
+
+#include <cmath>
+
+#include "tandem/so3.hpp"
+
+namespace tandem {
+
+Vec3 Placement::toWorld(const Vec3& demo_point) const {
+  return scale * (rotation * (demo_point - demo_origin)) + world_origin;  // eq (3)
+}
+
+Vec3 Placement::toDemo(const Vec3& world_point) const {
+  return rotation.transpose() * (world_point - world_origin) / scale + demo_origin;
+}
+
+Vec3 Placement::velocityToWorld(const Vec3& demo_velocity) const {
+  return scale * (rotation * demo_velocity);
+}
+
+namespace {
+
+// Rodrigues' formula for unit vectors that are not anti-parallel: |k| = sin, c = cos.
+Mat3 rodrigues(const Vec3& from, const Vec3& to) {
+  const Mat3 kx = skew(from.cross(to));
+  return Mat3::Identity() + kx + kx * kx / (1.0 + from.dot(to));
+}
+
+}  // namespace
+
+Mat3 alignRotation(const Vec3& from, const Vec3& to) {
+  if (1.0 + from.dot(to) < kNearlyAntiParallel) {
+    // Rodrigues is ill-conditioned here: turn `from` by pi about u (orthogonal to it, from
+    // the coordinate axis least aligned with it), R_pi = 2 u u^T - I, then align the
+    // nearly parallel pair (-from, to).
+    Eigen::Index axis = 0;
+    from.cwiseAbs().minCoeff(&axis);
+    const Vec3 u = from.cross(Vec3::Unit(axis)).normalized();
+    const Mat3 half_turn = 2.0 * u * u.transpose() - Mat3::Identity();
+    return rodrigues(-from, to) * half_turn;
+  }
+  return rodrigues(from, to);
+}
+
+PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_last,
+                                      const Vec3& x_start, const Vec3& x_goal, Placement& out) {
+  if (!demo_first.allFinite() || !demo_last.allFinite() || !x_start.allFinite() ||
+      !x_goal.allFinite()) {
+    return PlacementError::kNonFinite;
+  }
+  const Vec3 d_demo = demo_last - demo_first;
+  const Vec3 d_new = x_goal - x_start;
+  const double l_demo = d_demo.norm();
+  const double l_new = d_new.norm();
+  if (l_demo < kMinPlacementExtent) return PlacementError::kDegenerateDemonstration;
+  if (l_new < kMinPlacementExtent) return PlacementError::kStartEqualsGoal;
+  out.scale = l_new / l_demo;  // eq (2)
+  out.rotation = alignRotation(d_demo / l_demo, d_new / l_new);
+  out.demo_origin = demo_first;
+  out.world_origin = x_start;
+  return PlacementError::kNone;
+}
+
+PlacementError explicitPlacement(const Vec3& demo_first, double scale, const Mat3& rotation,
+                                 const Vec3& translation, Placement& out) {
+  if (!demo_first.allFinite() || !std::isfinite(scale) || !rotation.allFinite() ||
+      !translation.allFinite()) {
+    return PlacementError::kNonFinite;
+  }
+  const bool orthonormal =
+      (rotation.transpose() * rotation - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-9 &&
+      rotation.determinant() > 0.0;
+  if (!(scale > 0.0) || !orthonormal) return PlacementError::kBadExplicitPlacement;
+  out.scale = scale;
+  out.rotation = rotation;
+  out.demo_origin = demo_first;
+  out.world_origin = translation;
+  return PlacementError::kNone;
+}
+
+const char* toString(PlacementError e) {
+  switch (e) {
+    case PlacementError::kNone:
+      return "ok";
+    case PlacementError::kDegenerateDemonstration:
+      return "the demonstration's first and last points coincide (closed loop: use an explicit placement)";
+    case PlacementError::kStartEqualsGoal:
+      return "start equals goal";
+    case PlacementError::kNonFinite:
+      return "non-finite start, goal or placement";
+    case PlacementError::kBadExplicitPlacement:
+      return "scale must be > 0 and rotation orthonormal with det +1";
+  }
+  return "unknown";
+}
+
+}  // namespace tandem

@@ -1,0 +1,69 @@
+#include "tandem/reference_integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tandem/so3.hpp"
+#include "tandem/spatial_spring.hpp"
+
+namespace tandem {
+namespace {
+
+bool finiteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+double pullFactor(const ReferenceParams& p, double alpha_h, double error_norm, double limit) {
+  const double excess = std::max(0.0, error_norm - limit);
+  return p.pull_gain * alpha_h + (excess > 0.0 ? p.limit_gain * excess / error_norm : 0.0);
+}
+
+}  // namespace
+
+Check validate(const ReferenceParams& p) {
+  if (!finiteNonNegative(p.pull_gain)) return fail("reference.pull_gain", "must be finite and >= 0");
+  if (!std::isfinite(p.position_error_limit) || !(p.position_error_limit > 0.0)) {
+    return fail("reference.position_error_limit", "must be finite and > 0");
+  }
+  if (!std::isfinite(p.orientation_error_limit) || !(p.orientation_error_limit > 0.0)) {
+    return fail("reference.orientation_error_limit", "must be finite and > 0");
+  }
+  if (!finiteNonNegative(p.limit_gain)) return fail("reference.limit_gain", "must be finite and >= 0");
+  if (!finiteNonNegative(p.acceleration_time_constant)) {
+    return fail("reference.acceleration_time_constant", "must be finite and >= 0");
+  }
+  return Check{};
+}
+
+void anchorReference(const Pose& measured, ReferenceState& state) {
+  state.pose = measured;
+  state.twist = Twist{};
+  state.acceleration.setZero();
+  state.primed = true;
+}
+
+Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, const Pose& measured,
+                     double alpha_h, const Vec3& xdot_generated, const Vec3& omega_generated) {
+  const Vec6 e = poseError(measured, state.pose);
+  const Vec3 e_t = e.head<3>();
+  const Vec3 e_r = e.tail<3>();
+  Twist t;
+  t.linear = xdot_generated + pullFactor(p, alpha_h, e_t.norm(), p.position_error_limit) * e_t;
+  t.angular =
+      omega_generated + pullFactor(p, alpha_h, e_r.norm(), p.orientation_error_limit) * e_r;
+  return t;
+}
+
+void updateAcceleration(const ReferenceParams& p, double dt, const Twist& twist,
+                        ReferenceState& state) {
+  Vec6 difference;
+  difference << (twist.linear - state.twist.linear) / dt, (twist.angular - state.twist.angular) / dt;
+  const double k = dt / (p.acceleration_time_constant + dt);
+  state.acceleration += k * (difference - state.acceleration);
+  state.twist = twist;
+}
+
+void advanceReference(double dt, const Twist& twist, ReferenceState& state) {
+  state.pose.position += dt * twist.linear;
+  state.pose.orientation = (expMap(dt * twist.angular) * state.pose.orientation).normalized();
+}
+
+}  // namespace tandem

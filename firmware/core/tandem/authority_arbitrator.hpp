@@ -1,0 +1,30 @@
+// Human-authority arbitration from wrench differences, eqs (17)-(19).
+#pragma once
+
+#include "tandem/check.hpp"
+#include "tandem/types.hpp"
+
+namespace tandem {
+
+struct ArbitratorParams {
+  double a = 2.0;       // slope of the transition (N), > 0
+  double b = 2.0;       // dead band (N), >= 0
+  double c1 = 1.0;      // weight of |w_s - w_est| (touches beyond the sensor), >= 0
+  double c2 = 0.5;      // weight of |w_ref - w_s| (tool-side force error), >= 0
+  double g_plus = 0.02;   // rise gain of eq (19), in (0, 1]
+  double g_minus = 0.002; // fall gain of eq (19), in (0, 0.5] so that g_alpha <= 1
+};
+
+Check validate(const ArbitratorParams& p);
+
+// w_diff of eq (17).
+double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est,
+                        const Vec6& w_ref);
+
+// alpha_hat of eq (17).
+double authorityTarget(const ArbitratorParams& p, double w_diff);
+
+// One step of the recursive filter, eqs (18)-(19); returns alpha_h,i in [0, 1].
+double updateAuthority(const ArbitratorParams& p, double alpha_previous, double alpha_target);
+
+}  // namespace tandem

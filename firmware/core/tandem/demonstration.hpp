@@ -1,0 +1,29 @@
+// The demonstration tables the motion generator reads (eq 1's f is built from them).
+//
+// Plain `const` arrays, so that generated code can put them in flash. All in the
+// demonstration's own frame, SI units: positions x_d (m), linear velocities xdot_d (m/s),
+// orientations as unit quaternions (w, x, y, z), angular velocities omega_d (rad/s,
+// world frame), wrenches W_d exerted by the robot on the environment (N, Nm).
+#pragma once
+
+#include <cstdint>
+
+#include "tandem/kd_tree.hpp"
+
+namespace tandem {
+
+struct Demonstration {
+  std::int32_t count = 0;  // T_d
+  bool closed = false;     // closed loop: the successor of the last sample is the first
+  const double (*position)[3] = nullptr;
+  const double (*velocity)[3] = nullptr;
+  const double (*orientation)[4] = nullptr;
+  const double (*angular_velocity)[3] = nullptr;
+  const double (*wrench)[6] = nullptr;
+  KdTreeView tree;  // built over `position`
+};
+
+// True if the tables are present, finite, and consistent with the tree.
+bool isValid(const Demonstration& demo);
+
+}  // namespace tandem

@@ -1,0 +1,48 @@
+// The reference pose xi_ref as a controller state.
+//
+// xi_dot_ref = (motion generator output at the measured pose, eq 1) + kappa (xi - xi_ref),
+// kappa = pull_gain * alpha_h + limit_gain * max(0, |e| - error_limit) / |e|, separately
+// for translation and rotation. The first term re-anchors xi_ref on the robot while the
+// human has authority (no snap back when the human lets go); the second is a soft norm
+// limit of e. Both act through the velocity, so xi_ref stays smooth and the feed-forward
+// terms of eq (21) remain consistent with it. xi_ddot_ref is a first-order low-pass of
+// the difference of xi_dot_ref.
+#pragma once
+
+#include "tandem/check.hpp"
+#include "tandem/types.hpp"
+
+namespace tandem {
+
+struct ReferenceParams {
+  double pull_gain = 20.0;                 // (1/s) at alpha_h = 1, >= 0
+  double position_error_limit = 0.05;      // |x - x_ref| soft limit (m), > 0
+  double orientation_error_limit = 0.3;    // rotation error soft limit (rad), > 0
+  double limit_gain = 50.0;                // (1/s), >= 0
+  double acceleration_time_constant = 0.01;  // low-pass of xi_ddot_ref (s), >= 0
+};
+
+Check validate(const ReferenceParams& p);
+
+struct ReferenceState {
+  Pose pose;               // xi_ref
+  Twist twist;             // xi_dot_ref of the last tick
+  Vec6 acceleration = Vec6::Zero();  // xi_ddot_ref
+  bool primed = false;
+};
+
+// Puts xi_ref on the measured pose with zero velocity and acceleration.
+void anchorReference(const Pose& measured, ReferenceState& state);
+
+// xi_dot_ref for this tick from the motion generator's output and the pull terms.
+Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, const Pose& measured,
+                     double alpha_h, const Vec3& xdot_generated, const Vec3& omega_generated);
+
+// Updates xi_ddot_ref from this tick's xi_dot_ref (before the tick's control).
+void updateAcceleration(const ReferenceParams& p, double dt, const Twist& twist,
+                        ReferenceState& state);
+
+// Integrates xi_ref over the tick: x += dt v, R <- exp(dt omega) R.
+void advanceReference(double dt, const Twist& twist, ReferenceState& state);
+
+}  // namespace tandem

@@ -1,0 +1,42 @@
+// The robot's model terms, as the controller needs them.
+//
+// A robot model is any type with
+//   static constexpr int kJoints;
+//   const RobotLimits<kJoints>& limits() const;
+//   void computeTerms(const JointVector<N>& q, const JointVector<N>& qdot,
+//                     RobotTerms<N>& terms) const;
+// It is a template parameter of the tick (no virtual calls). Generated robot dynamics
+// and vendor libraries plug in behind it.
+#pragma once
+
+#include "tandem/types.hpp"
+
+namespace tandem {
+
+template <int N>
+using JointVector = Eigen::Matrix<double, N, 1>;
+template <int N>
+using JointMatrix = Eigen::Matrix<double, N, N>;
+template <int N>
+using TaskJacobian = Eigen::Matrix<double, 6, N>;
+
+template <int N>
+struct RobotTerms {
+  Pose flange;                                   // flange pose, world frame
+  TaskJacobian<N> jacobian = TaskJacobian<N>::Zero();      // geometric J: [v; omega] = J qdot
+  TaskJacobian<N> jacobian_dot = TaskJacobian<N>::Zero();  // dJ/dt at (q, qdot)
+  JointMatrix<N> inertia = JointMatrix<N>::Identity();     // M(q)
+  JointMatrix<N> coriolis = JointMatrix<N>::Zero();        // C(q, qdot), Mdot - 2C skew
+  JointVector<N> gravity = JointVector<N>::Zero();         // g(q)
+};
+
+template <int N>
+struct RobotLimits {
+  JointVector<N> q_lower = JointVector<N>::Constant(-1e300);
+  JointVector<N> q_upper = JointVector<N>::Constant(1e300);
+  JointVector<N> qdot_max = JointVector<N>::Constant(1e300);
+  JointVector<N> tau_max = JointVector<N>::Constant(1e300);    // |tau| (Nm or N)
+  JointVector<N> dtau_max = JointVector<N>::Constant(1e300);   // |dtau/dt| (Nm/s)
+};
+
+}  // namespace tandem

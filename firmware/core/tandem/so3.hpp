@@ -1,0 +1,22 @@
+// Rotation helpers: exponential and logarithm maps of SO(3) with unit quaternions.
+#pragma once
+
+#include "tandem/types.hpp"
+
+namespace tandem {
+
+Mat3 skew(const Vec3& v);
+
+// Unit quaternion of the rotation vector `phi` (angle |phi| about phi/|phi|).
+Quat expMap(const Vec3& phi);
+
+// Rotation vector of the unit quaternion `q`, angle in [0, pi] (shortest rotation).
+Vec3 logMap(const Quat& q);
+
+// Returns true if every coefficient is finite.
+template <class Derived>
+bool allFinite(const Eigen::MatrixBase<Derived>& m) {
+  return m.allFinite();
+}
+
+}  // namespace tandem

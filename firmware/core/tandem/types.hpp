@@ -1,0 +1,50 @@
+// Basic types, capacities and status flags of the controller core.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+
+namespace tandem {
+
+using Vec3 = Eigen::Matrix<double, 3, 1>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat3 = Eigen::Matrix<double, 3, 3>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Quat = Eigen::Quaternion<double>;
+
+// Compile-time capacities. Override with -DTANDEM_MAX_OBSTACLES=<n>.
+#ifndef TANDEM_MAX_OBSTACLES
+#define TANDEM_MAX_OBSTACLES 4
+#endif
+constexpr int kMaxObstacles = TANDEM_MAX_OBSTACLES;
+
+// A pose: position and orientation (unit quaternion), world frame.
+struct Pose {
+  Vec3 position = Vec3::Zero();
+  Quat orientation = Quat::Identity();
+};
+
+// A twist (linear, angular velocity), world frame.
+struct Twist {
+  Vec3 linear = Vec3::Zero();
+  Vec3 angular = Vec3::Zero();
+};
+
+// Status flags of a command (bitwise OR).
+enum Status : std::uint32_t {
+  kStatusOk = 0,
+  kStatusSafeState = 1u << 0,         // the command is the safe command
+  kStatusInputNonFinite = 1u << 1,    // NaN/Inf in the measurement
+  kStatusInputOutOfRange = 1u << 2,   // a measured value outside its admitted range
+  kStatusInputStale = 1u << 3,        // the measurement counter did not advance
+  kStatusPlacementInvalid = 1u << 4,  // start/goal update rejected, previous kept
+  kStatusNumericalFault = 1u << 5,    // a non-finite intermediate result
+  kStatusTankDepleted = 1u << 6,      // zeta = 0: low-impedance mode
+  kStatusTorqueLimited = 1u << 7,     // a joint torque was clipped
+  kStatusRateLimited = 1u << 8,       // a joint torque rate was clipped
+  kStatusRecovering = 1u << 9,        // valid input again, waiting to leave the safe state
+  kStatusNotInitialized = 1u << 10,   // parameters were never validated
+};
+
+}  // namespace tandem

@@ -1,0 +1,7 @@
+find_package(CLI11 CONFIG QUIET)
+add_library(tandem_sim_plants INTERFACE)
+target_include_directories(tandem_sim_plants INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tandem_sim_plants INTERFACE tandem_core)
+
+add_executable(tandem-demo closed_loop_demo.cpp)
+target_link_libraries(tandem-demo PRIVATE tandem_codegen tandem_sim_plants)

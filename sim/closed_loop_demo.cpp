@@ -1,0 +1,203 @@
+// The main job's demonstration of the core: loads a demonstration, places it with a new
+// start and goal, and runs the closed loop against the gantry plant, with an obstacle on
+// the way, a human push, and a button-like contact at the goal. Writes CSV (path, field,
+// placed demonstration) and a JSON summary; toolchain/plot_closed_loop_demo.gp draws PNGs.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "plants/gantry_robot.hpp"
+#include "tandem/controller.hpp"
+#include "tandem_codegen/task_tables.hpp"
+
+using namespace tandem;
+
+namespace {
+
+constexpr int N = 7;
+
+struct Options {
+  std::string demo = "model/tasks/sample_reach/demonstration.csv";
+  std::string out = "build/demo";
+  double duration = 10.0;
+  bool closed = false;
+};
+
+// Writes to a temporary file and renames it on success: no half-written outputs.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp"), out_(tmp_) {
+    if (!out_) throw std::runtime_error(path_ + ": cannot write");
+  }
+  std::ofstream& stream() { return out_; }
+  void commit() {
+    out_.close();
+    if (!out_ || std::rename(tmp_.c_str(), path_.c_str()) != 0) throw std::runtime_error(path_ + ": write failed");
+  }
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+};
+
+JointVector<N> inverseKinematics(const Vec3& x, double yaw) {
+  JointVector<N> q = JointVector<N>::Zero();
+  q.head<3>() = x;
+  q[3] = yaw;
+  return q;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  CLI::App app{"Closed loop of the Tandem core against a gantry plant"};
+  app.add_option("--demo", opt.demo, "demonstration CSV")->check(CLI::ExistingFile);
+  app.add_option("--out", opt.out, "output folder (must exist)")->check(CLI::ExistingDirectory);
+  app.add_option("--duration", opt.duration, "simulated time (s)")->check(CLI::Range(0.1, 600.0));
+  app.add_flag("--closed", opt.closed, "the demonstration is a closed loop");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const codegen::TaskTables tables(codegen::readDemonstrationCsv(opt.demo), opt.closed);
+    const Demonstration& demo = tables.demonstration();
+    const auto& rec = tables.recording();
+    const Vec3 first(rec.position.front().data());
+    const Vec3 last(rec.position.back().data());
+
+    // Generalisation: a new start and goal (eqs 2-3), or an explicit placement (closed).
+    Placement placement;
+    Vec3 x_start = first + Vec3(-0.05, -0.05, 0.0);
+    Vec3 x_goal = last + Vec3(0.05, 0.0, -0.02);
+    PlacementError pe = opt.closed ? explicitPlacement(first, 1.2, Mat3(Eigen::AngleAxisd(0.3, Vec3::UnitZ())),
+                                                       first + Vec3(0.0, 0.05, 0.0), placement)
+                                   : placementFromStartGoal(first, last, x_start, x_goal, placement);
+    if (pe != PlacementError::kNone) throw std::runtime_error(std::string("placement: ") + toString(pe));
+
+    sim::GantryRobot<N> robot;
+    ControllerParams<N> params;
+    params.motion.v_dir = Vec3(0.0, 0.0, 0.05);
+    params.motion.k_obs = 0.002;
+    params.motion.rho = 0.06;
+    params.null_space.posture.setZero();
+    params.null_space.stiffness = JointVector<N>::Constant(2.0);
+    ControllerState<N> state;
+    const Check c = initialize(params, demo, placement, state);
+    if (!c.ok()) throw std::runtime_error(std::string(c.field) + ": " + c.reason);
+
+    // The world: an obstacle half-way, a human push, and a stiff button under the goal.
+    const Vec3 mid = placement.toWorld(Vec3(rec.position[demo.count / 2].data()));
+    Obstacle obstacle{mid + Vec3(0.0, 0.0, -0.01), 0.03, true};
+    // The hand: an impedance that drags the flange 8 cm along +y from where it grabbed it.
+    const double push_begin = 3.0, push_end = 4.0, hand_stiffness = 300.0, hand_damping = 30.0;
+    Vec3 hand_target = Vec3::Zero();
+    const Vec3 goal_world = placement.toWorld(last);
+    const double button_top = goal_world.z() + 0.005, button_stiffness = 3000.0;  // 15 N at the goal
+
+    sim::GantryPlant<N> plant;
+    plant.q = inverseKinematics(placement.toWorld(first) + Vec3(0.03, 0.04, 0.05), 0.0);
+    Measurement<N> m;
+    Command<N> cmd;
+
+    AtomicFile path_csv(opt.out + "/path.csv");
+    auto& path = path_csv.stream();
+    path << "t,x,y,z,x_ref,y_ref,z_ref,x_near,y_near,z_near,alpha_h,psi,fz_ref,fz_s,beta,zeta,i_min,status\n";
+    const int ticks = static_cast<int>(opt.duration / params.dt);
+    double max_push_deviation = 0.0, min_clearance = 1e9, max_fz = 0.0;
+    for (int k = 0; k < ticks; ++k) {
+      const double t = k * params.dt;
+      RobotTerms<N> terms;
+      robot.computeTerms(plant.q, plant.qdot, terms);
+      const Vec3 x = terms.flange.position;
+
+      Vec6 w_env = Vec6::Zero();  // the environment's wrench on the robot
+      Vec6 w_contact = Vec6::Zero();
+      if (!opt.closed && x.z() < button_top) {
+        w_contact[2] = button_stiffness * (button_top - x.z()) - 20.0 * (terms.jacobian * plant.qdot)[2];
+        w_contact[2] = std::max(0.0, w_contact[2]);
+      }
+      const bool pushing = t >= push_begin && t < push_end;
+      if (k == static_cast<int>(push_begin / params.dt)) hand_target = x + Vec3(0.0, 0.08, 0.0);
+      w_env = w_contact;
+      if (pushing) {
+        const Vec3 v = (terms.jacobian * plant.qdot).head<3>();
+        w_env.head<3>() += hand_stiffness * (hand_target - x) - hand_damping * v;
+      }
+
+      m.counter = static_cast<std::uint32_t>(k + 1);
+      m.q = plant.q;
+      m.qdot = plant.qdot;
+      m.w_s = -w_contact;  // the sensor sees the tool-side contact only
+      m.w_est = -w_env;    // joint torques see every contact
+      m.obstacle_count = 1;
+      m.obstacles[0] = obstacle;
+      tick(robot, params, demo, state, m, cmd);
+      if (cmd.status & kStatusSafeState) throw std::runtime_error("controller entered the safe state at t = " + std::to_string(t) + " s, status " + std::to_string(cmd.status));
+
+      min_clearance = std::min(min_clearance, (x - obstacle.center).norm() - obstacle.radius);
+      if (pushing) max_push_deviation = std::max(max_push_deviation, (x - state.motion.x_nearest).norm());
+      max_fz = std::max(max_fz, -m.w_s[2]);
+      if (k % 10 == 0) {
+        const Vec3& r = state.reference.pose.position;
+        const Vec3& n = state.motion.x_nearest;
+        path << t << ',' << x.x() << ',' << x.y() << ',' << x.z() << ',' << r.x() << ',' << r.y() << ','
+             << r.z() << ',' << n.x() << ',' << n.y() << ',' << n.z() << ',' << cmd.alpha_h << ','
+             << cmd.tank_energy << ',' << state.motion.w_ref[2] << ',' << m.w_s[2] << ','
+             << state.motion.beta << ',' << state.impedance.zeta << ',' << cmd.i_min << ',' << cmd.status << '\n';
+      }
+      plant.step(robot, params.dt, cmd.tau, w_env);
+      if (k % (ticks / 10) == 0) std::fprintf(stderr, "\rsimulating %3d%%", 100 * k / ticks);
+    }
+    std::fprintf(stderr, "\rsimulating 100%%\n");
+    path_csv.commit();
+
+    // The placed demonstration, and the reference field (eqs 13-14) on a horizontal slice.
+    AtomicFile demo_csv(opt.out + "/demonstration_placed.csv");
+    demo_csv.stream() << "x,y,z\n";
+    for (int i = 0; i < demo.count; ++i) {
+      const Vec3 p = placement.toWorld(Vec3(rec.position[i].data()));
+      demo_csv.stream() << p.x() << ',' << p.y() << ',' << p.z() << '\n';
+    }
+    demo_csv.commit();
+
+    AtomicFile field_csv(opt.out + "/field.csv");
+    field_csv.stream() << "x,y,z,vx,vy,vz\n";
+    Eigen::AlignedBox3d box;
+    for (int i = 0; i < demo.count; ++i) box.extend(placement.toWorld(Vec3(rec.position[i].data())));
+    const double z_slice = box.center().z();
+    for (int i = 0; i <= 24; ++i) {
+      for (int j = 0; j <= 24; ++j) {
+        Pose p;
+        p.position = Vec3(box.min().x() - 0.05 + (box.sizes().x() + 0.1) * i / 24.0,
+                          box.min().y() - 0.05 + (box.sizes().y() + 0.1) * j / 24.0, z_slice);
+        MotionOutput out;
+        evaluateMotion(params.motion, demo, placement, p, 0.0, &obstacle, 0, out);
+        field_csv.stream() << p.position.x() << ',' << p.position.y() << ',' << z_slice << ','
+                           << out.xdot_ref.x() << ',' << out.xdot_ref.y() << ',' << out.xdot_ref.z() << '\n';
+      }
+    }
+    field_csv.commit();
+
+    RobotTerms<N> terms;
+    robot.computeTerms(plant.q, plant.qdot, terms);
+    const double goal_error = opt.closed ? 0.0 : (terms.flange.position.head<2>() - goal_world.head<2>()).norm();
+    AtomicFile summary(opt.out + "/summary.json");
+    summary.stream() << "{\n  \"demonstration\": \"" << opt.demo << "\",\n  \"closed\": " << (opt.closed ? "true" : "false")
+                     << ",\n  \"final_xy_distance_to_goal_m\": " << goal_error
+                     << ",\n  \"max_deviation_during_push_m\": " << max_push_deviation
+                     << ",\n  \"min_obstacle_clearance_m\": " << min_clearance
+                     << ",\n  \"max_pressing_force_N\": " << max_fz
+                     << ",\n  \"final_tank_energy_J\": " << state.psi << "\n}\n";
+    summary.commit();
+    std::printf("final xy distance to goal %.4f m, push deviation %.4f m, obstacle clearance %.4f m, max force %.2f N, tank %.2f J\n",
+                goal_error, max_push_deviation, min_clearance, max_fz, state.psi);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tandem-demo: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,42 @@
+pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
+
+add_library(tandem_test_support INTERFACE)
+target_include_directories(tandem_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tandem_test_support INTERFACE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(tandem_test_support INTERFACE tandem_core tandem_codegen tandem_sim_plants)
+
+set(unit_groups
+  Placement KdTree MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
+  ImpedanceController ReferenceIntegrator TaskSpace Controller ControllerProperties
+  ClosedLoop DemonstrationCsv)
+
+add_executable(tandem_unit_tests
+  unit/main.cpp
+  unit/test_placement.cpp
+  unit/test_kd_tree.cpp
+  unit/test_motion_generator.cpp
+  unit/test_authority_arbitrator.cpp
+  unit/test_energy_tank.cpp
+  unit/test_spatial_spring.cpp
+  unit/test_impedance_controller.cpp
+  unit/test_reference_integrator.cpp
+  unit/test_task_space.cpp
+  unit/test_controller.cpp
+  unit/test_controller_properties.cpp
+  unit/test_closed_loop.cpp
+  unit/test_demonstration_csv.cpp
+)
+target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support PkgConfig::CPPUTEST)
+foreach(group IN LISTS unit_groups)
+  add_test(NAME unit.${group} COMMAND tandem_unit_tests -sg ${group})
+endforeach()
+
+# Counts heap allocations during ticks through replaced operator new and malloc; no
+# CppUTest here, because CppUTest replaces operator new itself.
+add_executable(tandem_tick_allocations alloc/tick_allocations.cpp)
+target_link_libraries(tandem_tick_allocations PRIVATE tandem_test_support)
+add_test(NAME alloc.TickAllocations COMMAND tandem_tick_allocations)
+
+if(TANDEM_BENCHMARKS)
+  # add_subdirectory(bench)
+endif()

@@ -1,0 +1,289 @@
+#include "support/fixtures.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace tandem;
+
+namespace {
+
+constexpr int N = 7;
+using Robot = sim::GantryRobot<N>;
+
+// A robot model whose terms turn non-finite on request (to reach the numerical guard).
+struct FaultyRobot {
+  static constexpr int kJoints = N;
+  Robot robot;
+  bool fault = false;
+  const RobotLimits<N>& limits() const { return robot.limits(); }
+  void computeTerms(const JointVector<N>& q, const JointVector<N>& qd, RobotTerms<N>& t) const {
+    robot.computeTerms(q, qd, t);
+    if (fault) t.inertia(0, 0) = NAN;
+  }
+};
+
+}  // namespace
+
+TEST_GROUP(Controller) {
+  std::unique_ptr<codegen::TaskTables> line = test::lineDemonstration();
+  Robot robot;
+  ControllerParams<N> params;
+  ControllerState<N> state;
+  Measurement<N> m;
+  Command<N> cmd;
+  std::uint32_t counter = 0;
+
+  void setup() override {
+    const Demonstration& demo = line->demonstration();
+    CHECK(initialize(params, demo, test::identityPlacement(demo), state).ok());
+    m.q[0] = 0.3;
+    m.q[1] = 0.05;
+  }
+  void step() {
+    m.counter = ++counter;
+    tick(robot, params, line->demonstration(), state, m, cmd);
+  }
+};
+
+TEST(Controller, ANominalTickGivesAFiniteCommand) {
+  step();
+  LONGS_EQUAL(0, cmd.status & ~kStatusRateLimited);
+  CHECK(cmd.tau.allFinite());
+  LONGS_EQUAL(3, cmd.i_min);
+  DOUBLES_EQUAL(params.tank.psi_initial, cmd.tank_energy, 1e-2);
+  // Gravity compensation is in the command from the first tick on.
+  DOUBLES_EQUAL(robot.jointInertia(2) * Robot::kGravity, cmd.tau[2], 2.0);
+}
+
+TEST(Controller, InitializeRejectsBadParametersAndTables) {
+  ControllerParams<N> bad = params;
+  bad.dt = 0.0;
+  STRCMP_EQUAL("dt", initialize(bad, line->demonstration(), Placement{}, state).field);
+  bad = params;
+  bad.motion.v_th = -1;
+  STRCMP_EQUAL("motion.v_th", initialize(bad, line->demonstration(), Placement{}, state).field);
+  bad = params;
+  bad.null_space.damping[2] = -1;
+  STRCMP_EQUAL("null_space.damping", initialize(bad, line->demonstration(), Placement{}, state).field);
+  bad = params;
+  bad.null_space.stiffness[2] = NAN;
+  STRCMP_EQUAL("null_space.stiffness", initialize(bad, line->demonstration(), Placement{}, state).field);
+  bad = params;
+  bad.null_space.posture[0] = INFINITY;
+  STRCMP_EQUAL("null_space.posture", initialize(bad, line->demonstration(), Placement{}, state).field);
+  bad = params;
+  bad.input.recovery_ticks = 0;
+  STRCMP_EQUAL("input.recovery_ticks", initialize(bad, line->demonstration(), Placement{}, state).field);
+  Placement placement;
+  placement.scale = 0.0;
+  STRCMP_EQUAL("placement", initialize(params, line->demonstration(), placement, state).field);
+  Demonstration broken = line->demonstration();
+  broken.count = 0;
+  STRCMP_EQUAL("demonstration", initialize(params, broken, Placement{}, state).field);
+  CHECK_FALSE(state.initialized);
+  // An uninitialized controller only answers with the safe flag.
+  step();
+  CHECK(cmd.status & kStatusNotInitialized);
+  CHECK(cmd.status & kStatusSafeState);
+}
+
+TEST(Controller, ParameterValidationCoversEveryGroup) {
+  ControllerParams<N> bad = params;
+  bad.motion.lambda_linear[0] = 0;
+  STRCMP_EQUAL("motion.lambda_linear", validate(bad).field);
+  bad = params;
+  bad.motion.lambda_angular[1] = NAN;
+  STRCMP_EQUAL("motion.lambda_angular", validate(bad).field);
+  bad = params;
+  bad.motion.omega_th = 0;
+  STRCMP_EQUAL("motion.omega_th", validate(bad).field);
+  bad = params;
+  bad.motion.w_th = -1;
+  STRCMP_EQUAL("motion.w_th", validate(bad).field);
+  bad = params;
+  bad.motion.k_obs = -1;
+  STRCMP_EQUAL("motion.k_obs", validate(bad).field);
+  bad = params;
+  bad.motion.rho = 0;
+  STRCMP_EQUAL("motion.rho", validate(bad).field);
+  bad = params;
+  bad.motion.clearance_min = 0;
+  STRCMP_EQUAL("motion.clearance_min", validate(bad).field);
+  bad = params;
+  bad.motion.v_dir[0] = NAN;
+  STRCMP_EQUAL("motion.v_dir", validate(bad).field);
+  bad = params;
+  bad.motion.v_ff_min = 0;
+  STRCMP_EQUAL("motion.v_ff_min", validate(bad).field);
+  bad = params;
+  bad.arbitrator.a = 0;
+  STRCMP_EQUAL("arbitrator.a", validate(bad).field);
+  bad = params;
+  bad.impedance.k_bar[0] = 0;
+  STRCMP_EQUAL("impedance.k_bar", validate(bad).field);
+  bad = params;
+  bad.tank.psi_low = 0;
+  STRCMP_EQUAL("tank.psi_low", validate(bad).field);
+  bad = params;
+  bad.reference.pull_gain = -1;
+  STRCMP_EQUAL("reference.pull_gain", validate(bad).field);
+  bad = params;
+  bad.input.joint_margin = -1;
+  STRCMP_EQUAL("input.joint_margin", validate(bad).field);
+  bad = params;
+  bad.input.velocity_factor = 0;
+  STRCMP_EQUAL("input.velocity_factor", validate(bad).field);
+  bad = params;
+  bad.input.wrench_max = 0;
+  STRCMP_EQUAL("input.wrench_max", validate(bad).field);
+  bad = params;
+  bad.input.position_max = NAN;
+  STRCMP_EQUAL("input.position_max", validate(bad).field);
+  bad = params;
+  bad.task_regularization = -1;
+  STRCMP_EQUAL("task_regularization", validate(bad).field);
+}
+
+TEST(Controller, NonFiniteInputGivesTheSafeStateAndRecovers) {
+  for (int i = 0; i < 50; ++i) step();
+  const JointVector<N> q_before = m.q;
+  m.qdot[3] = NAN;
+  step();
+  CHECK(cmd.status & kStatusSafeState);
+  CHECK(cmd.status & kStatusInputNonFinite);
+  CHECK(cmd.tau.allFinite());
+  LONGS_EQUAL(-1, cmd.i_min);
+  // The safe command holds gravity at the last valid configuration (rate-limited).
+  for (int i = 0; i < 20; ++i) step();
+  RobotTerms<N> t;
+  robot.computeTerms(q_before, JointVector<N>::Zero(), t);
+  CHECK((cmd.tau - t.gravity).norm() < 1e-9);
+  m.qdot[3] = 0.0;
+  for (int i = 1; i < params.input.recovery_ticks; ++i) {
+    step();
+    CHECK(cmd.status & kStatusRecovering);
+    CHECK(cmd.status & kStatusSafeState);
+  }
+  step();
+  LONGS_EQUAL(0, cmd.status & (kStatusSafeState | kStatusRecovering));
+  // Re-anchored on the measured pose: no jump of the reference.
+  CHECK((state.reference.pose.position - m.q.head<3>()).norm() < 1e-3);
+}
+
+TEST(Controller, EveryInputFieldIsChecked) {
+  auto expect = [&](std::uint32_t flag) {
+    step();
+    CHECK(cmd.status & flag);
+    CHECK(cmd.status & kStatusSafeState);
+    CHECK(cmd.tau.allFinite());
+    m = Measurement<N>{};
+    m.q[0] = 0.3;
+  };
+  m.w_s[0] = INFINITY;
+  expect(kStatusInputNonFinite);
+  m.w_est[5] = 1e4;
+  expect(kStatusInputOutOfRange);
+  m.q[4] = 2.0;  // beyond the wrist limit 1.3 + margin
+  expect(kStatusInputOutOfRange);
+  m.qdot[0] = 10.0;
+  expect(kStatusInputOutOfRange);
+  m.obstacle_count = kMaxObstacles + 1;
+  expect(kStatusInputOutOfRange);
+  m.obstacle_count = 1;
+  m.obstacles[0].radius = -1.0;
+  expect(kStatusInputOutOfRange);
+  m.obstacle_count = 1;
+  m.obstacles[0].center[1] = NAN;
+  expect(kStatusInputNonFinite);
+  m.obstacle_count = 1;
+  m.obstacles[0].center[1] = 1e3;
+  expect(kStatusInputOutOfRange);
+  m.has_start_goal = true;
+  m.x_goal[0] = NAN;
+  expect(kStatusInputNonFinite);
+  m.has_start_goal = true;
+  m.x_goal[0] = 1e3;
+  expect(kStatusInputOutOfRange);
+  // Stale: the counter does not advance.
+  step();
+  tick(robot, params, line->demonstration(), state, m, cmd);
+  CHECK(cmd.status & kStatusInputStale);
+}
+
+TEST(Controller, StartAndGoalUpdates) {
+  m.has_start_goal = true;
+  m.x_start = Vec3(0, 0, 0);
+  m.x_goal = Vec3(0, 2, 0);
+  step();
+  LONGS_EQUAL(0, cmd.status & kStatusPlacementInvalid);
+  DOUBLES_EQUAL(2.0, state.placement.scale, 1e-12);
+  m.x_goal = m.x_start;  // start == goal: rejected, the last placement stays
+  step();
+  CHECK(cmd.status & kStatusPlacementInvalid);
+  LONGS_EQUAL(0, cmd.status & kStatusSafeState);
+  DOUBLES_EQUAL(2.0, state.placement.scale, 1e-12);
+}
+
+TEST(Controller, ClosedTasksIgnoreStartAndGoal) {
+  auto circle = test::circleDemonstration();
+  const Demonstration& demo = circle->demonstration();
+  CHECK(initialize(params, demo, test::identityPlacement(demo), state).ok());
+  m.has_start_goal = true;
+  m.x_goal = Vec3(1, 0, 0);
+  m.counter = ++counter;
+  tick(robot, params, demo, state, m, cmd);
+  CHECK(cmd.status & kStatusPlacementInvalid);
+}
+
+TEST(Controller, TorqueAndRateLimits) {
+  params.impedance.k_bar = Vec6::Constant(1e5);  // outside the tank: always acts
+  params.reference.position_error_limit = 10.0;
+  CHECK(initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  step();
+  state.reference.pose.position += Vec3(0.5, 0.5, 0.5);  // a large error on purpose
+  step();
+  CHECK(cmd.status & kStatusRateLimited);
+  for (int i = 0; i < 100; ++i) {
+    const JointVector<N> before = cmd.tau;
+    state.reference.pose.position = m.q.head<3>() + Vec3(0.5, 0.5, 0.5);
+    step();
+    CHECK(((cmd.tau - before).cwiseAbs().array() <= params.dt * robot.limits().dtau_max.array() + 1e-9).all());
+    CHECK((cmd.tau.cwiseAbs().array() <= robot.limits().tau_max.array()).all());
+  }
+  CHECK(cmd.status & kStatusTorqueLimited);
+}
+
+TEST(Controller, TankDepletionIsReported) {
+  params.tank.psi_initial = params.tank.psi_low;
+  CHECK(initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  step();
+  // Moving slowly towards a displaced reference: the variable spring would inject more
+  // power than the damping dissipates, and the empty tank cannot pay for it.
+  m.qdot[0] = -0.1;
+  state.reference.pose.position.x() -= 0.04;
+  step();
+  CHECK(cmd.status & kStatusTankDepleted);
+  CHECK(cmd.tank_energy >= params.tank.psi_low);
+}
+
+TEST(Controller, NumericalFaultGivesTheSafeState) {
+  FaultyRobot faulty;
+  const Demonstration& demo = line->demonstration();
+  m.counter = ++counter;
+  tick(faulty, params, demo, state, m, cmd);
+  LONGS_EQUAL(0, cmd.status & kStatusSafeState);
+  faulty.fault = true;
+  m.counter = ++counter;
+  tick(faulty, params, demo, state, m, cmd);
+  CHECK(cmd.status & kStatusNumericalFault);
+  CHECK(cmd.status & kStatusSafeState);
+  CHECK(cmd.tau.allFinite());
+}
+
+TEST(Controller, WithoutGravityInTheCommand) {
+  params.gravity_in_command = false;
+  CHECK(initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  m.qdot[3] = NAN;
+  step();
+  CHECK(cmd.status & kStatusSafeState);
+  DOUBLES_EQUAL(0.0, cmd.tau.norm(), 0.0);  // the robot adds gravity itself
+}

@@ -1,0 +1,133 @@
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "support/fixtures.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace tandem;
+
+namespace {
+
+const char* const kHeader = "t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n";
+
+std::string writeTemp(const std::string& text) {
+  static int n = 0;
+  const std::string path = "demonstration_csv_test_" + std::to_string(n++) + ".csv";
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Returns the error message of reading `text`, or "" if it loads.
+std::string errorOf(const std::string& text) {
+  const std::string path = writeTemp(text);
+  std::string message;
+  try {
+    codegen::readDemonstrationCsv(path);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  std::remove(path.c_str());
+  return message;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_GROUP(DemonstrationCsv){};
+
+TEST(DemonstrationCsv, ReadsAndDifferentiates) {
+  const std::string path = writeTemp(std::string("# comment\n") + kHeader +
+                                     "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n\n"
+                                     "1,1,0,0,1,0,0,0,0,0,-1,0,0,0\n"
+                                     "2,3,0,0,1,0,0,0,0,0,-2,0,0,0\n");
+  codegen::DemonstrationRecording r = codegen::readDemonstrationCsv(path);
+  std::remove(path.c_str());
+  LONGS_EQUAL(3, r.time.size());
+  CHECK_FALSE(r.has_velocities);
+  codegen::differentiate(r, false);
+  DOUBLES_EQUAL(1.0, r.velocity[0][0], 1e-15);   // one-sided at the ends
+  DOUBLES_EQUAL(1.5, r.velocity[1][0], 1e-15);   // central inside
+  DOUBLES_EQUAL(2.0, r.velocity[2][0], 1e-15);
+  DOUBLES_EQUAL(-2.0, r.wrench[2][2], 0.0);
+}
+
+TEST(DemonstrationCsv, ReadsVelocityColumnsInAnyOrder) {
+  const std::string path = writeTemp(
+      "vx,vy,vz,wx,wy,wz,t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n"
+      "0.5,0,0,0,0,0.1,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n"
+      "0.5,0,0,0,0,0.1,1,0.5,0,0,0.9999995,0,0,0.001,0,0,0,0,0,0\n");
+  const codegen::DemonstrationRecording r = codegen::readDemonstrationCsv(path);
+  std::remove(path.c_str());
+  CHECK(r.has_velocities);
+  DOUBLES_EQUAL(0.5, r.velocity[1][0], 0.0);
+  DOUBLES_EQUAL(0.1, r.angular_velocity[0][2], 0.0);
+  const auto& q = r.orientation[1];
+  DOUBLES_EQUAL(1.0, q[0] * q[0] + q[3] * q[3], 1e-15);  // normalized on load
+}
+
+TEST(DemonstrationCsv, ErrorsNameTheFileLineAndField) {
+  const std::string row = "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n";
+  CHECK(contains(errorOf("t,x,y,z\n"), ":1: missing column 'qw'"));
+  CHECK(contains(errorOf(std::string("t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,extra\n")), "unknown column 'extra'"));
+  CHECK(contains(errorOf(std::string("t,t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n")), "duplicate column 't'"));
+  CHECK(contains(errorOf(std::string("t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,vx\n")), "must all be present"));
+  CHECK(contains(errorOf(kHeader + row + "1,0,0\n"), ":3: expected 14 cells, found 3"));
+  CHECK(contains(errorOf(kHeader + row + "1,abc,0,0,1,0,0,0,0,0,0,0,0,0\n"), ":3: column 'x': not a number: 'abc'"));
+  CHECK(contains(errorOf(kHeader + row + "1,,0,0,1,0,0,0,0,0,0,0,0,0\n"), "column 'x': not a number"));
+  CHECK(contains(errorOf(kHeader + row + "1,nan,0,0,1,0,0,0,0,0,0,0,0,0\n"), "column 'x': not finite"));
+  CHECK(contains(errorOf(kHeader + row + "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n"), ":3: column 't': time must increase"));
+  CHECK(contains(errorOf(kHeader + row + "1,0,0,0,0.5,0,0,0,0,0,0,0,0,0\n"), ":3: orientation qw qx qy qz is not a unit"));
+  CHECK(contains(errorOf(kHeader + row), "at least 2 samples"));
+  CHECK(contains(errorOf("# only a comment\n"), "no header line"));
+  CHECK(contains(errorOf(kHeader + row + "1,0,0,0,1,0,0,0,0,0,0,0,0,\n"), "column 'tz': not a number"));
+  try {
+    codegen::readDemonstrationCsv("does/not/exist.csv");
+    FAIL("expected an error");
+  } catch (const std::runtime_error& e) {
+    CHECK(contains(e.what(), "does/not/exist.csv: cannot open"));
+  }
+}
+
+TEST(DemonstrationCsv, ClosedDemonstrationsMustClose) {
+  codegen::DemonstrationRecording r;
+  r.time = {0, 1, 2};
+  r.position = {{0, 0, 0}, {1, 0, 0}, {0.5, 0, 0}};
+  r.orientation = {{1, 0, 0, 0}, {1, 0, 0, 0}, {1, 0, 0, 0}};
+  r.wrench = {{0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}};
+  try {
+    codegen::TaskTables tables(r, true);
+    FAIL("expected an error");
+  } catch (const std::invalid_argument& e) {
+    CHECK(contains(e.what(), "does not close"));
+  }
+  const codegen::TaskTables open(r, false);
+  CHECK(isValid(open.demonstration()));
+}
+
+TEST(DemonstrationCsv, TablesAreValidatedByTheCore) {
+  auto line = test::lineDemonstration();
+  Demonstration d = line->demonstration();
+  CHECK(isValid(d));
+  Demonstration missing = d;
+  missing.wrench = nullptr;
+  CHECK_FALSE(isValid(missing));
+  std::vector<std::array<double, 4>> q(d.count, {2.0, 0, 0, 0});  // not unit
+  Demonstration not_unit = d;
+  not_unit.orientation = reinterpret_cast<const double(*)[4]>(q.data());
+  CHECK_FALSE(isValid(not_unit));
+  std::vector<std::array<double, 3>> p(d.count, {NAN, 0, 0});
+  Demonstration nan = d;
+  nan.velocity = reinterpret_cast<const double(*)[3]>(p.data());
+  CHECK_FALSE(isValid(nan));
+  std::vector<std::int32_t> index(d.count, d.count);  // out of range
+  Demonstration bad_tree = d;
+  bad_tree.tree.index = index.data();
+  CHECK_FALSE(isValid(bad_tree));
+  std::vector<std::int32_t> wrong(d.count, 0);  // points do not match the positions
+  bad_tree.tree.index = wrong.data();
+  CHECK_FALSE(isValid(bad_tree));
+}

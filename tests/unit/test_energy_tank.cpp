@@ -1,0 +1,73 @@
+#include <cmath>
+
+#include "tandem/energy_tank.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace tandem;
+
+TEST_GROUP(EnergyTank) { TankParams p; };  // psi in [10, 100]
+
+TEST(EnergyTank, PaysForNonPassiveActionByHand) {
+  // psi = 50, P_in = 100 W, P_u = 1000 W over 1 ms: 50 + 0.1 - 1 = 49.1, eq (25).
+  const TankStep s = stepTank(p, 50.0, 0.001, 100.0, 1000.0);
+  DOUBLES_EQUAL(1.0, s.zeta, 0.0);
+  DOUBLES_EQUAL(1.0, s.gamma, 0.0);
+  DOUBLES_EQUAL(49.1, s.psi_next, 1e-12);
+}
+
+TEST(EnergyTank, RefusesWhatWouldCrossTheLowerThreshold) {
+  // 10.5 + 0.1 - 1 < 10: zeta = 0 and only the dissipation flows in, eq (27).
+  const TankStep s = stepTank(p, 10.5, 0.001, 100.0, 1000.0);
+  DOUBLES_EQUAL(0.0, s.zeta, 0.0);
+  DOUBLES_EQUAL(10.6, s.psi_next, 1e-12);
+  // Exactly at the threshold it is still allowed.
+  const TankStep edge = stepTank(p, 10.9, 0.001, 100.0, 1000.0);
+  DOUBLES_EQUAL(1.0, edge.zeta, 0.0);
+  CHECK(edge.psi_next >= p.psi_low);
+}
+
+TEST(EnergyTank, ReturnedEnergyIsAlwaysAccepted) {
+  const TankStep s = stepTank(p, 10.0, 0.001, 0.0, -500.0);  // the bracket dissipates
+  DOUBLES_EQUAL(1.0, s.zeta, 0.0);
+  DOUBLES_EQUAL(10.5, s.psi_next, 1e-12);
+}
+
+TEST(EnergyTank, NeverExceedsTheUpperThreshold) {
+  DOUBLES_EQUAL(100.0, stepTank(p, 99.99, 0.001, 100.0, 0.0).psi_next, 0.0);
+  DOUBLES_EQUAL(100.0, stepTank(p, 100.0, 0.001, 0.0, -1000.0).psi_next, 0.0);
+  const TankStep over = stepTank(p, 100.5, 0.001, 100.0, 0.0);  // gamma = 0 above it, eq (26)
+  DOUBLES_EQUAL(0.0, over.gamma, 0.0);
+  DOUBLES_EQUAL(100.0, over.psi_next, 0.0);
+}
+
+TEST(EnergyTank, BoundsHoldOverLongRandomSequences) {
+  unsigned state = 12345u;
+  auto rnd = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) / 16777216.0;
+  };
+  double psi = p.psi_initial;
+  for (int i = 0; i < 200000; ++i) {
+    const double p_in = 200.0 * rnd() * rnd();
+    const double p_u = 4000.0 * (rnd() - 0.4);
+    const double dt = 1e-4 + 0.01 * rnd();
+    psi = stepTank(p, psi, dt, p_in, p_u).psi_next;
+    CHECK(psi >= p.psi_low && psi <= p.psi_high);
+  }
+}
+
+TEST(EnergyTank, ValidationNamesTheField) {
+  CHECK(validate(p).ok());
+  TankParams bad = p;
+  bad.psi_low = 0.0;
+  STRCMP_EQUAL("tank.psi_low", validate(bad).field);
+  bad = p;
+  bad.psi_high = 5.0;
+  STRCMP_EQUAL("tank.psi_high", validate(bad).field);
+  bad = p;
+  bad.psi_initial = 200.0;
+  STRCMP_EQUAL("tank.psi_initial", validate(bad).field);
+  bad.psi_initial = NAN;
+  STRCMP_EQUAL("tank.psi_initial", validate(bad).field);
+}

@@ -1,0 +1,82 @@
+#include <cmath>
+
+#include "tandem/reference_integrator.hpp"
+#include "tandem/so3.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace tandem;
+
+TEST_GROUP(ReferenceIntegrator) {
+  ReferenceParams p;
+  ReferenceState s;
+  Pose measured;
+  void setup() override { anchorReference(Pose{}, s); }
+};
+
+TEST(ReferenceIntegrator, FollowsTheGeneratorWithoutHumanAuthority) {
+  measured.position = Vec3(0.01, 0, 0);  // |e| under the soft limit
+  const Twist t = referenceTwist(p, s, measured, 0.0, Vec3(0.1, 0, 0), Vec3(0, 0, 0.2));
+  DOUBLES_EQUAL(0.1, t.linear.x(), 0.0);
+  DOUBLES_EQUAL(0.2, t.angular.z(), 0.0);
+  advanceReference(0.001, t, s);
+  DOUBLES_EQUAL(1e-4, s.pose.position.x(), 1e-15);
+  DOUBLES_EQUAL(2e-4, logMap(s.pose.orientation).z(), 1e-15);
+}
+
+TEST(ReferenceIntegrator, PulledToTheRobotUnderHumanAuthority) {
+  measured.position = Vec3(0.01, 0, 0);
+  measured.orientation = expMap(Vec3(0, 0.1, 0));
+  const Twist t = referenceTwist(p, s, measured, 1.0, Vec3::Zero(), Vec3::Zero());
+  DOUBLES_EQUAL(20.0 * 0.01, t.linear.x(), 1e-15);
+  DOUBLES_EQUAL(20.0 * 0.1, t.angular.y(), 1e-12);
+  // Integrated over time, xi_ref converges on the robot (no snap back on release).
+  for (int i = 0; i < 2000; ++i) {
+    advanceReference(0.001, referenceTwist(p, s, measured, 1.0, Vec3::Zero(), Vec3::Zero()), s);
+  }
+  CHECK((s.pose.position - measured.position).norm() < 1e-9);
+  CHECK(logMap(s.pose.orientation.conjugate() * measured.orientation).norm() < 1e-9);
+}
+
+TEST(ReferenceIntegrator, SoftLimitOfTheError) {
+  measured.position = Vec3(0.1, 0, 0);  // twice the limit of 0.05
+  const Twist t = referenceTwist(p, s, measured, 0.0, Vec3::Zero(), Vec3::Zero());
+  DOUBLES_EQUAL(50.0 * 0.05 / 0.1 * 0.1, t.linear.x(), 1e-12);
+  measured.position.setZero();
+  measured.orientation = expMap(Vec3(0.6, 0, 0));  // limit 0.3 rad
+  const Twist r = referenceTwist(p, s, measured, 0.0, Vec3::Zero(), Vec3::Zero());
+  DOUBLES_EQUAL(50.0 * 0.3, r.angular.x(), 1e-9);
+}
+
+TEST(ReferenceIntegrator, AccelerationIsAFilteredDifference) {
+  Twist t;
+  t.linear = Vec3(0.001, 0, 0);  // a step of 1 mm/s in one tick: raw difference 1 m/s^2
+  updateAcceleration(p, 0.001, t, s);
+  DOUBLES_EQUAL(0.001 / 0.011, s.acceleration[0], 1e-12);
+  updateAcceleration(p, 0.001, t, s);  // no further change: decays
+  DOUBLES_EQUAL(0.001 / 0.011 * (1.0 - 0.001 / 0.011), s.acceleration[0], 1e-12);
+  p.acceleration_time_constant = 0.0;  // unfiltered
+  t.angular = Vec3(0, 0.002, 0);
+  updateAcceleration(p, 0.001, t, s);
+  DOUBLES_EQUAL(2.0, s.acceleration[4], 1e-12);
+  DOUBLES_EQUAL(0.0, s.acceleration[0], 1e-12);
+}
+
+TEST(ReferenceIntegrator, ValidationNamesTheField) {
+  CHECK(validate(p).ok());
+  ReferenceParams bad = p;
+  bad.pull_gain = -1;
+  STRCMP_EQUAL("reference.pull_gain", validate(bad).field);
+  bad = p;
+  bad.position_error_limit = 0;
+  STRCMP_EQUAL("reference.position_error_limit", validate(bad).field);
+  bad = p;
+  bad.orientation_error_limit = NAN;
+  STRCMP_EQUAL("reference.orientation_error_limit", validate(bad).field);
+  bad = p;
+  bad.limit_gain = INFINITY;
+  STRCMP_EQUAL("reference.limit_gain", validate(bad).field);
+  bad = p;
+  bad.acceleration_time_constant = -0.1;
+  STRCMP_EQUAL("reference.acceleration_time_constant", validate(bad).field);
+}

@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Writes the two synthetic sample demonstrations of model/tasks (not from any dataset).
+
+sample_reach: an S-shaped reach to above a button, then a 2 cm press with the exerted force
+              rising to 15 N downward (one minimum-jerk timing for the whole motion).
+sample_loop:  a closed, counter-clockwise leaf-like curve in a horizontal plane with a
+              constant 5 N downward polishing force; the last sample repeats the first.
+Usage: toolchain/make_sample_demonstrations.py  (from the repository root)
+"""
+import math
+import os
+
+
+def write(path, rows):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write("# synthetic sample demonstration, written by toolchain/make_sample_demonstrations.py\n")
+        f.write("t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n")
+        for r in rows:
+            f.write(",".join("%.9g" % v for v in r) + "\n")
+
+
+def quat_z(angle):
+    return (math.cos(angle / 2), 0.0, 0.0, math.sin(angle / 2))
+
+
+def min_jerk(s):
+    return 10 * s**3 - 15 * s**4 + 6 * s**5
+
+
+def reach():
+    """One minimum-jerk timing over the whole path, so the demonstrator never stops on the
+    way; the last 2 cm descend onto the button while the force rises to 15 N."""
+    rows = []
+    n, duration = 1000, 5.0
+    a, b = (0.40, -0.20, 0.32), (0.60, 0.20, 0.10)
+    press = 0.85  # path parameter where the press begins
+    for i in range(n):
+        t = duration * i / (n - 1)
+        s = min_jerk(t / duration)
+        if s <= press:
+            u = s / press
+            x = a[0] + (b[0] - a[0]) * u + 0.06 * math.sin(2 * math.pi * u)
+            y = a[1] + (b[1] - a[1]) * u
+            z = a[2] + (b[2] + 0.02 - a[2]) * u + 0.05 * math.sin(math.pi * u)
+            force = 0.0
+        else:
+            u = (s - press) / (1.0 - press)
+            x, y, z = b[0], b[1], b[2] + 0.02 * (1.0 - u)
+            force = -15.0 * u
+        qw, qx, qy, qz = quat_z(0.3 * min(s / press, 1.0))
+        rows.append((t, x, y, z, qw, qx, qy, qz, 0.0, 0.0, force, 0.0, 0.0, 0.0))
+    return rows
+
+
+def loop():
+    rows = []
+    n, duration = 1000, 8.0
+    centre, a, b = (0.5, 0.0, 0.15), 0.15, 0.08
+    for i in range(n):
+        t = duration * i / (n - 1)
+        th = 2 * math.pi * i / (n - 1)
+        x = centre[0] + a * math.cos(th)
+        y = centre[1] + b * math.sin(th) * (1.0 + 0.5 * math.cos(th)) ** 2
+        rows.append((t, x, y, centre[2], 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -5.0, 0.0, 0.0, 0.0))
+    rows[-1] = (rows[-1][0],) + rows[0][1:]
+    return rows
+
+
+write("model/tasks/sample_reach/demonstration.csv", reach())
+write("model/tasks/sample_loop/demonstration.csv", loop())

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs every Debian package the project needs (idempotent; Debian 12, run as root).
+# Usage: toolchain/setup.sh
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git ca-certificates
+  libeigen3-dev             # fixed-size linear algebra in the core
+  cpputest libcpputest-dev  # unit tests
+  gcovr                     # coverage reports
+  libbenchmark-dev          # Google Benchmark
+  libnanoflann-dev          # kd-tree reference for the benchmark
+  gnuplot-nox               # PNG figures from the CSV results
+  libcli11-dev              # command-line parsing of the tools
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "setup: missing packages (${missing[*]}); run as root to install them" >&2
+  exit 1
+fi
+
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"
