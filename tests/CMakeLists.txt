@@ -27,6 +27,11 @@ add_executable(tandem_unit_tests
   unit/test_demonstration_csv.cpp
 )
 target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support PkgConfig::CPPUTEST)
+# The core is exception-free; its tests are too (only the file-format tests catch errors),
+# so that coverage measures the core's own branches, not exception landing pads.
+get_target_property(unit_sources tandem_unit_tests SOURCES)
+list(REMOVE_ITEM unit_sources unit/test_demonstration_csv.cpp)
+set_source_files_properties(${unit_sources} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
 foreach(group IN LISTS unit_groups)
   add_test(NAME unit.${group} COMMAND tandem_unit_tests -sg ${group})
 endforeach()
@@ -35,8 +40,9 @@ endforeach()
 # CppUTest here, because CppUTest replaces operator new itself.
 add_executable(tandem_tick_allocations alloc/tick_allocations.cpp)
 target_link_libraries(tandem_tick_allocations PRIVATE tandem_test_support)
+target_compile_options(tandem_tick_allocations PRIVATE -fno-exceptions)
 add_test(NAME alloc.TickAllocations COMMAND tandem_tick_allocations)
 
 if(TANDEM_BENCHMARKS)
-  # add_subdirectory(bench)
+  add_subdirectory(bench)
 endif()

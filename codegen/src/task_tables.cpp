@@ -27,10 +27,13 @@ TaskTables::TaskTables(DemonstrationRecording recording, bool closed)
   if (!recording_.has_velocities) differentiate(recording_, closed);
 
   tree_point_ = recording_.position;
+  const std::int32_t count = static_cast<std::int32_t>(n);
+  const auto nodes = static_cast<size_t>(kdNodeCount(count));
   tree_index_.assign(n, 0);
-  tree_split_.assign(n, 0);
-  kdBuild(reinterpret_cast<double(*)[3]>(tree_point_.data()), tree_index_.data(), tree_split_.data(),
-          static_cast<std::int32_t>(n));
+  tree_node_.assign(nodes, KdNode{});
+  const KdTreeView tree = kdBuild(KdTreeStorage{reinterpret_cast<double(*)[3]>(tree_point_.data()), tree_index_.data(),
+                                                tree_node_.data(), tree_bounds_.data()},
+                                  count);
 
   view_.count = static_cast<std::int32_t>(n);
   view_.closed = closed;
@@ -39,8 +42,7 @@ TaskTables::TaskTables(DemonstrationRecording recording, bool closed)
   view_.orientation = reinterpret_cast<const double(*)[4]>(recording_.orientation.data());
   view_.angular_velocity = reinterpret_cast<const double(*)[3]>(recording_.angular_velocity.data());
   view_.wrench = reinterpret_cast<const double(*)[6]>(recording_.wrench.data());
-  view_.tree = KdTreeView{reinterpret_cast<const double(*)[3]>(tree_point_.data()), tree_index_.data(),
-                          tree_split_.data(), view_.count};
+  view_.tree = tree;
 }
 
 }  // namespace tandem::codegen

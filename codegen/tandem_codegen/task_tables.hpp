@@ -28,7 +28,8 @@ class TaskTables {
   DemonstrationRecording recording_;
   std::vector<std::array<double, 3>> tree_point_;
   std::vector<std::int32_t> tree_index_;
-  std::vector<std::uint8_t> tree_split_;
+  std::vector<KdNode> tree_node_;
+  std::array<double, 6> tree_bounds_{};
   Demonstration view_;
 };
 

@@ -35,7 +35,7 @@ extern "C" void free(void* p) { __libc_free(p); }
 void* operator new(size_t n) {
   ++g_allocations;
   if (void* p = __libc_malloc(n)) return p;
-  throw std::bad_alloc();
+  std::abort();  // built without exceptions, like the core
 }
 void* operator new[](size_t n) { return operator new(n); }
 void operator delete(void* p) noexcept { __libc_free(p); }

@@ -20,7 +20,7 @@ bool finiteRows(const double (*rows)[N], std::int32_t n) {
 bool isValid(const Demonstration& demo) {
   if (demo.count < 1 || demo.tree.count != demo.count) return false;
   if (!demo.position || !demo.velocity || !demo.orientation || !demo.angular_velocity ||
-      !demo.wrench || !demo.tree.point || !demo.tree.index || !demo.tree.split) {
+      !demo.wrench || !demo.tree.point || !demo.tree.index || !demo.tree.node || !demo.tree.bounds) {
     return false;
   }
   if (!finiteRows(demo.position, demo.count) || !finiteRows(demo.velocity, demo.count) ||

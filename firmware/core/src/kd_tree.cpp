@@ -6,11 +6,6 @@
 namespace tandem {
 namespace {
 
-struct Range {
-  std::int32_t lo;
-  std::int32_t hi;
-};
-
 // Moves the k-th smallest of [lo, hi) along `axis` to position k (quickselect on the
 // tree arrays; ties broken by original index so the build is deterministic).
 void select(double (*point)[3], std::int32_t* index, std::int32_t lo, std::int32_t hi,
@@ -47,85 +42,127 @@ void select(double (*point)[3], std::int32_t* index, std::int32_t lo, std::int32
 
 }  // namespace
 
-void kdBuild(double (*point)[3], std::int32_t* index, std::uint8_t* split, std::int32_t n) {
-  for (std::int32_t i = 0; i < n; ++i) {
-    index[i] = i;
-    split[i] = 0;
-  }
-  Range stack[kKdStackSize];
+KdTreeView kdBuild(const KdTreeStorage& t, std::int32_t n) {
+  for (std::int32_t i = 0; i < n; ++i) t.index[i] = i;
+  for (int c = 0; c < 6; ++c) t.bounds[c] = 0.0;
+  KdTreeView view{t.point, t.index, t.node, t.bounds, n < 1 ? 0 : n, 0};
+  if (n < 1) return view;
+
+  struct Pending {
+    std::int32_t lo;
+    std::int32_t hi;
+    std::int32_t parent;  // node whose right child this is, or -1
+  };
+  Pending stack[kKdStackSize];
   int top = 0;
-  stack[top++] = Range{0, n};
+  stack[top++] = Pending{0, n, -1};
+  std::int32_t next = 0;
   while (top > 0) {
-    const Range r = stack[--top];
-    if (r.hi - r.lo <= kKdLeafSize) continue;
-    // Split along the axis of largest spread.
-    double lower[3] = {point[r.lo][0], point[r.lo][1], point[r.lo][2]};
+    const Pending r = stack[--top];
+    const std::int32_t k = next++;
+    if (r.parent >= 0) t.node[r.parent].right = k;
+    KdNode& node = t.node[k];
+    node = KdNode{r.lo, r.hi, 0, 0, 0.0, 0.0, {}};
+    double lower[3] = {t.point[r.lo][0], t.point[r.lo][1], t.point[r.lo][2]};
     double upper[3] = {lower[0], lower[1], lower[2]};
     for (std::int32_t i = r.lo + 1; i < r.hi; ++i) {
       for (int c = 0; c < 3; ++c) {
-        lower[c] = std::min(lower[c], point[i][c]);
-        upper[c] = std::max(upper[c], point[i][c]);
+        lower[c] = std::min(lower[c], t.point[i][c]);
+        upper[c] = std::max(upper[c], t.point[i][c]);
       }
     }
-    int axis = 0;
+    for (int c = 0; c < 3; ++c) {
+      node.box[c] = lower[c];
+      node.box[c + 3] = upper[c];
+    }
+    if (k == 0) {
+      for (int c = 0; c < 3; ++c) {
+        t.bounds[c] = lower[c];
+        t.bounds[c + 3] = upper[c];
+      }
+    }
+    const std::int32_t size = r.hi - r.lo;
+    if (size <= kKdLeafSize) continue;
+    int axis = 0;  // the axis of largest extent
     for (int c = 1; c < 3; ++c) {
       if (upper[c] - lower[c] > upper[axis] - lower[axis]) axis = c;
     }
-    const std::int32_t m = r.lo + (r.hi - r.lo) / 2;
-    select(point, index, r.lo, r.hi, m, axis);
-    split[m] = static_cast<std::uint8_t>(axis);
-    stack[top++] = Range{r.lo, m};
-    stack[top++] = Range{m + 1, r.hi};
+    // Split at the middle of the extent, within [margin, size - margin] points.
+    const double middle = 0.5 * (lower[axis] + upper[axis]);
+    std::int32_t left = 0;
+    for (std::int32_t i = r.lo; i < r.hi; ++i) left += t.point[i][axis] < middle;
+    const std::int32_t margin = std::max<std::int32_t>(kKdLeafSize / 2, size / 4);
+    const std::int32_t m = r.lo + std::min(std::max(left, margin), size - margin);
+    select(t.point, t.index, r.lo, r.hi, m, axis);
+    double low = t.point[r.lo][axis];
+    for (std::int32_t i = r.lo + 1; i < m; ++i) low = std::max(low, t.point[i][axis]);
+    node.axis = axis;
+    node.low = low;
+    node.high = t.point[m][axis];  // the m-th smallest: smallest on the right
+    stack[top++] = Pending{m, r.hi, k};    // right, visited after the left subtree
+    stack[top++] = Pending{r.lo, m, -1};   // left: the next node in pre-order
   }
+  view.node_count = next;
+  return view;
 }
 
 KdNearest kdNearest(const KdTreeView& tree, const double query[3]) {
   KdNearest best;
   if (tree.count <= 0) return best;
   best.squared_distance = std::numeric_limits<double>::infinity();
-  auto consider = [&](std::int32_t i) {
-    const double dx = tree.point[i][0] - query[0];
-    const double dy = tree.point[i][1] - query[1];
-    const double dz = tree.point[i][2] - query[2];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    if (d2 < best.squared_distance ||
-        (d2 == best.squared_distance && tree.index[i] < best.index)) {
-      best.squared_distance = d2;
-      best.index = tree.index[i];
-    }
-  };
-
+  // Pending far sides, with the squared distance to their side of the split (a cheap
+  // first bound, checked before the box).
   struct Pending {
-    std::int32_t lo;
-    std::int32_t hi;
-    double bound;  // lower bound of the squared distance to any point in the range
+    std::int32_t node;
+    double bound;
   };
   Pending stack[kKdStackSize];
   int top = 0;
-  stack[top++] = Pending{0, tree.count, 0.0};
+  stack[top++] = Pending{0, 0.0};
   while (top > 0) {
     const Pending p = stack[--top];
     if (p.bound > best.squared_distance) continue;
-    if (p.hi - p.lo <= kKdLeafSize) {
-      for (std::int32_t i = p.lo; i < p.hi; ++i) consider(i);
-      continue;
-    }
-    const std::int32_t m = p.lo + (p.hi - p.lo) / 2;
-    const int axis = tree.split[m];
-    const double diff = query[axis] - tree.point[m][axis];
-    consider(m);
-    const double far_bound = std::max(p.bound, diff * diff);
-    // Depth-first: the far side waits below the near side on the stack.
-    if (diff < 0.0) {
-      stack[top++] = Pending{m + 1, p.hi, far_bound};
-      stack[top++] = Pending{p.lo, m, p.bound};
-    } else {
-      stack[top++] = Pending{p.lo, m, far_bound};
-      stack[top++] = Pending{m + 1, p.hi, p.bound};
+    std::int32_t k = p.node;
+    for (;;) {  // descend, nearer side first; the farther one waits on the stack
+      const KdNode& n = tree.node[k];
+      if (best.index >= 0) {  // once a point is known: skip nodes whose box is farther
+        double bound = 0.0;     // squared distance to the node's box
+        for (int c = 0; c < 3; ++c) {
+          const double below = n.box[c] - query[c];
+          const double above = query[c] - n.box[c + 3];
+          const double d = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
+          bound += d * d;
+        }
+        if (bound > best.squared_distance) break;
+      }
+      if (n.right == 0) {  // a leaf
+        for (std::int32_t i = n.lo; i < n.hi; ++i) {
+          const double dx = tree.point[i][0] - query[0];
+          const double dy = tree.point[i][1] - query[1];
+          const double dz = tree.point[i][2] - query[2];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 < best.squared_distance ||
+              (d2 == best.squared_distance && tree.index[i] < best.index)) {
+            best.squared_distance = d2;
+            best.index = tree.index[i];
+          }
+        }
+        break;
+      }
+      const double to_low = query[n.axis] - n.low;
+      const double to_high = query[n.axis] - n.high;
+      if (to_low + to_high < 0.0) {  // nearer the left part
+        const double cut = to_high < 0.0 ? to_high : 0.0;
+        stack[top++] = Pending{n.right, cut * cut};
+        k = k + 1;
+      } else {
+        const double cut = to_low > 0.0 ? to_low : 0.0;
+        stack[top++] = Pending{k + 1, cut * cut};
+        k = n.right;
+      }
     }
   }
   return best;
 }
 
 }  // namespace tandem
-

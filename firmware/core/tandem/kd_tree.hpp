@@ -1,25 +1,49 @@
-// Exact nearest neighbour in 3-D by an implicit, balanced kd-tree (eq 4).
+// Exact nearest neighbour in 3-D by a kd-tree (eq 4).
 //
-// The tree is a permutation of the points: the node of a range [lo, hi) is its median
-// m = lo + (hi - lo) / 2, split along split[m]; ranges of at most kKdLeafSize points are
-// leaves, scanned linearly. Built once (host or code generation) into storage the caller
-// owns; queried without heap or recursion, with a fixed-size stack. Ties are broken
-// towards the smallest original index, so the result equals a brute-force scan.
+// The tree is a permutation of the points plus a table of nodes in pre-order (node 0 is
+// the root; a node's left child follows it, its right child is at `right`). A node splits
+// its points [lo, hi) along `axis` at the middle of their extent (kept between a quarter
+// and three quarters of the points, so the depth stays logarithmic, and at least
+// kKdLeafSize / 2 points on each side); `low` and `high` are the largest coordinate on the
+// left and the smallest on the right; `box` is the tight bounding box of its points. Nodes
+// of at most kKdLeafSize points are leaves, scanned linearly. A query descends nearer side
+// first and skips any node whose box is farther than the best point so far (the box
+// distance is a tighter bound than the distance to the splitting planes, and in floating
+// point it never exceeds the distance to a point inside, so exact ties are never pruned). Built once (host or code generation) into storage the caller
+// owns; queried without heap or recursion, with a fixed-size stack. Ties go to the
+// smallest original index, so the result equals a brute-force scan.
 #pragma once
 
 #include <cstdint>
 
 namespace tandem {
 
-constexpr int kKdLeafSize = 8;
-constexpr int kKdStackSize = 64;  // enough for any tree of up to 2^60 points
+constexpr int kKdLeafSize = 16;
+constexpr int kKdStackSize = 64;  // > the depth of any tree of up to 2^31 points
+
+struct KdNode {
+  std::int32_t lo;     // first point (tree order)
+  std::int32_t hi;     // one past the last point
+  std::int32_t right;  // index of the right child; 0 for a leaf
+  std::int32_t axis;   // split axis (0, 1, 2)
+  double low;          // largest coordinate along `axis` in the left child
+  double high;         // smallest coordinate along `axis` in the right child
+  double box[6];       // bounding box of the node's points: min x, y, z, max x, y, z
+};
+
+// Entries of the node table for n points (leaves hold at least kKdLeafSize / 2 points).
+constexpr std::int32_t kdNodeCount(std::int32_t n) {
+  return n <= kKdLeafSize ? 1 : 2 * (n / (kKdLeafSize / 2)) + 1;
+}
 
 // Read-only view of a built tree (the tables the query needs; `const` arrays in flash).
 struct KdTreeView {
   const double (*point)[3] = nullptr;  // points in tree order
   const std::int32_t* index = nullptr; // original index of each tree-ordered point
-  const std::uint8_t* split = nullptr; // split axis of each node (at its median)
-  std::int32_t count = 0;
+  const KdNode* node = nullptr;        // nodes in pre-order
+  const double* bounds = nullptr;      // 6: min x, y, z, max x, y, z of all points
+  std::int32_t count = 0;              // points
+  std::int32_t node_count = 0;
 };
 
 struct KdNearest {
@@ -29,15 +53,24 @@ struct KdNearest {
 
 KdNearest kdNearest(const KdTreeView& tree, const double query[3]);
 
-// Orders `point`, `index` and `split` (each of length n) into a tree. `point` holds the
-// points on entry. Iterative; no heap.
-void kdBuild(double (*point)[3], std::int32_t* index, std::uint8_t* split, std::int32_t n);
+// Storage of a tree of n points: `point` and `index` of length n (`point` holds the
+// points on entry), `node` of length kdNodeCount(n), `bounds` of length 6.
+struct KdTreeStorage {
+  double (*point)[3];
+  std::int32_t* index;
+  KdNode* node;
+  double* bounds;
+};
+
+// Orders the points into a tree and fills the node table. Iterative; no heap.
+KdTreeView kdBuild(const KdTreeStorage& storage, std::int32_t n);
 
 // A tree with compile-time capacity whose storage is this object (static on the board).
 template <int Capacity>
 class KdTree {
  public:
   static_assert(Capacity > 0, "capacity must be positive");
+  static constexpr std::int32_t kNodes = kdNodeCount(Capacity);
 
   // Builds from n points (x, y, z). Returns false if n is out of [1, Capacity].
   bool build(const double (*points)[3], std::int32_t n) {
@@ -45,19 +78,19 @@ class KdTree {
     for (std::int32_t i = 0; i < n; ++i) {
       for (int k = 0; k < 3; ++k) point_[i][k] = points[i][k];
     }
-    kdBuild(point_, index_, split_, n);
-    count_ = n;
+    view_ = kdBuild(KdTreeStorage{point_, index_, node_, bounds_}, n);
     return true;
   }
 
-  KdTreeView view() const { return KdTreeView{point_, index_, split_, count_}; }
+  const KdTreeView& view() const { return view_; }
   static constexpr int capacity() { return Capacity; }
 
  private:
   double point_[Capacity][3] = {};
   std::int32_t index_[Capacity] = {};
-  std::uint8_t split_[Capacity] = {};
-  std::int32_t count_ = 0;
+  KdNode node_[kNodes] = {};
+  double bounds_[6] = {};
+  KdTreeView view_;
 };
 
 }  // namespace tandem

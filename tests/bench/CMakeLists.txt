@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(tandem_bench_kd_tree bench_kd_tree.cpp)
+target_link_libraries(tandem_bench_kd_tree PRIVATE tandem_core benchmark::benchmark)
+add_executable(tandem_bench_tick bench_tick.cpp)
+target_link_libraries(tandem_bench_tick PRIVATE tandem_test_support benchmark::benchmark)

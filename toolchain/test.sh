@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The test command: set-up, coverage build, all tests, coverage report and its gate.
+# Fails if firmware/core line coverage is below 95 % or branch coverage below 85 %.
+# Usage: toolchain/test.sh    (report: build/host-coverage/coverage/index.html)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+toolchain/setup.sh
+jobs=$(nproc)
+cmake --preset host-coverage > /dev/null
+cmake --build --preset host-coverage -j "$jobs"
+find build/host-coverage -name '*.gcda' -delete
+ctest --preset host-coverage -j "$jobs"
+
+out=build/host-coverage/coverage
+mkdir -p "$out"
+# The core's sources only (filter), from the test programs' and the core's objects: a tool
+# built but not run here would add never-executed copies of the core's template
+# instantiations.
+gcovr --root . --filter 'firmware/core/' \
+  --exclude-unreachable-branches --exclude-throw-branches \
+  --html-details "$out/index.html" --json-summary "$out/summary.json" \
+  --fail-under-line 95 --fail-under-branch 85 --print-summary \
+  build/host-coverage/tests build/host-coverage/firmware
+echo "coverage report: $out/index.html"
