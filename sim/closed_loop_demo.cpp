@@ -1,6 +1,6 @@
 // The main job's demonstration of the core: loads a demonstration, places it with a new
 // start and goal, and runs the closed loop against the gantry plant, with an obstacle on
-// the way, a human push, and a button-like contact at the goal. Writes CSV (path, field,
+// the way, a human push, and a stiff surface to press on (a button, or a table). Writes CSV (path, field,
 // placed demonstration) and a JSON summary; toolchain/plot_closed_loop_demo.gp draws PNGs.
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -36,7 +36,8 @@ class AtomicFile {
   std::ofstream& stream() { return out_; }
   void commit() {
     out_.close();
-    if (!out_ || std::rename(tmp_.c_str(), path_.c_str()) != 0) throw std::runtime_error(path_ + ": write failed");
+    if (!out_ || std::rename(tmp_.c_str(), path_.c_str()) != 0)
+      throw std::runtime_error(path_ + ": write failed");
   }
 
  private:
@@ -73,9 +74,10 @@ int main(int argc, char** argv) {
     Placement placement;
     Vec3 x_start = first + Vec3(-0.05, -0.05, 0.0);
     Vec3 x_goal = last + Vec3(0.05, 0.0, -0.02);
-    PlacementError pe = opt.closed ? explicitPlacement(first, 1.2, Mat3(Eigen::AngleAxisd(0.3, Vec3::UnitZ())),
-                                                       first + Vec3(0.0, 0.05, 0.0), placement)
-                                   : placementFromStartGoal(first, last, x_start, x_goal, placement);
+    PlacementError pe = opt.closed
+                            ? explicitPlacement(first, 1.2, Mat3(Eigen::AngleAxisd(0.3, Vec3::UnitZ())),
+                                                first + Vec3(0.0, 0.05, 0.0), placement)
+                            : placementFromStartGoal(first, last, x_start, x_goal, placement);
     if (pe != PlacementError::kNone) throw std::runtime_error(std::string("placement: ") + toString(pe));
 
     sim::GantryRobot<N> robot;
@@ -95,8 +97,14 @@ int main(int argc, char** argv) {
     // The hand: an impedance that drags the flange 8 cm along +y from where it grabbed it.
     const double push_begin = 3.0, push_end = 4.0, hand_stiffness = 300.0, hand_damping = 30.0;
     Vec3 hand_target = Vec3::Zero();
+    // A stiff surface under the pressing point: a button 5 mm above the goal (15 N there)
+    // for an open task, a table for a closed one, its top as far above the path as the
+    // demonstrated force presses into it.
     const Vec3 goal_world = placement.toWorld(last);
-    const double button_top = goal_world.z() + 0.005, button_stiffness = 3000.0;  // 15 N at the goal
+    const double surface_stiffness = 3000.0;
+    const double surface_top = opt.closed
+                                   ? placement.toWorld(first).z() - rec.wrench.front()[2] / surface_stiffness
+                                   : goal_world.z() + 0.005;
 
     sim::GantryPlant<N> plant;
     plant.q = inverseKinematics(placement.toWorld(first) + Vec3(0.03, 0.04, 0.05), 0.0);
@@ -116,8 +124,8 @@ int main(int argc, char** argv) {
 
       Vec6 w_env = Vec6::Zero();  // the environment's wrench on the robot
       Vec6 w_contact = Vec6::Zero();
-      if (!opt.closed && x.z() < button_top) {
-        w_contact[2] = button_stiffness * (button_top - x.z()) - 20.0 * (terms.jacobian * plant.qdot)[2];
+      if (x.z() < surface_top) {
+        w_contact[2] = surface_stiffness * (surface_top - x.z()) - 20.0 * (terms.jacobian * plant.qdot)[2];
         w_contact[2] = std::max(0.0, w_contact[2]);
       }
       const bool pushing = t >= push_begin && t < push_end;
@@ -136,7 +144,9 @@ int main(int argc, char** argv) {
       m.obstacle_count = 1;
       m.obstacles[0] = obstacle;
       tick(robot, params, demo, state, m, cmd);
-      if (cmd.status & kStatusSafeState) throw std::runtime_error("controller entered the safe state at t = " + std::to_string(t) + " s, status " + std::to_string(cmd.status));
+      if (cmd.status & kStatusSafeState)
+        throw std::runtime_error("controller entered the safe state at t = " + std::to_string(t) +
+                                 " s, status " + std::to_string(cmd.status));
 
       min_clearance = std::min(min_clearance, (x - obstacle.center).norm() - obstacle.radius);
       if (pushing) max_push_deviation = std::max(max_push_deviation, (x - state.motion.x_nearest).norm());
@@ -146,8 +156,8 @@ int main(int argc, char** argv) {
         const Vec3& n = state.motion.x_nearest;
         path << t << ',' << x.x() << ',' << x.y() << ',' << x.z() << ',' << r.x() << ',' << r.y() << ','
              << r.z() << ',' << n.x() << ',' << n.y() << ',' << n.z() << ',' << cmd.alpha_h << ','
-             << cmd.tank_energy << ',' << state.motion.w_ref[2] << ',' << m.w_s[2] << ','
-             << state.motion.beta << ',' << state.impedance.zeta << ',' << cmd.i_min << ',' << cmd.status << '\n';
+             << cmd.tank_energy << ',' << state.motion.w_ref[2] << ',' << m.w_s[2] << ',' << state.motion.beta
+             << ',' << state.impedance.zeta << ',' << cmd.i_min << ',' << cmd.status << '\n';
       }
       plant.step(robot, params.dt, cmd.tau, w_env);
       if (k % (ticks / 10) == 0) std::fprintf(stderr, "\rsimulating %3d%%", 100 * k / ticks);
@@ -184,17 +194,21 @@ int main(int argc, char** argv) {
 
     RobotTerms<N> terms;
     robot.computeTerms(plant.q, plant.qdot, terms);
-    const double goal_error = opt.closed ? 0.0 : (terms.flange.position.head<2>() - goal_world.head<2>()).norm();
+    const double goal_error =
+        opt.closed ? 0.0 : (terms.flange.position.head<2>() - goal_world.head<2>()).norm();
     AtomicFile summary(opt.out + "/summary.json");
-    summary.stream() << "{\n  \"demonstration\": \"" << opt.demo << "\",\n  \"closed\": " << (opt.closed ? "true" : "false")
+    summary.stream() << "{\n  \"demonstration\": \"" << opt.demo
+                     << "\",\n  \"closed\": " << (opt.closed ? "true" : "false")
                      << ",\n  \"final_xy_distance_to_goal_m\": " << goal_error
                      << ",\n  \"max_deviation_during_push_m\": " << max_push_deviation
                      << ",\n  \"min_obstacle_clearance_m\": " << min_clearance
                      << ",\n  \"max_pressing_force_N\": " << max_fz
                      << ",\n  \"final_tank_energy_J\": " << state.psi << "\n}\n";
     summary.commit();
-    std::printf("final xy distance to goal %.4f m, push deviation %.4f m, obstacle clearance %.4f m, max force %.2f N, tank %.2f J\n",
-                goal_error, max_push_deviation, min_clearance, max_fz, state.psi);
+    std::printf(
+        "final xy distance to goal %.4f m, push deviation %.4f m, obstacle clearance %.4f m, max force %.2f "
+        "N, tank %.2f J\n",
+        goal_error, max_push_deviation, min_clearance, max_fz, state.psi);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tandem-demo: %s\n", e.what());
     return 1;

@@ -71,7 +71,8 @@ DemonstrationRecording readDemonstrationCsv(const std::string& path) {
       continue;
     }
     if (cells.size() != width) {
-      error(path, line_no, "expected " + std::to_string(width) + " cells, found " + std::to_string(cells.size()));
+      error(path, line_no,
+            "expected " + std::to_string(width) + " cells, found " + std::to_string(cells.size()));
     }
     auto value = [&](const char* name) {
       const std::string& cell = cells[column.at(name)];
@@ -92,7 +93,8 @@ DemonstrationRecording readDemonstrationCsv(const std::string& path) {
     std::array<double, 4> q = {value("qw"), value("qx"), value("qy"), value("qz")};
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (std::fabs(norm - 1.0) > 1e-3) {
-      error(path, line_no, "orientation qw qx qy qz is not a unit quaternion (norm " + std::to_string(norm) + ")");
+      error(path, line_no,
+            "orientation qw qx qy qz is not a unit quaternion (norm " + std::to_string(norm) + ")");
     }
     for (double& c : q) c /= norm;
     demo.orientation.push_back(q);
@@ -104,7 +106,8 @@ DemonstrationRecording readDemonstrationCsv(const std::string& path) {
   }
   if (column.empty()) throw std::runtime_error(path + ": no header line");
   if (demo.time.size() < 2) {
-    throw std::runtime_error(path + ": at least 2 samples are needed, found " + std::to_string(demo.time.size()));
+    throw std::runtime_error(path + ": at least 2 samples are needed, found " +
+                             std::to_string(demo.time.size()));
   }
   return demo;
 }

@@ -11,8 +11,7 @@ static_assert(sizeof(std::array<double, 6>) == 6 * sizeof(double), "tables are c
 
 namespace tandem::codegen {
 
-TaskTables::TaskTables(DemonstrationRecording recording, bool closed)
-    : recording_(std::move(recording)) {
+TaskTables::TaskTables(DemonstrationRecording recording, bool closed) : recording_(std::move(recording)) {
   const size_t n = recording_.time.size();
   if (n < 2) throw std::invalid_argument("a demonstration needs at least 2 samples");
   if (closed) {
@@ -31,8 +30,8 @@ TaskTables::TaskTables(DemonstrationRecording recording, bool closed)
   const auto nodes = static_cast<size_t>(kdNodeCount(count));
   tree_index_.assign(n, 0);
   tree_node_.assign(nodes, KdNode{});
-  const KdTreeView tree = kdBuild(KdTreeStorage{reinterpret_cast<double(*)[3]>(tree_point_.data()), tree_index_.data(),
-                                                tree_node_.data(), tree_bounds_.data()},
+  const KdTreeView tree = kdBuild(KdTreeStorage{reinterpret_cast<double(*)[3]>(tree_point_.data()),
+                                                tree_index_.data(), tree_node_.data(), tree_bounds_.data()},
                                   count);
 
   view_.count = static_cast<std::int32_t>(n);

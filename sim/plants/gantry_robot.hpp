@@ -76,8 +76,7 @@ struct GantryPlant {
   JointVector<N> q = JointVector<N>::Zero();
   JointVector<N> qdot = JointVector<N>::Zero();
 
-  void step(const GantryRobot<N>& robot, double dt, const JointVector<N>& tau,
-            const Vec6& w_env) {
+  void step(const GantryRobot<N>& robot, double dt, const JointVector<N>& tau, const Vec6& w_env) {
     RobotTerms<N> t;
     robot.computeTerms(q, qdot, t);
     const JointVector<N> qddot =

@@ -20,7 +20,9 @@ struct Cloud {
   size_t kdtree_get_point_count() const { return points.size(); }
   double kdtree_get_pt(size_t i, size_t d) const { return points[i][d]; }
   template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
 };
 
 // Points along a noisy 3-D curve (like a demonstration), queries around it.
@@ -30,7 +32,8 @@ Cloud makeCloud(size_t n) {
   Cloud c;
   for (size_t i = 0; i < n; ++i) {
     const double s = 6.283185307 * i / n;
-    c.points.push_back({0.3 * std::cos(s) + noise(rng), 0.2 * std::sin(2 * s) + noise(rng), 0.1 * s + noise(rng)});
+    c.points.push_back(
+        {0.3 * std::cos(s) + noise(rng), 0.2 * std::sin(2 * s) + noise(rng), 0.1 * s + noise(rng)});
   }
   std::uniform_real_distribution<double> u(-0.4, 0.4);
   for (int i = 0; i < 4096; ++i) c.queries.push_back({u(rng), u(rng), 0.3 + u(rng)});
@@ -64,8 +67,8 @@ void BM_KdTree(benchmark::State& state) {
   std::vector<std::int32_t> index(n);
   std::vector<tandem::KdNode> node(tandem::kdNodeCount(n));
   std::vector<double> bounds(6);
-  const tandem::KdTreeView tree =
-      tandem::kdBuild({reinterpret_cast<double(*)[3]>(point.data()), index.data(), node.data(), bounds.data()}, n);
+  const tandem::KdTreeView tree = tandem::kdBuild(
+      {reinterpret_cast<double(*)[3]>(point.data()), index.data(), node.data(), bounds.data()}, n);
   size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(tandem::kdNearest(tree, qs[k++ & 4095].data()));

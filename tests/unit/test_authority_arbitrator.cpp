@@ -12,9 +12,9 @@ TEST_GROUP(AuthorityArbitrator) { ArbitratorParams p; };
 TEST(AuthorityArbitrator, WrenchDifferenceByHand) {
   Vec6 w_s = Vec6::Zero(), w_est = Vec6::Zero(), w_ref = Vec6::Zero();
   w_s[0] = 3.0;
-  w_est[1] = 4.0;   // |w_s - w_est| = 5
+  w_est[1] = 4.0;  // |w_s - w_est| = 5
   w_ref[0] = 3.0;
-  w_ref[5] = 2.0;   // |w_ref - w_s| = 2
+  w_ref[5] = 2.0;                                                                 // |w_ref - w_s| = 2
   DOUBLES_EQUAL(5.0 + 0.5 * 2.0, wrenchDifference(p, w_s, w_est, w_ref), 1e-15);  // eq (17)
 }
 

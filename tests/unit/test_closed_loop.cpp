@@ -14,24 +14,25 @@ namespace {
 constexpr int N = 6;
 
 struct Metrics {
-  double max_path_error = 0.0;   // distance to the nearest demonstrated point, after settling
+  double max_path_error = 0.0;  // distance to the nearest demonstrated point, after settling
   double mean_path_error = 0.0;
-  double final_goal_error = 0.0; // distance to the goal at the end (open)
-  double final_force = 0.0;      // pressing force on the surface at the end (N)
-  double loops = 0.0;            // completed loops (closed)
+  double final_goal_error = 0.0;  // distance to the goal at the end (open)
+  double final_force = 0.0;       // pressing force on the surface at the end (N)
+  double loops = 0.0;             // completed loops (closed)
   int safe_ticks = 0;
 };
 
 // Runs `seconds` of simulated time against a stiff surface (3000 N/m) with its top at
 // `surface_z`, so that the reference wrench has something to push on.
 Metrics runLoop(const Demonstration& demo, const Placement& placement, double seconds, double surface_z,
-            const Vec3& start_offset, double settle) {
+                const Vec3& start_offset, double settle) {
   const sim::GantryRobot<N> robot;
   ControllerParams<N> params;
   ControllerState<N> state;
   CHECK(initialize(params, demo, placement, state).ok());
   sim::GantryPlant<N> plant;
-  plant.q.head<3>() = placement.toWorld(Vec3(demo.position[0][0], demo.position[0][1], demo.position[0][2])) + start_offset;
+  plant.q.head<3>() =
+      placement.toWorld(Vec3(demo.position[0][0], demo.position[0][1], demo.position[0][2])) + start_offset;
   Measurement<N> m;
   Command<N> cmd;
   Metrics out;
@@ -44,7 +45,8 @@ Metrics runLoop(const Demonstration& demo, const Placement& placement, double se
     robot.computeTerms(plant.q, plant.qdot, t);
     const Vec3 x = t.flange.position;
     Vec6 w_env = Vec6::Zero();
-    if (x.z() < surface_z) w_env[2] = std::max(0.0, 3000.0 * (surface_z - x.z()) - 20.0 * (t.jacobian * plant.qdot)[2]);
+    if (x.z() < surface_z)
+      w_env[2] = std::max(0.0, 3000.0 * (surface_z - x.z()) - 20.0 * (t.jacobian * plant.qdot)[2]);
     m.counter = static_cast<std::uint32_t>(k + 1);
     m.q = plant.q;
     m.qdot = plant.qdot;
@@ -73,8 +75,10 @@ Metrics runLoop(const Demonstration& demo, const Placement& placement, double se
   const std::int32_t last = demo.count - 1;
   RobotTerms<N> t;
   robot.computeTerms(plant.q, plant.qdot, t);
-  out.final_goal_error = (t.flange.position - placement.toWorld(Vec3(demo.position[last][0], demo.position[last][1],
-                                                                     demo.position[last][2]))).norm();
+  out.final_goal_error =
+      (t.flange.position -
+       placement.toWorld(Vec3(demo.position[last][0], demo.position[last][1], demo.position[last][2])))
+          .norm();
   return out;
 }
 
@@ -88,16 +92,16 @@ TEST(ClosedLoop, FollowsAnOpenDemonstrationToItsGoalAndPresses) {
   const Demonstration& demo = tables.demonstration();
   Placement placement;
   const Vec3 first(demo.position[0]), last(demo.position[demo.count - 1]);
-  CHECK(placementFromStartGoal(first, last, first + Vec3(-0.05, -0.05, 0), last + Vec3(0.05, 0, -0.02), placement) ==
-        PlacementError::kNone);
+  CHECK(placementFromStartGoal(first, last, first + Vec3(-0.05, -0.05, 0), last + Vec3(0.05, 0, -0.02),
+                               placement) == PlacementError::kNone);
   const double goal_z = placement.toWorld(last).z();
   const Metrics r = runLoop(demo, placement, 8.0, goal_z + 0.005, Vec3(0.02, 0.02, 0.02), 1.0);
-  std::printf("\nopen: max path error %.4f m, mean %.5f m, goal error %.4f m, force %.2f N\n", r.max_path_error,
-              r.mean_path_error, r.final_goal_error, r.final_force);
+  std::printf("\nopen: max path error %.4f m, mean %.5f m, goal error %.4f m, force %.2f N\n",
+              r.max_path_error, r.mean_path_error, r.final_goal_error, r.final_force);
   LONGS_EQUAL(0, r.safe_ticks);
-  CHECK(r.max_path_error < 0.015);   // allowed: 15 mm after 1 s of settling
-  CHECK(r.mean_path_error < 0.004);  // allowed: 4 mm on average
-  CHECK(r.final_goal_error < 0.006); // at the goal, resting on the surface 5 mm above it
+  CHECK(r.max_path_error < 0.015);          // allowed: 15 mm after 1 s of settling
+  CHECK(r.mean_path_error < 0.004);         // allowed: 4 mm on average
+  CHECK(r.final_goal_error < 0.006);        // at the goal, resting on the surface 5 mm above it
   DOUBLES_EQUAL(15.0, r.final_force, 0.5);  // the demonstrated 15 N
 }
 
@@ -111,8 +115,8 @@ TEST(ClosedLoop, GoesRoundAClosedDemonstration) {
   // The demonstration was recorded pressing 5 N into the 3000 N/m surface: its top lies
   // 5/3000 m above the recorded path.
   const Metrics r = runLoop(demo, placement, 20.0, first.z() + 5.0 / 3000.0, Vec3(0.03, 0.0, 0.01), 2.0);
-  std::printf("\nclosed: loops %.2f, max path error %.4f m, mean %.5f m, force %.2f N\n", r.loops, r.max_path_error,
-              r.mean_path_error, r.final_force);
+  std::printf("\nclosed: loops %.2f, max path error %.4f m, mean %.5f m, force %.2f N\n", r.loops,
+              r.max_path_error, r.mean_path_error, r.final_force);
   LONGS_EQUAL(0, r.safe_ticks);
   CHECK(r.loops > 2.0);
   CHECK(r.max_path_error < 0.01);    // allowed: 10 mm after 2 s of settling

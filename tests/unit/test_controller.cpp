@@ -237,7 +237,8 @@ TEST(Controller, ClosedTasksIgnoreStartAndGoal) {
 TEST(Controller, TorqueAndRateLimits) {
   params.impedance.k_bar = Vec6::Constant(1e5);  // outside the tank: always acts
   params.reference.position_error_limit = 10.0;
-  CHECK(initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  CHECK(
+      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
   step();
   state.reference.pose.position += Vec3(0.5, 0.5, 0.5);  // a large error on purpose
   step();
@@ -246,7 +247,8 @@ TEST(Controller, TorqueAndRateLimits) {
     const JointVector<N> before = cmd.tau;
     state.reference.pose.position = m.q.head<3>() + Vec3(0.5, 0.5, 0.5);
     step();
-    CHECK(((cmd.tau - before).cwiseAbs().array() <= params.dt * robot.limits().dtau_max.array() + 1e-9).all());
+    CHECK(
+        ((cmd.tau - before).cwiseAbs().array() <= params.dt * robot.limits().dtau_max.array() + 1e-9).all());
     CHECK((cmd.tau.cwiseAbs().array() <= robot.limits().tau_max.array()).all());
   }
   CHECK(cmd.status & kStatusTorqueLimited);
@@ -254,7 +256,8 @@ TEST(Controller, TorqueAndRateLimits) {
 
 TEST(Controller, TankDepletionIsReported) {
   params.tank.psi_initial = params.tank.psi_low;
-  CHECK(initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  CHECK(
+      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
   step();
   // Moving slowly towards a displaced reference: the variable spring would inject more
   // power than the damping dissipates, and the empty tank cannot pay for it.
@@ -281,7 +284,8 @@ TEST(Controller, NumericalFaultGivesTheSafeState) {
 
 TEST(Controller, WithoutGravityInTheCommand) {
   params.gravity_in_command = false;
-  CHECK(initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  CHECK(
+      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
   m.qdot[3] = NAN;
   step();
   CHECK(cmd.status & kStatusSafeState);

@@ -42,7 +42,8 @@ ControllerParams<N> randomParams(std::mt19937& rng) {
   }
   p.tank.psi_low = uniform(rng, 0.1, 20.0);
   p.tank.psi_high = p.tank.psi_low + uniform(rng, 0.1, 100.0);
-  p.tank.psi_initial = uniform(rng, 0.0, 1.0) < 0.3 ? p.tank.psi_low : uniform(rng, p.tank.psi_low, p.tank.psi_high);
+  p.tank.psi_initial =
+      uniform(rng, 0.0, 1.0) < 0.3 ? p.tank.psi_low : uniform(rng, p.tank.psi_low, p.tank.psi_high);
   p.reference.pull_gain = uniform(rng, 0.0, 50.0);
   return p;
 }
@@ -76,7 +77,8 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
       m.counter = static_cast<std::uint32_t>(k + 1);
       for (int j = 0; j < N; ++j) {
         m.qdot[j] = steady ? drift[j] + uniform(rng, -0.01, 0.01) : uniform(rng, -1.0, 1.0);
-        m.q[j] = std::min(std::max(m.q[j] + p.dt * m.qdot[j], robot.limits().q_lower[j]), robot.limits().q_upper[j]);
+        m.q[j] = std::min(std::max(m.q[j] + p.dt * m.qdot[j], robot.limits().q_lower[j]),
+                          robot.limits().q_upper[j]);
       }
       const bool push = (k / 100) % 3 == 1;  // human pushes in some stretches
       for (int j = 0; j < 6; ++j) {
@@ -84,7 +86,8 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
         m.w_est[j] = m.w_s[j] + (push ? uniform(rng, -60.0, 60.0) : uniform(rng, -1.0, 1.0));
       }
       m.obstacle_count = k % 200 < 100 ? 2 : 0;
-      m.obstacles[0] = Obstacle{m.q.head<3>() + Vec3(uniform(rng, -0.2, 0.2), 0.05, 0.0), uniform(rng, 0.0, 0.1), true};
+      m.obstacles[0] =
+          Obstacle{m.q.head<3>() + Vec3(uniform(rng, -0.2, 0.2), 0.05, 0.0), uniform(rng, 0.0, 0.1), true};
       m.obstacles[1] = Obstacle{m.q.head<3>(), 0.05, true};  // the robot inside an obstacle
       tick(robot, p, demo, s, m, cmd);
       ++ticks;

@@ -33,7 +33,9 @@ std::string errorOf(const std::string& text) {
   return message;
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 }  // namespace
 
@@ -49,8 +51,8 @@ TEST(DemonstrationCsv, ReadsAndDifferentiates) {
   LONGS_EQUAL(3, r.time.size());
   CHECK_FALSE(r.has_velocities);
   codegen::differentiate(r, false);
-  DOUBLES_EQUAL(1.0, r.velocity[0][0], 1e-15);   // one-sided at the ends
-  DOUBLES_EQUAL(1.5, r.velocity[1][0], 1e-15);   // central inside
+  DOUBLES_EQUAL(1.0, r.velocity[0][0], 1e-15);  // one-sided at the ends
+  DOUBLES_EQUAL(1.5, r.velocity[1][0], 1e-15);  // central inside
   DOUBLES_EQUAL(2.0, r.velocity[2][0], 1e-15);
   DOUBLES_EQUAL(-2.0, r.wrench[2][2], 0.0);
 }
@@ -72,15 +74,19 @@ TEST(DemonstrationCsv, ReadsVelocityColumnsInAnyOrder) {
 TEST(DemonstrationCsv, ErrorsNameTheFileLineAndField) {
   const std::string row = "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n";
   CHECK(contains(errorOf("t,x,y,z\n"), ":1: missing column 'qw'"));
-  CHECK(contains(errorOf(std::string("t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,extra\n")), "unknown column 'extra'"));
+  CHECK(contains(errorOf(std::string("t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,extra\n")),
+                 "unknown column 'extra'"));
   CHECK(contains(errorOf(std::string("t,t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n")), "duplicate column 't'"));
   CHECK(contains(errorOf(std::string("t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,vx\n")), "must all be present"));
   CHECK(contains(errorOf(kHeader + row + "1,0,0\n"), ":3: expected 14 cells, found 3"));
-  CHECK(contains(errorOf(kHeader + row + "1,abc,0,0,1,0,0,0,0,0,0,0,0,0\n"), ":3: column 'x': not a number: 'abc'"));
+  CHECK(contains(errorOf(kHeader + row + "1,abc,0,0,1,0,0,0,0,0,0,0,0,0\n"),
+                 ":3: column 'x': not a number: 'abc'"));
   CHECK(contains(errorOf(kHeader + row + "1,,0,0,1,0,0,0,0,0,0,0,0,0\n"), "column 'x': not a number"));
   CHECK(contains(errorOf(kHeader + row + "1,nan,0,0,1,0,0,0,0,0,0,0,0,0\n"), "column 'x': not finite"));
-  CHECK(contains(errorOf(kHeader + row + "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n"), ":3: column 't': time must increase"));
-  CHECK(contains(errorOf(kHeader + row + "1,0,0,0,0.5,0,0,0,0,0,0,0,0,0\n"), ":3: orientation qw qx qy qz is not a unit"));
+  CHECK(contains(errorOf(kHeader + row + "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n"),
+                 ":3: column 't': time must increase"));
+  CHECK(contains(errorOf(kHeader + row + "1,0,0,0,0.5,0,0,0,0,0,0,0,0,0\n"),
+                 ":3: orientation qw qx qy qz is not a unit"));
   CHECK(contains(errorOf(kHeader + row), "at least 2 samples"));
   CHECK(contains(errorOf("# only a comment\n"), "no header line"));
   CHECK(contains(errorOf(kHeader + row + "1,0,0,0,1,0,0,0,0,0,0,0,0,\n"), "column 'tz': not a number"));

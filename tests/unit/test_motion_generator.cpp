@@ -29,11 +29,11 @@ TEST_GROUP(MotionGenerator) {
 TEST(MotionGenerator, FeedbackAndFeedForwardByHand) {
   const Demonstration& demo = line->demonstration();
   evaluateMotion(params, demo, test::identityPlacement(demo), at(0.52, 0.1, 0.0), 0.0, nullptr, 0, out);
-  LONGS_EQUAL(5, out.i_min);                              // eq (4): nearest sample x = 0.5
+  LONGS_EQUAL(5, out.i_min);  // eq (4): nearest sample x = 0.5
   checkVec(Vec3(0.5, 0, 0), out.x_nearest);
-  checkVec(Vec3(-0.04, -0.2, 0), out.v_fb);               // eq (5): 2 * (0.5 - 0.52, -0.1, 0)
-  checkVec(Vec3(0.1, 0, 0), out.v_ff);                    // eq (6)
-  checkVec(Vec3(0.06, -0.2, 0), out.xdot_ref);            // eq (13), alpha_h = 0, under v_th
+  checkVec(Vec3(-0.04, -0.2, 0), out.v_fb);     // eq (5): 2 * (0.5 - 0.52, -0.1, 0)
+  checkVec(Vec3(0.1, 0, 0), out.v_ff);          // eq (6)
+  checkVec(Vec3(0.06, -0.2, 0), out.xdot_ref);  // eq (13), alpha_h = 0, under v_th
   checkVec(Vec3::Zero(), out.v_obs);
   // Authority scaling (1 - alpha_h)^2 = 0.25 at alpha_h = 0.5, eq (13).
   evaluateMotion(params, demo, test::identityPlacement(demo), at(0.52, 0.1, 0.0), 0.5, nullptr, 0, out);
@@ -97,10 +97,12 @@ TEST(MotionGenerator, WrenchGate) {
   DOUBLES_EQUAL(0.25, out.beta, 1e-15);
   DOUBLES_EQUAL(-1.25, out.w_ref[2], 1e-15);
   // Position error 0.01 plus orientation error 0.015 rad > w_th = 0.02: no wrench.
-  evaluateMotion(params, demo, test::identityPlacement(demo), at(1.0, 0.01, 0.0, 0.015), 0.0, nullptr, 0, out);
+  evaluateMotion(params, demo, test::identityPlacement(demo), at(1.0, 0.01, 0.0, 0.015), 0.0, nullptr, 0,
+                 out);
   DOUBLES_EQUAL(0.0, out.beta, 0.0);
   DOUBLES_EQUAL(0.0, out.w_ref.norm(), 0.0);
-  evaluateMotion(params, demo, test::identityPlacement(demo), at(1.0, 0.005, 0.0, 0.01), 0.0, nullptr, 0, out);
+  evaluateMotion(params, demo, test::identityPlacement(demo), at(1.0, 0.005, 0.0, 0.01), 0.0, nullptr, 0,
+                 out);
   DOUBLES_EQUAL(1.0, out.beta, 0.0);
   DOUBLES_EQUAL(-5.0, out.w_ref[2], 0.0);
 }
@@ -109,7 +111,7 @@ TEST(MotionGenerator, RepulsionGainByHand) {
   DOUBLES_EQUAL(1.0 / 0.3, repulsionGain(params, 0.5, 0.2), 1e-12);  // eq (9), rho = inf
   params.rho = 0.5;
   DOUBLES_EQUAL(1.0 / 0.3 - 2.0, repulsionGain(params, 0.5, 0.2), 1e-12);
-  DOUBLES_EQUAL(0.0, repulsionGain(params, 0.8, 0.2), 0.0);  // beyond the influence distance
+  DOUBLES_EQUAL(0.0, repulsionGain(params, 0.8, 0.2), 0.0);    // beyond the influence distance
   DOUBLES_EQUAL(0.0, repulsionGain(params, 0.7, 0.2), 1e-12);  // continuous at d - r = rho
   params.k_obs = 2.0;
   // Inside the sphere the clearance is clamped to clearance_min.
@@ -139,8 +141,8 @@ TEST(MotionGenerator, RepulsionAndGuidanceByHand) {
 TEST(MotionGenerator, SeveralMovingObstaclesSum) {
   const Demonstration& demo = line->demonstration();
   params.v_dir = Vec3::Zero();
-  Obstacle obstacles[3] = {{Vec3(0.5, 0.5, 0), 0.1, true}, {Vec3(0.5, -0.5, 0), 0.1, true},
-                           {Vec3(0.5, 0, 0.3), 0.1, false}};
+  Obstacle obstacles[3] = {
+      {Vec3(0.5, 0.5, 0), 0.1, true}, {Vec3(0.5, -0.5, 0), 0.1, true}, {Vec3(0.5, 0, 0.3), 0.1, false}};
   evaluateMotion(params, demo, test::identityPlacement(demo), at(0.5, 0, 0), 0.0, obstacles, 3, out);
   // The pushes (lambda = 2.5 each, along -y and +y) cancel and the inactive one is ignored;
   // v_ff = (0.1, 0, 0) is tangential to both, so each adds guidance lambda * (1, 0, 0).
@@ -159,7 +161,8 @@ TEST(MotionGenerator, ClosedLoopFeedForwardWraps) {
   LONGS_EQUAL(10, feedForwardIndex(line->demonstration(), 10));  // open: no wrap
   // At the seam the feed-forward is the first sample's (counter-clockwise: +y), not zero.
   Placement p;
-  CHECK(explicitPlacement(Vec3(0.1, 0, 0), 1.0, Mat3::Identity(), Vec3(0.1, 0, 0), p) == PlacementError::kNone);
+  CHECK(explicitPlacement(Vec3(0.1, 0, 0), 1.0, Mat3::Identity(), Vec3(0.1, 0, 0), p) ==
+        PlacementError::kNone);
   evaluateMotion(params, demo, p, at(0.1, 0, 0), 0.0, nullptr, 0, out);
   LONGS_EQUAL(0, out.i_min);
   CHECK(out.v_ff.y() > 0.0);

@@ -29,7 +29,7 @@ TEST(Placement, ScaleAndRotationByHand) {
   checkVec(Vec3(1, 1, 1.4), p.toWorld(Vec3(0, 0, 0.2)));      // z is the rotation axis
   checkVec(Vec3(0, 2, 0), p.velocityToWorld(Vec3(1, 0, 0)));  // velocities: s R v
   checkVec(Vec3(0.25, -0.5, 0.1), p.toDemo(p.toWorld(Vec3(0.25, -0.5, 0.1))));
-  checkVec(Vec3(1, 3, 1), p.toWorld(Vec3(1, 0, 0)));          // the goal
+  checkVec(Vec3(1, 3, 1), p.toWorld(Vec3(1, 0, 0)));  // the goal
 }
 
 TEST(Placement, AntiParallelIsPiAboutAnOrthogonalAxis) {
@@ -52,8 +52,8 @@ TEST(Placement, AlignRotationOnRandomAndNearlyAntiParallelPairs) {
   for (int i = 0; i < 2000; ++i) {
     const Vec3 a = Vec3(g(rng), g(rng), g(rng)).normalized();
     Vec3 b = Vec3(g(rng), g(rng), g(rng)).normalized();
-    if (i % 4 == 0) b = (-a + 1e-7 * b).normalized();   // nearly anti-parallel
-    if (i % 4 == 1) b = (a + 1e-9 * b).normalized();    // nearly parallel
+    if (i % 4 == 0) b = (-a + 1e-7 * b).normalized();  // nearly anti-parallel
+    if (i % 4 == 1) b = (a + 1e-9 * b).normalized();   // nearly parallel
     const Mat3 r = alignRotation(a, b);
     CHECK((r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-8);
     CHECK((r * a - b).norm() < 1e-8);

@@ -50,7 +50,8 @@ TEST(TaskSpace, NullSpaceTorqueCausesNoTaskAcceleration) {
     CHECK(tau.norm() > 1e-6);  // it does act, in the null space
     // A task wrench produces exactly that wrench's task acceleration Lambda^-1 w.
     const Vec6 w = (Vec6() << 1, -2, 3, 0.1, -0.2, 0.3).finished();
-    const Vec6 a = t.jacobian * t.inertia.llt().solve(jointTorque(t, ts, w, JointVector<7>(JointVector<7>::Zero())));
+    const Vec6 a =
+        t.jacobian * t.inertia.llt().solve(jointTorque(t, ts, w, JointVector<7>(JointVector<7>::Zero())));
     CHECK((ts.lambda * a - w).norm() < 1e-9);
   }
 }

@@ -18,8 +18,7 @@ Check validate(const ArbitratorParams& p) {
   return Check{};
 }
 
-double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est,
-                        const Vec6& w_ref) {
+double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est, const Vec6& w_ref) {
   return p.c1 * (w_s - w_est).norm() + p.c2 * (w_ref - w_s).norm();  // eq (17)
 }
 
@@ -29,9 +28,8 @@ double authorityTarget(const ArbitratorParams& p, double w_diff) {
 
 double updateAuthority(const ArbitratorParams& p, double alpha_previous, double alpha_target) {
   const double rest = 1.0 - alpha_previous;
-  const double g = alpha_target > alpha_previous ? p.g_plus
-                                                 : p.g_minus + p.g_minus * rest * rest;  // eq (19)
-  const double alpha = alpha_previous + g * (alpha_target - alpha_previous);        // eq (18)
+  const double g = alpha_target > alpha_previous ? p.g_plus : p.g_minus + p.g_minus * rest * rest;  // eq (19)
+  const double alpha = alpha_previous + g * (alpha_target - alpha_previous);                        // eq (18)
   return std::min(1.0, std::max(0.0, alpha));
 }
 

@@ -19,13 +19,13 @@ bool finiteRows(const double (*rows)[N], std::int32_t n) {
 
 bool isValid(const Demonstration& demo) {
   if (demo.count < 1 || demo.tree.count != demo.count) return false;
-  if (!demo.position || !demo.velocity || !demo.orientation || !demo.angular_velocity ||
-      !demo.wrench || !demo.tree.point || !demo.tree.index || !demo.tree.node || !demo.tree.bounds) {
+  if (!demo.position || !demo.velocity || !demo.orientation || !demo.angular_velocity || !demo.wrench ||
+      !demo.tree.point || !demo.tree.index || !demo.tree.node || !demo.tree.bounds) {
     return false;
   }
   if (!finiteRows(demo.position, demo.count) || !finiteRows(demo.velocity, demo.count) ||
-      !finiteRows(demo.orientation, demo.count) ||
-      !finiteRows(demo.angular_velocity, demo.count) || !finiteRows(demo.wrench, demo.count)) {
+      !finiteRows(demo.orientation, demo.count) || !finiteRows(demo.angular_velocity, demo.count) ||
+      !finiteRows(demo.wrench, demo.count)) {
     return false;
   }
   for (std::int32_t i = 0; i < demo.count; ++i) {

@@ -7,9 +7,7 @@
 namespace tandem {
 namespace {
 
-bool finiteAtLeast(const Vec6& v, double lower) {
-  return v.allFinite() && (v.array() >= lower).all();
-}
+bool finiteAtLeast(const Vec6& v, double lower) { return v.allFinite() && (v.array() >= lower).all(); }
 
 Vec6 twistVector(const Twist& t) {
   Vec6 v;
@@ -38,9 +36,8 @@ Check validate(const ImpedanceParams& p) {
   return Check{};
 }
 
-void computeImpedance(const ImpedanceParams& p, const TankParams& tank, double dt,
-                      const ImpedanceInput& in, double psi, Vec6& force_integral,
-                      ImpedanceOutput& out) {
+void computeImpedance(const ImpedanceParams& p, const TankParams& tank, double dt, const ImpedanceInput& in,
+                      double psi, Vec6& force_integral, ImpedanceOutput& out) {
   out.e = poseError(in.pose, in.reference);
   out.e_dot = twistVector(in.twist) - twistVector(in.reference_twist);
   const Vec6& e_dot = out.e_dot;

@@ -8,11 +8,10 @@ namespace {
 
 // Moves the k-th smallest of [lo, hi) along `axis` to position k (quickselect on the
 // tree arrays; ties broken by original index so the build is deterministic).
-void select(double (*point)[3], std::int32_t* index, std::int32_t lo, std::int32_t hi,
-            std::int32_t k, int axis) {
+void select(double (*point)[3], std::int32_t* index, std::int32_t lo, std::int32_t hi, std::int32_t k,
+            int axis) {
   auto less = [&](std::int32_t a, std::int32_t b) {
-    return point[a][axis] < point[b][axis] ||
-           (point[a][axis] == point[b][axis] && index[a] < index[b]);
+    return point[a][axis] < point[b][axis] || (point[a][axis] == point[b][axis] && index[a] < index[b]);
   };
   auto swap = [&](std::int32_t a, std::int32_t b) {
     for (int c = 0; c < 3; ++c) std::swap(point[a][c], point[b][c]);
@@ -98,9 +97,9 @@ KdTreeView kdBuild(const KdTreeStorage& t, std::int32_t n) {
     for (std::int32_t i = r.lo + 1; i < m; ++i) low = std::max(low, t.point[i][axis]);
     node.axis = axis;
     node.low = low;
-    node.high = t.point[m][axis];  // the m-th smallest: smallest on the right
-    stack[top++] = Pending{m, r.hi, k};    // right, visited after the left subtree
-    stack[top++] = Pending{r.lo, m, -1};   // left: the next node in pre-order
+    node.high = t.point[m][axis];         // the m-th smallest: smallest on the right
+    stack[top++] = Pending{m, r.hi, k};   // right, visited after the left subtree
+    stack[top++] = Pending{r.lo, m, -1};  // left: the next node in pre-order
   }
   view.node_count = next;
   return view;
@@ -126,7 +125,7 @@ KdNearest kdNearest(const KdTreeView& tree, const double query[3]) {
     for (;;) {  // descend, nearer side first; the farther one waits on the stack
       const KdNode& n = tree.node[k];
       if (best.index >= 0) {  // once a point is known: skip nodes whose box is farther
-        double bound = 0.0;     // squared distance to the node's box
+        double bound = 0.0;   // squared distance to the node's box
         for (int c = 0; c < 3; ++c) {
           const double below = n.box[c] - query[c];
           const double above = query[c] - n.box[c + 3];
@@ -141,8 +140,7 @@ KdNearest kdNearest(const KdTreeView& tree, const double query[3]) {
           const double dy = tree.point[i][1] - query[1];
           const double dz = tree.point[i][2] - query[2];
           const double d2 = dx * dx + dy * dy + dz * dz;
-          if (d2 < best.squared_distance ||
-              (d2 == best.squared_distance && tree.index[i] < best.index)) {
+          if (d2 < best.squared_distance || (d2 == best.squared_distance && tree.index[i] < best.index)) {
             best.squared_distance = d2;
             best.index = tree.index[i];
           }

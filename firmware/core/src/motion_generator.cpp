@@ -12,8 +12,7 @@ double repulsionGain(const MotionParams& p, double distance, double radius) {
   return p.k_obs * std::max(0.0, 1.0 / clearance - 1.0 / p.rho);  // eq (9)
 }
 
-Vec3 obstacleVelocity(const MotionParams& p, const Obstacle& obstacle, const Vec3& x,
-                      const Vec3& v_ff) {
+Vec3 obstacleVelocity(const MotionParams& p, const Obstacle& obstacle, const Vec3& x, const Vec3& v_ff) {
   const Vec3 offset = x - obstacle.center;
   const double distance = offset.norm();
   // eq (7); at the centre itself the normal is undefined: push along +z.
@@ -28,7 +27,7 @@ Vec3 obstacleVelocity(const MotionParams& p, const Obstacle& obstacle, const Vec
     v_proj += u - u.dot(n) * n;  // eq (11), v_ff part (absent near the goal)
   }
   const double k_g = v_ff.dot(n) <= 0.0 ? 1.0 : 0.0;  // eq (12)
-  return v_r + lambda * k_g * v_proj;                  // v_r + v_g, eq (10)
+  return v_r + lambda * k_g * v_proj;                 // v_r + v_g, eq (10)
 }
 
 Vec3 limitNorm(const Vec3& v, double limit) {
@@ -41,8 +40,8 @@ std::int32_t feedForwardIndex(const Demonstration& demo, std::int32_t i_min) {
 }
 
 void evaluateMotion(const MotionParams& p, const Demonstration& demo, const Placement& placement,
-                    const Pose& pose, double alpha_h, const Obstacle* obstacles,
-                    int obstacle_count, MotionOutput& out) {
+                    const Pose& pose, double alpha_h, const Obstacle* obstacles, int obstacle_count,
+                    MotionOutput& out) {
   const Vec3& x = pose.position;
 
   // eq (4), searched in the demonstration's frame.

@@ -42,10 +42,9 @@ Mat3 alignRotation(const Vec3& from, const Vec3& to) {
   return rodrigues(from, to);
 }
 
-PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_last,
-                                      const Vec3& x_start, const Vec3& x_goal, Placement& out) {
-  if (!demo_first.allFinite() || !demo_last.allFinite() || !x_start.allFinite() ||
-      !x_goal.allFinite()) {
+PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_last, const Vec3& x_start,
+                                      const Vec3& x_goal, Placement& out) {
+  if (!demo_first.allFinite() || !demo_last.allFinite() || !x_start.allFinite() || !x_goal.allFinite()) {
     return PlacementError::kNonFinite;
   }
   const Vec3 d_demo = demo_last - demo_first;
@@ -63,8 +62,7 @@ PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_l
 
 PlacementError explicitPlacement(const Vec3& demo_first, double scale, const Mat3& rotation,
                                  const Vec3& translation, Placement& out) {
-  if (!demo_first.allFinite() || !std::isfinite(scale) || !rotation.allFinite() ||
-      !translation.allFinite()) {
+  if (!demo_first.allFinite() || !std::isfinite(scale) || !rotation.allFinite() || !translation.allFinite()) {
     return PlacementError::kNonFinite;
   }
   const bool orthonormal =

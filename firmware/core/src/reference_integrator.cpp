@@ -47,13 +47,11 @@ Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, cons
   const Vec3 e_r = e.tail<3>();
   Twist t;
   t.linear = xdot_generated + pullFactor(p, alpha_h, e_t.norm(), p.position_error_limit) * e_t;
-  t.angular =
-      omega_generated + pullFactor(p, alpha_h, e_r.norm(), p.orientation_error_limit) * e_r;
+  t.angular = omega_generated + pullFactor(p, alpha_h, e_r.norm(), p.orientation_error_limit) * e_r;
   return t;
 }
 
-void updateAcceleration(const ReferenceParams& p, double dt, const Twist& twist,
-                        ReferenceState& state) {
+void updateAcceleration(const ReferenceParams& p, double dt, const Twist& twist, ReferenceState& state) {
   Vec6 difference;
   difference << (twist.linear - state.twist.linear) / dt, (twist.angular - state.twist.angular) / dt;
   const double k = dt / (p.acceleration_time_constant + dt);

@@ -7,19 +7,18 @@
 namespace tandem {
 
 struct ArbitratorParams {
-  double a = 2.0;       // slope of the transition (N), > 0
-  double b = 2.0;       // dead band (N), >= 0
-  double c1 = 1.0;      // weight of |w_s - w_est| (touches beyond the sensor), >= 0
-  double c2 = 0.5;      // weight of |w_ref - w_s| (tool-side force error), >= 0
-  double g_plus = 0.02;   // rise gain of eq (19), in (0, 1]
-  double g_minus = 0.002; // fall gain of eq (19), in (0, 0.5] so that g_alpha <= 1
+  double a = 2.0;          // slope of the transition (N), > 0
+  double b = 2.0;          // dead band (N), >= 0
+  double c1 = 1.0;         // weight of |w_s - w_est| (touches beyond the sensor), >= 0
+  double c2 = 0.5;         // weight of |w_ref - w_s| (tool-side force error), >= 0
+  double g_plus = 0.02;    // rise gain of eq (19), in (0, 1]
+  double g_minus = 0.002;  // fall gain of eq (19), in (0, 0.5] so that g_alpha <= 1
 };
 
 Check validate(const ArbitratorParams& p);
 
 // w_diff of eq (17).
-double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est,
-                        const Vec6& w_ref);
+double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est, const Vec6& w_ref);
 
 // alpha_hat of eq (17).
 double authorityTarget(const ArbitratorParams& p, double w_diff);

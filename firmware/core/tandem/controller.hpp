@@ -68,8 +68,8 @@ struct ControllerState {
 
 // Validates parameters and tables and resets the state. Returns the first failed check.
 template <int N>
-Check initialize(const ControllerParams<N>& params, const Demonstration& demo,
-                 const Placement& placement, ControllerState<N>& state) {
+Check initialize(const ControllerParams<N>& params, const Demonstration& demo, const Placement& placement,
+                 ControllerState<N>& state) {
   state = ControllerState<N>{};
   const Check c = validate(params);
   if (!c.ok()) return c;
@@ -103,8 +103,7 @@ std::uint32_t checkMeasurement(const ControllerParams<N>& p, const RobotLimits<N
   }
   if (m.has_start_goal) {
     finite = finite && m.x_start.allFinite() && m.x_goal.allFinite();
-    in_range = in_range && m.x_start.cwiseAbs().maxCoeff() <= pmax &&
-               m.x_goal.cwiseAbs().maxCoeff() <= pmax;
+    in_range = in_range && m.x_start.cwiseAbs().maxCoeff() <= pmax && m.x_goal.cwiseAbs().maxCoeff() <= pmax;
   }
   if (!finite) return status | kStatusInputNonFinite;
   const double margin = p.input.joint_margin;
@@ -135,8 +134,7 @@ JointVector<N> limitTorque(const RobotLimits<N>& limits, double dt, const JointV
 // carries gravity), otherwise zero; no impedance, no force feed-forward; rate-limited.
 template <class Robot>
 void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
-                 ControllerState<Robot::kJoints>& s, std::uint32_t status,
-                 Command<Robot::kJoints>& cmd) {
+                 ControllerState<Robot::kJoints>& s, std::uint32_t status, Command<Robot::kJoints>& cmd) {
   constexpr int N = Robot::kJoints;
   JointVector<N> target = JointVector<N>::Zero();
   if (p.gravity_in_command && s.have_valid_q) {
@@ -211,10 +209,9 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   }
 
   // Motion generator, eqs (4)-(16), with alpha_h of the previous tick.
-  evaluateMotion(p.motion, demo, s.placement, pose, s.alpha_h, m.obstacles, m.obstacle_count,
-                 s.motion);
-  const Twist ref_twist = referenceTwist(p.reference, s.reference, pose, s.alpha_h,
-                                         s.motion.xdot_ref, s.motion.omega_ref);
+  evaluateMotion(p.motion, demo, s.placement, pose, s.alpha_h, m.obstacles, m.obstacle_count, s.motion);
+  const Twist ref_twist =
+      referenceTwist(p.reference, s.reference, pose, s.alpha_h, s.motion.xdot_ref, s.motion.omega_ref);
   updateAcceleration(p.reference, p.dt, ref_twist, s.reference);
   s.reference_twist = ref_twist;
 
@@ -241,8 +238,8 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   computeTaskSpace(terms, p.task_regularization, ts);
   Vec6 xi_dot_ref;
   xi_dot_ref << ref_twist.linear, ref_twist.angular;
-  const Vec6 wrench = ts.lambda * s.reference.acceleration + taskCoriolis(terms, ts, xi_dot_ref) +
-                      s.impedance.wrench;
+  const Vec6 wrench =
+      ts.lambda * s.reference.acceleration + taskCoriolis(terms, ts, xi_dot_ref) + s.impedance.wrench;
   const auto& ns = p.null_space;
   const JointVector<N> tau_null =
       ns.stiffness.cwiseProduct(ns.posture - m.q) - ns.damping.cwiseProduct(m.qdot);

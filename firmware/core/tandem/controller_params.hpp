@@ -21,11 +21,11 @@ struct NullSpaceParams {
 
 // Admitted ranges of the measurement; outside them the tick takes the safe state.
 struct InputLimits {
-  double joint_margin = 0.05;     // beyond the joint limits (rad or m), >= 0
-  double velocity_factor = 1.5;   // |qdot| <= factor * qdot_max, > 0
-  double wrench_max = 500.0;      // |each wrench component| (N, Nm), > 0
-  double position_max = 10.0;     // |obstacle centre, start, goal component| (m), > 0
-  int recovery_ticks = 10;        // valid ticks needed to leave the safe state, >= 1
+  double joint_margin = 0.05;    // beyond the joint limits (rad or m), >= 0
+  double velocity_factor = 1.5;  // |qdot| <= factor * qdot_max, > 0
+  double wrench_max = 500.0;     // |each wrench component| (N, Nm), > 0
+  double position_max = 10.0;    // |obstacle centre, start, goal component| (m), > 0
+  int recovery_ticks = 10;       // valid ticks needed to leave the safe state, >= 1
 };
 
 template <int N>

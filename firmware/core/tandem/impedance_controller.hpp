@@ -20,23 +20,23 @@ struct ImpedanceParams {
   Vec6 k_max = (Vec6() << 800, 800, 800, 40, 40, 40).finished();  // K_max (N/m, Nm/rad), >= 0
   Vec6 k_bar = (Vec6() << 50, 50, 50, 2, 2, 2).finished();        // Kbar, > 0
   Vec6 d_bar = (Vec6() << 14, 14, 14, 2.8, 2.8, 2.8).finished();  // Dbar (N s/m, Nm s/rad), > 0
-  double damping_ratio = 1.0;  // d of D(t) = 2 d sqrt(K(t)) (paper: 1), > 0
-  Vec6 k_w = Vec6::Constant(0.5);  // K_w, force proportional gain (1), >= 0
-  Vec6 k_i = Vec6::Constant(2.0);  // K_i, force integral gain (1/s), >= 0
+  double damping_ratio = 1.0;                  // d of D(t) = 2 d sqrt(K(t)) (paper: 1), > 0
+  Vec6 k_w = Vec6::Constant(0.5);              // K_w, force proportional gain (1), >= 0
+  Vec6 k_i = Vec6::Constant(2.0);              // K_i, force integral gain (1/s), >= 0
   Vec6 integral_limit = Vec6::Constant(10.0);  // |int e_w| clamp (N s, Nm s), >= 0
 };
 
 Check validate(const ImpedanceParams& p);
 
 struct ImpedanceInput {
-  Pose pose;            // xi (measured)
-  Twist twist;          // xi_dot (measured)
-  Pose reference;       // xi_ref
-  Twist reference_twist;  // xi_dot_ref
+  Pose pose;                  // xi (measured)
+  Twist twist;                // xi_dot (measured)
+  Pose reference;             // xi_ref
+  Twist reference_twist;      // xi_dot_ref
   Vec6 w_ref = Vec6::Zero();  // reference wrench, exerted on the environment
   Vec6 w_s = Vec6::Zero();    // wrist sensor, exerted by the robot on the tool side
   double alpha_h = 0.0;
-  double beta = 0.0;          // gate of eq (16): the integral runs only while beta > 0
+  double beta = 0.0;  // gate of eq (16): the integral runs only while beta > 0
 };
 
 struct ImpedanceOutput {
@@ -52,8 +52,7 @@ struct ImpedanceOutput {
 };
 
 // One tick: the wrench, the tank and the force integral (updated in place).
-void computeImpedance(const ImpedanceParams& p, const TankParams& tank, double dt,
-                      const ImpedanceInput& in, double psi, Vec6& force_integral,
-                      ImpedanceOutput& out);
+void computeImpedance(const ImpedanceParams& p, const TankParams& tank, double dt, const ImpedanceInput& in,
+                      double psi, Vec6& force_integral, ImpedanceOutput& out);
 
 }  // namespace tandem

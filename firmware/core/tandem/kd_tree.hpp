@@ -9,9 +9,9 @@
 // of at most kKdLeafSize points are leaves, scanned linearly. A query descends nearer side
 // first and skips any node whose box is farther than the best point so far (the box
 // distance is a tighter bound than the distance to the splitting planes, and in floating
-// point it never exceeds the distance to a point inside, so exact ties are never pruned). Built once (host or code generation) into storage the caller
-// owns; queried without heap or recursion, with a fixed-size stack. Ties go to the
-// smallest original index, so the result equals a brute-force scan.
+// point it never exceeds the distance to a point inside, so exact ties are never pruned). Built once (host or
+// code generation) into storage the caller owns; queried without heap or recursion, with a fixed-size stack.
+// Ties go to the smallest original index, so the result equals a brute-force scan.
 #pragma once
 
 #include <cstdint>
@@ -38,11 +38,11 @@ constexpr std::int32_t kdNodeCount(std::int32_t n) {
 
 // Read-only view of a built tree (the tables the query needs; `const` arrays in flash).
 struct KdTreeView {
-  const double (*point)[3] = nullptr;  // points in tree order
-  const std::int32_t* index = nullptr; // original index of each tree-ordered point
-  const KdNode* node = nullptr;        // nodes in pre-order
-  const double* bounds = nullptr;      // 6: min x, y, z, max x, y, z of all points
-  std::int32_t count = 0;              // points
+  const double (*point)[3] = nullptr;   // points in tree order
+  const std::int32_t* index = nullptr;  // original index of each tree-ordered point
+  const KdNode* node = nullptr;         // nodes in pre-order
+  const double* bounds = nullptr;       // 6: min x, y, z, max x, y, z of all points
+  std::int32_t count = 0;               // points
   std::int32_t node_count = 0;
 };
 

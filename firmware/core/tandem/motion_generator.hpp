@@ -18,35 +18,34 @@ struct MotionParams {
   Vec3 lambda_angular = Vec3::Constant(2.0);  // Lambda_A, diagonal (1/s), > 0
   double v_th = 0.25;                         // norm limit of xdot_ref (m/s), eq (14), > 0
   double omega_th = 0.5;                      // norm limit of omega_ref (rad/s), > 0
-  double w_th = 0.02;          // wrench gate threshold, eq (16) (m + rad), >= 0
-  double k_obs = 1.0;          // repulsion gain of eq (9) (m^2/s), >= 0
-  double rho = 1e300;          // influence distance of eq (9) (m), > 0; huge = paper's form
-  double clearance_min = 1e-3; // d - r is clamped to at least this (m), > 0
-  Vec3 v_dir = Vec3::Zero();   // guidance direction of eq (11) (m/s)
-  double v_ff_min = 1e-6;      // |v_ff| below this has no direction, eq (11) guard (m/s)
+  double w_th = 0.02;                         // wrench gate threshold, eq (16) (m + rad), >= 0
+  double k_obs = 1.0;                         // repulsion gain of eq (9) (m^2/s), >= 0
+  double rho = 1e300;                         // influence distance of eq (9) (m), > 0; huge = paper's form
+  double clearance_min = 1e-3;                // d - r is clamped to at least this (m), > 0
+  Vec3 v_dir = Vec3::Zero();                  // guidance direction of eq (11) (m/s)
+  double v_ff_min = 1e-6;                     // |v_ff| below this has no direction, eq (11) guard (m/s)
 };
 
 struct MotionOutput {
-  std::int32_t i_min = -1;                     // eq (4)
-  Vec3 x_nearest = Vec3::Zero();               // x~_d^imin, world
-  Quat orientation_nearest = Quat::Identity(); // theta_d^imin
-  Vec3 v_fb = Vec3::Zero();                    // eq (5)
-  Vec3 omega_fb = Vec3::Zero();                // eq (5), orientation attraction
-  Vec3 v_ff = Vec3::Zero();                    // eq (6)
-  Vec3 omega_ff = Vec3::Zero();                // eq (6)
-  Vec3 v_obs = Vec3::Zero();                   // v_r + v_g, eqs (8), (10), summed
-  Vec3 xdot_ref = Vec3::Zero();                // eqs (13)-(14)
-  Vec3 omega_ref = Vec3::Zero();               // angular reference, scaled and limited
-  double beta = 0.0;                           // eq (16)
-  Vec6 w_ref = Vec6::Zero();                   // eq (15)
+  std::int32_t i_min = -1;                      // eq (4)
+  Vec3 x_nearest = Vec3::Zero();                // x~_d^imin, world
+  Quat orientation_nearest = Quat::Identity();  // theta_d^imin
+  Vec3 v_fb = Vec3::Zero();                     // eq (5)
+  Vec3 omega_fb = Vec3::Zero();                 // eq (5), orientation attraction
+  Vec3 v_ff = Vec3::Zero();                     // eq (6)
+  Vec3 omega_ff = Vec3::Zero();                 // eq (6)
+  Vec3 v_obs = Vec3::Zero();                    // v_r + v_g, eqs (8), (10), summed
+  Vec3 xdot_ref = Vec3::Zero();                 // eqs (13)-(14)
+  Vec3 omega_ref = Vec3::Zero();                // angular reference, scaled and limited
+  double beta = 0.0;                            // eq (16)
+  Vec6 w_ref = Vec6::Zero();                    // eq (15)
 };
 
 // Repulsion gain of eq (9) with influence distance and clamped clearance.
 double repulsionGain(const MotionParams& p, double distance, double radius);
 
 // v_r + v_g of one obstacle, eqs (7)-(12).
-Vec3 obstacleVelocity(const MotionParams& p, const Obstacle& obstacle, const Vec3& x,
-                      const Vec3& v_ff);
+Vec3 obstacleVelocity(const MotionParams& p, const Obstacle& obstacle, const Vec3& x, const Vec3& v_ff);
 
 // Scales v to norm at most limit, eq (14).
 Vec3 limitNorm(const Vec3& v, double limit);
@@ -56,7 +55,7 @@ Vec3 limitNorm(const Vec3& v, double limit);
 std::int32_t feedForwardIndex(const Demonstration& demo, std::int32_t i_min);
 
 void evaluateMotion(const MotionParams& p, const Demonstration& demo, const Placement& placement,
-                    const Pose& pose, double alpha_h, const Obstacle* obstacles,
-                    int obstacle_count, MotionOutput& out);
+                    const Pose& pose, double alpha_h, const Obstacle* obstacles, int obstacle_count,
+                    MotionOutput& out);
 
 }  // namespace tandem

@@ -12,7 +12,7 @@
 namespace tandem {
 
 struct Placement {
-  double scale = 1.0;            // s_L
+  double scale = 1.0;                // s_L
   Mat3 rotation = Mat3::Identity();  // R
   Vec3 demo_origin = Vec3::Zero();   // x_d^1, in the demonstration frame
   Vec3 world_origin = Vec3::Zero();  // x_start (or the explicit translation)
@@ -22,7 +22,13 @@ struct Placement {
   Vec3 velocityToWorld(const Vec3& demo_velocity) const;
 };
 
-enum class PlacementError { kNone, kDegenerateDemonstration, kStartEqualsGoal, kNonFinite, kBadExplicitPlacement };
+enum class PlacementError {
+  kNone,
+  kDegenerateDemonstration,
+  kStartEqualsGoal,
+  kNonFinite,
+  kBadExplicitPlacement
+};
 
 // Smallest |x_goal - x_start| (and demonstration extent) accepted, in m.
 constexpr double kMinPlacementExtent = 1e-6;
@@ -38,8 +44,8 @@ Mat3 alignRotation(const Vec3& from, const Vec3& to);
 
 // Eqs (2)-(3): scale and rotation from a start and goal. Fails (and leaves `out` as it
 // was) if start equals goal or the demonstration's first and last points coincide.
-PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_last,
-                                      const Vec3& x_start, const Vec3& x_goal, Placement& out);
+PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_last, const Vec3& x_start,
+                                      const Vec3& x_goal, Placement& out);
 
 // Explicit placement for closed-loop tasks: world = scale R (demo - demo_first) + translation.
 PlacementError explicitPlacement(const Vec3& demo_first, double scale, const Mat3& rotation,

@@ -15,18 +15,18 @@
 namespace tandem {
 
 struct ReferenceParams {
-  double pull_gain = 20.0;                 // (1/s) at alpha_h = 1, >= 0
-  double position_error_limit = 0.05;      // |x - x_ref| soft limit (m), > 0
-  double orientation_error_limit = 0.3;    // rotation error soft limit (rad), > 0
-  double limit_gain = 50.0;                // (1/s), >= 0
+  double pull_gain = 20.0;                   // (1/s) at alpha_h = 1, >= 0
+  double position_error_limit = 0.05;        // |x - x_ref| soft limit (m), > 0
+  double orientation_error_limit = 0.3;      // rotation error soft limit (rad), > 0
+  double limit_gain = 50.0;                  // (1/s), >= 0
   double acceleration_time_constant = 0.01;  // low-pass of xi_ddot_ref (s), >= 0
 };
 
 Check validate(const ReferenceParams& p);
 
 struct ReferenceState {
-  Pose pose;               // xi_ref
-  Twist twist;             // xi_dot_ref of the last tick
+  Pose pose;                         // xi_ref
+  Twist twist;                       // xi_dot_ref of the last tick
   Vec6 acceleration = Vec6::Zero();  // xi_ddot_ref
   bool primed = false;
 };
@@ -39,8 +39,7 @@ Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, cons
                      double alpha_h, const Vec3& xdot_generated, const Vec3& omega_generated);
 
 // Updates xi_ddot_ref from this tick's xi_dot_ref (before the tick's control).
-void updateAcceleration(const ReferenceParams& p, double dt, const Twist& twist,
-                        ReferenceState& state);
+void updateAcceleration(const ReferenceParams& p, double dt, const Twist& twist, ReferenceState& state);
 
 // Integrates xi_ref over the tick: x += dt v, R <- exp(dt omega) R.
 void advanceReference(double dt, const Twist& twist, ReferenceState& state);

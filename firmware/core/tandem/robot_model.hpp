@@ -22,7 +22,7 @@ using TaskJacobian = Eigen::Matrix<double, 6, N>;
 
 template <int N>
 struct RobotTerms {
-  Pose flange;                                   // flange pose, world frame
+  Pose flange;                                             // flange pose, world frame
   TaskJacobian<N> jacobian = TaskJacobian<N>::Zero();      // geometric J: [v; omega] = J qdot
   TaskJacobian<N> jacobian_dot = TaskJacobian<N>::Zero();  // dJ/dt at (q, qdot)
   JointMatrix<N> inertia = JointMatrix<N>::Identity();     // M(q)
@@ -35,8 +35,8 @@ struct RobotLimits {
   JointVector<N> q_lower = JointVector<N>::Constant(-1e300);
   JointVector<N> q_upper = JointVector<N>::Constant(1e300);
   JointVector<N> qdot_max = JointVector<N>::Constant(1e300);
-  JointVector<N> tau_max = JointVector<N>::Constant(1e300);    // |tau| (Nm or N)
-  JointVector<N> dtau_max = JointVector<N>::Constant(1e300);   // |dtau/dt| (Nm/s)
+  JointVector<N> tau_max = JointVector<N>::Constant(1e300);   // |tau| (Nm or N)
+  JointVector<N> dtau_max = JointVector<N>::Constant(1e300);  // |dtau/dt| (Nm/s)
 };
 
 }  // namespace tandem
