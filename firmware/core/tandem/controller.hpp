@@ -123,7 +123,7 @@ JointVector<N> limitTorque(const RobotLimits<N>& limits, double dt, const JointV
   JointVector<N> out = tau.cwiseMax(-limits.tau_max).cwiseMin(limits.tau_max);
   if ((out.array() != tau.array()).any()) status |= kStatusTorqueLimited;
   const JointVector<N> step = dt * limits.dtau_max;
-  const JointVector<N> limited = out.cwiseMax(previous - step).cwiseMin(previous + step);
+  JointVector<N> limited = out.cwiseMax(previous - step).cwiseMin(previous + step);
   if ((limited.array() != out.array()).any()) status |= kStatusRateLimited;
   return limited;
 }
