@@ -5,6 +5,10 @@ sample_reach: an S-shaped reach to above a button, then a 2 cm press with the ex
               rising to 15 N downward (one minimum-jerk timing for the whole motion).
 sample_loop:  a closed, counter-clockwise leaf-like curve in a horizontal plane with a
               constant 5 N downward polishing force; the last sample repeats the first.
+button_press: the reach of sample_reach, the press to 15 N along the approach direction
+              (down), then the release: the force falls to zero while the tool lifts 1 cm
+              on a path 1 cm to the side.
+leaf_polish:  the loop of sample_loop (a leaf-shaped, counter-clockwise contour, 5 N).
 Usage: toolchain/make_sample_demonstrations.py  (from the repository root)
 """
 import math
@@ -67,5 +71,19 @@ def loop():
     return rows
 
 
+def button_press():
+    rows = reach()
+    t_end, x, y, z = rows[-1][0], rows[-1][1], rows[-1][2], rows[-1][3]
+    q = rows[-1][4:8]
+    n, duration = 200, 1.0
+    for i in range(1, n + 1):
+        s = min_jerk(i / n)
+        t = t_end + duration * i / n
+        rows.append((t, x, y + 0.01 * s, z + 0.01 * s) + tuple(q) + (0.0, 0.0, -15.0 * (1.0 - s), 0.0, 0.0, 0.0))
+    return rows
+
+
 write("model/tasks/sample_reach/demonstration.csv", reach())
 write("model/tasks/sample_loop/demonstration.csv", loop())
+write("model/tasks/button_press/demonstration.csv", button_press())
+write("model/tasks/leaf_polish/demonstration.csv", loop())

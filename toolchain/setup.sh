@@ -12,6 +12,8 @@ packages=(
   libnanoflann-dev          # kd-tree reference for the benchmark
   gnuplot-nox               # PNG figures from the CSV results
   libcli11-dev              # command-line parsing of the tools
+  libyaml-cpp-dev           # task files
+  libssl-dev                # SHA-256 of code generation inputs
 )
 
 missing=()

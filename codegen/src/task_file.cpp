@@ -1,0 +1,338 @@
+#include "tandem_codegen/task_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "tandem/authority_arbitrator.hpp"
+
+namespace tandem::codegen {
+namespace {
+
+bool present(const YAML::Node& n) { return n.IsDefined() && !n.IsNull(); }
+
+std::string show(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list of " + std::to_string(n.size());
+  if (n.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+// One mapping of the file: typed reads that remember the keys used, so that the keys
+// left over are reported as unknown.
+class Section {
+ public:
+  Section(std::string file, YAML::Node node, std::string prefix)
+      : file_(std::move(file)), node_(std::move(node)), prefix_(std::move(prefix)) {
+    if (present(node_) && !node_.IsMap()) fail(node_, "expected a mapping, found " + show(node_));
+  }
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
+    const int line = at.Mark().is_null() ? 0 : at.Mark().line + 1;
+    throw TaskFileError(file_ + ":" + std::to_string(line) + ": " + what);
+  }
+  [[noreturn]] void failKey(const char* key, const std::string& what) const {
+    fail(lookup(key), prefix_ + key + ": " + what);
+  }
+
+  bool has(const char* key) const { return present(node_) && present(get(key)); }
+  // The key's node, or the section's own (for the line of an error about a missing key).
+  YAML::Node lookup(const char* key) const { return has(key) ? get(key) : node_; }
+
+  double number(const char* key, double fallback) {
+    used_.insert(key);
+    if (!has(key)) return fallback;
+    return scalar(get(key), key);
+  }
+  bool flag(const char* key, bool fallback) {
+    used_.insert(key);
+    if (!has(key)) return fallback;
+    const YAML::Node n = get(key);
+    bool value = false;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, value)) {
+      failKey(key, "found " + show(n) + ", allowed: true or false");
+    }
+    return value;
+  }
+  std::string text(const char* key) {
+    used_.insert(key);
+    if (!has(key)) failKey(key, "missing (required)");
+    const YAML::Node n = get(key);
+    if (!n.IsScalar() || n.Scalar().empty()) failKey(key, "found " + show(n) + ", allowed: a file name");
+    return n.Scalar();
+  }
+  // A vector of K numbers, or one number for all K.
+  template <int K>
+  Eigen::Matrix<double, K, 1> vector(const char* key, const Eigen::Matrix<double, K, 1>& fallback) {
+    used_.insert(key);
+    if (!has(key)) return fallback;
+    const YAML::Node n = get(key);
+    if (n.IsScalar()) return Eigen::Matrix<double, K, 1>::Constant(scalar(n, key));
+    if (!n.IsSequence() || n.size() != static_cast<size_t>(K)) {
+      failKey(key, "found " + show(n) + ", allowed: one number or a list of " + std::to_string(K));
+    }
+    Eigen::Matrix<double, K, 1> v;
+    for (int i = 0; i < K; ++i) v[i] = scalar(n[i], key);
+    return v;
+  }
+  Section child(const char* key) {
+    used_.insert(key);
+    return Section(file_, has(key) ? get(key) : YAML::Node(), prefix_ + key + ".");
+  }
+  YAML::Node raw(const char* key) {
+    used_.insert(key);
+    return has(key) ? get(key) : YAML::Node();
+  }
+  void finish() const {
+    if (!present(node_)) return;
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.Scalar();
+      if (!used_.count(key)) fail(entry.first, prefix_ + key + ": unknown key");
+    }
+  }
+  // Reports a failed core validation at the key it names ("motion.v_th").
+  void check(const Check& c, const char* group) const {
+    if (c.ok()) return;
+    std::string field = c.field;
+    const std::string head = std::string(group) + ".";
+    const std::string key = field.rfind(head, 0) == 0 ? field.substr(head.size()) : field;
+    fail(lookup(key.c_str()), prefix_ + key + ": found " + show(lookup(key.c_str())) + ", allowed: " + c.reason);
+  }
+
+ private:
+  YAML::Node get(const char* key) const {
+    const YAML::Node& map = node_;  // const access: never inserts
+    return map[key];
+  }
+
+  double scalar(const YAML::Node& n, const char* key) const {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+      fail(n, prefix_ + key + ": found " + show(n) + ", allowed: a finite number");
+    }
+    return v;
+  }
+
+  std::string file_;
+  YAML::Node node_;
+  std::string prefix_;
+  std::set<std::string> used_;
+};
+
+std::string folderOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+
+// Uniform resampling in time to n samples (linear; orientations by slerp).
+DemonstrationRecording resample(const DemonstrationRecording& in, size_t n) {
+  DemonstrationRecording out;
+  out.has_velocities = in.has_velocities;
+  const double t0 = in.time.front(), t1 = in.time.back();
+  size_t seg = 0;
+  for (size_t j = 0; j < n; ++j) {
+    const double t = j + 1 == n ? t1 : t0 + (t1 - t0) * static_cast<double>(j) / static_cast<double>(n - 1);
+    while (seg + 2 < in.time.size() && in.time[seg + 1] < t) ++seg;
+    const double u = (t - in.time[seg]) / (in.time[seg + 1] - in.time[seg]);
+    auto lerp = [u](const auto& a, const auto& b) {
+      auto r = a;
+      for (size_t k = 0; k < r.size(); ++k) r[k] = a[k] + u * (b[k] - a[k]);
+      return r;
+    };
+    out.time.push_back(t);
+    out.position.push_back(lerp(in.position[seg], in.position[seg + 1]));
+    out.wrench.push_back(lerp(in.wrench[seg], in.wrench[seg + 1]));
+    if (in.has_velocities) {
+      out.velocity.push_back(lerp(in.velocity[seg], in.velocity[seg + 1]));
+      out.angular_velocity.push_back(lerp(in.angular_velocity[seg], in.angular_velocity[seg + 1]));
+    }
+    const auto& qa = in.orientation[seg];
+    const auto& qb = in.orientation[seg + 1];
+    const Quat q = Quat(qa[0], qa[1], qa[2], qa[3]).slerp(u, Quat(qb[0], qb[1], qb[2], qb[3]));
+    out.orientation.push_back({q.w(), q.x(), q.y(), q.z()});
+  }
+  return out;
+}
+
+}  // namespace
+
+TaskModel readTaskFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw TaskFileError(path + ": cannot open the task file");
+  } catch (const YAML::Exception& e) {
+    throw TaskFileError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw TaskFileError(path + ":1: expected a mapping of task keys");
+  Section top(path, root, "");
+  TaskModel task;
+  task.path = path;
+  task.demonstration_path = folderOf(path) + "/" + top.text("demonstration");
+  task.closed = top.flag("closed", false);
+  const double capacity = top.number("capacity", task.capacity);
+  if (capacity != std::floor(capacity) || capacity < 2 || capacity > 65536) {
+    top.failKey("capacity", "found " + std::to_string(capacity) + ", allowed: a whole number in [2, 65536]");
+  }
+  task.capacity = static_cast<int>(capacity);
+  task.resample = top.flag("resample", false);
+  task.closure_tolerance = top.number("closure_tolerance", task.closure_tolerance);
+  if (!(task.closure_tolerance > 0.0)) top.failKey("closure_tolerance", "allowed: > 0 (m)");
+
+  TaskParams& p = task.params;
+  p.dt = top.number("dt", p.dt);
+  top.check(validateCommon(p.dt, 0.0), "");
+
+  Section motion = top.child("motion");
+  p.motion.lambda_linear = motion.vector<3>("lambda_linear", p.motion.lambda_linear);
+  p.motion.lambda_angular = motion.vector<3>("lambda_angular", p.motion.lambda_angular);
+  p.motion.v_th = motion.number("v_th", p.motion.v_th);
+  p.motion.omega_th = motion.number("omega_th", p.motion.omega_th);
+  p.motion.w_th = motion.number("w_th", p.motion.w_th);
+  p.motion.k_obs = motion.number("k_obs", p.motion.k_obs);
+  p.motion.rho = motion.number("rho", p.motion.rho);
+  p.motion.clearance_min = motion.number("clearance_min", p.motion.clearance_min);
+  p.motion.v_dir = motion.vector<3>("v_dir", p.motion.v_dir);
+  p.motion.v_ff_min = motion.number("v_ff_min", p.motion.v_ff_min);
+  motion.finish();
+  motion.check(validate(p.motion), "motion");
+
+  Section arb = top.child("arbitrator");
+  p.arbitrator.a = arb.number("a", p.arbitrator.a);
+  p.arbitrator.b = arb.number("b", p.arbitrator.b);
+  p.arbitrator.c1 = arb.number("c1", p.arbitrator.c1);
+  p.arbitrator.c2 = arb.number("c2", p.arbitrator.c2);
+  p.arbitrator.g_plus = arb.number("g_plus", p.arbitrator.g_plus);
+  p.arbitrator.g_minus = arb.number("g_minus", p.arbitrator.g_minus);
+  arb.finish();
+  arb.check(validate(p.arbitrator), "arbitrator");
+
+  Section imp = top.child("impedance");
+  p.impedance.k_max = imp.vector<6>("k_max", p.impedance.k_max);
+  p.impedance.k_bar = imp.vector<6>("k_bar", p.impedance.k_bar);
+  p.impedance.d_bar = imp.vector<6>("d_bar", p.impedance.d_bar);
+  p.impedance.damping_ratio = imp.number("damping_ratio", p.impedance.damping_ratio);
+  p.impedance.k_w = imp.vector<6>("k_w", p.impedance.k_w);
+  p.impedance.k_i = imp.vector<6>("k_i", p.impedance.k_i);
+  p.impedance.integral_limit = imp.vector<6>("integral_limit", p.impedance.integral_limit);
+  imp.finish();
+  imp.check(validate(p.impedance), "impedance");
+
+  Section tank = top.child("tank");
+  p.tank.psi_low = tank.number("psi_low", p.tank.psi_low);
+  p.tank.psi_high = tank.number("psi_high", p.tank.psi_high);
+  p.tank.psi_initial = tank.number("psi_initial", p.tank.psi_initial);
+  tank.finish();
+  tank.check(validate(p.tank), "tank");
+
+  Section ref = top.child("reference");
+  p.reference.pull_gain = ref.number("pull_gain", p.reference.pull_gain);
+  p.reference.position_error_limit = ref.number("position_error_limit", p.reference.position_error_limit);
+  p.reference.orientation_error_limit = ref.number("orientation_error_limit", p.reference.orientation_error_limit);
+  p.reference.limit_gain = ref.number("limit_gain", p.reference.limit_gain);
+  p.reference.acceleration_time_constant =
+      ref.number("acceleration_time_constant", p.reference.acceleration_time_constant);
+  ref.finish();
+  ref.check(validate(p.reference), "reference");
+
+  const YAML::Node obstacles = top.raw("obstacles");
+  if (present(obstacles)) {
+    if (!obstacles.IsSequence()) top.failKey("obstacles", "found " + show(obstacles) + ", allowed: a list");
+    if (obstacles.size() > static_cast<size_t>(kMaxObstacles)) {
+      top.failKey("obstacles", "found " + std::to_string(obstacles.size()) + " obstacles, allowed: at most " +
+                                   std::to_string(kMaxObstacles));
+    }
+    for (size_t i = 0; i < obstacles.size(); ++i) {
+      Section o(path, obstacles[i], "obstacles[" + std::to_string(i) + "].");
+      Obstacle obstacle;
+      if (!o.has("center")) o.failKey("center", "missing (required)");
+      obstacle.center = o.vector<3>("center", Vec3::Zero());
+      obstacle.radius = o.number("radius", 0.0);
+      if (!(obstacle.radius >= 0.0)) o.failKey("radius", "found " + std::to_string(obstacle.radius) + ", allowed: >= 0 (m)");
+      obstacle.active = o.flag("active", true);
+      o.finish();
+      task.obstacles.push_back(obstacle);
+    }
+  }
+
+  Section place = top.child("placement");
+  TaskPlacement& pl = task.placement;
+  if (task.closed) {
+    if (place.has("start") || place.has("goal")) {
+      place.failKey(place.has("start") ? "start" : "goal",
+                    "a closed task has no start and goal; allowed: scale, rpy, translation");
+    }
+    pl.scale = place.number("scale", 1.0);
+    if (!(pl.scale > 0.0)) place.failKey("scale", "found " + std::to_string(pl.scale) + ", allowed: > 0");
+    pl.rpy = place.vector<3>("rpy", Vec3::Zero());
+    pl.has_translation = place.has("translation");
+    pl.translation = place.vector<3>("translation", Vec3::Zero());
+  } else {
+    for (const char* key : {"scale", "rpy", "translation"}) {
+      if (place.has(key)) place.failKey(key, "an open task is placed by start and goal; allowed: start, goal");
+    }
+    if (place.has("start") != place.has("goal")) {
+      place.failKey(place.has("start") ? "start" : "goal", "start and goal come together");
+    }
+    pl.has_start_goal = place.has("start");
+    pl.start = place.vector<3>("start", Vec3::Zero());
+    pl.goal = place.vector<3>("goal", Vec3::Zero());
+  }
+  place.finish();
+  top.finish();
+
+  // The demonstration: read, sized, closed.
+  DemonstrationRecording rec = readDemonstrationCsv(task.demonstration_path);
+  if (rec.time.size() > static_cast<size_t>(task.capacity)) {
+    if (!task.resample) {
+      top.failKey("capacity", "the demonstration has " + std::to_string(rec.time.size()) +
+                                  " samples, more than the capacity " + std::to_string(task.capacity) +
+                                  " (set resample: true to resample it)");
+    }
+    rec = resample(rec, static_cast<size_t>(task.capacity));
+  }
+  const Vec3 first(rec.position.front().data()), last(rec.position.back().data());
+  if (task.closed) {
+    const double gap = (last - first).norm();
+    if (gap > task.closure_tolerance) {
+      top.failKey("closed", "the demonstration does not close: its last point is " + std::to_string(gap) +
+                                " m from its first, allowed: at most closure_tolerance = " +
+                                std::to_string(task.closure_tolerance) + " m");
+    }
+    rec.position.back() = rec.position.front();  // close exactly
+    rec.orientation.back() = rec.orientation.front();
+  } else {
+    if ((last - first).norm() < kMinPlacementExtent) {
+      top.failKey("closed", "the demonstration ends where it starts: make it a closed task");
+    }
+    if (pl.has_start_goal && (pl.goal - pl.start).norm() < kMinPlacementExtent) {
+      place.failKey("goal", "start equals goal, allowed: a goal at least 1e-6 m from the start");
+    }
+  }
+  task.recording = std::move(rec);
+  return task;
+}
+
+Placement taskPlacement(const TaskModel& task) {
+  const auto& rec = task.recording;
+  const Vec3 first(rec.position.front().data()), last(rec.position.back().data());
+  const TaskPlacement& pl = task.placement;
+  Placement out;
+  PlacementError e = PlacementError::kNone;
+  if (task.closed) {
+    const Mat3 r = (Eigen::AngleAxisd(pl.rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(pl.rpy.y(), Vec3::UnitY()) *
+                    Eigen::AngleAxisd(pl.rpy.x(), Vec3::UnitX()))
+                       .toRotationMatrix();
+    e = explicitPlacement(first, pl.scale, r, pl.has_translation ? pl.translation : first, out);
+  } else {
+    e = placementFromStartGoal(first, last, pl.has_start_goal ? pl.start : first, pl.has_start_goal ? pl.goal : last,
+                               out);
+  }
+  if (e != PlacementError::kNone) throw TaskFileError(task.path + ": placement: " + toString(e));
+  return out;
+}
+
+}  // namespace tandem::codegen
