@@ -1,15 +1,17 @@
 # Host library: reads and validates models, builds the task tables, emits them as C++.
 find_package(yaml-cpp REQUIRED)
 find_package(OpenSSL REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 add_library(tandem_codegen STATIC
   src/demonstration_csv.cpp
   src/emit_task.cpp
+  src/lasa.cpp
   src/task_file.cpp
   src/task_tables.cpp
 )
 add_library(Tandem::codegen ALIAS tandem_codegen)
 target_include_directories(tandem_codegen PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(tandem_codegen PUBLIC tandem_core PRIVATE yaml-cpp OpenSSL::Crypto)
+target_link_libraries(tandem_codegen PUBLIC tandem_core PRIVATE yaml-cpp OpenSSL::Crypto PkgConfig::MATIO)
 
 add_executable(tandem-codegen tandem_codegen_main.cpp)
 target_link_libraries(tandem-codegen PRIVATE tandem_codegen)

@@ -8,10 +8,14 @@ function(tandem_add_task name file)
   file(STRINGS "${file}" demo_line REGEX "^demonstration:")
   string(REGEX REPLACE "^demonstration:[ ]*([^ #]+).*$" "\\1" demo "${demo_line}")
   get_filename_component(folder "${file}" DIRECTORY)
+  set(inputs "${file}")
+  if(demo)
+    list(APPEND inputs "${folder}/${demo}")
+  endif()
   add_custom_command(
     OUTPUT "${out}/${name}_task.hpp" "${out}/${name}_task.cpp"
     COMMAND tandem-codegen --task "${file}" --name ${name} --out "${out}"
-    DEPENDS tandem-codegen "${file}" "${folder}/${demo}"
+    DEPENDS tandem-codegen ${inputs}
     COMMENT "Generating task ${name} from ${file}"
     VERBATIM)
   add_library(tandem_task_${name} STATIC "${out}/${name}_task.cpp")

@@ -14,6 +14,7 @@ packages=(
   libcli11-dev              # command-line parsing of the tools
   libyaml-cpp-dev           # task files
   libssl-dev                # SHA-256 of code generation inputs
+  libmatio-dev              # the LASA dataset's MATLAB files
 )
 
 missing=()

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tandem/authority_arbitrator.hpp"
+#include "tandem_codegen/lasa.hpp"
 
 namespace tandem::codegen {
 namespace {
@@ -126,6 +127,16 @@ std::string folderOf(const std::string& path) {
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
 }
 
+}  // namespace
+
+Mat3 rotationFromRpy(const Vec3& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
+namespace {
+
 // Uniform resampling in time to n samples (linear; orientations by slerp).
 DemonstrationRecording resample(const DemonstrationRecording& in, size_t n) {
   DemonstrationRecording out;
@@ -171,7 +182,37 @@ TaskModel readTaskFile(const std::string& path) {
   Section top(path, root, "");
   TaskModel task;
   task.path = path;
-  task.demonstration_path = folderOf(path) + "/" + top.text("demonstration");
+  const bool from_lasa = top.has("lasa");
+  Section lasa = top.child("lasa");
+  std::vector<int> lasa_demos;
+  double lasa_scale = 0.001;
+  Vec3 lasa_origin = Vec3::Zero(), lasa_rpy = Vec3::Zero();
+  Vec6 lasa_wrench = Vec6::Zero();
+  if (from_lasa) {
+    if (top.has("demonstration")) top.failKey("demonstration", "a task has a demonstration file or lasa, not both");
+    const std::string shape = lasa.text("shape");
+    const std::string fallback = folderOf(path) + "/" + (lasa.has("folder") ? lasa.text("folder") : std::string("."));
+    task.demonstration_path = lasaFolder(fallback) + "/" + shape + ".mat";
+    const YAML::Node which = lasa.raw("demonstrations");
+    if (!present(which) || !which.IsSequence() || which.size() == 0) {
+      lasa.failKey("demonstrations", "found " + show(which) + ", allowed: a list of demonstration numbers (1-7)");
+    }
+    for (const auto& w : which) {
+      int v = 0;
+      if (!w.IsScalar() || !YAML::convert<int>::decode(w, v) || v < 1 || v > 7) {
+        lasa.failKey("demonstrations", "found " + show(w) + ", allowed: numbers 1 to 7");
+      }
+      lasa_demos.push_back(v);
+    }
+    lasa_scale = lasa.number("scale", lasa_scale);
+    if (!(lasa_scale > 0.0)) lasa.failKey("scale", "allowed: > 0 (m per dataset unit)");
+    lasa_origin = lasa.vector<3>("origin", lasa_origin);
+    lasa_rpy = lasa.vector<3>("rpy", lasa_rpy);
+    lasa_wrench = lasa.vector<6>("wrench", lasa_wrench);
+    lasa.finish();
+  } else {
+    task.demonstration_path = folderOf(path) + "/" + top.text("demonstration");
+  }
   task.closed = top.flag("closed", false);
   const double capacity = top.number("capacity", task.capacity);
   if (capacity != std::floor(capacity) || capacity < 2 || capacity > 65536) {
@@ -285,7 +326,15 @@ TaskModel readTaskFile(const std::string& path) {
   top.finish();
 
   // The demonstration: read, sized, closed.
-  DemonstrationRecording rec = readDemonstrationCsv(task.demonstration_path);
+  DemonstrationRecording rec;
+  if (from_lasa) {
+    const Mat3 r = rotationFromRpy(lasa_rpy);
+    rec = lasaDemonstration(readLasa(task.demonstration_path), lasa_demos, lasa_scale, lasa_origin, r,
+                            {lasa_wrench[0], lasa_wrench[1], lasa_wrench[2], lasa_wrench[3], lasa_wrench[4],
+                             lasa_wrench[5]});
+  } else {
+    rec = readDemonstrationCsv(task.demonstration_path);
+  }
   if (rec.time.size() > static_cast<size_t>(task.capacity)) {
     if (!task.resample) {
       top.failKey("capacity", "the demonstration has " + std::to_string(rec.time.size()) +
@@ -323,9 +372,7 @@ Placement taskPlacement(const TaskModel& task) {
   Placement out;
   PlacementError e = PlacementError::kNone;
   if (task.closed) {
-    const Mat3 r = (Eigen::AngleAxisd(pl.rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(pl.rpy.y(), Vec3::UnitY()) *
-                    Eigen::AngleAxisd(pl.rpy.x(), Vec3::UnitX()))
-                       .toRotationMatrix();
+    const Mat3 r = rotationFromRpy(pl.rpy);
     e = explicitPlacement(first, pl.scale, r, pl.has_translation ? pl.translation : first, out);
   } else {
     e = placementFromStartGoal(first, last, pl.has_start_goal ? pl.start : first, pl.has_start_goal ? pl.goal : last,

@@ -56,6 +56,9 @@ struct TaskModel {
 
 TaskModel readTaskFile(const std::string& path);
 
+// R = Rz(yaw) Ry(pitch) Rx(roll) from (roll, pitch, yaw).
+Mat3 rotationFromRpy(const Vec3& rpy);
+
 // The task's initial placement (eqs 2-3 from start/goal, or the explicit one).
 Placement taskPlacement(const TaskModel& task);
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "button_press_task.hpp"
+#include "lasa_leaf_2_task.hpp"
 #include "leaf_polish_task.hpp"
 #include "support/fixtures.hpp"
 #include "tandem_codegen/emit_task.hpp"
@@ -85,6 +86,11 @@ TEST(GeneratedTask, LeafPolishTablesEqualTheInMemoryOnes) {
   tasks::leaf_polish::obstacles(o);
   DOUBLES_EQUAL(0.03, o[0].radius, 0.0);
   CHECK_FALSE(o[0].active);
+}
+
+TEST(GeneratedTask, LasaTablesEqualTheInMemoryOnes) {
+  checkTask("lasa_leaf_2", tasks::lasa_leaf_2::demonstration, tasks::lasa_leaf_2::placement());
+  LONGS_EQUAL(1000, tasks::lasa_leaf_2::kSamples);
 }
 
 TEST(GeneratedTask, ParametersAreTheTaskFilesAndValid) {

@@ -141,6 +141,13 @@ TEST(TaskFile, EveryErrorNamesTheFileLineKeyAndWhatIsAllowed) {
   CHECK(contains(errorOf("- 1\n- 2\n"), ":1: expected a mapping of task keys"));
   CHECK(contains(errorOf("demonstration: nowhere.csv\n"), "nowhere.csv: cannot open the demonstration file"));
   CHECK(contains(errorOf(kOpen, "t,x\n0,1\n"), "task_file_test.csv:1: missing column 'y'"));
+  CHECK(contains(errorOf("lasa: {shape: Line, demonstrations: [9]}\n"),
+                 ":1: lasa.demonstrations: found '9', allowed: numbers 1 to 7"));
+  CHECK(contains(errorOf("lasa: {shape: Line, demonstrations: 1}\n"), "lasa.demonstrations: found '1', allowed: a list"));
+  CHECK(contains(errorOf("lasa: {demonstrations: [1]}\n"), "lasa.shape: missing (required)"));
+  CHECK(contains(errorOf(kOpen + "lasa: {shape: Line, demonstrations: [1]}\n"),
+                 ":1: demonstration: a task has a demonstration file or lasa, not both"));
+  CHECK(contains(errorOf("lasa: {shape: Nothing, demonstrations: [1]}\n"), "Nothing.mat: cannot open as a MATLAB file"));
   try {
     codegen::readTaskFile("no/such/task.yaml");
     FAIL("expected an error");
