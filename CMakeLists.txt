@@ -26,3 +26,19 @@ add_subdirectory(firmware/core)
 add_subdirectory(codegen)
 add_subdirectory(sim)
 add_subdirectory(tests)
+
+# `cmake --install` gives a package that find_package(Tandem) finds: the core, the
+# generator (library and command) and tandem_add_task.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(tandem-codegen PROPERTIES EXPORT_NAME tandem-codegen)
+install(TARGETS tandem_core tandem_codegen tandem-codegen EXPORT TandemTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY firmware/core/tandem codegen/tandem_codegen DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/Tandem)
+install(EXPORT TandemTargets NAMESPACE Tandem:: DESTINATION ${config_dir})
+configure_package_config_file(toolchain/TandemConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/TandemConfig.cmake
+                              INSTALL_DESTINATION ${config_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/TandemConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/TandemConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/TandemConfigVersion.cmake
+              codegen/TandemTask.cmake DESTINATION ${config_dir})

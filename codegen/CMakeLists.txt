@@ -10,10 +10,15 @@ add_library(tandem_codegen STATIC
   src/task_tables.cpp
 )
 add_library(Tandem::codegen ALIAS tandem_codegen)
-target_include_directories(tandem_codegen PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_include_directories(tandem_codegen PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:include>)
+set_target_properties(tandem_codegen PROPERTIES EXPORT_NAME codegen)
 target_link_libraries(tandem_codegen PUBLIC tandem_core PRIVATE yaml-cpp OpenSSL::Crypto PkgConfig::MATIO)
 
 add_executable(tandem-codegen tandem_codegen_main.cpp)
 target_link_libraries(tandem-codegen PRIVATE tandem_codegen)
 
+# In this build, tandem_add_task uses the targets by their own names.
+set(TANDEM_CODEGEN_COMMAND tandem-codegen CACHE INTERNAL "")
+set(TANDEM_CORE_TARGET tandem_core CACHE INTERNAL "")
 include(TandemTask.cmake)

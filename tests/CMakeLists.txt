@@ -58,3 +58,13 @@ add_test(NAME alloc.TickAllocations COMMAND tandem_tick_allocations)
 if(TANDEM_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The installed package works for another project (find_package(Tandem)).
+# (An instrumented build's libraries need the consumer linked with --coverage.)
+set(consumer_link_flags "")
+if(TANDEM_COVERAGE)
+  set(consumer_link_flags --coverage)
+endif()
+add_test(NAME install.FindPackage
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 "${consumer_link_flags}")

@@ -14,7 +14,8 @@ add_library(tandem_core STATIC
 )
 add_library(Tandem::core ALIAS tandem_core)
 target_include_directories(tandem_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+set_target_properties(tandem_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(tandem_core PUBLIC Eigen3::Eigen)
 # Identical arithmetic on host and target: no vectorization differences.
 target_compile_definitions(tandem_core PUBLIC EIGEN_DONT_VECTORIZE EIGEN_MPL2_ONLY)
