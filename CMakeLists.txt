@@ -22,6 +22,17 @@ find_package(PkgConfig REQUIRED)
 
 enable_testing()
 
+option(TANDEM_FUZZ "Build only the parsers and their libFuzzer targets (clang)" OFF)
+if(TANDEM_FUZZ)
+  # The libraries under test are instrumented too.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(firmware/core)
+  add_subdirectory(codegen)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(firmware/core)
 add_subdirectory(codegen)
 add_subdirectory(sim)

@@ -15,6 +15,7 @@ packages=(
   libyaml-cpp-dev           # task files
   libssl-dev                # SHA-256 of code generation inputs
   libmatio-dev              # the LASA dataset's MATLAB files
+  clang libclang-rt-14-dev  # libFuzzer targets of the parsers
 )
 
 missing=()

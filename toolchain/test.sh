@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The test command: set-up, coverage build, all tests, coverage report and its gate.
-# Fails if firmware/core line coverage is below 95 % or branch coverage below 85 %.
+# The test command: set-up, coverage build, all tests, coverage report and its gate, and
+# the parsers' fuzz targets for 30 s each. Fails if firmware/core line coverage is below
+# 95 % or branch coverage below 85 %, or if fuzzing finds a failing input.
 # Usage: toolchain/test.sh    (report: build/host-coverage/coverage/index.html)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,3 +24,6 @@ gcovr --root . --filter 'firmware/core/' \
   --fail-under-line 95 --fail-under-branch 85 --print-summary \
   build/host-coverage/tests build/host-coverage/firmware
 echo "coverage report: $out/index.html"
+
+# The parsers under libFuzzer, briefly.
+toolchain/fuzz.sh 30

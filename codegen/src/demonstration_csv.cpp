@@ -39,6 +39,10 @@ std::vector<std::string> splitCells(const std::string& line) {
 DemonstrationRecording readDemonstrationCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the demonstration file");
+  return readDemonstrationCsv(in, path);
+}
+
+DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string& path) {
   DemonstrationRecording demo;
   std::map<std::string, size_t> column;
   std::string line;

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -170,11 +171,17 @@ DemonstrationRecording resample(const DemonstrationRecording& in, size_t n) {
 }  // namespace
 
 TaskModel readTaskFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw TaskFileError(path + ": cannot open the task file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseTaskFile(text.str(), path);
+}
+
+TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw TaskFileError(path + ": cannot open the task file");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw TaskFileError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }

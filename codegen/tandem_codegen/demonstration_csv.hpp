@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct DemonstrationRecording {
 };
 
 DemonstrationRecording readDemonstrationCsv(const std::string& path);
+
+// The same from a stream; `name` is the file named in error messages.
+DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string& name);
 
 // Fills velocity and angular_velocity by central differences (closed: the last sample
 // repeats the first and the differences wrap around).

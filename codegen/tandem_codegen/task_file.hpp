@@ -56,6 +56,9 @@ struct TaskModel {
 
 TaskModel readTaskFile(const std::string& path);
 
+// The same from the file's text; `path` names it in messages and anchors relative paths.
+TaskModel parseTaskFile(const std::string& text, const std::string& path);
+
 // R = Rz(yaw) Ry(pitch) Rx(roll) from (roll, pitch, yaw).
 Mat3 rotationFromRpy(const Vec3& rpy);
 

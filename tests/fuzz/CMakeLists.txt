@@ -1,0 +1,8 @@
+# libFuzzer targets for the task-file and CSV parsers (clang only: TANDEM_FUZZ=ON).
+foreach(target fuzz_task_file fuzz_demonstration_csv)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE tandem_codegen)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
+target_compile_definitions(fuzz_task_file PRIVATE TANDEM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Builds the parsers' libFuzzer targets (clang, ASan, UBSan) and runs each for a while on
+# the corpus in tests/fuzz/corpus. Fails if any input crashes or trips a sanitizer.
+# Usage: toolchain/fuzz.sh [seconds per target, default 30]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-30}
+cmake --preset fuzz > /dev/null
+cmake --build --preset fuzz -j "$(nproc)"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+for target in fuzz_task_file:task fuzz_demonstration_csv:csv; do
+  IFS=: read -r name seeds <<< "$target"
+  mkdir -p "$work/$name"
+  echo "== $name for ${seconds}s"
+  build/fuzz/tests/fuzz/$name -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$work/" \
+    -max_len=4096 "$work/$name" "tests/fuzz/corpus/$seeds" 2>&1 | grep -E "^(#[0-9]+.*DONE|stat::number_of_executed_units|==ERROR|SUMMARY)" || true
+  if ls "$work"/crash-* "$work"/leak-* "$work"/timeout-* > /dev/null 2>&1; then
+    echo "fuzz: $name found a failing input:" >&2
+    ls "$work"/crash-* "$work"/leak-* "$work"/timeout-* 2>/dev/null >&2
+    exit 1
+  fi
+done
+echo "fuzz: no failures"
