@@ -22,9 +22,10 @@ int main(int argc, char** argv) {
     if (!quiet) {
       Eigen::AlignedBox3d box;
       for (const auto& p : task.recording.position) box.extend(tandem::Vec3(p.data()));
-      std::printf("%s: %zu samples%s, bounding box [%.4f %.4f %.4f] .. [%.4f %.4f %.4f] m, tables %zu bytes\n",
-                  name.c_str(), task.recording.time.size(), task.closed ? " (closed)" : "", box.min().x(),
-                  box.min().y(), box.min().z(), box.max().x(), box.max().y(), box.max().z(), emitted.table_bytes);
+      std::printf(
+          "%s: %zu samples%s, bounding box [%.4f %.4f %.4f] .. [%.4f %.4f %.4f] m, tables %zu bytes\n",
+          name.c_str(), task.recording.time.size(), task.closed ? " (closed)" : "", box.min().x(),
+          box.min().y(), box.min().z(), box.max().x(), box.max().y(), box.max().z(), emitted.table_bytes);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tandem-codegen: %s\n", e.what());

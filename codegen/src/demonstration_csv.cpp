@@ -1,7 +1,9 @@
 #include "tandem_codegen/demonstration_csv.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -13,8 +15,9 @@
 namespace tandem::codegen {
 namespace {
 
-const char* const kRequired[] = {"t",  "x",  "y",  "z",  "qw", "qx", "qy",
-                                 "qz", "fx", "fy", "fz", "tx", "ty", "tz"};
+const char* const kRequired[] = {"t", "x", "y", "z", "fx", "fy", "fz", "tx", "ty", "tz"};
+const char* const kQuaternion[] = {"qw", "qx", "qy", "qz"};
+const char* const kEuler[] = {"roll", "pitch", "yaw"};
 const char* const kVelocity[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
 
 [[noreturn]] void error(const std::string& path, int line, const std::string& what) {
@@ -48,6 +51,7 @@ DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string&
   std::string line;
   int line_no = 0;
   size_t width = 0;
+  bool euler = false;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
@@ -59,16 +63,31 @@ DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string&
       for (const char* name : kRequired) {
         if (!column.count(name)) error(path, line_no, std::string("missing column '") + name + "'");
       }
+      size_t quaternion_columns = 0, euler_columns = 0;
+      for (const char* name : kQuaternion) quaternion_columns += column.count(name);
+      for (const char* name : kEuler) euler_columns += column.count(name);
+      if (quaternion_columns > 0 && euler_columns > 0) {
+        error(path, line_no, "orientation: give qw qx qy qz or roll pitch yaw, not both");
+      }
+      euler = euler_columns > 0;
+      for (const char* name : kQuaternion) {
+        if (!euler && !column.count(name)) error(path, line_no, std::string("missing column '") + name + "'");
+      }
+      for (const char* name : kEuler) {
+        if (euler && !column.count(name)) error(path, line_no, std::string("missing column '") + name + "'");
+      }
       size_t velocity_columns = 0;
       for (const char* name : kVelocity) velocity_columns += column.count(name);
       if (velocity_columns != 0 && velocity_columns != 6) {
         error(path, line_no, "velocity columns vx vy vz wx wy wz must all be present or all absent");
       }
       demo.has_velocities = velocity_columns == 6;
-      width = 14 + velocity_columns;
+      width = 10 + (euler ? 3 : 4) + velocity_columns;
       for (const auto& entry : column) {
         bool known = false;
         for (const char* k : kRequired) known = known || entry.first == k;
+        for (const char* k : kQuaternion) known = known || entry.first == k;
+        for (const char* k : kEuler) known = known || entry.first == k;
         for (const char* k : kVelocity) known = known || entry.first == k;
         if (!known) error(path, line_no, "unknown column '" + entry.first + "'");
       }
@@ -94,7 +113,15 @@ DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string&
     }
     demo.time.push_back(t);
     demo.position.push_back({value("x"), value("y"), value("z")});
-    std::array<double, 4> q = {value("qw"), value("qx"), value("qy"), value("qz")};
+    std::array<double, 4> q{};
+    if (euler) {  // R = Rz(yaw) Ry(pitch) Rx(roll)
+      const Quat e = Eigen::AngleAxisd(value("yaw"), Vec3::UnitZ()) *
+                     Eigen::AngleAxisd(value("pitch"), Vec3::UnitY()) *
+                     Eigen::AngleAxisd(value("roll"), Vec3::UnitX());
+      q = {e.w(), e.x(), e.y(), e.z()};
+    } else {
+      q = {value("qw"), value("qx"), value("qy"), value("qz")};
+    }
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (std::fabs(norm - 1.0) > 1e-3) {
       error(path, line_no,
@@ -116,27 +143,41 @@ DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string&
   return demo;
 }
 
-void differentiate(DemonstrationRecording& demo, bool closed) {
-  const size_t n = demo.time.size();
-  demo.velocity.assign(n, {0, 0, 0});
-  demo.angular_velocity.assign(n, {0, 0, 0});
+void differentiate(DemonstrationRecording& demo, bool closed, int half_width) {
+  const auto n = static_cast<std::ptrdiff_t>(demo.time.size());
+  demo.velocity.assign(static_cast<size_t>(n), {0, 0, 0});
+  demo.angular_velocity.assign(static_cast<size_t>(n), {0, 0, 0});
   if (n < 2) return;
-  const size_t period = n - 1;  // closed: sample n-1 repeats sample 0
-  for (size_t i = 0; i < n; ++i) {
-    size_t a = i == 0 ? 0 : i - 1;
-    size_t b = i + 1 < n ? i + 1 : i;
-    double dt = demo.time[b] - demo.time[a];
-    if (closed && n > 2 && (i == 0 || i == n - 1)) {  // across the seam
-      a = period - 1;
-      b = 1;
-      dt = (demo.time[period] - demo.time[a]) + (demo.time[b] - demo.time[0]);
+  const bool wrap = closed && n > 2;
+  const std::ptrdiff_t period = n - 1;  // closed: sample n-1 repeats sample 0
+  const double duration = demo.time.back() - demo.time.front();
+  // Sample and time of index j, unrolled around a closed loop.
+  auto sample = [&](std::ptrdiff_t j) { return static_cast<size_t>(((j % period) + period) % period); };
+  auto time = [&](std::ptrdiff_t j) {
+    const std::ptrdiff_t turns = j >= 0 ? j / period : -((-j + period - 1) / period);
+    return demo.time[sample(j)] + static_cast<double>(turns) * duration;
+  };
+  const std::ptrdiff_t k = std::max(1, half_width);
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    size_t a = 0, b = 0;
+    double dt = 0.0;
+    if (wrap) {
+      const std::ptrdiff_t c = i == n - 1 ? 0 : i;  // the repeated last sample is the first
+      a = sample(c - k);
+      b = sample(c + k);
+      dt = time(c + k) - time(c - k);
+    } else {
+      a = static_cast<size_t>(std::max<std::ptrdiff_t>(0, i - k));
+      b = static_cast<size_t>(std::min<std::ptrdiff_t>(n - 1, i + k));
+      dt = demo.time[b] - demo.time[a];
     }
-    for (int k = 0; k < 3; ++k) demo.velocity[i][k] = (demo.position[b][k] - demo.position[a][k]) / dt;
+    for (int c = 0; c < 3; ++c)
+      demo.velocity[static_cast<size_t>(i)][c] = (demo.position[b][c] - demo.position[a][c]) / dt;
     const auto& qa = demo.orientation[a];
     const auto& qb = demo.orientation[b];
     const Quat rel = Quat(qb[0], qb[1], qb[2], qb[3]) * Quat(qa[0], qa[1], qa[2], qa[3]).conjugate();
     const Vec3 w = logMap(rel) / dt;  // world-frame angular velocity
-    demo.angular_velocity[i] = {w.x(), w.y(), w.z()};
+    demo.angular_velocity[static_cast<size_t>(i)] = {w.x(), w.y(), w.z()};
   }
 }
 

@@ -16,7 +16,8 @@ const double* field(const std::string& file, matvar_t* demo, const char* name, s
   const std::string where = file + ": demos{" + std::to_string(index + 1) + "}." + name;
   if (!f) throw std::runtime_error(where + ": missing");
   if (f->class_type != MAT_C_DOUBLE || f->rank != 2 || f->isComplex || f->dims[0] != rows || !f->data) {
-    throw std::runtime_error(where + ": expected a real double matrix with " + std::to_string(rows) + " rows");
+    throw std::runtime_error(where + ": expected a real double matrix with " + std::to_string(rows) +
+                             " rows");
   }
   columns = f->dims[1];
   return static_cast<const double*>(f->data);
@@ -43,7 +44,8 @@ std::vector<LasaDemo> readLasa(const std::string& mat_file) {
     const double* vel = field(mat_file, d, "vel", 2, n_vel, i);
     const double* t = field(mat_file, d, "t", 1, n_t, i);
     if (n_pos != n_vel || n_pos != n_t || n_pos < 2) {
-      throw std::runtime_error(mat_file + ": demos{" + std::to_string(i + 1) + "}: pos, vel and t differ in length");
+      throw std::runtime_error(mat_file + ": demos{" + std::to_string(i + 1) +
+                               "}: pos, vel and t differ in length");
     }
     LasaDemo demo;
     for (size_t k = 0; k < n_pos; ++k) {

@@ -100,7 +100,8 @@ class Section {
     std::string field = c.field;
     const std::string head = std::string(group) + ".";
     const std::string key = field.rfind(head, 0) == 0 ? field.substr(head.size()) : field;
-    fail(lookup(key.c_str()), prefix_ + key + ": found " + show(lookup(key.c_str())) + ", allowed: " + c.reason);
+    fail(lookup(key.c_str()),
+         prefix_ + key + ": found " + show(lookup(key.c_str())) + ", allowed: " + c.reason);
   }
 
  private:
@@ -196,13 +197,16 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   Vec3 lasa_origin = Vec3::Zero(), lasa_rpy = Vec3::Zero();
   Vec6 lasa_wrench = Vec6::Zero();
   if (from_lasa) {
-    if (top.has("demonstration")) top.failKey("demonstration", "a task has a demonstration file or lasa, not both");
+    if (top.has("demonstration"))
+      top.failKey("demonstration", "a task has a demonstration file or lasa, not both");
     const std::string shape = lasa.text("shape");
-    const std::string fallback = folderOf(path) + "/" + (lasa.has("folder") ? lasa.text("folder") : std::string("."));
+    const std::string fallback =
+        folderOf(path) + "/" + (lasa.has("folder") ? lasa.text("folder") : std::string("."));
     task.demonstration_path = lasaFolder(fallback) + "/" + shape + ".mat";
     const YAML::Node which = lasa.raw("demonstrations");
     if (!present(which) || !which.IsSequence() || which.size() == 0) {
-      lasa.failKey("demonstrations", "found " + show(which) + ", allowed: a list of demonstration numbers (1-7)");
+      lasa.failKey("demonstrations",
+                   "found " + show(which) + ", allowed: a list of demonstration numbers (1-7)");
     }
     for (const auto& w : which) {
       int v = 0;
@@ -279,7 +283,8 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   Section ref = top.child("reference");
   p.reference.pull_gain = ref.number("pull_gain", p.reference.pull_gain);
   p.reference.position_error_limit = ref.number("position_error_limit", p.reference.position_error_limit);
-  p.reference.orientation_error_limit = ref.number("orientation_error_limit", p.reference.orientation_error_limit);
+  p.reference.orientation_error_limit =
+      ref.number("orientation_error_limit", p.reference.orientation_error_limit);
   p.reference.limit_gain = ref.number("limit_gain", p.reference.limit_gain);
   p.reference.acceleration_time_constant =
       ref.number("acceleration_time_constant", p.reference.acceleration_time_constant);
@@ -299,7 +304,8 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
       if (!o.has("center")) o.failKey("center", "missing (required)");
       obstacle.center = o.vector<3>("center", Vec3::Zero());
       obstacle.radius = o.number("radius", 0.0);
-      if (!(obstacle.radius >= 0.0)) o.failKey("radius", "found " + std::to_string(obstacle.radius) + ", allowed: >= 0 (m)");
+      if (!(obstacle.radius >= 0.0))
+        o.failKey("radius", "found " + std::to_string(obstacle.radius) + ", allowed: >= 0 (m)");
       obstacle.active = o.flag("active", true);
       o.finish();
       task.obstacles.push_back(obstacle);
@@ -320,7 +326,8 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
     pl.translation = place.vector<3>("translation", Vec3::Zero());
   } else {
     for (const char* key : {"scale", "rpy", "translation"}) {
-      if (place.has(key)) place.failKey(key, "an open task is placed by start and goal; allowed: start, goal");
+      if (place.has(key))
+        place.failKey(key, "an open task is placed by start and goal; allowed: start, goal");
     }
     if (place.has("start") != place.has("goal")) {
       place.failKey(place.has("start") ? "start" : "goal", "start and goal come together");
@@ -336,9 +343,9 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   DemonstrationRecording rec;
   if (from_lasa) {
     const Mat3 r = rotationFromRpy(lasa_rpy);
-    rec = lasaDemonstration(readLasa(task.demonstration_path), lasa_demos, lasa_scale, lasa_origin, r,
-                            {lasa_wrench[0], lasa_wrench[1], lasa_wrench[2], lasa_wrench[3], lasa_wrench[4],
-                             lasa_wrench[5]});
+    rec = lasaDemonstration(
+        readLasa(task.demonstration_path), lasa_demos, lasa_scale, lasa_origin, r,
+        {lasa_wrench[0], lasa_wrench[1], lasa_wrench[2], lasa_wrench[3], lasa_wrench[4], lasa_wrench[5]});
   } else {
     rec = readDemonstrationCsv(task.demonstration_path);
   }
@@ -382,8 +389,8 @@ Placement taskPlacement(const TaskModel& task) {
     const Mat3 r = rotationFromRpy(pl.rpy);
     e = explicitPlacement(first, pl.scale, r, pl.has_translation ? pl.translation : first, out);
   } else {
-    e = placementFromStartGoal(first, last, pl.has_start_goal ? pl.start : first, pl.has_start_goal ? pl.goal : last,
-                               out);
+    e = placementFromStartGoal(first, last, pl.has_start_goal ? pl.start : first,
+                               pl.has_start_goal ? pl.goal : last, out);
   }
   if (e != PlacementError::kNone) throw TaskFileError(task.path + ": placement: " + toString(e));
   return out;

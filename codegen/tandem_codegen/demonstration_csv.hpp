@@ -3,11 +3,14 @@
 // Columns, by header name, in any order (SI units):
 //   t                  time (s), strictly increasing
 //   x y z              position (m)
-//   qw qx qy qz        orientation, unit quaternion (normalized on load if |q| is within 1e-3 of 1)
+//   qw qx qy qz        orientation, unit quaternion (normalized on load if |q| is within 1e-3 of 1),
+//   or roll pitch yaw  as Euler angles (rad), R = Rz(yaw) Ry(pitch) Rx(roll)
 //   fx fy fz tx ty tz  wrench exerted by the robot on the environment (N, Nm)
 //   vx vy vz wx wy wz  optional: linear (m/s) and angular (rad/s, world frame) velocity
-// Lines starting with '#' and blank lines are ignored. When velocities are absent they are
-// central differences of the positions and orientations (wrapping on a closed loop).
+// Lines starting with '#' and blank lines are ignored. When velocities are absent they come
+// from a smoothing differentiator: the central difference over +-half_width samples (the
+// slope of the chord from i - k to i + k; one-sided near the ends of an open demonstration,
+// wrapping around a closed one).
 // Errors throw std::runtime_error naming the file, line and field.
 #pragma once
 
@@ -33,8 +36,9 @@ DemonstrationRecording readDemonstrationCsv(const std::string& path);
 // The same from a stream; `name` is the file named in error messages.
 DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string& name);
 
-// Fills velocity and angular_velocity by central differences (closed: the last sample
-// repeats the first and the differences wrap around).
-void differentiate(DemonstrationRecording& demo, bool closed);
+// Fills velocity and angular_velocity by the smoothing differentiator above (closed: the
+// last sample repeats the first and the window wraps around).
+constexpr int kDifferentiatorHalfWidth = 2;
+void differentiate(DemonstrationRecording& demo, bool closed, int half_width = kDifferentiatorHalfWidth);
 
 }  // namespace tandem::codegen

@@ -11,10 +11,10 @@
 namespace tandem::codegen {
 
 struct EmittedTask {
-  std::string header;       // <name>_task.hpp
-  std::string source;       // <name>_task.cpp
-  std::string input_sha256; // of the task file and the demonstration file
-  std::size_t table_bytes;  // memory the tables take
+  std::string header;        // <name>_task.hpp
+  std::string source;        // <name>_task.cpp
+  std::string input_sha256;  // of the task file and the demonstration file
+  std::size_t table_bytes;   // memory the tables take
 };
 
 // Renders the files (nothing written). `name` must be a C++ identifier.

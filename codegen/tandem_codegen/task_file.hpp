@@ -25,9 +25,9 @@ struct TaskPlacement {
   bool has_start_goal = false;  // open tasks: start and goal (default: the demonstration's)
   Vec3 start = Vec3::Zero();
   Vec3 goal = Vec3::Zero();
-  double scale = 1.0;              // closed tasks: explicit placement
-  Vec3 rpy = Vec3::Zero();         // roll, pitch, yaw (rad), R = Rz(yaw) Ry(pitch) Rx(roll)
-  bool has_translation = false;    // default: the demonstration's first point
+  double scale = 1.0;            // closed tasks: explicit placement
+  Vec3 rpy = Vec3::Zero();       // roll, pitch, yaw (rad), R = Rz(yaw) Ry(pitch) Rx(roll)
+  bool has_translation = false;  // default: the demonstration's first point
   Vec3 translation = Vec3::Zero();
 };
 
@@ -45,9 +45,9 @@ struct TaskModel {
   std::string path;                // the task file
   std::string demonstration_path;  // resolved against the task file's folder
   bool closed = false;
-  int capacity = 4096;             // most samples the tables may hold
-  bool resample = false;           // resample to `capacity` samples when there are more
-  double closure_tolerance = 1e-3; // closed tasks: the largest |last - first| accepted (m)
+  int capacity = 4096;              // most samples the tables may hold
+  bool resample = false;            // resample to `capacity` samples when there are more
+  double closure_tolerance = 1e-3;  // closed tasks: the largest |last - first| accepted (m)
   TaskPlacement placement;
   TaskParams params;
   std::vector<Obstacle> obstacles;

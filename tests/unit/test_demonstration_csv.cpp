@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -42,19 +43,38 @@ bool contains(const std::string& text, const std::string& part) {
 TEST_GROUP(DemonstrationCsv){};
 
 TEST(DemonstrationCsv, ReadsAndDifferentiates) {
+  // x = t^2 at t = 0..4: the +-2-sample chord is exact in the middle (slope 4 at t = 2).
   const std::string path = writeTemp(std::string("# comment\n") + kHeader +
                                      "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n\n"
                                      "1,1,0,0,1,0,0,0,0,0,-1,0,0,0\n"
-                                     "2,3,0,0,1,0,0,0,0,0,-2,0,0,0\n");
+                                     "2,4,0,0,1,0,0,0,0,0,-2,0,0,0\n"
+                                     "3,9,0,0,1,0,0,0,0,0,-2,0,0,0\n"
+                                     "4,16,0,0,1,0,0,0,0,0,-2,0,0,0\n");
   codegen::DemonstrationRecording r = codegen::readDemonstrationCsv(path);
   std::remove(path.c_str());
-  LONGS_EQUAL(3, r.time.size());
+  LONGS_EQUAL(5, r.time.size());
   CHECK_FALSE(r.has_velocities);
   codegen::differentiate(r, false);
-  DOUBLES_EQUAL(1.0, r.velocity[0][0], 1e-15);  // one-sided at the ends
-  DOUBLES_EQUAL(1.5, r.velocity[1][0], 1e-15);  // central inside
-  DOUBLES_EQUAL(2.0, r.velocity[2][0], 1e-15);
+  const double expected[5] = {4.0 / 2, 9.0 / 3, 16.0 / 4, 15.0 / 3, 12.0 / 2};  // one-sided near the ends
+  for (int i = 0; i < 5; ++i) DOUBLES_EQUAL(expected[i], r.velocity[i][0], 1e-15);
+  codegen::differentiate(r, false, 1);  // plain central differences
+  DOUBLES_EQUAL(4.0, r.velocity[2][0], 1e-15);
+  DOUBLES_EQUAL(1.0, r.velocity[0][0], 1e-15);
   DOUBLES_EQUAL(-2.0, r.wrench[2][2], 0.0);
+}
+
+TEST(DemonstrationCsv, AcceptsEulerAngles) {
+  const std::string path = writeTemp(
+      "t,x,y,z,roll,pitch,yaw,fx,fy,fz,tx,ty,tz\n"
+      "0,0,0,0,0,0,0,0,0,0,0,0,0\n"
+      "1,1,0,0,0,0,0.5,0,0,0,0,0,0\n");
+  const codegen::DemonstrationRecording r = codegen::readDemonstrationCsv(path);
+  std::remove(path.c_str());
+  DOUBLES_EQUAL(std::cos(0.25), r.orientation[1][0], 1e-15);
+  DOUBLES_EQUAL(std::sin(0.25), r.orientation[1][3], 1e-15);
+  CHECK(contains(errorOf("t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,fx,fy,fz,tx,ty,tz\n"),
+                 "give qw qx qy qz or roll pitch yaw, not both"));
+  CHECK(contains(errorOf("t,x,y,z,roll,pitch,fx,fy,fz,tx,ty,tz\n"), "missing column 'yaw'"));
 }
 
 TEST(DemonstrationCsv, ReadsVelocityColumnsInAnyOrder) {
@@ -73,7 +93,8 @@ TEST(DemonstrationCsv, ReadsVelocityColumnsInAnyOrder) {
 
 TEST(DemonstrationCsv, ErrorsNameTheFileLineAndField) {
   const std::string row = "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n";
-  CHECK(contains(errorOf("t,x,y,z\n"), ":1: missing column 'qw'"));
+  CHECK(contains(errorOf("t,x,y,z\n"), ":1: missing column 'fx'"));
+  CHECK(contains(errorOf("t,x,y,z,fx,fy,fz,tx,ty,tz\n"), ":1: missing column 'qw'"));
   CHECK(contains(errorOf(std::string("t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,extra\n")),
                  "unknown column 'extra'"));
   CHECK(contains(errorOf(std::string("t,t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n")), "duplicate column 't'"));

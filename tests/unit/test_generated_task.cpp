@@ -53,7 +53,8 @@ void equalDemonstrations(const Demonstration& generated, const Demonstration& me
 }
 
 void checkTask(const std::string& name, const Demonstration& generated, const Placement& placement) {
-  const codegen::TaskModel task = codegen::readTaskFile(test::sourcePath("model/tasks/" + name + "/task.yaml"));
+  const codegen::TaskModel task =
+      codegen::readTaskFile(test::sourcePath("model/tasks/" + name + "/task.yaml"));
   const codegen::TaskTables memory(task.recording, task.closed);
   equalDemonstrations(generated, memory.demonstration());
   const Placement expected = codegen::taskPlacement(task);
@@ -100,7 +101,8 @@ TEST(GeneratedTask, ParametersAreTheTaskFilesAndValid) {
   DOUBLES_EQUAL(60.0, p.tank.psi_high, 0.0);
   DOUBLES_EQUAL(0.05, p.motion.v_dir.z(), 0.0);
   CHECK(validate(p).ok());
-  const codegen::TaskModel task = codegen::readTaskFile(test::sourcePath("model/tasks/leaf_polish/task.yaml"));
+  const codegen::TaskModel task =
+      codegen::readTaskFile(test::sourcePath("model/tasks/leaf_polish/task.yaml"));
   ControllerParams<7> q;
   codegen::applyTaskParams(task.params, q);
   CHECK(q.impedance.k_max == p.impedance.k_max);

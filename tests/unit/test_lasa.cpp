@@ -35,7 +35,8 @@ TEST(Lasa, ReadsTheOriginalFiles) {
 TEST(Lasa, PlacesTheMeanOfChosenDemonstrations) {
   const auto demos = codegen::readLasa(lasaFile("Line"));
   const Mat3 r = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()).toRotationMatrix();  // onto the xz plane
-  const auto rec = codegen::lasaDemonstration(demos, {1, 2}, 0.001, Vec3(0.5, 0, 0.2), r, {0, 0, -1, 0, 0, 0});
+  const auto rec =
+      codegen::lasaDemonstration(demos, {1, 2}, 0.001, Vec3(0.5, 0, 0.2), r, {0, 0, -1, 0, 0, 0});
   LONGS_EQUAL(1000, rec.time.size());
   const double x = 0.5 * (demos[0].pos[10][0] + demos[1].pos[10][0]);
   const double y = 0.5 * (demos[0].pos[10][1] + demos[1].pos[10][1]);

@@ -167,6 +167,7 @@ TEST(MotionGenerator, ClosedLoopFeedForwardWraps) {
   LONGS_EQUAL(0, out.i_min);
   CHECK(out.v_ff.y() > 0.0);
   DOUBLES_EQUAL(0.0, out.v_ff.x(), 1e-9);
-  // Differentiated across the seam: |v| = 2 pi r / period.
-  DOUBLES_EQUAL(2.0 * M_PI * 0.1 / 4.0, out.v_ff.norm(), 1e-4);
+  // Differentiated across the seam: |v| = 2 pi r / period, up to the chord of the
+  // differentiator's window (relative error about angle^2 / 6).
+  DOUBLES_EQUAL(2.0 * M_PI * 0.1 / 4.0, out.v_ff.norm(), 3e-4);
 }

@@ -22,7 +22,8 @@ std::string demonstrationCsv(int n, bool closed, double gap = 0.0) {
       x = 0.1 * std::cos(2 * M_PI * s) + (i == n - 1 ? gap : 0.0);
       y = 0.1 * std::sin(2 * M_PI * s);
     }
-    csv += std::to_string(s) + "," + std::to_string(x) + "," + std::to_string(y) + ",0.2,1,0,0,0,0,0,-1,0,0,0\n";
+    csv +=
+        std::to_string(s) + "," + std::to_string(x) + "," + std::to_string(y) + ",0.2,1,0,0,0,0,0,-1,0,0,0\n";
   }
   return csv;
 }
@@ -66,9 +67,10 @@ TEST_GROUP(TaskFile){};
 
 TEST(TaskFile, ReadsAValidTask) {
   Files f;
-  std::ofstream(f.task) << kOpen
-                        << "placement: {start: [1, 0, 0], goal: [1, 1, 0]}\nmotion: {v_th: 0.3, lambda_linear: [1, 2, 3]}\n"
-                           "obstacles:\n  - {center: [0.2, 0, 0.2], radius: 0.05}\n";
+  std::ofstream(f.task)
+      << kOpen
+      << "placement: {start: [1, 0, 0], goal: [1, 1, 0]}\nmotion: {v_th: 0.3, lambda_linear: [1, 2, 3]}\n"
+         "obstacles:\n  - {center: [0.2, 0, 0.2], radius: 0.05}\n";
   std::ofstream(f.demo) << demonstrationCsv(20, false);
   const codegen::TaskModel t = codegen::readTaskFile(f.task);
   DOUBLES_EQUAL(0.3, t.params.motion.v_th, 0.0);
@@ -105,34 +107,50 @@ TEST(TaskFile, EveryErrorNamesTheFileLineKeyAndWhatIsAllowed) {
   CHECK(contains(errorOf("closed: false\n"), "task_file_test.yaml:1: demonstration: missing (required)"));
   CHECK(contains(errorOf(kOpen + "speed: 3\n"), "task_file_test.yaml:2: speed: unknown key"));
   CHECK(contains(errorOf(kOpen + "motion:\n  v_max: 1\n"), ":3: motion.v_max: unknown key"));
-  CHECK(contains(errorOf(kOpen + "motion: {v_th: abc}\n"), ":2: motion.v_th: found 'abc', allowed: a finite number"));
-  CHECK(contains(errorOf(kOpen + "motion: {v_th: .nan}\n"), "motion.v_th: found '.nan', allowed: a finite number"));
-  CHECK(contains(errorOf(kOpen + "motion: {v_th: -1}\n"), ":2: motion.v_th: found '-1', allowed: must be finite and > 0"));
+  CHECK(contains(errorOf(kOpen + "motion: {v_th: abc}\n"),
+                 ":2: motion.v_th: found 'abc', allowed: a finite number"));
+  CHECK(contains(errorOf(kOpen + "motion: {v_th: .nan}\n"),
+                 "motion.v_th: found '.nan', allowed: a finite number"));
+  CHECK(contains(errorOf(kOpen + "motion: {v_th: -1}\n"),
+                 ":2: motion.v_th: found '-1', allowed: must be finite and > 0"));
   CHECK(contains(errorOf(kOpen + "motion: {v_dir: [1, 2]}\n"),
                  "motion.v_dir: found a list of 2, allowed: one number or a list of 3"));
   CHECK(contains(errorOf(kOpen + "impedance:\n  k_bar: [1, 1, 1, 1, 1, 0]\n"),
                  ":3: impedance.k_bar: found a list of 6, allowed: must be finite and > 0"));
-  CHECK(contains(errorOf(kOpen + "tank: {psi_low: 20, psi_high: 10}\n"), "tank.psi_high: found '10', allowed: must be finite and > psi_low"));
-  CHECK(contains(errorOf(kOpen + "arbitrator: {g_minus: 0.7}\n"), "arbitrator.g_minus: found '0.7', allowed: must be in (0, 0.5]"));
+  CHECK(contains(errorOf(kOpen + "tank: {psi_low: 20, psi_high: 10}\n"),
+                 "tank.psi_high: found '10', allowed: must be finite and > psi_low"));
+  CHECK(contains(errorOf(kOpen + "arbitrator: {g_minus: 0.7}\n"),
+                 "arbitrator.g_minus: found '0.7', allowed: must be in (0, 0.5]"));
   CHECK(contains(errorOf(kOpen + "reference: {pull_gain: -2}\n"), "reference.pull_gain: found '-2'"));
   CHECK(contains(errorOf(kOpen + "dt: 0\n"), ":2: dt: found '0', allowed: must be in (0, 0.1] s"));
-  CHECK(contains(errorOf(kOpen + "capacity: 2.5\n"), ":2: capacity: found 2.500000, allowed: a whole number in [2, 65536]"));
+  CHECK(contains(errorOf(kOpen + "capacity: 2.5\n"),
+                 ":2: capacity: found 2.500000, allowed: a whole number in [2, 65536]"));
   CHECK(contains(errorOf(kOpen + "capacity: 5\n"),
                  "capacity: the demonstration has 20 samples, more than the capacity 5 (set resample: true"));
   CHECK(contains(errorOf(kOpen + "closed: maybe\n"), ":2: closed: found 'maybe', allowed: true or false"));
   CHECK(contains(errorOf(kOpen + "closure_tolerance: 0\n"), "closure_tolerance: allowed: > 0 (m)"));
-  CHECK(contains(errorOf(kClosed, demonstrationCsv(50, true, 0.01)), "closed: the demonstration does not close: its last point is 0.010000 m from its first"));
-  CHECK(contains(errorOf(kClosed + "placement: {start: [0, 0, 0], goal: [1, 0, 0]}\n", demonstrationCsv(50, true)),
-                 "placement.start: a closed task has no start and goal"));
-  CHECK(contains(errorOf(kClosed + "placement: {scale: 0}\n", demonstrationCsv(50, true)), "placement.scale: found 0.000000, allowed: > 0"));
-  CHECK(contains(errorOf(kOpen + "placement: {scale: 2}\n"), "placement.scale: an open task is placed by start and goal"));
-  CHECK(contains(errorOf(kOpen + "placement: {start: [0, 0, 0]}\n"), "placement.start: start and goal come together"));
-  CHECK(contains(errorOf(kOpen + "placement: {start: [1, 1, 1], goal: [1, 1, 1]}\n"), "placement.goal: start equals goal"));
-  CHECK(contains(errorOf(kOpen, demonstrationCsv(50, true)), "closed: the demonstration ends where it starts: make it a closed task"));
+  CHECK(contains(errorOf(kClosed, demonstrationCsv(50, true, 0.01)),
+                 "closed: the demonstration does not close: its last point is 0.010000 m from its first"));
+  CHECK(contains(
+      errorOf(kClosed + "placement: {start: [0, 0, 0], goal: [1, 0, 0]}\n", demonstrationCsv(50, true)),
+      "placement.start: a closed task has no start and goal"));
+  CHECK(contains(errorOf(kClosed + "placement: {scale: 0}\n", demonstrationCsv(50, true)),
+                 "placement.scale: found 0.000000, allowed: > 0"));
+  CHECK(contains(errorOf(kOpen + "placement: {scale: 2}\n"),
+                 "placement.scale: an open task is placed by start and goal"));
+  CHECK(contains(errorOf(kOpen + "placement: {start: [0, 0, 0]}\n"),
+                 "placement.start: start and goal come together"));
+  CHECK(contains(errorOf(kOpen + "placement: {start: [1, 1, 1], goal: [1, 1, 1]}\n"),
+                 "placement.goal: start equals goal"));
+  CHECK(contains(errorOf(kOpen, demonstrationCsv(50, true)),
+                 "closed: the demonstration ends where it starts: make it a closed task"));
   CHECK(contains(errorOf(kOpen + "obstacles: 3\n"), ":2: obstacles: found '3', allowed: a list"));
-  CHECK(contains(errorOf(kOpen + "obstacles:\n  - {center: [0, 0, 0], radius: -1}\n"), ":3: obstacles[0].radius: found -1.000000, allowed: >= 0 (m)"));
-  CHECK(contains(errorOf(kOpen + "obstacles:\n  - {radius: 1}\n"), "obstacles[0].center: missing (required)"));
-  CHECK(contains(errorOf(kOpen + "obstacles:\n  - {center: 0, colour: red}\n"), "obstacles[0].colour: unknown key"));
+  CHECK(contains(errorOf(kOpen + "obstacles:\n  - {center: [0, 0, 0], radius: -1}\n"),
+                 ":3: obstacles[0].radius: found -1.000000, allowed: >= 0 (m)"));
+  CHECK(
+      contains(errorOf(kOpen + "obstacles:\n  - {radius: 1}\n"), "obstacles[0].center: missing (required)"));
+  CHECK(contains(errorOf(kOpen + "obstacles:\n  - {center: 0, colour: red}\n"),
+                 "obstacles[0].colour: unknown key"));
   std::string many = kOpen + "obstacles:\n";
   for (int i = 0; i <= kMaxObstacles; ++i) many += "  - {center: [0, 0, 0], radius: 0.1}\n";
   CHECK(contains(errorOf(many), "obstacles: found 5 obstacles, allowed: at most 4"));
@@ -143,11 +161,13 @@ TEST(TaskFile, EveryErrorNamesTheFileLineKeyAndWhatIsAllowed) {
   CHECK(contains(errorOf(kOpen, "t,x\n0,1\n"), "task_file_test.csv:1: missing column 'y'"));
   CHECK(contains(errorOf("lasa: {shape: Line, demonstrations: [9]}\n"),
                  ":1: lasa.demonstrations: found '9', allowed: numbers 1 to 7"));
-  CHECK(contains(errorOf("lasa: {shape: Line, demonstrations: 1}\n"), "lasa.demonstrations: found '1', allowed: a list"));
+  CHECK(contains(errorOf("lasa: {shape: Line, demonstrations: 1}\n"),
+                 "lasa.demonstrations: found '1', allowed: a list"));
   CHECK(contains(errorOf("lasa: {demonstrations: [1]}\n"), "lasa.shape: missing (required)"));
   CHECK(contains(errorOf(kOpen + "lasa: {shape: Line, demonstrations: [1]}\n"),
                  ":1: demonstration: a task has a demonstration file or lasa, not both"));
-  CHECK(contains(errorOf("lasa: {shape: Nothing, demonstrations: [1]}\n"), "Nothing.mat: cannot open as a MATLAB file"));
+  CHECK(contains(errorOf("lasa: {shape: Nothing, demonstrations: [1]}\n"),
+                 "Nothing.mat: cannot open as a MATLAB file"));
   try {
     codegen::readTaskFile("no/such/task.yaml");
     FAIL("expected an error");

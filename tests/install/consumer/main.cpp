@@ -9,7 +9,8 @@ struct CartesianRobot {
   static constexpr int kJoints = 6;
   tandem::RobotLimits<6> limits_;
   const tandem::RobotLimits<6>& limits() const { return limits_; }
-  void computeTerms(const tandem::JointVector<6>& q, const tandem::JointVector<6>&, tandem::RobotTerms<6>& t) const {
+  void computeTerms(const tandem::JointVector<6>& q, const tandem::JointVector<6>&,
+                    tandem::RobotTerms<6>& t) const {
     t.flange.position = q.head<3>();
     t.jacobian.setIdentity();
   }
@@ -21,7 +22,8 @@ int main() {
   ControllerParams<6> params;
   tasks::button_press::applyParams(params);
   ControllerState<6> state;
-  const Check c = initialize(params, tasks::button_press::demonstration, tasks::button_press::placement(), state);
+  const Check c =
+      initialize(params, tasks::button_press::demonstration, tasks::button_press::placement(), state);
   if (!c.ok()) {
     std::printf("initialize: %s: %s\n", c.field, c.reason);
     return 1;
