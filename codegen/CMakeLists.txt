@@ -2,10 +2,13 @@
 find_package(yaml-cpp REQUIRED)
 find_package(OpenSSL REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 add_library(tandem_codegen STATIC
   src/demonstration_csv.cpp
+  src/emit_robot.cpp
   src/emit_task.cpp
   src/lasa.cpp
+  src/robot_description.cpp
   src/task_file.cpp
   src/task_tables.cpp
 )
@@ -13,7 +16,7 @@ add_library(Tandem::codegen ALIAS tandem_codegen)
 target_include_directories(tandem_codegen PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:include>)
 set_target_properties(tandem_codegen PROPERTIES EXPORT_NAME codegen)
-target_link_libraries(tandem_codegen PUBLIC tandem_core PRIVATE yaml-cpp OpenSSL::Crypto PkgConfig::MATIO)
+target_link_libraries(tandem_codegen PUBLIC tandem_core PRIVATE yaml-cpp OpenSSL::Crypto PkgConfig::MATIO PkgConfig::URDFDOM)
 
 add_executable(tandem-codegen tandem_codegen_main.cpp)
 target_link_libraries(tandem-codegen PRIVATE tandem_codegen)

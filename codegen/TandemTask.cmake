@@ -24,3 +24,34 @@ function(tandem_add_task name file)
   target_include_directories(tandem_task_${name} PUBLIC "${out}")
   target_link_libraries(tandem_task_${name} PUBLIC ${TANDEM_CORE_TARGET})
 endfunction()
+
+# tandem_add_robot(NAME URDF [FLANGE link] [TOOL_MASS kg] [TOOL_COM x y z]): generates the
+# robot's dynamics header <NAME>_dynamics.hpp (class tandem::robots::NAME) at build time
+# and makes the interface library tandem_robot_<NAME>.
+function(tandem_add_robot name urdf)
+  cmake_parse_arguments(ARG "" "FLANGE;TOOL_MASS" "TOOL_COM" ${ARGN})
+  get_filename_component(urdf "${urdf}" ABSOLUTE)
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/tandem_robots/${name}")
+  file(MAKE_DIRECTORY "${out}")
+  set(options)
+  if(ARG_FLANGE)
+    list(APPEND options --flange ${ARG_FLANGE})
+  endif()
+  if(DEFINED ARG_TOOL_MASS)
+    list(APPEND options --tool-mass ${ARG_TOOL_MASS})
+  endif()
+  if(ARG_TOOL_COM)
+    list(APPEND options --tool-com ${ARG_TOOL_COM})
+  endif()
+  add_custom_command(
+    OUTPUT "${out}/${name}_dynamics.hpp"
+    COMMAND ${TANDEM_CODEGEN_COMMAND} --robot "${urdf}" --name ${name} --out "${out}" --quiet ${options}
+    DEPENDS ${TANDEM_CODEGEN_COMMAND} "${urdf}"
+    COMMENT "Generating robot ${name} from ${urdf}"
+    VERBATIM)
+  add_custom_target(tandem_robot_${name}_header DEPENDS "${out}/${name}_dynamics.hpp")
+  add_library(tandem_robot_${name} INTERFACE)
+  add_dependencies(tandem_robot_${name} tandem_robot_${name}_header)
+  target_include_directories(tandem_robot_${name} INTERFACE "${out}")
+  target_link_libraries(tandem_robot_${name} INTERFACE ${TANDEM_CORE_TARGET})
+endfunction()

@@ -1,24 +1,75 @@
-// tandem-codegen: validates a task file and its demonstration and emits the task as C++.
+// tandem-codegen: validates a task file and its demonstration, or a robot description, and
+// emits it as C++ (`--task`: <name>_task.{hpp,cpp}; `--robot`: <name>_dynamics.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 
+#include "tandem_codegen/emit_robot.hpp"
 #include "tandem_codegen/emit_task.hpp"
+#include "tandem_codegen/robot_description.hpp"
 #include "tandem_codegen/task_file.hpp"
 
+namespace {
+
+using namespace tandem::codegen;
+
+void writeAtomically(const std::string& path, const std::string& text) {
+  {
+    std::ofstream out(path + ".tmp", std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error(path + ": cannot write");
+  }
+  if (std::rename((path + ".tmp").c_str(), path.c_str()) != 0)
+    throw std::runtime_error(path + ": cannot rename");
+}
+
+std::string fileName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  std::string task_file, name, out_dir;
+  std::string task_file, robot_file, flange = "fr3_flange", name, out_dir;
+  std::vector<double> tool_com;
+  double tool_mass = -1.0, torque_rate = 1000.0;
   bool quiet = false;
-  CLI::App app{"Tandem code generator: task file -> C++ tables"};
-  app.add_option("--task", task_file, "task file (YAML)")->required();
-  app.add_option("--name", name, "task name (a C++ identifier)")->required();
+  CLI::App app{"Tandem code generator: a task or a robot description -> C++"};
+  auto* task_opt = app.add_option("--task", task_file, "task file (YAML)");
+  auto* robot_opt = app.add_option("--robot", robot_file, "robot description (URDF)")->excludes(task_opt);
+  task_opt->excludes(robot_opt);
+  app.add_option("--flange", flange, "robot: the flange link")->needs(robot_opt);
+  app.add_option("--tool-mass", tool_mass, "robot: mass of the link 'tool' (kg)")
+      ->needs(robot_opt)
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--tool-com", tool_com, "robot: its centre of mass x y z (m)")
+      ->needs(robot_opt)
+      ->expected(3);
+  app.add_option("--torque-rate", torque_rate, "robot: torque-rate limit (Nm/s)")
+      ->needs(robot_opt)
+      ->check(CLI::PositiveNumber);
+  app.add_option("--name", name, "name (a C++ identifier)")->required();
   app.add_option("--out", out_dir, "output folder")->required()->check(CLI::ExistingDirectory);
   app.add_flag("--quiet", quiet, "no summary");
   CLI11_PARSE(app, argc, argv);
   try {
-    const tandem::codegen::TaskModel task = tandem::codegen::readTaskFile(task_file);
-    const tandem::codegen::EmittedTask emitted = tandem::codegen::emitTask(task, name);
-    tandem::codegen::writeTask(emitted, name, out_dir);
+    if (!isIdentifier(name)) throw std::invalid_argument("name '" + name + "' is not a C++ identifier");
+    if (!robot_file.empty()) {
+      ToolParameters tool;
+      if (tool_mass >= 0.0) tool.mass = tool_mass;
+      if (tool_com.size() == 3) tool.com = tandem::Vec3(tool_com[0], tool_com[1], tool_com[2]);
+      RobotDescription robot = readRobotDescription(robot_file, flange, tool);
+      robot.torque_rate = torque_rate;
+      const std::string header =
+          emitRobot(robot, name, fileName(robot_file), sha256OfFiles(robot_file, robot_file));
+      writeAtomically(out_dir + "/" + name + "_dynamics.hpp", header);
+      if (!quiet)
+        std::printf("%s: %zu joints, flange '%s'\n", name.c_str(), robot.joints.size(), flange.c_str());
+      return 0;
+    }
+    if (task_file.empty()) throw std::invalid_argument("give --task or --robot");
+    const TaskModel task = readTaskFile(task_file);
+    const EmittedTask emitted = emitTask(task, name);
+    writeTask(emitted, name, out_dir);
     if (!quiet) {
       Eigen::AlignedBox3d box;
       for (const auto& p : task.recording.position) box.extend(tandem::Vec3(p.data()));

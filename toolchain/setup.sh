@@ -16,6 +16,8 @@ packages=(
   libssl-dev                # SHA-256 of code generation inputs
   libmatio-dev              # the LASA dataset's MATLAB files
   clang libclang-rt-14-dev  # libFuzzer targets of the parsers
+  liburdfdom-dev            # robot descriptions (URDF)
+  liborocos-kdl-dev         # independent reference for the generated dynamics
 )
 
 missing=()
