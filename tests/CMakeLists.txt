@@ -45,8 +45,7 @@ target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${CMA
 # The core is exception-free; its tests are too (only the file-format tests catch errors),
 # so that coverage measures the core's own branches, not exception landing pads.
 get_target_property(unit_sources tandem_unit_tests SOURCES)
-list(REMOVE_ITEM unit_sources unit/main.cpp unit/test_demonstration_csv.cpp unit/test_task_file.cpp unit/test_generated_task.cpp
-            unit/test_lasa.cpp unit/test_robot_dynamics.cpp)
+list(REMOVE_ITEM unit_sources unit/main.cpp unit/test_demonstration_csv.cpp unit/test_task_file.cpp unit/test_lasa.cpp)
 set_source_files_properties(${unit_sources} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
 foreach(group IN LISTS unit_groups)
   add_test(NAME unit.${group} COMMAND tandem_unit_tests -sg ${group})
