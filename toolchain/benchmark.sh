@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Host benchmarks (Google Benchmark), with ratios against baselines measured in the same
-# run: the KdTree against nanoflann and brute force, the tick against the model terms.
+# run: the KdTree against nanoflann and brute force, the tick against the model terms, the
+# generated FR3 dynamics against orocos-KDL.
 # Usage: toolchain/benchmark.sh    (needs the host-release build; writes build/benchmarks/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +12,8 @@ mkdir -p "$out"
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > "$out/kd_tree.csv"
 "$bin/tandem_bench_tick" --benchmark_format=csv --benchmark_min_time=0.5 \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > "$out/tick.csv"
+"$bin/tandem_bench_dynamics" --benchmark_format=csv --benchmark_min_time=0.5 \
+  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > "$out/dynamics.csv"
 
 # Median CPU time per benchmark (ns), then the ratios.
 awk -F, '
@@ -27,4 +30,9 @@ awk -F, '
     }
     printf "\ntick (1000 samples, 2 obstacles, 7-joint gantry model): %.0f ns; model and task-space terms alone: %.0f ns (%.2f of the tick)\n",
       t["BM_Tick"], t["BM_ModelTermsOnly"], t["BM_ModelTermsOnly"] / t["BM_Tick"];
-  }' "$out/kd_tree.csv" "$out/tick.csv" | tee "$out/summary.txt"
+    printf "FR3 M + C qdot + g + J: generated %.0f ns, orocos-KDL %.0f ns: KDL / generated = %.2f\n",
+      t["BM_GeneratedDynamics"], t["BM_KdlTerms"], t["BM_KdlTerms"] / t["BM_GeneratedDynamics"];
+    printf "FR3 all terms the core uses (pose, J, Jdot, M, C matrix, g): %.0f ns (KDL / this = %.2f)\n",
+      t["BM_GeneratedTerms"], t["BM_KdlTerms"] / t["BM_GeneratedTerms"];
+    printf "tick on the generated FR3 (1000 samples, 2 obstacles): %.0f ns\n", t["BM_TickFr3"];
+  }' "$out/kd_tree.csv" "$out/tick.csv" "$out/dynamics.csv" | tee "$out/summary.txt"

@@ -28,6 +28,74 @@ std::string mat(const Mat3& m) {
 
 bool isIdentity(const Mat3& m) { return (m - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-15; }
 
+// M(q), the Coriolis and centrifugal vector C(q, qdot) qdot, g(q) and the flange Jacobian:
+// the set KDL's solvers compute, for comparison. The bias accelerations (Jdot qdot) of every
+// link come recursively, so the vector costs O(n^2), not the matrix's O(n^3).
+void emitDynamics(std::ostringstream& o, const RobotDescription& robot) {
+  const int n = static_cast<int>(robot.joints.size());
+  o << "  // M(q), C(q, qdot) qdot, g(q) and J(q) (the set orocos-KDL's solvers compute).\n"
+    << "  void computeDynamics(const JointVector<kJoints>& q, const JointVector<kJoints>& qd, "
+       "JointMatrix<kJoints>& inertia,\n"
+    << "                       JointVector<kJoints>& coriolis, JointVector<kJoints>& gravity,\n"
+    << "                       TaskJacobian<kJoints>& jacobian) const {\n"
+    << "    Eigen::Matrix<double, 3, kJoints> z, p;\n"
+    << "    inertia.setZero();\n    coriolis.setZero();\n    gravity.setZero();\n";
+  std::string r_prev = "Mat3::Identity()", p_prev = "Vec3::Zero()", w_prev = "Vec3::Zero()",
+              al_prev = "Vec3::Zero()", a_prev = "Vec3::Zero()";
+  for (int i = 0; i < n; ++i) {
+    const RobotJoint& j = robot.joints[static_cast<size_t>(i)];
+    const std::string s = std::to_string(i);
+    const int k = i + 1;
+    o << "    // joint " << k << "\n"
+      << "    const Vec3 p" << s << " = " << p_prev << " + " << r_prev << " * " << vec(j.origin_position)
+      << ";\n";
+    const std::string a =
+        isIdentity(j.origin_rotation) ? r_prev : "(" + r_prev + " * " + mat(j.origin_rotation) + ")";
+    o << "    const Mat3 a" << s << " = " << a << ";\n"
+      << "    const Mat3 r" << s << " = a" << s << " * Eigen::AngleAxisd(q[" << i << "], " << vec(j.axis)
+      << ").toRotationMatrix();\n"
+      << "    z.col(" << i << ") = a" << s << " * " << vec(j.axis) << ";\n"
+      << "    p.col(" << i << ") = p" << s << ";\n"
+      << "    const Vec3 w" << s << " = " << w_prev << " + z.col(" << i << ") * qd[" << i << "];\n"
+      << "    const Vec3 al" << s << " = " << al_prev << " + " << w_prev << ".cross(z.col(" << i << ") * qd["
+      << i << "]);  // angular bias acceleration\n"
+      << "    const Vec3 ac" << s << " = " << a_prev
+      << (i ? " + " + al_prev + ".cross(p" + s + " - " + p_prev + ") + " + w_prev + ".cross(" + w_prev +
+                  ".cross(p" + s + " - " + p_prev + "))"
+            : "")
+      << ";  // bias acceleration of the joint origin\n"
+      << "    {\n"
+      << "      const Vec3 d = r" << s << " * " << vec(j.body.com) << ";\n"
+      << "      const Vec3 com = p" << s << " + d;\n"
+      << "      const Vec3 acom = ac" << s << " + al" << s << ".cross(d) + w" << s << ".cross(w" << s
+      << ".cross(d));\n"
+      << "      const Mat3 inertia_w = r" << s << " * " << mat(j.body.inertia) << " * r" << s
+      << ".transpose();\n"
+      << "      Eigen::Matrix<double, 3, " << k << "> jv;\n";
+    for (int c = 0; c < k; ++c)
+      o << "      jv.col(" << c << ") = z.col(" << c << ").cross(com - p.col(" << c << "));\n";
+    o << "      const auto jw = z.leftCols<" << k << ">();\n"
+      << "      const double m = " << num(j.body.mass) << ";\n"
+      << "      inertia.topLeftCorner<" << k << ", " << k
+      << ">() += m * jv.transpose() * jv + jw.transpose() * inertia_w * jw;\n"
+      << "      coriolis.head<" << k << ">() += m * jv.transpose() * acom + jw.transpose() * (inertia_w * al"
+      << s << " + w" << s << ".cross(inertia_w * w" << s << "));\n"
+      << "      gravity.head<" << k << ">() += (m * kGravity) * jv.row(2).transpose();\n"
+      << "    }\n";
+    r_prev = "r" + s;
+    p_prev = "p" + s;
+    w_prev = "w" + s;
+    al_prev = "al" + s;
+    a_prev = "ac" + s;
+  }
+  o << "    const Vec3 pf = " << p_prev << " + " << r_prev << " * " << vec(robot.flange_position) << ";\n";
+  for (int c = 0; c < n; ++c) {
+    o << "    jacobian.col(" << c << ") << z.col(" << c << ").cross(pf - p.col(" << c << ")), z.col(" << c
+      << ");\n";
+  }
+  o << "  }\n\n";
+}
+
 }  // namespace
 
 std::string emitRobot(const RobotDescription& robot, const std::string& class_name,
@@ -133,7 +201,9 @@ std::string emitRobot(const RobotDescription& robot, const std::string& class_na
       << "    t.jacobian_dot.col(" << c << ") << zd.col(" << c << ").cross(pf - p.col(" << c << ")) + z.col("
       << c << ").cross(vf - pd.col(" << c << ")), zd.col(" << c << ");\n";
   }
-  o << "  }\n\n private:\n  RobotLimits<kJoints> limits_;\n};\n\n}  // namespace tandem::robots\n";
+  o << "  }\n\n";
+  emitDynamics(o, robot);
+  o << " private:\n  RobotLimits<kJoints> limits_;\n};\n\n}  // namespace tandem::robots\n";
   return o.str();
 }
 

@@ -81,6 +81,15 @@ TEST(RobotDynamics, EqualsKdlOnAThousandRandomConfigurations) {
     worst[3] = std::max(worst[3], relativeError(t.inertia, m.data));
     worst[4] = std::max(worst[4], relativeError(t.coriolis * qde, c.data));
     worst[5] = std::max(worst[5], relativeError(t.gravity, g.data));
+    // The KDL-set variant agrees too.
+    JointMatrix<N> m2;
+    JointVector<N> c2, g2;
+    TaskJacobian<N> j2;
+    fr3.computeDynamics(qe, qde, m2, c2, g2, j2);
+    worst[3] = std::max(worst[3], relativeError(m2, m.data));
+    worst[4] = std::max(worst[4], relativeError(c2, c.data));
+    worst[5] = std::max(worst[5], relativeError(g2, g.data));
+    worst[1] = std::max(worst[1], relativeError(j2, j.data));
   }
   std::printf("\nlargest relative error vs KDL: pose %.2e, J %.2e, Jdot %.2e, M %.2e, C qdot %.2e, g %.2e\n",
               worst[0], worst[1], worst[2], worst[3], worst[4], worst[5]);
