@@ -8,7 +8,7 @@ target_link_libraries(tandem_test_support INTERFACE tandem_core tandem_codegen t
 set(unit_groups
   Placement KdTree MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace Controller ControllerProperties
-  ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics)
+  ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDescription)
 
 # Two of the example tasks, generated at build time as the firmware will use them.
 tandem_add_task(button_press ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml)
@@ -37,6 +37,7 @@ add_executable(tandem_unit_tests
   unit/test_generated_task.cpp
   unit/test_lasa.cpp
   unit/test_robot_dynamics.cpp
+  unit/test_robot_description.cpp
 )
 target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_button_press tandem_task_leaf_polish
                                                 tandem_task_lasa_leaf_2 tandem_robot_Fr3 ${orocos_kdl_LIBRARIES} yaml-cpp
@@ -45,7 +46,8 @@ target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${CMA
 # The core is exception-free; its tests are too (only the file-format tests catch errors),
 # so that coverage measures the core's own branches, not exception landing pads.
 get_target_property(unit_sources tandem_unit_tests SOURCES)
-list(REMOVE_ITEM unit_sources unit/main.cpp unit/test_demonstration_csv.cpp unit/test_task_file.cpp unit/test_lasa.cpp)
+list(REMOVE_ITEM unit_sources unit/main.cpp unit/test_demonstration_csv.cpp unit/test_task_file.cpp unit/test_lasa.cpp
+            unit/test_robot_description.cpp)
 set_source_files_properties(${unit_sources} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
 foreach(group IN LISTS unit_groups)
   add_test(NAME unit.${group} COMMAND tandem_unit_tests -sg ${group})
