@@ -8,7 +8,8 @@ target_link_libraries(tandem_test_support INTERFACE tandem_core tandem_codegen t
 set(unit_groups
   Placement KdTree MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace Controller ControllerProperties
-  ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDescription)
+  ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
+  RobotDescription)
 
 # Two of the example tasks, generated at build time as the firmware will use them.
 tandem_add_task(button_press ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml)
@@ -17,6 +18,7 @@ tandem_add_task(lasa_leaf_2 ${PROJECT_SOURCE_DIR}/model/tasks/lasa_leaf_2/task.y
 # The Franka Research 3's generated dynamics (tool at the URDF's defaults).
 tandem_add_robot(Fr3 ${PROJECT_SOURCE_DIR}/model/robots/fr3.urdf)
 find_package(orocos_kdl REQUIRED)
+find_package(Simbody REQUIRED)
 
 add_executable(tandem_unit_tests
   unit/main.cpp
@@ -38,17 +40,22 @@ add_executable(tandem_unit_tests
   unit/test_lasa.cpp
   unit/test_robot_dynamics.cpp
   unit/test_robot_description.cpp
+  unit/test_robot_dynamics_simbody.cpp
 )
 target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_button_press tandem_task_leaf_polish
-                                                tandem_task_lasa_leaf_2 tandem_robot_Fr3 ${orocos_kdl_LIBRARIES} yaml-cpp
+                                                tandem_task_lasa_leaf_2 tandem_robot_Fr3 ${orocos_kdl_LIBRARIES}
+                                                SimTKsimbody yaml-cpp
                                                 PkgConfig::CPPUTEST)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}/tandem_tasks")
 # The core is exception-free; its tests are too (only the file-format tests catch errors),
 # so that coverage measures the core's own branches, not exception landing pads.
 get_target_property(unit_sources tandem_unit_tests SOURCES)
 list(REMOVE_ITEM unit_sources unit/main.cpp unit/test_demonstration_csv.cpp unit/test_task_file.cpp unit/test_lasa.cpp
-            unit/test_robot_description.cpp)
+            unit/test_robot_description.cpp unit/test_robot_dynamics_simbody.cpp)
 set_source_files_properties(${unit_sources} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
+# Debian's Simbody is built without NDEBUG and its headers' inline code depends on it: a
+# file that includes them and defines NDEBUG crashes inside Simbody (seen in realizeTopology).
+set_source_files_properties(unit/test_robot_dynamics_simbody.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 foreach(group IN LISTS unit_groups)
   add_test(NAME unit.${group} COMMAND tandem_unit_tests -sg ${group})
 endforeach()

@@ -18,6 +18,7 @@ packages=(
   clang libclang-rt-14-dev  # libFuzzer targets of the parsers
   liburdfdom-dev            # robot descriptions (URDF)
   liborocos-kdl-dev         # independent reference for the generated dynamics
+  libsimbody-dev            # the second reference, and the simulated plant
 )
 
 missing=()

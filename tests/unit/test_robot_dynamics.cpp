@@ -8,20 +8,16 @@
 #include "Fr3_dynamics.hpp"
 #include "support/fixtures.hpp"
 #include "support/kdl_chain.hpp"
+#include "support/relative_error.hpp"
 
 #include <CppUTest/TestHarness.h>
 
 using namespace tandem;
+using test::relativeError;
 
 namespace {
 
 constexpr int N = 7;
-
-// Largest difference relative to the reference's largest entry (at least 1).
-template <class A, class B>
-double relativeError(const A& ours, const B& reference) {
-  return (ours - reference).cwiseAbs().maxCoeff() / std::max(1.0, reference.cwiseAbs().maxCoeff());
-}
 
 }  // namespace
 

@@ -1,0 +1,49 @@
+// The generated Franka Research 3 dynamics against Simbody built from the same description
+// (Simbody's headers need exceptions: this file is built with them).
+#include <random>
+
+#include "Fr3_dynamics.hpp"
+#include "support/fixtures.hpp"
+#include "support/relative_error.hpp"
+#include "support/simbody_robot.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace tandem;
+using test::relativeError;
+
+namespace {
+constexpr int N = 7;
+}
+
+TEST_GROUP(RobotDynamicsSimbody) {
+  codegen::RobotDescription description =
+      codegen::readRobotDescription(test::sourcePath("model/robots/fr3.urdf"), "fr3_flange");
+};
+
+TEST(RobotDynamicsSimbody, EqualsOnAThousandRandomConfigurations) {
+  test::SimbodyRobot simbody(description);
+  const robots::Fr3 fr3;
+  std::mt19937 rng(123);
+  double worst[4] = {0, 0, 0, 0};
+  for (int trial = 0; trial < 1000; ++trial) {
+    JointVector<N> q, qd;
+    for (int i = 0; i < N; ++i) {
+      q[i] = std::uniform_real_distribution<double>(fr3.limits().q_lower[i], fr3.limits().q_upper[i])(rng);
+      qd[i] = std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * fr3.limits().qdot_max[i];
+    }
+    RobotTerms<N> t;
+    fr3.computeTerms(q, qd, t);
+    JointMatrix<N> m;
+    JointVector<N> c, g;
+    TaskJacobian<N> j;
+    simbody.compute(q, qd, robots::Fr3::kGravity, m, c, g, j);
+    worst[0] = std::max(worst[0], relativeError(t.inertia, m));
+    worst[1] = std::max(worst[1], relativeError(t.coriolis * qd, c));
+    worst[2] = std::max(worst[2], relativeError(t.gravity, g));
+    worst[3] = std::max(worst[3], relativeError(t.jacobian, j));
+  }
+  std::printf("\nlargest relative error vs Simbody: M %.2e, C qdot %.2e, g %.2e, J %.2e\n", worst[0],
+              worst[1], worst[2], worst[3]);
+  for (double w : worst) CHECK(w <= 1e-9);
+}
