@@ -8,6 +8,7 @@ add_library(tandem_codegen STATIC
   src/emit_robot.cpp
   src/emit_task.cpp
   src/lasa.cpp
+  src/output.cpp
   src/robot_description.cpp
   src/task_file.cpp
   src/task_tables.cpp

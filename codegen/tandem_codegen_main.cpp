@@ -7,22 +7,13 @@
 
 #include "tandem_codegen/emit_robot.hpp"
 #include "tandem_codegen/emit_task.hpp"
+#include "tandem_codegen/output.hpp"
 #include "tandem_codegen/robot_description.hpp"
 #include "tandem_codegen/task_file.hpp"
 
 namespace {
 
 using namespace tandem::codegen;
-
-void writeAtomically(const std::string& path, const std::string& text) {
-  {
-    std::ofstream out(path + ".tmp", std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error(path + ": cannot write");
-  }
-  if (std::rename((path + ".tmp").c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": cannot rename");
-}
 
 std::string fileName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 

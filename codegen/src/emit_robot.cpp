@@ -1,5 +1,7 @@
 #include "tandem_codegen/emit_robot.hpp"
 
+#include "tandem_codegen/output.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -7,16 +9,7 @@
 namespace tandem::codegen {
 namespace {
 
-std::string num(double v) {
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  std::string s(buf);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
+std::string num(double v) { return cppDouble(v); }
 
 std::string vec(const Vec3& v) { return "Vec3(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")"; }
 

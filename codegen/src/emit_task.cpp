@@ -9,22 +9,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tandem_codegen/output.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
 namespace tandem::codegen {
 namespace {
 
-// Shortest text that reads back as the same double.
-std::string num(double v) {
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  std::string s(buf);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
+std::string num(double v) { return cppDouble(v); }
 
 template <class Row>
 void table(std::ostringstream& out, const char* type, const char* name, const Row* rows, size_t n,
@@ -190,22 +181,8 @@ EmittedTask emitTask(const TaskModel& task, const std::string& name) {
 
 void writeTask(const EmittedTask& emitted, const std::string& name, const std::string& dir) {
   const std::string base = dir + "/" + name + "_task";
-  const std::pair<std::string, const std::string*> files[] = {{base + ".hpp", &emitted.header},
-                                                              {base + ".cpp", &emitted.source}};
-  for (const auto& f : files) {
-    std::ofstream out(f.first + ".tmp", std::ios::binary);
-    out << *f.second;
-    out.close();
-    if (!out) {
-      std::remove((f.first + ".tmp").c_str());
-      throw std::runtime_error(f.first + ": cannot write");
-    }
-  }
-  for (const auto& f : files) {
-    if (std::rename((f.first + ".tmp").c_str(), f.first.c_str()) != 0) {
-      throw std::runtime_error(f.first + ": cannot rename into place");
-    }
-  }
+  writeAtomically(base + ".hpp", emitted.header);
+  writeAtomically(base + ".cpp", emitted.source);
 }
 
 }  // namespace tandem::codegen
