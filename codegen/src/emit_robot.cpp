@@ -21,9 +21,31 @@ std::string mat(const Mat3& m) {
 
 bool isIdentity(const Mat3& m) { return (m - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-15; }
 
+// `r` times a constant matrix, column by column, with the constant's zeros and ones folded
+// (joint origins are mostly quarter turns: then this is a signed permutation of columns).
+std::string timesConstant(const std::string& r, const Mat3& c, int column) {
+  std::string e;
+  for (int k = 0; k < 3; ++k) {
+    const double v = c(k, column);
+    if (v == 0.0) continue;
+    const std::string col = r + ".col(" + std::to_string(k) + ")";
+    if (v == 1.0) {
+      e += (e.empty() ? "" : " + ") + col;
+    } else if (v == -1.0) {
+      e += (e.empty() ? "-" : " - ") + col;
+    } else {
+      e += (e.empty() ? "" : " + ") + num(v) + " * " + col;
+    }
+  }
+  return e.empty() ? "Vec3::Zero()" : "Vec3(" + e + ")";
+}
+
 // M(q), the Coriolis and centrifugal vector C(q, qdot) qdot, g(q) and the flange Jacobian:
-// the set KDL's solvers compute, for comparison. The bias accelerations (Jdot qdot) of every
-// link come recursively, so the vector costs O(n^2), not the matrix's O(n^3).
+// the set KDL's solvers compute. Spatial algebra in the world frame about its origin, so
+// that body inertias add without transforms: body k is (m, h = m c, Ibar = I_c - m [c]x^2),
+// joint j's motion subspace S_j = [z_j; p_j x z_j]. M by composite rigid bodies
+// (M_ij = S_i . Ic_j S_j), g from the composite weights, C qdot by Newton-Euler with zero
+// joint accelerations.
 void emitDynamics(std::ostringstream& o, const RobotDescription& robot) {
   const int n = static_cast<int>(robot.joints.size());
   o << "  // M(q), C(q, qdot) qdot, g(q) and J(q) (the set orocos-KDL's solvers compute).\n"
@@ -31,60 +53,94 @@ void emitDynamics(std::ostringstream& o, const RobotDescription& robot) {
        "JointMatrix<kJoints>& inertia,\n"
     << "                       JointVector<kJoints>& coriolis, JointVector<kJoints>& gravity,\n"
     << "                       TaskJacobian<kJoints>& jacobian) const {\n"
-    << "    Eigen::Matrix<double, 3, kJoints> z, p;\n"
-    << "    inertia.setZero();\n    coriolis.setZero();\n    gravity.setZero();\n";
-  std::string r_prev = "Mat3::Identity()", p_prev = "Vec3::Zero()", w_prev = "Vec3::Zero()",
-              al_prev = "Vec3::Zero()", a_prev = "Vec3::Zero()";
+    << "    Vec3 z[kJoints], p[kJoints], zt[kJoints];  // axes, origins, p x z\n"
+    << "    double m[kJoints];\n"
+    << "    Vec3 h[kJoints], fn[kJoints], ff[kJoints];  // first moments; Newton-Euler forces\n"
+    << "    Mat3 ib[kJoints];                            // Ibar about the world origin\n";
+  std::string r_prev = "", p_prev = "Vec3::Zero()";
   for (int i = 0; i < n; ++i) {
     const RobotJoint& j = robot.joints[static_cast<size_t>(i)];
     const std::string s = std::to_string(i);
-    const int k = i + 1;
-    o << "    // joint " << k << "\n"
-      << "    const Vec3 p" << s << " = " << p_prev << " + " << r_prev << " * " << vec(j.origin_position)
-      << ";\n";
-    const std::string a =
-        isIdentity(j.origin_rotation) ? r_prev : "(" + r_prev + " * " + mat(j.origin_rotation) + ")";
-    o << "    const Mat3 a" << s << " = " << a << ";\n"
-      << "    const Mat3 r" << s << " = a" << s << " * Eigen::AngleAxisd(q[" << i << "], " << vec(j.axis)
-      << ").toRotationMatrix();\n"
-      << "    z.col(" << i << ") = a" << s << " * " << vec(j.axis) << ";\n"
-      << "    p.col(" << i << ") = p" << s << ";\n"
-      << "    const Vec3 w" << s << " = " << w_prev << " + z.col(" << i << ") * qd[" << i << "];\n"
-      << "    const Vec3 al" << s << " = " << al_prev << " + " << w_prev << ".cross(z.col(" << i << ") * qd["
-      << i << "]);  // angular bias acceleration\n"
-      << "    const Vec3 ac" << s << " = " << a_prev
-      << (i ? " + " + al_prev + ".cross(p" + s + " - " + p_prev + ") + " + w_prev + ".cross(" + w_prev +
-                  ".cross(p" + s + " - " + p_prev + "))"
-            : "")
-      << ";  // bias acceleration of the joint origin\n"
+    o << "    // joint " << i + 1 << "\n";
+    if (r_prev.empty()) {
+      o << "    const Mat3 a" << s << " = " << mat(j.origin_rotation) << ";\n"
+        << "    const Vec3 p" << s << " = " << vec(j.origin_position) << ";\n";
+    } else {
+      o << "    Mat3 a" << s << ";\n";
+      for (int c = 0; c < 3; ++c)
+        o << "    a" << s << ".col(" << c << ") = " << timesConstant(r_prev, j.origin_rotation, c) << ";\n";
+      o << "    const Vec3 p" << s << " = " << p_prev << " + " << r_prev << " * " << vec(j.origin_position)
+        << ";\n";
+    }
+    if ((j.axis - Vec3::UnitZ()).norm() < 1e-15) {
+      o << "    const double c" << s << " = std::cos(q[" << i << "]), s" << s << " = std::sin(q[" << i
+        << "]);\n"
+        << "    Mat3 r" << s << ";\n"
+        << "    r" << s << ".col(0) = c" << s << " * a" << s << ".col(0) + s" << s << " * a" << s
+        << ".col(1);\n"
+        << "    r" << s << ".col(1) = c" << s << " * a" << s << ".col(1) - s" << s << " * a" << s
+        << ".col(0);\n"
+        << "    r" << s << ".col(2) = a" << s << ".col(2);\n"
+        << "    z[" << i << "] = a" << s << ".col(2);\n";
+    } else {
+      o << "    const Mat3 r" << s << " = a" << s << " * Eigen::AngleAxisd(q[" << i << "], " << vec(j.axis)
+        << ").toRotationMatrix();\n"
+        << "    z[" << i << "] = a" << s << " * " << vec(j.axis) << ";\n";
+    }
+    o << "    p[" << i << "] = p" << s << ";\n"
+      << "    zt[" << i << "] = p" << s << ".cross(z[" << i << "]);\n"
       << "    {\n"
-      << "      const Vec3 d = r" << s << " * " << vec(j.body.com) << ";\n"
-      << "      const Vec3 com = p" << s << " + d;\n"
-      << "      const Vec3 acom = ac" << s << " + al" << s << ".cross(d) + w" << s << ".cross(w" << s
-      << ".cross(d));\n"
-      << "      const Mat3 inertia_w = r" << s << " * " << mat(j.body.inertia) << " * r" << s
-      << ".transpose();\n"
-      << "      Eigen::Matrix<double, 3, " << k << "> jv;\n";
-    for (int c = 0; c < k; ++c)
-      o << "      jv.col(" << c << ") = z.col(" << c << ").cross(com - p.col(" << c << "));\n";
-    o << "      const auto jw = z.leftCols<" << k << ">();\n"
-      << "      const double m = " << num(j.body.mass) << ";\n"
-      << "      inertia.topLeftCorner<" << k << ", " << k
-      << ">() += m * jv.transpose() * jv + jw.transpose() * inertia_w * jw;\n"
-      << "      coriolis.head<" << k << ">() += m * jv.transpose() * acom + jw.transpose() * (inertia_w * al"
-      << s << " + w" << s << ".cross(inertia_w * w" << s << "));\n"
-      << "      gravity.head<" << k << ">() += (m * kGravity) * jv.row(2).transpose();\n"
+      << "      const Vec3 c = p" << s << " + r" << s << " * " << vec(j.body.com) << ";\n"
+      << "      m[" << i << "] = " << num(j.body.mass) << ";\n"
+      << "      h[" << i << "] = m[" << i << "] * c;\n"
+      << "      const Mat3 cx = skew(c);\n"
+      << "      ib[" << i << "] = r" << s << " * " << mat(j.body.inertia) << " * r" << s
+      << ".transpose() - m[" << i << "] * cx * cx;\n"
       << "    }\n";
     r_prev = "r" + s;
     p_prev = "p" + s;
-    w_prev = "w" + s;
-    al_prev = "al" + s;
-    a_prev = "ac" + s;
+  }
+  o << "    // Newton-Euler with zero joint accelerations: velocities and bias accelerations out.\n"
+    << "    Vec3 w = Vec3::Zero(), vo = Vec3::Zero(), aw = Vec3::Zero(), ao = Vec3::Zero();\n";
+  for (int i = 0; i < n; ++i) {
+    const std::string s = std::to_string(i);
+    o << "    w += z[" << s << "] * qd[" << s << "];\n"
+      << "    vo += zt[" << s << "] * qd[" << s << "];\n"
+      << "    aw += w.cross(z[" << s << "]) * qd[" << s << "];\n"
+      << "    ao += (w.cross(zt[" << s << "]) + vo.cross(z[" << s << "])) * qd[" << s << "];\n"
+      << "    {\n"
+      << "      const Vec3 lw = ib[" << s << "] * w + h[" << s << "].cross(vo);  // momentum I v\n"
+      << "      const Vec3 lv = m[" << s << "] * vo - h[" << s << "].cross(w);\n"
+      << "      fn[" << s << "] = ib[" << s << "] * aw + h[" << s
+      << "].cross(ao) + w.cross(lw) + vo.cross(lv);\n"
+      << "      ff[" << s << "] = m[" << s << "] * ao - h[" << s << "].cross(aw) + w.cross(lv);\n"
+      << "    }\n";
+  }
+  o << "    // Composite bodies in: M, g and C qdot.\n"
+    << "    const Vec3 g0(0.0, 0.0, -kGravity);\n"
+    << "    double mc = 0.0;\n    Vec3 hc = Vec3::Zero(), nc = Vec3::Zero(), fc = Vec3::Zero();\n"
+    << "    Mat3 ic = Mat3::Zero();\n";
+  for (int i = n - 1; i >= 0; --i) {
+    const std::string s = std::to_string(i);
+    o << "    mc += m[" << s << "];\n    hc += h[" << s << "];\n    ic += ib[" << s << "];\n"
+      << "    nc += fn[" << s << "];\n    ff[" << s << "] += (" << (i == n - 1 ? "Vec3::Zero()" : "fc")
+      << ");\n"
+      << "    fc = ff[" << s << "];\n"
+      << "    coriolis[" << s << "] = z[" << s << "].dot(nc) + zt[" << s << "].dot(fc);\n"
+      << "    gravity[" << s << "] = -(z[" << s << "].dot(hc.cross(g0)) + zt[" << s << "].dot(mc * g0));\n"
+      << "    {\n"
+      << "      const Vec3 top = ic * z[" << s << "] + hc.cross(zt[" << s << "]);  // Ic S\n"
+      << "      const Vec3 bottom = mc * zt[" << s << "] - hc.cross(z[" << s << "]);\n";
+    for (int k = 0; k <= i; ++k) {
+      o << "      inertia(" << k << ", " << s << ") = z[" << k << "].dot(top) + zt[" << k
+        << "].dot(bottom);\n";
+      if (k != i) o << "      inertia(" << s << ", " << k << ") = inertia(" << k << ", " << s << ");\n";
+    }
+    o << "    }\n";
   }
   o << "    const Vec3 pf = " << p_prev << " + " << r_prev << " * " << vec(robot.flange_position) << ";\n";
   for (int c = 0; c < n; ++c) {
-    o << "    jacobian.col(" << c << ") << z.col(" << c << ").cross(pf - p.col(" << c << ")), z.col(" << c
-      << ");\n";
+    o << "    jacobian.col(" << c << ") << z[" << c << "].cross(pf - p[" << c << "]), z[" << c << "];\n";
   }
   o << "  }\n\n";
 }
