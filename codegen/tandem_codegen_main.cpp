@@ -2,7 +2,6 @@
 // emits it as C++ (`--task`: <name>_task.{hpp,cpp}; `--robot`: <name>_dynamics.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "tandem_codegen/emit_robot.hpp"
