@@ -18,6 +18,14 @@ if(TANDEM_COVERAGE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)
+
+if(CMAKE_CROSSCOMPILING)  # the firmware image: the core, a generated task, the FR3 dynamics
+  add_compile_options(-ffunction-sections -fdata-sections)
+  add_subdirectory(firmware/core)
+  add_subdirectory(firmware)
+  return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 
 enable_testing()

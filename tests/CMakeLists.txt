@@ -80,3 +80,9 @@ endif()
 add_test(NAME install.FindPackage
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  "${consumer_link_flags}")
+
+# The firmware's self-check on the host (toolchain/firmware.sh compares it with the image).
+add_executable(tandem_host_self_check firmware/host_self_check.cpp)
+target_include_directories(tandem_host_self_check PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
+target_link_libraries(tandem_host_self_check PRIVATE tandem_task_button_press tandem_robot_Fr3)
+target_compile_options(tandem_host_self_check PRIVATE -fno-exceptions)

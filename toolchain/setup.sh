@@ -19,6 +19,8 @@ packages=(
   liburdfdom-dev            # robot descriptions (URDF)
   liborocos-kdl-dev         # independent reference for the generated dynamics
   libsimbody-dev            # the second reference, and the simulated plant
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib  # the firmware
+  qemu-system-arm           # runs the firmware image (mps2-an500)
 )
 
 missing=()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The test command: set-up, coverage build, all tests, coverage report and its gate, and
-# the parsers' fuzz targets for 30 s each. Fails if firmware/core line coverage is below
+# the firmware image under QEMU against the host, and the parsers' fuzz targets for 30 s each. Fails if firmware/core line coverage is below
 # 95 % or branch coverage below 85 %, or if fuzzing finds a failing input.
 # Usage: toolchain/test.sh    (report: build/host-coverage/coverage/index.html)
 set -euo pipefail
@@ -24,6 +24,9 @@ gcovr --root . --filter 'firmware/core/' \
   --fail-under-line 95 --fail-under-branch 85 --print-summary \
   build/host-coverage/tests build/host-coverage/firmware
 echo "coverage report: $out/index.html"
+
+# The firmware image: heap-free link, its self-check under QEMU equal to the host's.
+toolchain/firmware.sh build/host-coverage
 
 # The parsers under libFuzzer, briefly.
 toolchain/fuzz.sh 30

@@ -20,12 +20,16 @@ struct TaskSpace {
 };
 
 // `regularization` is added to J M^-1 J^T before the inversion (near singularities).
+// Solves column by column: Eigen's matrix right-hand-side solvers carry a blocked path
+// that references malloc, which the firmware's link must not contain.
 template <int N>
 void computeTaskSpace(const RobotTerms<N>& t, double regularization, TaskSpace<N>& out) {
   const Eigen::LLT<JointMatrix<N>> m_llt(t.inertia);
-  const Eigen::Matrix<double, N, 6> m_inv_jt = m_llt.solve(t.jacobian.transpose());
+  Eigen::Matrix<double, N, 6> m_inv_jt;
+  for (int c = 0; c < 6; ++c) m_inv_jt.col(c) = m_llt.solve(JointVector<N>(t.jacobian.row(c).transpose()));
   const Mat6 jmj = t.jacobian * m_inv_jt + regularization * Mat6::Identity();
-  out.lambda = jmj.llt().solve(Mat6::Identity());
+  const Eigen::LLT<Mat6> jmj_llt(jmj);
+  for (int c = 0; c < 6; ++c) out.lambda.col(c) = jmj_llt.solve(Vec6(Vec6::Unit(c)));
   out.jbar = m_inv_jt * out.lambda;
 }
 

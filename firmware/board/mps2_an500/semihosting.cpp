@@ -1,0 +1,34 @@
+#include "semihosting.hpp"
+
+#include <cstdint>
+
+namespace tandem::board {
+namespace {
+
+std::uint32_t call(std::uint32_t op, const void* arg) {
+  register std::uint32_t r0 __asm("r0") = op;
+  register const void* r1 __asm("r1") = arg;
+  __asm volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
+  return r0;
+}
+
+}  // namespace
+
+void semihostingWrite(const char* text) { call(0x04, text); }  // SYS_WRITE0
+
+void semihostingExit(int code) {
+  // SYS_EXIT_EXTENDED with ADP_Stopped_ApplicationExit and the code.
+  const std::uint32_t block[2] = {0x20026u, static_cast<std::uint32_t>(code)};
+  call(0x20, block);
+  for (;;) {
+  }
+}
+
+}  // namespace tandem::board
+
+// What newlib would otherwise bring in (with malloc behind it): failing loudly instead.
+extern "C" {
+void __assert_func(const char*, int, const char*, const char*) { tandem::board::semihostingExit(134); }
+void abort() { tandem::board::semihostingExit(134); }
+void _exit(int code) { tandem::board::semihostingExit(code); }
+}
