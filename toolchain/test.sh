@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The test command: set-up, coverage build, all tests, coverage report and its gate, and
-# the firmware image under QEMU against the host, and the parsers' fuzz targets for 30 s each. Fails if firmware/core line coverage is below
-# 95 % or branch coverage below 85 %, or if fuzzing finds a failing input.
+# The test command: set-up, coverage build, all tests, coverage report and its gate, the
+# firmware image under QEMU against the host, and the parsers' fuzz targets for 30 s each.
+# Fails if firmware/core line coverage is below 95 % or branch coverage below 85 %, if the
+# image links a heap or disagrees with the host, or if fuzzing finds a failing input.
 # Usage: toolchain/test.sh    (report: build/host-coverage/coverage/index.html)
 set -euo pipefail
 cd "$(dirname "$0")/.."
