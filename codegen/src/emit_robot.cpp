@@ -40,6 +40,38 @@ std::string timesConstant(const std::string& r, const Mat3& c, int column) {
   return e.empty() ? "Vec3::Zero()" : "Vec3(" + e + ")";
 }
 
+// Joint i's frame: a_i = R_{i-1} R_origin, its origin p_i, its link's rotation r_i (about
+// the joint axis) and the axis in the world, written to `axis_out`. `r_prev` empty: the base.
+void emitJointFrame(std::ostringstream& o, const RobotJoint& j, int i, const std::string& r_prev,
+                    const std::string& p_prev, const std::string& axis_out) {
+  const std::string s = std::to_string(i);
+  if (r_prev.empty()) {
+    o << "    const Mat3 a" << s << " = " << mat(j.origin_rotation) << ";\n"
+      << "    const Vec3 p" << s << " = " << vec(j.origin_position) << ";\n";
+  } else {
+    o << "    Mat3 a" << s << ";\n";
+    for (int c = 0; c < 3; ++c)
+      o << "    a" << s << ".col(" << c << ") = " << timesConstant(r_prev, j.origin_rotation, c) << ";\n";
+    o << "    const Vec3 p" << s << " = " << p_prev << " + " << r_prev << " * " << vec(j.origin_position)
+      << ";\n";
+  }
+  if ((j.axis - Vec3::UnitZ()).norm() < 1e-15) {
+    o << "    const double c" << s << " = std::cos(q[" << i << "]), s" << s << " = std::sin(q[" << i
+      << "]);\n"
+      << "    Mat3 r" << s << ";\n"
+      << "    r" << s << ".col(0) = c" << s << " * a" << s << ".col(0) + s" << s << " * a" << s
+      << ".col(1);\n"
+      << "    r" << s << ".col(1) = c" << s << " * a" << s << ".col(1) - s" << s << " * a" << s
+      << ".col(0);\n"
+      << "    r" << s << ".col(2) = a" << s << ".col(2);\n"
+      << "    " << axis_out << " = a" << s << ".col(2);\n";
+  } else {
+    o << "    const Mat3 r" << s << " = a" << s << " * Eigen::AngleAxisd(q[" << i << "], " << vec(j.axis)
+      << ").toRotationMatrix();\n"
+      << "    " << axis_out << " = a" << s << " * " << vec(j.axis) << ";\n";
+  }
+}
+
 // M(q), the Coriolis and centrifugal vector C(q, qdot) qdot, g(q) and the flange Jacobian:
 // the set KDL's solvers compute. Spatial algebra in the world frame about its origin, so
 // that body inertias add without transforms: body k is (m, h = m c, Ibar = I_c - m [c]x^2),
@@ -62,31 +94,7 @@ void emitDynamics(std::ostringstream& o, const RobotDescription& robot) {
     const RobotJoint& j = robot.joints[static_cast<size_t>(i)];
     const std::string s = std::to_string(i);
     o << "    // joint " << i + 1 << "\n";
-    if (r_prev.empty()) {
-      o << "    const Mat3 a" << s << " = " << mat(j.origin_rotation) << ";\n"
-        << "    const Vec3 p" << s << " = " << vec(j.origin_position) << ";\n";
-    } else {
-      o << "    Mat3 a" << s << ";\n";
-      for (int c = 0; c < 3; ++c)
-        o << "    a" << s << ".col(" << c << ") = " << timesConstant(r_prev, j.origin_rotation, c) << ";\n";
-      o << "    const Vec3 p" << s << " = " << p_prev << " + " << r_prev << " * " << vec(j.origin_position)
-        << ";\n";
-    }
-    if ((j.axis - Vec3::UnitZ()).norm() < 1e-15) {
-      o << "    const double c" << s << " = std::cos(q[" << i << "]), s" << s << " = std::sin(q[" << i
-        << "]);\n"
-        << "    Mat3 r" << s << ";\n"
-        << "    r" << s << ".col(0) = c" << s << " * a" << s << ".col(0) + s" << s << " * a" << s
-        << ".col(1);\n"
-        << "    r" << s << ".col(1) = c" << s << " * a" << s << ".col(1) - s" << s << " * a" << s
-        << ".col(0);\n"
-        << "    r" << s << ".col(2) = a" << s << ".col(2);\n"
-        << "    z[" << i << "] = a" << s << ".col(2);\n";
-    } else {
-      o << "    const Mat3 r" << s << " = a" << s << " * Eigen::AngleAxisd(q[" << i << "], " << vec(j.axis)
-        << ").toRotationMatrix();\n"
-        << "    z[" << i << "] = a" << s << " * " << vec(j.axis) << ";\n";
-    }
+    emitJointFrame(o, j, i, r_prev, p_prev, "z[" + s + "]");
     o << "    p[" << i << "] = p" << s << ";\n"
       << "    zt[" << i << "] = p" << s << ".cross(z[" << i << "]);\n"
       << "    {\n"
@@ -182,27 +190,7 @@ std::string emitRobot(const RobotDescription& robot, const std::string& class_na
     const RobotJoint& j = robot.joints[static_cast<size_t>(i)];
     const std::string s = std::to_string(i);
     o << "\n    // joint " << i + 1 << ": " << j.name << "\n";
-    o << "    const Vec3 p" << s << " = " << p_prev << " + " << r_prev << " * " << vec(j.origin_position)
-      << ";\n";
-    const std::string a =
-        isIdentity(j.origin_rotation) ? r_prev : "(" + r_prev + " * " + mat(j.origin_rotation) + ")";
-    if ((j.axis - Vec3::UnitZ()).norm() < 1e-15) {
-      o << "    const Mat3 a" << s << " = " << a << ";\n"
-        << "    const double c" << s << " = std::cos(q[" << i << "]), s" << s << " = std::sin(q[" << i
-        << "]);\n"
-        << "    Mat3 r" << s << ";\n"
-        << "    r" << s << ".col(0) = c" << s << " * a" << s << ".col(0) + s" << s << " * a" << s
-        << ".col(1);\n"
-        << "    r" << s << ".col(1) = c" << s << " * a" << s << ".col(1) - s" << s << " * a" << s
-        << ".col(0);\n"
-        << "    r" << s << ".col(2) = a" << s << ".col(2);\n"
-        << "    z.col(" << i << ") = a" << s << ".col(2);\n";
-    } else {
-      o << "    const Mat3 a" << s << " = " << a << ";\n"
-        << "    const Mat3 r" << s << " = a" << s << " * Eigen::AngleAxisd(q[" << i << "], " << vec(j.axis)
-        << ").toRotationMatrix();\n"
-        << "    z.col(" << i << ") = a" << s << " * " << vec(j.axis) << ";\n";
-    }
+    emitJointFrame(o, j, i, i == 0 ? "" : r_prev, p_prev, "z.col(" + s + ")");
     o << "    p.col(" << i << ") = p" << s << ";\n"
       << "    const Vec3 v" << s << " = " << v_prev
       << (i ? " + " + w_prev + ".cross(p" + s + " - " + p_prev + ")" : "")
