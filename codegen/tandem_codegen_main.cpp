@@ -14,8 +14,6 @@ namespace {
 
 using namespace tandem::codegen;
 
-std::string fileName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
-
 }  // namespace
 
 int main(int argc, char** argv) {

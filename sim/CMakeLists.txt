@@ -1,4 +1,3 @@
-find_package(CLI11 CONFIG QUIET)
 add_library(tandem_sim_plants INTERFACE)
 target_include_directories(tandem_sim_plants INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tandem_sim_plants INTERFACE tandem_core)

@@ -5,13 +5,14 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "plants/gantry_robot.hpp"
 #include "tandem/controller.hpp"
+#include "tandem_codegen/output.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
 using namespace tandem;
@@ -27,22 +28,16 @@ struct Options {
   bool closed = false;
 };
 
-// Writes to a temporary file and renames it on success: no half-written outputs.
+// An output file, written whole on commit() (codegen::writeAtomically): no half-written files.
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp"), out_(tmp_) {
-    if (!out_) throw std::runtime_error(path_ + ": cannot write");
-  }
-  std::ofstream& stream() { return out_; }
-  void commit() {
-    out_.close();
-    if (!out_ || std::rename(tmp_.c_str(), path_.c_str()) != 0)
-      throw std::runtime_error(path_ + ": write failed");
-  }
+  explicit AtomicFile(std::string path) : path_(std::move(path)) {}
+  std::ostringstream& stream() { return out_; }
+  void commit() { codegen::writeAtomically(path_, out_.str()); }
 
  private:
-  std::string path_, tmp_;
-  std::ofstream out_;
+  std::string path_;
+  std::ostringstream out_;
 };
 
 JointVector<N> inverseKinematics(const Vec3& x, double yaw) {

@@ -18,6 +18,8 @@ std::string cppDouble(double v) {
   return s;
 }
 
+std::string fileName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
+
 void writeAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
