@@ -8,22 +8,44 @@ set(TANDEM_CODEGEN_COMMAND ${TANDEM_CODEGEN_EXECUTABLE})
 set(TANDEM_CORE_TARGET tandem_core)
 include(${PROJECT_SOURCE_DIR}/codegen/TandemTask.cmake)
 set(TANDEM_FIRMWARE_TASK button_press CACHE STRING "the task the image links (model/tasks/<name>)")
+set(TANDEM_WATCHDOG_MS 20 CACHE STRING "watchdog time without a valid measurement (ms)")
 tandem_add_task(${TANDEM_FIRMWARE_TASK} ${PROJECT_SOURCE_DIR}/model/tasks/${TANDEM_FIRMWARE_TASK}/task.yaml)
 tandem_add_robot(Fr3 ${PROJECT_SOURCE_DIR}/model/robots/fr3.urdf)
 
-add_library(tandem_board STATIC board/mps2_an500/startup.cpp board/mps2_an500/semihosting.cpp)
+add_library(tandem_board STATIC board/mps2_an500/startup.cpp board/mps2_an500/semihosting.cpp
+            board/mps2_an500/uart.cpp board/mps2_an500/clock.cpp)
 target_include_directories(tandem_board PUBLIC board/mps2_an500)
 
-add_executable(tandem-firmware app/main.cpp)
-target_link_libraries(tandem-firmware PRIVATE tandem_board tandem_task_${TANDEM_FIRMWARE_TASK} tandem_robot_Fr3)
 set(heap_wraps malloc calloc realloc free _malloc_r _calloc_r _realloc_r _free_r)
 list(TRANSFORM heap_wraps PREPEND "-Wl,--wrap=")
-target_link_options(tandem-firmware PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an500/mps2_an500.ld
-                    ${heap_wraps} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/tandem-firmware.map)
+set(board_link_options -T${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an500/mps2_an500.ld ${heap_wraps})
+
+# The image: the link server and the controller on the generated task and FR3.
+add_executable(tandem-firmware app/main.cpp)
+target_include_directories(tandem-firmware PRIVATE app)
+target_compile_definitions(tandem-firmware PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
+                           TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp" TANDEM_WATCHDOG_MS=${TANDEM_WATCHDOG_MS})
+target_link_libraries(tandem-firmware PRIVATE tandem_board tandem_protocol tandem_task_${TANDEM_FIRMWARE_TASK}
+                      tandem_robot_Fr3)
+target_link_options(tandem-firmware PRIVATE ${board_link_options} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/tandem-firmware.map)
 set_target_properties(tandem-firmware PROPERTIES SUFFIX .elf)
+
+# The self-check image: the controller on a synthetic motion, compared with a host build.
+add_executable(tandem-self-check app/self_check_main.cpp)
+target_link_libraries(tandem-self-check PRIVATE tandem_board tandem_task_button_press tandem_robot_Fr3)
+target_link_options(tandem-self-check PRIVATE ${board_link_options})
+set_target_properties(tandem-self-check PROPERTIES SUFFIX .elf)
 
 # The negative test: the same link rules on a program that allocates must fail.
 add_executable(tandem-firmware-heap-probe EXCLUDE_FROM_ALL app/heap_probe.cpp)
 target_link_libraries(tandem-firmware-heap-probe PRIVATE tandem_board)
-target_link_options(tandem-firmware-heap-probe PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an500/mps2_an500.ld
-                    ${heap_wraps})
+target_link_options(tandem-firmware-heap-probe PRIVATE ${board_link_options})
+
+# The cost breakdown (parts of a tick, instructions under -icount): toolchain/firmware-cost.sh.
+add_executable(tandem-cost app/cost_main.cpp)
+target_include_directories(tandem-cost PRIVATE app)
+target_compile_definitions(tandem-cost PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
+                           TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp")
+target_link_libraries(tandem-cost PRIVATE tandem_board tandem_task_${TANDEM_FIRMWARE_TASK} tandem_robot_Fr3)
+target_link_options(tandem-cost PRIVATE ${board_link_options})
+set_target_properties(tandem-cost PROPERTIES SUFFIX .elf)

@@ -11,12 +11,6 @@ set(unit_groups
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
   RobotDescription)
 
-# Two of the example tasks, generated at build time as the firmware will use them.
-tandem_add_task(button_press ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml)
-tandem_add_task(leaf_polish ${PROJECT_SOURCE_DIR}/model/tasks/leaf_polish/task.yaml)
-tandem_add_task(lasa_leaf_2 ${PROJECT_SOURCE_DIR}/model/tasks/lasa_leaf_2/task.yaml)
-# The Franka Research 3's generated dynamics (tool at the URDF's defaults).
-tandem_add_robot(Fr3 ${PROJECT_SOURCE_DIR}/model/robots/fr3.urdf)
 find_package(orocos_kdl REQUIRED)
 find_package(Simbody REQUIRED)
 
@@ -46,7 +40,7 @@ target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_
                                                 tandem_task_lasa_leaf_2 tandem_robot_Fr3 ${orocos_kdl_LIBRARIES}
                                                 SimTKsimbody yaml-cpp
                                                 PkgConfig::CPPUTEST)
-target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}/tandem_tasks")
+target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${PROJECT_BINARY_DIR}/model/tandem_tasks")
 # The core is exception-free; its tests are too (only the file-format tests catch errors),
 # so that coverage measures the core's own branches, not exception landing pads.
 get_target_property(unit_sources tandem_unit_tests SOURCES)

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 host=${1:-build/host-release}
 cmake --preset firmware -DTANDEM_CODEGEN_EXECUTABLE="$PWD/$host/codegen/tandem-codegen" > /dev/null
 cmake --build --preset firmware -j "$(nproc)"
-image=build/firmware/firmware/tandem-firmware.elf
+image=build/firmware/firmware/tandem-self-check.elf
 echo "== image (bytes):"
 arm-none-eabi-size "$image"
 

@@ -7,8 +7,10 @@ sample_loop:  a closed, counter-clockwise leaf-like curve in a horizontal plane 
               constant 5 N downward polishing force; the last sample repeats the first.
 button_press: the reach of sample_reach, the press to 15 N along the approach direction
               (down), then the release: the force falls to zero while the tool lifts 1 cm
-              on a path 1 cm to the side.
-leaf_polish:  the loop of sample_loop (a leaf-shaped, counter-clockwise contour, 5 N).
+              on a path 1 cm to the side; the tool points down as a Franka Research 3's
+              flange does in its ready posture.
+leaf_polish:  the loop of sample_loop (a leaf-shaped, counter-clockwise contour, 5 N),
+              tool pointing down.
 Usage: toolchain/make_sample_demonstrations.py  (from the repository root)
 """
 import math
@@ -28,11 +30,17 @@ def quat_z(angle):
     return (math.cos(angle / 2), 0.0, 0.0, math.sin(angle / 2))
 
 
+def quat_down(angle):
+    """Tool pointing down (a half turn about x), then `angle` about the tool axis: the
+    Franka Research 3's flange in its ready posture is quat_down(pi / 4)."""
+    return (0.0, math.cos(angle / 2), -math.sin(angle / 2), 0.0)
+
+
 def min_jerk(s):
     return 10 * s**3 - 15 * s**4 + 6 * s**5
 
 
-def reach():
+def reach(orientation=quat_z):
     """One minimum-jerk timing over the whole path, so the demonstrator never stops on the
     way; the last 2 cm descend onto the button while the force rises to 15 N."""
     rows = []
@@ -52,12 +60,12 @@ def reach():
             u = (s - press) / (1.0 - press)
             x, y, z = b[0], b[1], b[2] + 0.02 * (1.0 - u)
             force = -15.0 * u
-        qw, qx, qy, qz = quat_z(0.3 * min(s / press, 1.0))
+        qw, qx, qy, qz = orientation(0.3 * min(s / press, 1.0))
         rows.append((t, x, y, z, qw, qx, qy, qz, 0.0, 0.0, force, 0.0, 0.0, 0.0))
     return rows
 
 
-def loop():
+def loop(orientation=(1.0, 0.0, 0.0, 0.0)):
     rows = []
     n, duration = 1000, 8.0
     centre, a, b = (0.5, 0.0, 0.15), 0.15, 0.08
@@ -66,13 +74,13 @@ def loop():
         th = 2 * math.pi * i / (n - 1)
         x = centre[0] + a * math.cos(th)
         y = centre[1] + b * math.sin(th) * (1.0 + 0.5 * math.cos(th)) ** 2
-        rows.append((t, x, y, centre[2], 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -5.0, 0.0, 0.0, 0.0))
+        rows.append((t, x, y, centre[2]) + orientation + (0.0, 0.0, -5.0, 0.0, 0.0, 0.0))
     rows[-1] = (rows[-1][0],) + rows[0][1:]
     return rows
 
 
 def button_press():
-    rows = reach()
+    rows = reach(lambda a: quat_down(math.pi / 4 + a))
     t_end, x, y, z = rows[-1][0], rows[-1][1], rows[-1][2], rows[-1][3]
     q = rows[-1][4:8]
     n, duration = 200, 1.0
@@ -86,4 +94,4 @@ def button_press():
 write("model/tasks/sample_reach/demonstration.csv", reach())
 write("model/tasks/sample_loop/demonstration.csv", loop())
 write("model/tasks/button_press/demonstration.csv", button_press())
-write("model/tasks/leaf_polish/demonstration.csv", loop())
+write("model/tasks/leaf_polish/demonstration.csv", loop(quat_down(math.pi / 4)))

@@ -72,83 +72,66 @@ void emitJointFrame(std::ostringstream& o, const RobotJoint& j, int i, const std
   }
 }
 
-// M(q), the Coriolis and centrifugal vector C(q, qdot) qdot, g(q) and the flange Jacobian:
-// the set KDL's solvers compute. Spatial algebra in the world frame about its origin, so
+// Everything RobotTerms holds, in spatial algebra in the world frame about its origin, so
 // that body inertias add without transforms: body k is (m, h = m c, Ibar = I_c - m [c]x^2),
 // joint j's motion subspace S_j = [z_j; p_j x z_j]. M by composite rigid bodies
-// (M_ij = S_i . Ic_j S_j), g from the composite weights, C qdot by Newton-Euler with zero
-// joint accelerations.
-void emitDynamics(std::ostringstream& o, const RobotDescription& robot) {
+// (M_ij = S_i . Ic_j S_j), g from the composite weights, the flange pose and Jacobian, and
+// the chain (axes, link inertias and velocities) from which the core's chainProducts gives
+// C(q, qdot) v and Jdot v.
+void emitTerms(std::ostringstream& o, const RobotDescription& robot) {
   const int n = static_cast<int>(robot.joints.size());
-  o << "  // M(q), C(q, qdot) qdot, g(q) and J(q) (the set orocos-KDL's solvers compute).\n"
-    << "  void computeDynamics(const JointVector<kJoints>& q, const JointVector<kJoints>& qd, "
-       "JointMatrix<kJoints>& inertia,\n"
-    << "                       JointVector<kJoints>& coriolis, JointVector<kJoints>& gravity,\n"
-    << "                       TaskJacobian<kJoints>& jacobian) const {\n"
-    << "    Vec3 z[kJoints], p[kJoints], zt[kJoints];  // axes, origins, p x z\n"
-    << "    double m[kJoints];\n"
-    << "    Vec3 h[kJoints], fn[kJoints], ff[kJoints];  // first moments; Newton-Euler forces\n"
-    << "    Mat3 ib[kJoints];                            // Ibar about the world origin\n";
+  o << "  void computeTerms(const JointVector<kJoints>& q, const JointVector<kJoints>& qd,\n"
+    << "                    RobotTerms<kJoints>& t) const {\n"
+    << "    SpatialChain<kJoints>& ch = t.chain;\n"
+    << "    Vec3 p[kJoints];  // joint origins\n";
   std::string r_prev = "", p_prev = "Vec3::Zero()";
   for (int i = 0; i < n; ++i) {
     const RobotJoint& j = robot.joints[static_cast<size_t>(i)];
     const std::string s = std::to_string(i);
-    o << "    // joint " << i + 1 << "\n";
-    emitJointFrame(o, j, i, r_prev, p_prev, "z[" + s + "]");
+    o << "    // joint " << i + 1 << ": " << j.name << "\n";
+    emitJointFrame(o, j, i, r_prev, p_prev, "ch.axis[" + s + "]");
     o << "    p[" << i << "] = p" << s << ";\n"
-      << "    zt[" << i << "] = p" << s << ".cross(z[" << i << "]);\n"
-      << "    {\n"
+      << "    ch.moment[" << i << "] = p" << s << ".cross(ch.axis[" << i << "]);\n"
+      << "    {  // link " << i + 1 << ": m = " << num(j.body.mass) << " kg\n"
       << "      const Vec3 c = p" << s << " + r" << s << " * " << vec(j.body.com) << ";\n"
-      << "      m[" << i << "] = " << num(j.body.mass) << ";\n"
-      << "      h[" << i << "] = m[" << i << "] * c;\n"
+      << "      ch.mass[" << i << "] = " << num(j.body.mass) << ";\n"
+      << "      ch.first_moment[" << i << "] = ch.mass[" << i << "] * c;\n"
       << "      const Mat3 cx = skew(c);\n"
-      << "      ib[" << i << "] = r" << s << " * " << mat(j.body.inertia) << " * r" << s
-      << ".transpose() - m[" << i << "] * cx * cx;\n"
+      << "      ch.rotational[" << i << "] = r" << s << " * " << mat(j.body.inertia) << " * r" << s
+      << ".transpose() - ch.mass[" << i << "] * cx * cx;\n"
       << "    }\n";
     r_prev = "r" + s;
     p_prev = "p" + s;
   }
-  o << "    // Newton-Euler with zero joint accelerations: velocities and bias accelerations out.\n"
-    << "    Vec3 w = Vec3::Zero(), vo = Vec3::Zero(), aw = Vec3::Zero(), ao = Vec3::Zero();\n";
-  for (int i = 0; i < n; ++i) {
-    const std::string s = std::to_string(i);
-    o << "    w += z[" << s << "] * qd[" << s << "];\n"
-      << "    vo += zt[" << s << "] * qd[" << s << "];\n"
-      << "    aw += w.cross(z[" << s << "]) * qd[" << s << "];\n"
-      << "    ao += (w.cross(zt[" << s << "]) + vo.cross(z[" << s << "])) * qd[" << s << "];\n"
-      << "    {\n"
-      << "      const Vec3 lw = ib[" << s << "] * w + h[" << s << "].cross(vo);  // momentum I v\n"
-      << "      const Vec3 lv = m[" << s << "] * vo - h[" << s << "].cross(w);\n"
-      << "      fn[" << s << "] = ib[" << s << "] * aw + h[" << s
-      << "].cross(ao) + w.cross(lw) + vo.cross(lv);\n"
-      << "      ff[" << s << "] = m[" << s << "] * ao - h[" << s << "].cross(aw) + w.cross(lv);\n"
-      << "    }\n";
-  }
-  o << "    // Composite bodies in: M, g and C qdot.\n"
+  o << "    chainVelocities(ch, qd);\n"
+    << "    // Composite bodies inwards: M and g.\n"
     << "    const Vec3 g0(0.0, 0.0, -kGravity);\n"
-    << "    double mc = 0.0;\n    Vec3 hc = Vec3::Zero(), nc = Vec3::Zero(), fc = Vec3::Zero();\n"
-    << "    Mat3 ic = Mat3::Zero();\n";
+    << "    double mc = 0.0;\n    Vec3 hc = Vec3::Zero();\n    Mat3 ic = Mat3::Zero();\n";
   for (int i = n - 1; i >= 0; --i) {
     const std::string s = std::to_string(i);
-    o << "    mc += m[" << s << "];\n    hc += h[" << s << "];\n    ic += ib[" << s << "];\n"
-      << "    nc += fn[" << s << "];\n    ff[" << s << "] += (" << (i == n - 1 ? "Vec3::Zero()" : "fc")
-      << ");\n"
-      << "    fc = ff[" << s << "];\n"
-      << "    coriolis[" << s << "] = z[" << s << "].dot(nc) + zt[" << s << "].dot(fc);\n"
-      << "    gravity[" << s << "] = -(z[" << s << "].dot(hc.cross(g0)) + zt[" << s << "].dot(mc * g0));\n"
+    o << "    mc += ch.mass[" << s << "];\n    hc += ch.first_moment[" << s << "];\n    ic += ch.rotational[" << s
+      << "];\n"
+      << "    t.gravity[" << s << "] = -(ch.axis[" << s << "].dot(hc.cross(g0)) + ch.moment[" << s
+      << "].dot(mc * g0));\n"
       << "    {\n"
-      << "      const Vec3 top = ic * z[" << s << "] + hc.cross(zt[" << s << "]);  // Ic S\n"
-      << "      const Vec3 bottom = mc * zt[" << s << "] - hc.cross(z[" << s << "]);\n";
+      << "      const Vec3 top = ic * ch.axis[" << s << "] + hc.cross(ch.moment[" << s << "]);  // Ic S\n"
+      << "      const Vec3 bottom = mc * ch.moment[" << s << "] - hc.cross(ch.axis[" << s << "]);\n";
     for (int k = 0; k <= i; ++k) {
-      o << "      inertia(" << k << ", " << s << ") = z[" << k << "].dot(top) + zt[" << k
+      o << "      t.inertia(" << k << ", " << s << ") = ch.axis[" << k << "].dot(top) + ch.moment[" << k
         << "].dot(bottom);\n";
-      if (k != i) o << "      inertia(" << s << ", " << k << ") = inertia(" << k << ", " << s << ");\n";
+      if (k != i) o << "      t.inertia(" << s << ", " << k << ") = t.inertia(" << k << ", " << s << ");\n";
     }
     o << "    }\n";
   }
-  o << "    const Vec3 pf = " << p_prev << " + " << r_prev << " * " << vec(robot.flange_position) << ";\n";
+  o << "    // The flange.\n"
+    << "    const Vec3 pf = " << p_prev << " + " << r_prev << " * " << vec(robot.flange_position) << ";\n"
+    << "    ch.flange = pf;\n"
+    << "    t.flange.position = pf;\n"
+    << "    t.flange.orientation = Quat("
+    << (isIdentity(robot.flange_rotation) ? r_prev : r_prev + " * " + mat(robot.flange_rotation)) << ");\n";
   for (int c = 0; c < n; ++c) {
-    o << "    jacobian.col(" << c << ") << z[" << c << "].cross(pf - p[" << c << "]), z[" << c << "];\n";
+    o << "    t.jacobian.col(" << c << ") << ch.axis[" << c << "].cross(pf - p[" << c << "]), ch.axis[" << c
+      << "];\n";
   }
   o << "  }\n\n";
 }
@@ -179,67 +162,8 @@ std::string emitRobot(const RobotDescription& robot, const std::string& class_na
     << "    limits_.qdot_max << " << list([](const RobotJoint& j) { return j.velocity; }) << ";\n"
     << "    limits_.tau_max << " << list([](const RobotJoint& j) { return j.effort; }) << ";\n"
     << "    limits_.dtau_max.setConstant(" << num(robot.torque_rate) << ");\n  }\n\n"
-    << "  const RobotLimits<kJoints>& limits() const { return limits_; }\n\n"
-    << "  void computeTerms(const JointVector<kJoints>& q, const JointVector<kJoints>& qd,\n"
-    << "                    RobotTerms<kJoints>& t) const {\n"
-    << "    Eigen::Matrix<double, 3, kJoints> z, p, zd, pd;  // joint axes, origins and their rates\n"
-    << "    t.inertia.setZero();\n    t.coriolis.setZero();\n    t.gravity.setZero();\n";
-  std::string r_prev = "Mat3::Identity()", p_prev = "Vec3::Zero()", w_prev = "Vec3::Zero()",
-              v_prev = "Vec3::Zero()";
-  for (int i = 0; i < n; ++i) {
-    const RobotJoint& j = robot.joints[static_cast<size_t>(i)];
-    const std::string s = std::to_string(i);
-    o << "\n    // joint " << i + 1 << ": " << j.name << "\n";
-    emitJointFrame(o, j, i, i == 0 ? "" : r_prev, p_prev, "z.col(" + s + ")");
-    o << "    p.col(" << i << ") = p" << s << ";\n"
-      << "    const Vec3 v" << s << " = " << v_prev
-      << (i ? " + " + w_prev + ".cross(p" + s + " - " + p_prev + ")" : "")
-      << ";  // velocity of the joint origin\n"
-      << "    const Vec3 w" << s << " = " << w_prev << " + z.col(" << i << ") * qd[" << i << "];\n"
-      << "    zd.col(" << i << ") = w" << s << ".cross(z.col(" << i << "));\n"
-      << "    pd.col(" << i << ") = v" << s << ";\n";
-    // The link this joint moves.
-    const int k = i + 1;
-    o << "    {  // link " << k << ": m = " << num(j.body.mass) << " kg\n"
-      << "      const Vec3 com = p" << s << " + r" << s << " * " << vec(j.body.com) << ";\n"
-      << "      const Vec3 vcom = v" << s << " + w" << s << ".cross(com - p" << s << ");\n"
-      << "      const Mat3 inertia = r" << s << " * " << mat(j.body.inertia) << " * r" << s
-      << ".transpose();\n"
-      << "      Eigen::Matrix<double, 3, " << k << "> jv, jvd;\n";
-    for (int c = 0; c < k; ++c) {
-      o << "      jv.col(" << c << ") = z.col(" << c << ").cross(com - p.col(" << c << "));\n"
-        << "      jvd.col(" << c << ") = zd.col(" << c << ").cross(com - p.col(" << c << ")) + z.col(" << c
-        << ").cross(vcom - pd.col(" << c << "));\n";
-    }
-    o << "      const auto jw = z.leftCols<" << k << ">();\n"
-      << "      const auto jwd = zd.leftCols<" << k << ">();\n"
-      << "      const double m = " << num(j.body.mass) << ";\n"
-      << "      t.inertia.topLeftCorner<" << k << ", " << k
-      << ">() += m * jv.transpose() * jv + jw.transpose() * inertia * jw;\n"
-      << "      t.coriolis.topLeftCorner<" << k << ", " << k << ">() +=\n"
-      << "          m * jv.transpose() * jvd + jw.transpose() * (inertia * jwd + skew(w" << s
-      << ") * inertia * jw);\n"
-      << "      t.gravity.head<" << k << ">() += (m * kGravity) * jv.row(2).transpose();\n"
-      << "    }\n";
-    r_prev = "r" + s;
-    p_prev = "p" + s;
-    w_prev = "w" + s;
-    v_prev = "v" + s;
-  }
-  o << "\n    // The flange.\n"
-    << "    const Vec3 pf = " << p_prev << " + " << r_prev << " * " << vec(robot.flange_position) << ";\n"
-    << "    const Vec3 vf = " << v_prev << " + " << w_prev << ".cross(pf - " << p_prev << ");\n"
-    << "    t.flange.position = pf;\n"
-    << "    t.flange.orientation = Quat("
-    << (isIdentity(robot.flange_rotation) ? r_prev : r_prev + " * " + mat(robot.flange_rotation)) << ");\n";
-  for (int c = 0; c < n; ++c) {
-    o << "    t.jacobian.col(" << c << ") << z.col(" << c << ").cross(pf - p.col(" << c << ")), z.col(" << c
-      << ");\n"
-      << "    t.jacobian_dot.col(" << c << ") << zd.col(" << c << ").cross(pf - p.col(" << c << ")) + z.col("
-      << c << ").cross(vf - pd.col(" << c << ")), zd.col(" << c << ");\n";
-  }
-  o << "  }\n\n";
-  emitDynamics(o, robot);
+    << "  const RobotLimits<kJoints>& limits() const { return limits_; }\n\n";
+  emitTerms(o, robot);
   o << " private:\n  RobotLimits<kJoints> limits_;\n};\n\n}  // namespace tandem::robots\n";
   return o.str();
 }

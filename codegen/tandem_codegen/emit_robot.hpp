@@ -1,13 +1,12 @@
 // Emits a robot's dynamics as fixed-size, straight-line C++ (one block per joint and link,
 // constants folded in, no loop over a joint list, no heap, no virtual calls): a class that
-// is a robot model of the core (robot_model.hpp): flange pose, geometric Jacobian and its
-// derivative, M(q), C(q, qdot) consistent with Mdot - 2C skew-symmetric, g(q), limits.
+// is a robot model of the core (robot_model.hpp): computeTerms gives the flange pose, the
+// geometric Jacobian, M(q), g(q) and the spatial chain from which the core's chainProducts
+// (spatial_chain.hpp) computes C(q, qdot) v (Mdot - 2C skew-symmetric) and Jdot v; limits.
 //
-// Per link i with centre of mass c_i, mass m_i and world inertia I_i = R_i I R_i^T:
-//   M = sum m_i Jv_i^T Jv_i + Jw_i^T I_i Jw_i
-//   C = sum m_i Jv_i^T dJv_i + Jw_i^T I_i dJw_i + Jw_i^T [w_i]x I_i Jw_i
-//   g = sum m_i g0 Jv_i^T e_z
-// with Jv_i[:, j] = z_j x (c_i - p_j), Jw_i[:, j] = z_j for the joints j before link i.
+// World-frame spatial algebra about the origin: joint j's axis S_j = [z_j; p_j x z_j], link
+// k's inertia (m_k, h_k = m_k c_k, Ibar_k = R_k I_k R_k^T - m_k [c_k]x^2); composite bodies
+// inwards give M_ij = S_i . Ic_j S_j (i <= j) and g_j = -S_j . (weight of the composite j).
 #pragma once
 
 #include <string>

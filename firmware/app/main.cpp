@@ -1,59 +1,76 @@
-// The firmware image's application (for now: the self-check of self_check.hpp under QEMU).
-// Prints the tank energy and a checksum of the commands through semihosting; exits 0 when
-// every command is finite and no tick fell into the safe state.
+// The firmware image: the link server on UART0, one controller tick per measurement frame.
+// Settings from QEMU's semihosting command line (`-semihosting-config arg=...`), each
+// `key=value`: watchdog_ms (default TANDEM_WATCHDOG_MS), byte_timeout_ms (default 5).
 #include <cstdint>
 
 #include "Fr3_dynamics.hpp"
-#include "button_press_task.hpp"
-#include "self_check.hpp"
+#include TANDEM_TASK_HEADER
+#include "clock.hpp"
+#include "fr3_setup.hpp"
+#include "link_server.hpp"
 #include "semihosting.hpp"
-#include "tandem/controller.hpp"
+#include "uart.hpp"
 
 namespace {
 
 using namespace tandem;
-constexpr int N = 7;
+namespace task = tasks::TANDEM_TASK_NAME;
+
+struct Mps2Board {
+  static void send(const std::uint8_t* data, std::size_t size) { board::uartWrite(data, size); }
+  static std::uint32_t counts() { return board::timerCounts(); }
+  static std::uint32_t lock() { return board::disableInterrupts(); }
+  static void unlock(std::uint32_t mask) { board::restoreInterrupts(mask); }
+};
 
 const robots::Fr3 robot;
-ControllerParams<N> params;
-ControllerState<N> state;
-Measurement<N> measurement;
-Command<N> command;
+ControllerParams<7> params;
+ControllerState<7> state;
+link::LinkServer<robots::Fr3, Mps2Board> server(robot, params, task::demonstration, state);
 
-void writeNumber(const char* label, long long value) {
-  char text[48];
-  int n = 0;
-  for (const char* c = label; *c; ++c) text[n++] = *c;
-  if (value < 0) {
-    text[n++] = '-';
-    value = -value;
+// Reads `key=<decimal>` from the command line into `value` (unchanged if absent).
+void readSetting(const char* line, const char* key, std::uint32_t& value) {
+  for (const char* p = line; *p; ++p) {
+    const char* k = key;
+    const char* q = p;
+    while (*k && *q == *k) ++k, ++q;
+    if (*k || *q != '=' || (p != line && p[-1] != ' ')) continue;
+    std::uint32_t v = 0;
+    for (++q; *q >= '0' && *q <= '9'; ++q) v = 10 * v + static_cast<std::uint32_t>(*q - '0');
+    value = v;
+    return;
   }
-  char digits[24];
-  int d = 0;
-  do {
-    digits[d++] = static_cast<char>('0' + value % 10);
-    value /= 10;
-  } while (value > 0);
-  while (d > 0) text[n++] = digits[--d];
-  text[n++] = '\n';
-  text[n] = '\0';
-  board::semihostingWrite(text);
 }
 
 }  // namespace
 
 extern "C" int firmware_main() {
-  tasks::button_press::applyParams(params);
-  double tank_energy = 0.0, checksum = 0.0;
-  const int bad =
-      firmware::selfCheck(robot, params, tasks::button_press::demonstration, tasks::button_press::placement(),
-                          state, measurement, command, tank_energy, checksum);
-  if (bad < 0) {
-    board::semihostingWrite("initialize failed\n");
+  link::LinkConfig config;
+  config.watchdog_ms = TANDEM_WATCHDOG_MS;
+  static char line[256];
+  if (board::semihostingCommandLine(line, sizeof line)) {
+    readSetting(line, "watchdog_ms", config.watchdog_ms);
+    readSetting(line, "byte_timeout_ms", config.byte_timeout_ms);
+  }
+  task::applyParams(params);
+  firmware::configureForFr3(params);
+  if (!initialize(params, task::demonstration, task::placement(), state).ok()) {
+    board::semihostingWrite("tandem: controller parameters rejected\n");
     return 2;
   }
-  writeNumber("tank energy (uJ): ", static_cast<long long>(1e6 * tank_energy));
-  writeNumber("checksum (1e-9 Nm): ", static_cast<long long>(1e9 * checksum));
-  writeNumber("bad ticks: ", bad);
-  return bad == 0 ? 0 : 1;
+  server.configure(config);
+  board::uartInit();
+  board::clockInit();
+  board::semihostingWrite("tandem: ready\n");
+  for (;;) {
+    std::uint8_t byte;
+    while (board::uartRead(byte)) server.receive(byte, board::milliseconds());
+    server.idle(board::milliseconds());
+    // Sleep until a byte or the next millisecond; an interrupt that arrives between the
+    // check and WFI still wakes it (WFI returns on a pending interrupt).
+    const std::uint32_t mask = board::disableInterrupts();
+    if (!board::uartRead(byte)) board::waitForInterrupt();
+    else server.receive(byte, board::milliseconds());
+    board::restoreInterrupts(mask);
+  }
 }

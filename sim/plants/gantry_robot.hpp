@@ -48,18 +48,21 @@ class GantryRobot {
     t.flange.orientation = Quat(flange);
 
     t.jacobian.setZero();
-    t.jacobian_dot.setZero();
     t.jacobian.template block<3, 3>(0, 0).setIdentity();
-    Vec3 omega = Vec3::Zero();  // angular velocity of the links before joint k
-    for (int k = 3; k < N; ++k) {
-      const Vec3& z = axis[k - 3];
-      t.jacobian.template block<3, 1>(3, k) = z;
-      t.jacobian_dot.template block<3, 1>(3, k) = omega.cross(z);  // dz/dt = omega x z
-      omega += z * qdot[k];
+    SpatialChain<N>& ch = t.chain;  // the wrist axes pass through the flange point
+    for (int k = 0; k < 3; ++k) {
+      ch.axis[k].setZero();
+      ch.moment[k] = Vec3::Unit(k);
     }
+    for (int k = 3; k < N; ++k) {
+      ch.axis[k] = axis[k - 3];
+      ch.moment[k] = t.flange.position.cross(axis[k - 3]);
+      t.jacobian.template block<3, 1>(3, k) = axis[k - 3];
+    }
+    ch.flange = t.flange.position;
+    chainVelocities(ch, qdot);  // link inertias stay zero: M is the drives', constant
     t.inertia.setZero();
     for (int i = 0; i < N; ++i) t.inertia(i, i) = inertia_[i];
-    t.coriolis.setZero();
     t.gravity.setZero();
     t.gravity[2] = inertia_[2] * kGravity;
   }

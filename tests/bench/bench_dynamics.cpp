@@ -41,21 +41,20 @@ void BM_GeneratedTerms(benchmark::State& state) {
   }
 }
 
-// The same set as KDL's solvers: M, C qdot, g, J.
+// The same set as KDL's solvers: M, C qdot, g, J (the terms, then C qdot from the chain).
 void BM_GeneratedDynamics(benchmark::State& state) {
   const robots::Fr3 fr3;
   const auto configs = configurations();
-  JointMatrix<N> m;
-  JointVector<N> c, g;
-  TaskJacobian<N> j;
+  RobotTerms<N> t;
+  JointVector<N> c;
+  Vec6 jd;
   size_t k = 0;
   for (auto _ : state) {
     const auto& [q, qd] = configs[k++ & 255];
-    fr3.computeDynamics(q, qd, m, c, g, j);
-    benchmark::DoNotOptimize(m);
+    fr3.computeTerms(q, qd, t);
+    chainProducts(t.chain, qd, c, jd);
+    benchmark::DoNotOptimize(t);
     benchmark::DoNotOptimize(c);
-    benchmark::DoNotOptimize(g);
-    benchmark::DoNotOptimize(j);
   }
 }
 

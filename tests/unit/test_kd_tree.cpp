@@ -53,6 +53,8 @@ std::vector<std::array<double, 3>> makeCloud(Cloud kind, int n, std::mt19937& rn
 
 // Builds a tree over `pts` and compares `queries` random queries (and, for small clouds,
 // each point itself: exact hits and ties).
+int budget_ran_out = 0;  // queries where the one-leaf budget stopped the search
+
 int compare(KdTree<kCapacity>& tree, const std::vector<std::array<double, 3>>& pts, int queries,
             std::mt19937& rng) {
   const int self = pts.size() <= 64 ? static_cast<int>(pts.size()) : 0;
@@ -71,6 +73,19 @@ int compare(KdTree<kCapacity>& tree, const std::vector<std::array<double, 3>>& p
     const KdNearest b = bruteForce(pts, q);
     LONGS_EQUAL(b.index, a.index);
     DOUBLES_EQUAL(b.squared_distance, a.squared_distance, 0.0);
+    CHECK(a.exact);
+    // Started from any candidate, the exact search gives the same point.
+    KdNearest start;
+    start.index = static_cast<std::int32_t>(rng() % pts.size());
+    const auto& s = pts[static_cast<size_t>(start.index)];
+    start.squared_distance = (s[0] - q[0]) * (s[0] - q[0]) + (s[1] - q[1]) * (s[1] - q[1]) + (s[2] - q[2]) * (s[2] - q[2]);
+    const KdNearest c = kdNearest(tree.view(), q, start);
+    LONGS_EQUAL(b.index, c.index);
+    // With a budget of one leaf: never farther than the start; exact if it says so.
+    const KdNearest d = kdNearest(tree.view(), q, start, 1);
+    CHECK(d.squared_distance <= start.squared_distance);
+    if (d.exact) LONGS_EQUAL(b.index, d.index);
+    budget_ran_out += d.exact ? 0 : 1;
     ++checked;
   }
   return checked;
@@ -90,6 +105,7 @@ TEST(KdTree, EqualsBruteForceOnEverySizeUpToCapacity) {
     }
   }
   CHECK(checked > 10000);
+  CHECK(budget_ran_out > 1000);  // the bounded search was exercised
 }
 
 TEST(KdTree, EqualsBruteForceOnTenThousandQueriesPerSize) {

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "Fr3_dynamics.hpp"
+#include "support/chain_matrices.hpp"
 #include "support/fixtures.hpp"
 #include "support/kdl_chain.hpp"
 #include "support/relative_error.hpp"
@@ -58,6 +59,9 @@ TEST(RobotDynamics, EqualsKdlOnAThousandRandomConfigurations) {
     }
     RobotTerms<N> t;
     fr3.computeTerms(qe, qde, t);
+    JointMatrix<N> coriolis;
+    TaskJacobian<N> jacobian_dot;
+    test::chainMatrices(t.chain, coriolis, jacobian_dot);
     KDL::Frame f;
     fk.JntToCart(q, f);
     KDL::Jacobian j(N), jd(N);
@@ -73,19 +77,11 @@ TEST(RobotDynamics, EqualsKdlOnAThousandRandomConfigurations) {
     worst[0] = std::max(worst[0], relativeError(t.flange.position, Vec3(f.p.x(), f.p.y(), f.p.z())) +
                                       relativeError(t.flange.orientation.toRotationMatrix(), r));
     worst[1] = std::max(worst[1], relativeError(t.jacobian, j.data));
-    worst[2] = std::max(worst[2], relativeError(t.jacobian_dot, jd.data));
+    worst[2] = std::max(worst[2], relativeError(jacobian_dot, jd.data));
     worst[3] = std::max(worst[3], relativeError(t.inertia, m.data));
-    worst[4] = std::max(worst[4], relativeError(t.coriolis * qde, c.data));
+    worst[4] = std::max(worst[4], relativeError(coriolis * qde, c.data));
+    worst[4] = std::max(worst[4], relativeError(test::coriolisTimesQdot(t, qde), c.data));
     worst[5] = std::max(worst[5], relativeError(t.gravity, g.data));
-    // The KDL-set variant agrees too.
-    JointMatrix<N> m2;
-    JointVector<N> c2, g2;
-    TaskJacobian<N> j2;
-    fr3.computeDynamics(qe, qde, m2, c2, g2, j2);
-    worst[3] = std::max(worst[3], relativeError(m2, m.data));
-    worst[4] = std::max(worst[4], relativeError(c2, c.data));
-    worst[5] = std::max(worst[5], relativeError(g2, g.data));
-    worst[1] = std::max(worst[1], relativeError(j2, j.data));
   }
   std::printf("\nlargest relative error vs KDL: pose %.2e, J %.2e, Jdot %.2e, M %.2e, C qdot %.2e, g %.2e\n",
               worst[0], worst[1], worst[2], worst[3], worst[4], worst[5]);
@@ -107,7 +103,10 @@ TEST(RobotDynamics, CoriolisMatrixMakesMdotMinusTwoCSkew) {
     fr3.computeTerms(q + h * qd, qd, t1);
     fr3.computeTerms(q - h * qd, qd, t0);
     const JointMatrix<N> mdot = (t1.inertia - t0.inertia) / (2 * h);
-    const JointMatrix<N> s = mdot - 2.0 * t.coriolis;
+    JointMatrix<N> coriolis;
+    TaskJacobian<N> jacobian_dot;
+    test::chainMatrices(t.chain, coriolis, jacobian_dot);
+    const JointMatrix<N> s = mdot - 2.0 * coriolis;
     CHECK((s + s.transpose()).cwiseAbs().maxCoeff() < 1e-7 * (1.0 + mdot.cwiseAbs().maxCoeff()));
   }
 }

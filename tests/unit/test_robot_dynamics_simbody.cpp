@@ -3,6 +3,7 @@
 #include <random>
 
 #include "Fr3_dynamics.hpp"
+#include "support/chain_matrices.hpp"
 #include "support/fixtures.hpp"
 #include "support/relative_error.hpp"
 #include "support/simbody_robot.hpp"
@@ -39,7 +40,7 @@ TEST(RobotDynamicsSimbody, EqualsOnAThousandRandomConfigurations) {
     TaskJacobian<N> j;
     simbody.compute(q, qd, robots::Fr3::kGravity, m, c, g, j);
     worst[0] = std::max(worst[0], relativeError(t.inertia, m));
-    worst[1] = std::max(worst[1], relativeError(t.coriolis * qd, c));
+    worst[1] = std::max(worst[1], relativeError(test::coriolisTimesQdot(t, qd), c));
     worst[2] = std::max(worst[2], relativeError(t.gravity, g));
     worst[3] = std::max(worst[3], relativeError(t.jacobian, j));
   }

@@ -33,7 +33,13 @@ TEST(TaskSpace, GantryJacobianAndItsDerivativeMatchFiniteDifferences) {
     const Vec6 twist = t.jacobian * qdot;
     CHECK((v - twist.head<3>()).norm() < 1e-8);
     CHECK((w - twist.tail<3>()).norm() < 1e-6);
-    CHECK((t.jacobian_dot - (t1.jacobian - t0.jacobian) / (2 * h)).cwiseAbs().maxCoeff() < 1e-6);
+    // Jdot u of the chain equals the finite-difference rate of J, times u; C u = 0.
+    const JointVector<7> u = randomJoints(1.0);
+    JointVector<7> c_u;
+    Vec6 jdot_u;
+    chainProducts(t.chain, u, c_u, jdot_u);
+    CHECK((jdot_u - (t1.jacobian - t0.jacobian) / (2 * h) * u).cwiseAbs().maxCoeff() < 1e-6);
+    CHECK(c_u.norm() == 0.0);
   }
 }
 
@@ -71,5 +77,8 @@ TEST(TaskSpace, SquareJacobianGivesTheClassicalTerms) {
   CHECK((ts.jbar - j_inv).cwiseAbs().maxCoeff() < 1e-9);
   // C = 0 here, so C_x v = -Lambda Jdot J^-1 v.
   const Vec6 v = (Vec6() << 0.1, 0.2, -0.3, 0.4, 0.5, -0.6).finished();
-  CHECK((taskCoriolis(t, ts, v) + ts.lambda * t.jacobian_dot * j_inv * v).norm() < 1e-9);
+  JointVector<6> c_u;
+  Vec6 jdot_u;
+  chainProducts(t.chain, JointVector<6>(j_inv * v), c_u, jdot_u);
+  CHECK((taskCoriolis(t, ts, v) + ts.lambda * jdot_u).norm() < 1e-9);
 }

@@ -16,6 +16,14 @@ std::uint32_t call(std::uint32_t op, const void* arg) {
 
 void semihostingWrite(const char* text) { call(0x04, text); }  // SYS_WRITE0
 
+bool semihostingCommandLine(char* text, int capacity) {
+  struct {
+    char* text;
+    int capacity;
+  } block = {text, capacity};
+  return call(0x15, &block) == 0;  // SYS_GET_CMDLINE
+}
+
 void semihostingExit(int code) {
   // SYS_EXIT_EXTENDED with ADP_Stopped_ApplicationExit and the code.
   const std::uint32_t block[2] = {0x20026u, static_cast<std::uint32_t>(code)};

@@ -5,5 +5,8 @@ namespace tandem::board {
 
 void semihostingWrite(const char* text);
 [[noreturn]] void semihostingExit(int code);
+// The command line QEMU passes (`-semihosting-config arg=...`), NUL-terminated in `text`;
+// false if there is none or it does not fit.
+bool semihostingCommandLine(char* text, int capacity);
 
 }  // namespace tandem::board

@@ -12,11 +12,14 @@ extern void (*__init_array_end[])();
 int firmware_main();  // the application's entry
 void Reset_Handler();
 void Default_Handler();
+void SysTick_Handler();  // clock.cpp
+void Uart0Rx_Handler();  // uart.cpp
 }
 
 void Default_Handler() { tandem::board::semihostingExit(3); }
 
-__attribute__((section(".vectors"), used)) void (*const kVectors[16])() = {
+// The 16 system exceptions, then the mps2-an500's interrupts (IRQ 0: UART0 receive).
+__attribute__((section(".vectors"), used)) void (*const kVectors[16 + 32])() = {
     reinterpret_cast<void (*)()>(&__stack_top),
     Reset_Handler,
     Default_Handler,
@@ -32,6 +35,13 @@ __attribute__((section(".vectors"), used)) void (*const kVectors[16])() = {
     Default_Handler,
     nullptr,
     Default_Handler,
+    SysTick_Handler,
+    Uart0Rx_Handler,
+    Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+    Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+    Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+    Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+    Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
     Default_Handler};
 
 extern "C" __attribute__((optimize("no-tree-loop-distribute-patterns"))) void Reset_Handler() {

@@ -25,6 +25,7 @@ Check validate(const MotionParams& p) {
   if (!positive(p.clearance_min)) return fail("motion.clearance_min", "must be finite and > 0");
   if (!p.v_dir.allFinite()) return fail("motion.v_dir", "must be finite");
   if (!positive(p.v_ff_min)) return fail("motion.v_ff_min", "must be finite and > 0");
+  if (p.search_leaf_budget < 0) return fail("motion.search_leaf_budget", "must be >= 0");
   return Check{};
 }
 

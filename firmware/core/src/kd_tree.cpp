@@ -105,10 +105,15 @@ KdTreeView kdBuild(const KdTreeStorage& t, std::int32_t n) {
   return view;
 }
 
-KdNearest kdNearest(const KdTreeView& tree, const double query[3]) {
+KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdNearest start, int max_leaves) {
   KdNearest best;
   if (tree.count <= 0) return best;
   best.squared_distance = std::numeric_limits<double>::infinity();
+  if (start.index >= 0) {
+    best.index = start.index;
+    best.squared_distance = start.squared_distance;
+  }
+  int leaves = 0;
   // Pending far sides, with the squared distance to their side of the split (a cheap
   // first bound, checked before the box).
   struct Pending {
@@ -135,6 +140,10 @@ KdNearest kdNearest(const KdTreeView& tree, const double query[3]) {
         if (bound > best.squared_distance) break;
       }
       if (n.right == 0) {  // a leaf
+        if (max_leaves > 0 && leaves++ == max_leaves) {
+          best.exact = false;
+          return best;
+        }
         for (std::int32_t i = n.lo; i < n.hi; ++i) {
           const double dx = tree.point[i][0] - query[0];
           const double dy = tree.point[i][1] - query[1];

@@ -47,8 +47,16 @@ void evaluateMotion(const MotionParams& p, const Demonstration& demo, const Plac
   // eq (4), searched in the demonstration's frame.
   const Vec3 query = placement.toDemo(x);
   const double q[3] = {query.x(), query.y(), query.z()};
-  const std::int32_t i = kdNearest(demo.tree, q).index;
+  KdNearest start;
+  if (out.i_min >= 0 && out.i_min < demo.count) {
+    const double* pp = demo.position[out.i_min];
+    start.index = out.i_min;
+    start.squared_distance = (Vec3(pp[0], pp[1], pp[2]) - query).squaredNorm();
+  }
+  const KdNearest nearest = kdNearest(demo.tree, q, start, p.search_leaf_budget);
+  const std::int32_t i = nearest.index;
   out.i_min = i;
+  out.nearest_exact = nearest.exact;
 
   const double* pd = demo.position[i];
   const double* od = demo.orientation[i];

@@ -49,9 +49,16 @@ struct KdTreeView {
 struct KdNearest {
   std::int32_t index = -1;  // original index of the nearest point, -1 for an empty tree
   double squared_distance = 0.0;
+  bool exact = true;        // false: the leaf budget ran out first
 };
 
-KdNearest kdNearest(const KdTreeView& tree, const double query[3]);
+// The nearest point to `query` (ties to the smallest index). `start`, if its index is >= 0,
+// is a known candidate with its squared distance to this query (the last tick's nearest
+// point): the search then prunes from the first node on. `max_leaves` > 0 bounds the work:
+// after that many leaves the best point so far is returned (never farther than `start`),
+// with exact = false; 0 searches exactly.
+KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdNearest start = KdNearest{},
+                    int max_leaves = 0);
 
 // Storage of a tree of n points: `point` and `index` of length n (`point` holds the
 // points on entry), `node` of length kdNodeCount(n), `bounds` of length 6.

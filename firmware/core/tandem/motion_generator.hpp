@@ -24,10 +24,12 @@ struct MotionParams {
   double clearance_min = 1e-3;                // d - r is clamped to at least this (m), > 0
   Vec3 v_dir = Vec3::Zero();                  // guidance direction of eq (11) (m/s)
   double v_ff_min = 1e-6;                     // |v_ff| below this has no direction, eq (11) guard (m/s)
+  int search_leaf_budget = 0;                 // kd-tree leaves per search at most; 0: exact, >= 0
 };
 
 struct MotionOutput {
   std::int32_t i_min = -1;                      // eq (4)
+  bool nearest_exact = true;                    // false: the search's leaf budget ran out
   Vec3 x_nearest = Vec3::Zero();                // x~_d^imin, world
   Quat orientation_nearest = Quat::Identity();  // theta_d^imin
   Vec3 v_fb = Vec3::Zero();                     // eq (5)
@@ -54,6 +56,9 @@ Vec3 limitNorm(const Vec3& v, double limit);
 // repeats the first) hands over to the first one.
 std::int32_t feedForwardIndex(const Demonstration& demo, std::int32_t i_min);
 
+// Eqs (4)-(16) at the measured pose. `out.i_min` on entry, if a valid index, is the last
+// tick's nearest sample: the nearest-point search starts from it (with a leaf budget the
+// result is then never farther than it; without one the result does not depend on it).
 void evaluateMotion(const MotionParams& p, const Demonstration& demo, const Placement& placement,
                     const Pose& pose, double alpha_h, const Obstacle* obstacles, int obstacle_count,
                     MotionOutput& out);

@@ -4,11 +4,12 @@
 //   static constexpr int kJoints;
 //   const RobotLimits<kJoints>& limits() const;
 //   void computeTerms(const JointVector<N>& q, const JointVector<N>& qdot,
-//                     RobotTerms<N>& terms) const;
+//                     RobotTerms<N>& terms) const;   // every field of RobotTerms
 // It is a template parameter of the tick (no virtual calls). Generated robot dynamics
 // and vendor libraries plug in behind it.
 #pragma once
 
+#include "tandem/spatial_chain.hpp"
 #include "tandem/types.hpp"
 
 namespace tandem {
@@ -22,12 +23,14 @@ using TaskJacobian = Eigen::Matrix<double, 6, N>;
 
 template <int N>
 struct RobotTerms {
-  Pose flange;                                             // flange pose, world frame
-  TaskJacobian<N> jacobian = TaskJacobian<N>::Zero();      // geometric J: [v; omega] = J qdot
-  TaskJacobian<N> jacobian_dot = TaskJacobian<N>::Zero();  // dJ/dt at (q, qdot)
-  JointMatrix<N> inertia = JointMatrix<N>::Identity();     // M(q)
-  JointMatrix<N> coriolis = JointMatrix<N>::Zero();        // C(q, qdot), Mdot - 2C skew
-  JointVector<N> gravity = JointVector<N>::Zero();         // g(q)
+  Pose flange;                                          // flange pose, world frame
+  TaskJacobian<N> jacobian = TaskJacobian<N>::Zero();   // geometric J: [v; omega] = J qdot
+  JointMatrix<N> inertia = JointMatrix<N>::Identity();  // M(q)
+  JointVector<N> gravity = JointVector<N>::Zero();      // g(q)
+  // The chain at (q, qdot): C(q, qdot) v and Jdot v for any v (chainProducts), with
+  // Mdot - 2C skew-symmetric. Robots whose M is not that of their links (drive inertia)
+  // leave the link inertias zero and keep Mdot = 0.
+  SpatialChain<N> chain;
 };
 
 template <int N>

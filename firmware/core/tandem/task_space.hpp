@@ -37,7 +37,10 @@ void computeTaskSpace(const RobotTerms<N>& t, double regularization, TaskSpace<N
 template <int N>
 Vec6 taskCoriolis(const RobotTerms<N>& t, const TaskSpace<N>& ts, const Vec6& v) {
   const JointVector<N> joint_v = ts.jbar * v;
-  return ts.jbar.transpose() * (t.coriolis * joint_v) - ts.lambda * (t.jacobian_dot * joint_v);
+  JointVector<N> c_v;
+  Vec6 jdot_v;
+  chainProducts(t.chain, joint_v, c_v, jdot_v);
+  return ts.jbar.transpose() * c_v - ts.lambda * jdot_v;
 }
 
 template <int N>

@@ -1,0 +1,100 @@
+// The cost breakdown image: runs the parts of one tick on the generated FR3 and the
+// image's task for a synthetic motion and prints each part's executed instructions (run
+// under QEMU with -icount shift=7: 3.2 counts of the 25 MHz timer per instruction).
+// toolchain/firmware-cost.sh runs it.
+#include <cstdint>
+
+#include "Fr3_dynamics.hpp"
+#include TANDEM_TASK_HEADER
+#include "clock.hpp"
+#include "fr3_setup.hpp"
+#include "semihosting.hpp"
+#include "tandem/controller.hpp"
+#include "tandem/so3.hpp"
+
+namespace {
+
+using namespace tandem;
+namespace task = tasks::TANDEM_TASK_NAME;
+
+const robots::Fr3 robot;
+ControllerParams<7> params;
+ControllerState<7> state;
+Measurement<7> m;
+Command<7> cmd;
+
+void print(const char* label, std::uint32_t counts) {
+  char text[64];
+  int n = 0;
+  for (const char* c = label; *c; ++c) text[n++] = *c;
+  std::uint32_t v = (counts * 5u + 8u) / 16u;  // counts / 3.2, rounded
+  char digits[12];
+  int d = 0;
+  do {
+    digits[d++] = static_cast<char>('0' + v % 10);
+    v /= 10;
+  } while (v > 0);
+  while (d > 0) text[n++] = digits[--d];
+  text[n++] = '\n';
+  text[n] = '\0';
+  board::semihostingWrite(text);
+}
+
+template <class F>
+std::uint32_t measure(F&& f) {
+  const std::uint32_t mask = board::disableInterrupts();
+  const std::uint32_t start = board::timerCounts();
+  f();
+  const std::uint32_t stop = board::timerCounts();
+  board::restoreInterrupts(mask);
+  return stop - start;
+}
+
+}  // namespace
+
+extern "C" int firmware_main() {
+  board::clockInit();
+  task::applyParams(params);
+  firmware::configureForFr3(params);
+  if (!initialize(params, task::demonstration, task::placement(), state).ok()) return 2;
+  m.q = params.null_space.posture;
+  std::uint32_t worst[8] = {};
+  const std::uint32_t empty = measure([] {});
+  for (std::uint32_t k = 1; k <= 200; ++k) {
+    m.counter = k;
+    m.qdot.setConstant(0.1);
+    m.q += params.dt * m.qdot;
+    RobotTerms<7> terms;
+    TaskSpace<7> ts;
+    MotionOutput motion;
+    const std::uint32_t c[8] = {
+        measure([&] { robot.computeTerms(m.q, m.qdot, terms); }),
+        measure([&] { computeTaskSpace(terms, params.task_regularization, ts); }),
+        measure([&] {
+          evaluateMotion(params.motion, task::demonstration, state.placement, terms.flange, 0.0, m.obstacles, 0,
+                         motion);
+        }),
+        measure([&] { taskCoriolis(terms, ts, Vec6::Ones()); }),
+        measure([&] { jointTorque(terms, ts, Vec6::Ones(), m.qdot); }),
+        measure([&] { tick(robot, params, task::demonstration, state, m, cmd); }),
+        measure([&] {
+          const Vec3 x = state.placement.toDemo(terms.flange.position);
+          const double q[3] = {x.x(), x.y(), x.z()};
+          motion.i_min = kdNearest(task::demonstration.tree, q).index;
+        }),
+        measure([&] { motion.omega_fb = logMap(terms.flange.orientation); }),
+    };
+    volatile double sink = ts.lambda(0, 0) + motion.omega_fb[0] + motion.i_min;
+    (void)sink;
+    for (int i = 0; i < 8; ++i) worst[i] = c[i] - empty > worst[i] ? c[i] - empty : worst[i];
+  }
+  print("computeTerms: ", worst[0]);
+  print("computeTaskSpace: ", worst[1]);
+  print("evaluateMotion: ", worst[2]);
+  print("taskCoriolis: ", worst[3]);
+  print("jointTorque: ", worst[4]);
+  print("tick: ", worst[5]);
+  print("kdNearest: ", worst[6]);
+  print("logMap: ", worst[7]);
+  return 0;
+}

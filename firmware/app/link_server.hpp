@@ -1,0 +1,141 @@
+// The board's side of the link: bytes in, one controller tick per valid measurement frame,
+// one command frame out; and the watchdog.
+//
+// - Every byte goes through the FrameParser; rejected frames are counted and never reach
+//   the controller. A valid frame that does not decode as a measurement (type, length,
+//   joint count, flags) is counted as malformed and answered with nothing.
+// - Each decoded measurement gives exactly one tick and one command frame whose
+//   measurement_sequence is the measurement's sequence number.
+// - A partly received frame followed by `byte_timeout_ms` of silence counts as truncated.
+// - Watchdog: armed by the first valid measurement. When no valid measurement arrived for
+//   more than `watchdog_ms`, the controller enters its safe state (safeCommand) and the board
+//   sends a heartbeat command frame (kBoardWatchdog | kBoardHeartbeat, safe torques) every
+//   `watchdog_ms` until measurements return. The sequence check restarts (a host that
+//   restarted its numbering is accepted). The first measurement afterwards is ticked
+//   normally: the controller leaves its safe state after `recovery_ticks` valid
+//   measurements and re-anchors its reference on the measured pose (no snap back).
+//
+// `Board` provides static send(const uint8_t*, size_t), counts() (a free-running timer),
+// lock() / unlock(uint32_t) (interrupts around the tick).
+#pragma once
+
+#include <cstdint>
+
+#include "tandem/controller.hpp"
+#include "tandem/protocol/frame_parser.hpp"
+#include "tandem/protocol/messages.hpp"
+
+namespace tandem::link {
+
+struct LinkConfig {
+  std::uint32_t watchdog_ms = 20;
+  std::uint32_t byte_timeout_ms = 5;
+};
+
+template <class Robot, class Board>
+class LinkServer {
+ public:
+  static constexpr int N = Robot::kJoints;
+
+  LinkServer(const Robot& robot, const ControllerParams<N>& params, const Demonstration& demo,
+             ControllerState<N>& state)
+      : robot_(robot), params_(params), demo_(demo), state_(state) {}
+
+  void configure(const LinkConfig& config) { config_ = config; }
+
+  void receive(std::uint8_t byte, std::uint32_t now_ms) {
+    last_byte_ms_ = now_ms;
+    bool ready = parser_.push(byte);
+    while (ready) {
+      handle(parser_.frame(), now_ms);
+      ready = parser_.poll();
+    }
+  }
+
+  // Call whenever no byte is waiting: inter-byte timeout and watchdog.
+  void idle(std::uint32_t now_ms) {
+    if (parser_.partial() && now_ms - last_byte_ms_ > config_.byte_timeout_ms) parser_.expire();
+    if (!armed_) return;
+    if (!tripped_ && now_ms - last_valid_ms_ > config_.watchdog_ms) {
+      tripped_ = true;
+      ++watchdog_trips_;
+      parser_.resetSequence();
+      next_heartbeat_ms_ = now_ms;
+    }
+    if (tripped_ && static_cast<std::int32_t>(now_ms - next_heartbeat_ms_) >= 0) {
+      next_heartbeat_ms_ = now_ms + config_.watchdog_ms;
+      message_.measurement_sequence = 0;
+      message_.board_status = protocol::kBoardWatchdog | protocol::kBoardHeartbeat;
+      message_.tick_cost = 0;
+      safeCommand(robot_, params_, state_, 0, message_.command);
+      send();
+    }
+  }
+
+  bool tripped() const { return tripped_; }
+  protocol::LinkCounters counters() const {
+    const protocol::ParserCounters& p = parser_.counters();
+    protocol::LinkCounters c;
+    c.frames = p.frames;
+    c.corrupted = p.corrupted;
+    c.truncated = p.truncated;
+    c.oversized = p.oversized;
+    c.bad_version = p.bad_version;
+    c.out_of_order = p.out_of_order;
+    c.replayed = p.replayed;
+    c.lost = p.lost;
+    c.discarded_bytes = p.discarded_bytes;
+    c.malformed = malformed_;
+    c.watchdog_trips = watchdog_trips_;
+    return c;
+  }
+
+ private:
+  void handle(const protocol::Frame& frame, std::uint32_t now_ms) {
+    if (protocol::decodeMeasurement(frame, measurement_) != protocol::DecodeError::kNone) {
+      ++malformed_;
+      return;
+    }
+    armed_ = true;
+    tripped_ = false;
+    last_valid_ms_ = now_ms;
+    const std::uint32_t mask = Board::lock();
+    const std::uint32_t start = Board::counts();
+    tick(robot_, params_, demo_, state_, measurement_, message_.command);
+    const std::uint32_t stop = Board::counts();
+    Board::unlock(mask);
+    message_.measurement_sequence = frame.sequence;
+    message_.board_status = protocol::kBoardOk;
+    message_.tick_cost = stop - start;
+    send();
+  }
+
+  void send() {
+    message_.counters = counters();
+    const std::size_t length = protocol::encodeCommand(message_, payload_);
+    const std::size_t size =
+        protocol::encodeFrame(protocol::FrameType::kCommand, ++sequence_, payload_, length, out_, sizeof out_);
+    Board::send(out_, size);
+  }
+
+  const Robot& robot_;
+  const ControllerParams<N>& params_;
+  const Demonstration& demo_;
+  ControllerState<N>& state_;
+  LinkConfig config_;
+  protocol::FrameParser parser_;
+  Measurement<N> measurement_;
+  protocol::CommandMessage<N> message_;
+  std::uint8_t payload_[protocol::commandPayloadSize<N>()] = {};
+  std::uint8_t out_[protocol::kHeaderSize + protocol::commandPayloadSize<N>() + protocol::kCrcSize] = {};
+  std::uint32_t sequence_ = 0;
+  std::uint32_t malformed_ = 0;
+  std::uint32_t watchdog_trips_ = 0;
+  std::uint32_t last_byte_ms_ = 0;
+  std::uint32_t last_valid_ms_ = 0;
+  std::uint32_t next_heartbeat_ms_ = 0;
+  bool armed_ = false;
+  bool tripped_ = false;
+};
+
+}  // namespace tandem::link

@@ -1,0 +1,131 @@
+// Replays a recorded run (measurement frames) to the firmware image under QEMU and checks
+// every command against the host-built core on the same measurements. With --count, QEMU
+// runs with -icount shift=7 and each command's tick_cost becomes the exact number of
+// instructions the tick executed on the emulated Cortex-M7 (128 ns of virtual time per
+// instruction = 3.2 counts of the board's 25 MHz timer).
+// Writes a CSV per tick and a JSON summary; exits 1 if a command differs by more than
+// --tolerance.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "Fr3_dynamics.hpp"
+#include "button_press_task.hpp"
+#include "fr3_setup.hpp"
+#include "tandem/host/firmware_link.hpp"
+#include "tandem/host/recording.hpp"
+#include "tandem_codegen/output.hpp"
+
+using namespace tandem;
+
+namespace {
+
+double difference(const Command<7>& a, const Command<7>& b) {
+  double d = (a.tau - b.tau).cwiseAbs().maxCoeff();
+  d = std::max({d, std::abs(a.alpha_h - b.alpha_h), std::abs(a.tank_energy - b.tank_energy)});
+  if (a.status != b.status || a.i_min != b.i_min) d = INFINITY;
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string image, recording, csv, summary;
+  std::vector<std::string> settings = {"watchdog_ms=10000"};
+  bool count = false;
+  double tolerance = 1e-12;
+  int limit = 0;
+  CLI::App app{"Replay a recorded run to the firmware under QEMU and compare with the host core"};
+  app.add_option("--image", image, "firmware image (.elf)")->required()->check(CLI::ExistingFile);
+  app.add_option("--recording", recording, "measurement frames (tandem-record)")->required()->check(CLI::ExistingFile);
+  app.add_option("--csv", csv, "per-tick output (CSV)");
+  app.add_option("--summary", summary, "summary (JSON)");
+  app.add_option("--setting", settings, "key=value for the image (default watchdog_ms=10000)");
+  app.add_flag("--count", count, "count executed instructions per tick (-icount)");
+  app.add_option("--tolerance", tolerance, "largest difference allowed to the host core")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--ticks", limit, "replay only the first N measurements (0: all)")->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    std::vector<Measurement<7>> measurements = host::readRecording(recording);
+    if (limit > 0 && static_cast<std::size_t>(limit) < measurements.size()) measurements.resize(limit);
+
+    namespace task = tasks::button_press;
+    const robots::Fr3 robot;
+    ControllerParams<7> params;
+    task::applyParams(params);
+    firmware::configureForFr3(params);
+    ControllerState<7> state;
+    if (!initialize(params, task::demonstration, task::placement(), state).ok()) throw std::runtime_error("parameters");
+
+    host::QemuOptions options;
+    options.image = image;
+    options.settings = settings;
+    options.count_instructions = count;
+    host::QemuBoard board(options);
+    host::FirmwareLink<7> link(board);
+
+    std::ostringstream rows;
+    rows << "tick,status,board_status,alpha_h,tank_energy,difference,instructions";
+    for (int j = 0; j < 7; ++j) rows << ",tau" << j;
+    rows << "\n";
+    std::vector<double> instructions;
+    double worst = 0.0;
+    int worst_tick = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < measurements.size(); ++k) {
+      Measurement<7> m = measurements[k];
+      const protocol::CommandMessage<7> reply = link.exchange(m);
+      m.counter = reply.measurement_sequence;  // the board ticked on the link's numbering
+      Command<7> reference;
+      tick(robot, params, task::demonstration, state, m, reference);
+      const double d = difference(reply.command, reference);
+      if (!(d <= worst)) {
+        worst = d;
+        worst_tick = static_cast<int>(k + 1);
+      }
+      const double n = count ? std::round(reply.tick_cost * 5.0 / 16.0) : NAN;
+      if (count) instructions.push_back(n);
+      rows << k + 1 << "," << reply.command.status << "," << reply.board_status << "," << reply.command.alpha_h
+           << "," << reply.command.tank_energy << "," << d << "," << n;
+      for (int j = 0; j < 7; ++j) rows << "," << reply.command.tau[j];
+      rows << "\n";
+      if ((k + 1) % 1000 == 0 || k + 1 == measurements.size()) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "\rtandem-replay: %zu/%zu ticks, %.0f ticks/s, largest difference %.3g", k + 1,
+                     measurements.size(), (k + 1) / s, worst);
+      }
+    }
+    std::fprintf(stderr, "\n");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    std::ostringstream json;
+    json << "{\"ticks\": " << measurements.size() << ", \"largest_difference\": " << worst
+         << ", \"worst_tick\": " << worst_tick << ", \"tolerance\": " << tolerance
+         << ", \"ticks_per_second\": " << measurements.size() / seconds;
+    if (count) {
+      std::vector<double> sorted = instructions;
+      std::sort(sorted.begin(), sorted.end());
+      const double median = sorted[sorted.size() / 2];
+      json << ", \"instructions_median\": " << median << ", \"instructions_max\": " << sorted.back()
+           << ", \"instructions_min\": " << sorted.front();
+      std::cout << "tandem-replay: instructions per tick: median " << median << ", max " << sorted.back()
+                << ", min " << sorted.front() << " (" << sorted.size() << " ticks)\n";
+    }
+    json << "}\n";
+    if (!csv.empty()) codegen::writeAtomically(csv, rows.str());
+    if (!summary.empty()) codegen::writeAtomically(summary, json.str());
+    std::cout << "tandem-replay: " << measurements.size() << " commands, largest difference to the host core "
+              << worst << (worst <= tolerance ? " (within " : " (ABOVE ") << tolerance << ")\n";
+    return worst <= tolerance ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "tandem-replay: " << e.what() << "\n";
+    return 2;
+  }
+}

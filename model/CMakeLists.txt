@@ -1,0 +1,7 @@
+# The example tasks and the Franka Research 3's dynamics, generated at build time as the
+# firmware uses them (targets tandem_task_<name>, tandem_robot_Fr3).
+tandem_add_task(button_press ${CMAKE_CURRENT_SOURCE_DIR}/tasks/button_press/task.yaml)
+tandem_add_task(leaf_polish ${CMAKE_CURRENT_SOURCE_DIR}/tasks/leaf_polish/task.yaml)
+tandem_add_task(lasa_leaf_2 ${CMAKE_CURRENT_SOURCE_DIR}/tasks/lasa_leaf_2/task.yaml)
+# The tool at the URDF's defaults.
+tandem_add_robot(Fr3 ${CMAKE_CURRENT_SOURCE_DIR}/robots/fr3.urdf)

@@ -1,0 +1,91 @@
+// Records a run of the button_press task on the Franka Research 3 as the board would see
+// it: the in-process controller against the rigid-body plant of the generated dynamics,
+// with a button (a 3000 N/m spring below the press point) and a human who pushes the arm
+// sideways for one second (a hand modelled as a spring-damper). Writes every tick's measurement as a measurement frame (the
+// link's wire format, firmware/protocol), so that it can be replayed to the firmware.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "Fr3_dynamics.hpp"
+#include "button_press_task.hpp"
+#include "fr3_setup.hpp"
+#include "plants/rigid_body_plant.hpp"
+#include "tandem/controller.hpp"
+#include "tandem/protocol/messages.hpp"
+#include "tandem_codegen/output.hpp"
+
+using namespace tandem;
+
+int main(int argc, char** argv) {
+  double seconds = 10.0;
+  std::string out;
+  CLI::App app{"Record a button_press run on the FR3 as measurement frames"};
+  app.add_option("--seconds", seconds, "simulated time (s)")->check(CLI::Range(0.01, 600.0));
+  app.add_option("--out", out, "output file (measurement frames)")->required();
+  CLI11_PARSE(app, argc, argv);
+
+  namespace task = tasks::button_press;
+  const robots::Fr3 robot;
+  ControllerParams<7> params;
+  task::applyParams(params);
+  firmware::configureForFr3(params);
+  ControllerState<7> state;
+  const Check c = initialize(params, task::demonstration, task::placement(), state);
+  if (!c.ok()) {
+    std::cerr << "tandem-record: " << c.field << ": " << c.reason << "\n";
+    return 1;
+  }
+  sim::RigidBodyPlant<robots::Fr3> plant;
+  plant.q = params.null_space.posture;
+
+  const Vec3 button(0.60, 0.20, 0.115);  // top of the button (m); the press ends 5 mm lower
+  const double button_stiffness = 3000.0, button_radius = 0.03;
+  std::string frames;
+  bool touching = false;
+  Vec3 hand_target = Vec3::Zero();
+  Measurement<7> m;
+  Command<7> cmd;
+  const int ticks = static_cast<int>(seconds / params.dt + 0.5);
+  for (int k = 1; k <= ticks; ++k) {
+    const double t = k * params.dt;
+    RobotTerms<7> terms;
+    robot.computeTerms(plant.q, plant.qdot, terms);
+    const Vec3& x = terms.flange.position;
+    Vec6 w_button = Vec6::Zero();  // on the robot
+    if (x.z() < button.z() && (x - button).head<2>().norm() < button_radius) {
+      w_button[2] = button_stiffness * (button.z() - x.z());
+    }
+    // The human's hand: an impedance that drags the flange 8 cm sideways, 2 s to 3 s.
+    Vec6 w_human = Vec6::Zero();
+    if (t >= 2.0 && t < 3.0) {
+      if (!touching) hand_target = x + Vec3(0.0, 0.08, 0.0);
+      touching = true;
+      w_human.head<3>() = 300.0 * (hand_target - x) - 40.0 * (terms.jacobian.topRows<3>() * plant.qdot);
+    }
+
+    m.counter = static_cast<std::uint32_t>(k);
+    m.q = plant.q;
+    m.qdot = plant.qdot;
+    m.w_s = -w_button;  // exerted by the robot, measured by the wrist sensor
+    m.w_est = -(w_button + w_human);
+    tick(robot, params, task::demonstration, state, m, cmd);
+
+    std::uint8_t payload[protocol::measurementPayloadSize<7>(kMaxObstacles, true)];
+    std::uint8_t frame[protocol::kMaxFrame];
+    const std::size_t length = protocol::encodeMeasurement(m, payload);
+    const std::size_t size = protocol::encodeFrame(protocol::FrameType::kMeasurement, m.counter, payload, length,
+                                                   frame, sizeof frame);
+    frames.append(reinterpret_cast<const char*>(frame), size);
+    plant.step(robot, params.dt, cmd.tau, terms.jacobian.transpose() * (w_button + w_human));
+    if (k % 250 == 0 || k == ticks) {
+      std::fprintf(stderr, "tandem-record: %5.1f s  flange %.3f %.3f %.3f  force %5.2f N  alpha_h %.2f status %x\n", t, x.x(),
+                   x.y(), x.z(), w_button[2], cmd.alpha_h, cmd.status);
+    }
+  }
+  std::fprintf(stderr, "\n");
+  codegen::writeAtomically(out, frames);
+  std::cout << "tandem-record: " << ticks << " measurement frames in " << out << "\n";
+  return 0;
+}
