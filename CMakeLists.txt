@@ -11,7 +11,8 @@ option(TANDEM_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # Same floating-point results on host and target (no fused multiply-add contraction).
-add_compile_options(-ffp-contract=off)
+set(TANDEM_FP_CONTRACT off CACHE STRING "-ffp-contract= (off: host and target compute the same bits)")
+add_compile_options(-ffp-contract=${TANDEM_FP_CONTRACT})
 if(TANDEM_COVERAGE)
   add_compile_options(--coverage -O0 -fno-inline)
   add_link_options(--coverage)

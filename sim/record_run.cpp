@@ -79,9 +79,9 @@ int main(int argc, char** argv) {
                                                    frame, sizeof frame);
     frames.append(reinterpret_cast<const char*>(frame), size);
     plant.step(robot, params.dt, cmd.tau, terms.jacobian.transpose() * (w_button + w_human));
-    if (k % 250 == 0 || k == ticks) {
-      std::fprintf(stderr, "tandem-record: %5.1f s  flange %.3f %.3f %.3f  force %5.2f N  alpha_h %.2f status %x\n", t, x.x(),
-                   x.y(), x.z(), w_button[2], cmd.alpha_h, cmd.status);
+    if (k % 500 == 0 || k == ticks) {
+      std::fprintf(stderr, "\rtandem-record: %5.1f/%.1f s  flange %.3f %.3f %.3f m  button %5.2f N  alpha_h %.2f", t,
+                   seconds, x.x(), x.y(), x.z(), w_button[2], cmd.alpha_h);
     }
   }
   std::fprintf(stderr, "\n");

@@ -96,10 +96,18 @@ void emitTerms(std::ostringstream& o, const RobotDescription& robot) {
       << "      const Vec3 c = p" << s << " + r" << s << " * " << vec(j.body.com) << ";\n"
       << "      ch.mass[" << i << "] = " << num(j.body.mass) << ";\n"
       << "      ch.first_moment[" << i << "] = ch.mass[" << i << "] * c;\n"
-      << "      const Mat3 cx = skew(c);\n"
-      << "      ch.rotational[" << i << "] = r" << s << " * " << mat(j.body.inertia) << " * r" << s
-      << ".transpose() - ch.mass[" << i << "] * cx * cx;\n"
-      << "    }\n";
+      << "      // Ibar = R I R^T - m [c]x^2 = R I R^T + m ((c . c) 1 - c c^T), symmetric.\n"
+      << "      const Mat3 ri = r" << s << " * " << mat(j.body.inertia) << ";\n"
+      << "      const double mcc = ch.mass[" << i << "] * c.squaredNorm();\n"
+      << "      Mat3& ib = ch.rotational[" << i << "];\n";
+    for (int a = 0; a < 3; ++a) {
+      for (int b = a; b < 3; ++b) {
+        o << "      ib(" << a << ", " << b << ") = ri.row(" << a << ").dot(r" << s << ".row(" << b << ")) - ch.mass["
+          << i << "] * (c[" << a << "] * c[" << b << "])" << (a == b ? " + mcc" : "") << ";\n";
+        if (a != b) o << "      ib(" << b << ", " << a << ") = ib(" << a << ", " << b << ");\n";
+      }
+    }
+    o << "    }\n";
     r_prev = "r" + s;
     p_prev = "p" + s;
   }

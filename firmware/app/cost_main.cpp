@@ -60,10 +60,25 @@ extern "C" int firmware_main() {
   m.q = params.null_space.posture;
   std::uint32_t worst[8] = {};
   const std::uint32_t empty = measure([] {});
-  for (std::uint32_t k = 1; k <= 200; ++k) {
+  char line[64] = {};
+  std::uint32_t iterations = 200;  // `iterations=N` on the semihosting command line
+  if (board::semihostingCommandLine(line, sizeof line)) {
+    for (const char* p = line; *p; ++p) {
+      if (*p != '=') continue;
+      iterations = 0;
+      for (++p; *p >= '0' && *p <= '9'; ++p) iterations = 10 * iterations + static_cast<std::uint32_t>(*p - '0');
+      break;
+    }
+  }
+  const bool only_tick = line[0] == 't';  // command line "tick iterations=N": ticks alone (for traces)
+  for (std::uint32_t k = 1; k <= iterations; ++k) {
     m.counter = k;
     m.qdot.setConstant(0.1);
     m.q += params.dt * m.qdot;
+    if (only_tick) {
+      tick(robot, params, task::demonstration, state, m, cmd);
+      continue;
+    }
     RobotTerms<7> terms;
     TaskSpace<7> ts;
     MotionOutput motion;
@@ -84,7 +99,7 @@ extern "C" int firmware_main() {
         }),
         measure([&] { motion.omega_fb = logMap(terms.flange.orientation); }),
     };
-    volatile double sink = ts.lambda(0, 0) + motion.omega_fb[0] + motion.i_min;
+    volatile double sink = ts.k(0, 0) + motion.omega_fb[0] + motion.i_min;
     (void)sink;
     for (int i = 0; i < 8; ++i) worst[i] = c[i] - empty > worst[i] ? c[i] - empty : worst[i];
   }

@@ -1,7 +1,7 @@
 // How the image configures the controller for a Franka Research 3, shared with the host
 // reference that must compute the same commands: the robot's interface adds gravity
 // compensation itself, and the null space holds the FR3's "ready" posture. The nearest-point
-// search is bounded to 8 kd-tree leaves a tick (a bounded worst case; near the path the
+// search is bounded to 4 kd-tree leaves a tick (a bounded worst case; near the path the
 // search ends exactly well within it, far from it the result is never worse than the last
 // tick's nearest point).
 #pragma once
@@ -13,7 +13,7 @@ namespace tandem::firmware {
 inline void configureForFr3(ControllerParams<7>& params) {
   params.gravity_in_command = false;
   params.null_space.posture << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;
-  params.motion.search_leaf_budget = 8;
+  params.motion.search_leaf_budget = 4;
 }
 
 }  // namespace tandem::firmware

@@ -40,7 +40,7 @@ void BM_ModelTermsOnly(benchmark::State& state) {
     robot.computeTerms(q, qdot, t);
     TaskSpace<N> ts;
     computeTaskSpace(t, 1e-9, ts);
-    benchmark::DoNotOptimize(ts.lambda);
+    benchmark::DoNotOptimize(ts.k);
     q[0] += 1e-9;
   }
 }

@@ -58,7 +58,7 @@ TEST(TaskSpace, NullSpaceTorqueCausesNoTaskAcceleration) {
     const Vec6 w = (Vec6() << 1, -2, 3, 0.1, -0.2, 0.3).finished();
     const Vec6 a =
         t.jacobian * t.inertia.llt().solve(jointTorque(t, ts, w, JointVector<7>(JointVector<7>::Zero())));
-    CHECK((ts.lambda * a - w).norm() < 1e-9);
+    CHECK((lambdaMatrix(ts) * a - w).norm() < 1e-9);
   }
 }
 
@@ -73,12 +73,12 @@ TEST(TaskSpace, SquareJacobianGivesTheClassicalTerms) {
   TaskSpace<6> ts;
   computeTaskSpace(t, 0.0, ts);
   const Mat6 j_inv = t.jacobian.inverse();
-  CHECK((ts.lambda - j_inv.transpose() * t.inertia * j_inv).cwiseAbs().maxCoeff() < 1e-9);
-  CHECK((ts.jbar - j_inv).cwiseAbs().maxCoeff() < 1e-9);
+  CHECK((lambdaMatrix(ts) - j_inv.transpose() * t.inertia * j_inv).cwiseAbs().maxCoeff() < 1e-9);
+  CHECK((jbarMatrix(ts) - j_inv).cwiseAbs().maxCoeff() < 1e-9);
   // C = 0 here, so C_x v = -Lambda Jdot J^-1 v.
   const Vec6 v = (Vec6() << 0.1, 0.2, -0.3, 0.4, 0.5, -0.6).finished();
   JointVector<6> c_u;
   Vec6 jdot_u;
   chainProducts(t.chain, JointVector<6>(j_inv * v), c_u, jdot_u);
-  CHECK((taskCoriolis(t, ts, v) + ts.lambda * jdot_u).norm() < 1e-9);
+  CHECK((taskCoriolis(t, ts, v) + lambdaMatrix(ts) * jdot_u).norm() < 1e-9);
 }

@@ -239,7 +239,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   Vec6 xi_dot_ref;
   xi_dot_ref << ref_twist.linear, ref_twist.angular;
   const Vec6 wrench =
-      ts.lambda * s.reference.acceleration + taskCoriolis(terms, ts, xi_dot_ref) + s.impedance.wrench;
+      applyLambda(ts, s.reference.acceleration) + taskCoriolis(terms, ts, xi_dot_ref) + s.impedance.wrench;
   const auto& ns = p.null_space;
   const JointVector<N> tau_null =
       ns.stiffness.cwiseProduct(ns.posture - m.q) - ns.damping.cwiseProduct(m.qdot);
