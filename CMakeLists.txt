@@ -25,6 +25,7 @@ if(CMAKE_CROSSCOMPILING)  # the firmware image: the core, a generated task, the 
   add_subdirectory(firmware/core)
   add_subdirectory(firmware/protocol)
   add_subdirectory(firmware)
+  add_subdirectory(tests/target)
   return()
 endif()
 

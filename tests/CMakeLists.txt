@@ -9,7 +9,7 @@ set(unit_groups
   Placement KdTree MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace Controller ControllerProperties
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
-  RobotDescription)
+  RobotDescription Protocol LinkServer)
 
 find_package(orocos_kdl REQUIRED)
 find_package(Simbody REQUIRED)
@@ -32,6 +32,8 @@ add_executable(tandem_unit_tests
   unit/test_task_file.cpp
   unit/test_generated_task.cpp
   unit/test_lasa.cpp
+  unit/test_protocol.cpp
+  unit/test_link_server.cpp
   unit/test_robot_dynamics.cpp
   unit/test_robot_description.cpp
   unit/test_robot_dynamics_simbody.cpp
@@ -40,6 +42,8 @@ target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_
                                                 tandem_task_lasa_leaf_2 tandem_robot_Fr3 ${orocos_kdl_LIBRARIES}
                                                 SimTKsimbody yaml-cpp
                                                 PkgConfig::CPPUTEST)
+target_include_directories(tandem_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
+target_link_libraries(tandem_unit_tests PRIVATE tandem_protocol)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${PROJECT_BINARY_DIR}/model/tandem_tasks")
 # The core is exception-free; its tests are too (only the file-format tests catch errors),
 # so that coverage measures the core's own branches, not exception landing pads.
@@ -80,3 +84,27 @@ add_executable(tandem_host_self_check firmware/host_self_check.cpp)
 target_include_directories(tandem_host_self_check PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
 target_link_libraries(tandem_host_self_check PRIVATE tandem_task_button_press tandem_robot_Fr3)
 target_compile_options(tandem_host_self_check PRIVATE -fno-exceptions)
+
+# Tests of the firmware image under QEMU: they need the cross build (cmake --preset firmware,
+# which toolchain/test.sh builds before running CTest) in TANDEM_FIRMWARE_BUILD_DIR.
+set(TANDEM_FIRMWARE_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/firmware CACHE PATH "the firmware preset's build folder")
+set(firmware_image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
+set(qemu_run qemu-system-arm -M mps2-an500 -display none -monitor none -serial none -chardev stdio,id=semi
+             -semihosting-config enable=on,target=native,chardev=semi -kernel)
+# The core's unit tests, built for the Cortex-M7 against the project's harness.
+add_test(NAME target.UnitTests COMMAND ${qemu_run} ${TANDEM_FIRMWARE_BUILD_DIR}/tests/target/tandem-target-tests.elf)
+set_tests_properties(target.UnitTests PROPERTIES PASS_REGULAR_EXPRESSION "OK \\([0-9]+ tests" TIMEOUT 600)
+# Link, protocol and watchdog over QEMU's serial socket.
+add_executable(tandem_firmware_tests firmware/main.cpp firmware/test_firmware_link.cpp)
+target_include_directories(tandem_firmware_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
+target_compile_definitions(tandem_firmware_tests PRIVATE TANDEM_FIRMWARE_IMAGE="${firmware_image}")
+target_link_libraries(tandem_firmware_tests PRIVATE tandem_firmware_host PkgConfig::CPPUTEST)
+add_test(NAME firmware.Link COMMAND tandem_firmware_tests)
+set_tests_properties(firmware.Link PROPERTIES TIMEOUT 300)
+# A recorded button_press run replayed to the image: commands equal the host core's.
+add_test(NAME firmware.Record COMMAND tandem-record --seconds 10 --out ${CMAKE_CURRENT_BINARY_DIR}/button_press_10s.tlog)
+set_tests_properties(firmware.Record PROPERTIES FIXTURES_SETUP recording)
+add_test(NAME firmware.ReplayEqualsHostCore
+         COMMAND tandem-replay --image ${firmware_image} --recording ${CMAKE_CURRENT_BINARY_DIR}/button_press_10s.tlog
+                 --ticks 2000 --tolerance 1e-12)
+set_tests_properties(firmware.ReplayEqualsHostCore PROPERTIES FIXTURES_REQUIRED recording TIMEOUT 600)

@@ -12,8 +12,8 @@ STACK_SIZE = 64K;
 SECTIONS
 {
   .vectors : { KEEP(*(.vectors)) } > FLASH
-  .text : { *(.text*) *(.rodata*) . = ALIGN(4); } > FLASH
-  .ARM.exidx : { *(.ARM.exidx*) } > FLASH
+  .text : { *(.text*) *(.rodata*) *(.ARM.extab*) . = ALIGN(4); } > FLASH
+  .ARM.exidx : { __exidx_start = .; *(.ARM.exidx*) __exidx_end = .; } > FLASH
   .init_array : {
     __init_array_start = .;
     KEEP(*(SORT(.init_array.*))) KEEP(*(.init_array))
@@ -38,4 +38,7 @@ SECTIONS
     __stack_top = .;
   } > RAM
 }
-ASSERT(!DEFINED(malloc) && !DEFINED(_malloc_r) && !DEFINED(_sbrk), "the firmware must not use a heap")
+/* Only the target's test image (its fixtures build tables at run time) may define
+   TANDEM_TEST_HEAP. */
+ASSERT(DEFINED(TANDEM_TEST_HEAP) || (!DEFINED(malloc) && !DEFINED(_malloc_r) && !DEFINED(_sbrk)),
+       "the firmware must not use a heap")

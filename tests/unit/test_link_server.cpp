@@ -1,0 +1,149 @@
+// The board's link server with a recording fake board: one tick and one command frame
+// per valid measurement, nothing for rejected frames, the watchdog's safe state,
+// heartbeats and recovery. Runs on the host and on the target.
+#include "link_server.hpp"
+#include "plants/gantry_robot.hpp"
+#include "support/fixtures.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace tandem;
+using namespace tandem::protocol;
+
+namespace {
+
+constexpr int N = 7;
+
+// Collects what the server sends and decodes it with the host's parser.
+struct FakeBoard {
+  static FrameParser* parser;
+  static CommandMessage<N> last;
+  static int commands;
+  static std::uint32_t counts_now;
+  static void send(const std::uint8_t* data, std::size_t size) {
+    for (std::size_t i = 0; i < size; ++i) {
+      if (parser->push(data[i]) && decodeCommand(parser->frame(), last) == DecodeError::kNone) ++commands;
+    }
+  }
+  static std::uint32_t counts() { return counts_now += 1000; }
+  static std::uint32_t lock() { return 7; }
+  static void unlock(std::uint32_t mask) { LONGS_EQUAL(7, mask); }
+};
+FrameParser* FakeBoard::parser = nullptr;
+CommandMessage<N> FakeBoard::last;
+int FakeBoard::commands = 0;
+std::uint32_t FakeBoard::counts_now = 0;
+
+using Server = link::LinkServer<sim::GantryRobot<N>, FakeBoard>;
+
+struct Wire {
+  std::uint8_t data[kMaxFrame];
+  std::size_t size = 0;
+  void measurement(const Measurement<N>& m, std::uint32_t sequence) {
+    std::uint8_t payload[measurementPayloadSize<N>(kMaxObstacles, true)];
+    size = encodeFrame(FrameType::kMeasurement, sequence, payload, encodeMeasurement(m, payload), data, sizeof data);
+  }
+  void send(Server& server, std::uint32_t now_ms) const {
+    for (std::size_t i = 0; i < size; ++i) server.receive(data[i], now_ms);
+  }
+};
+
+}  // namespace
+
+TEST_GROUP(LinkServer) {
+  sim::GantryRobot<N> robot;
+  std::unique_ptr<codegen::TaskTables> tables = test::lineDemonstration(101, 0.3);
+  ControllerParams<N> params;
+  ControllerState<N> state;
+  FrameParser host_parser;
+  Measurement<N> m;
+
+  void setup() override {
+    FakeBoard::parser = &host_parser;
+    FakeBoard::commands = 0;
+    FakeBoard::counts_now = 0;
+    params.input.recovery_ticks = 3;
+    CHECK(initialize(params, tables->demonstration(), test::identityPlacement(tables->demonstration()), state).ok());
+  }
+};
+
+TEST(LinkServer, EveryValidMeasurementGivesOneCommandAndNothingElseDoes) {
+  Server server(robot, params, tables->demonstration(), state);
+  link::LinkConfig config;
+  config.watchdog_ms = 20;
+  server.configure(config);
+  Wire w;
+  for (std::uint32_t k = 1; k <= 5; ++k) {
+    w.measurement(m, k);
+    w.send(server, k);
+  }
+  LONGS_EQUAL(5, FakeBoard::commands);
+  LONGS_EQUAL(5, FakeBoard::last.measurement_sequence);
+  LONGS_EQUAL(1000, FakeBoard::last.tick_cost);  // the timer around the tick
+  LONGS_EQUAL(kBoardOk, FakeBoard::last.board_status);
+  CHECK(FakeBoard::last.command.tau.allFinite());
+  // Replayed, corrupted and wrong-type frames: counted, no command.
+  w.send(server, 6);
+  w.measurement(m, 6);
+  w.data[12] ^= 1;
+  w.send(server, 6);
+  std::uint8_t payload[8] = {};
+  w.size = encodeFrame(FrameType::kCommand, 7, payload, sizeof payload, w.data, sizeof w.data);
+  w.send(server, 6);
+  LONGS_EQUAL(5, FakeBoard::commands);
+  const LinkCounters c = server.counters();
+  LONGS_EQUAL(1, c.replayed);
+  LONGS_EQUAL(1, c.corrupted);
+  LONGS_EQUAL(1, c.malformed);
+  // A partial frame, then silence: truncated after the byte timeout.
+  w.measurement(m, 8);
+  for (std::size_t i = 0; i < w.size / 2; ++i) server.receive(w.data[i], 7);
+  server.idle(7 + config.byte_timeout_ms);
+  LONGS_EQUAL(0, server.counters().truncated);
+  server.idle(8 + config.byte_timeout_ms);
+  LONGS_EQUAL(1, server.counters().truncated);
+  // The next frame reports the counters.
+  w.send(server, 14);
+  LONGS_EQUAL(6, FakeBoard::commands);
+  LONGS_EQUAL(1, FakeBoard::last.counters.truncated);
+  LONGS_EQUAL(1, FakeBoard::last.counters.malformed);
+}
+
+TEST(LinkServer, WatchdogEntersTheSafeStateSendsHeartbeatsAndRecovers) {
+  Server server(robot, params, tables->demonstration(), state);
+  link::LinkConfig config;
+  config.watchdog_ms = 20;
+  server.configure(config);
+  server.idle(1000);  // not armed before the first measurement
+  LONGS_EQUAL(0, FakeBoard::commands);
+  Wire w;
+  w.measurement(m, 1);
+  w.send(server, 1000);
+  LONGS_EQUAL(1, FakeBoard::commands);
+  server.idle(1020);
+  CHECK_FALSE(server.tripped());
+  server.idle(1021);  // more than 20 ms without a valid measurement
+  CHECK(server.tripped());
+  LONGS_EQUAL(2, FakeBoard::commands);  // the first heartbeat at once
+  LONGS_EQUAL(kBoardWatchdog | kBoardHeartbeat, FakeBoard::last.board_status);
+  LONGS_EQUAL(0, FakeBoard::last.measurement_sequence);
+  CHECK((FakeBoard::last.command.status & kStatusSafeState) != 0);
+  LONGS_EQUAL(1, FakeBoard::last.counters.watchdog_trips);
+  CHECK(state.safe);
+  server.idle(1030);
+  LONGS_EQUAL(2, FakeBoard::commands);
+  server.idle(1041);  // one heartbeat per watchdog period
+  LONGS_EQUAL(3, FakeBoard::commands);
+  // Frames return, numbered afresh (the sequence check restarted): accepted; the controller
+  // recovers after recovery_ticks.
+  for (std::uint32_t k = 1; k <= 4; ++k) {
+    w.measurement(m, 100 + k);
+    w.send(server, 1050 + k);
+    CHECK_FALSE(server.tripped());
+    LONGS_EQUAL(kBoardOk, FakeBoard::last.board_status);
+    if (k < 3) CHECK((FakeBoard::last.command.status & kStatusRecovering) != 0);
+  }
+  CHECK((FakeBoard::last.command.status & kStatusSafeState) == 0);
+  CHECK_FALSE(state.safe);
+  LONGS_EQUAL(1, server.counters().watchdog_trips);
+}
