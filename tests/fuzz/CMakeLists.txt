@@ -1,8 +1,11 @@
-# libFuzzer targets for the task-file and CSV parsers (clang only: TANDEM_FUZZ=ON).
-foreach(target fuzz_task_file fuzz_demonstration_csv)
+# libFuzzer targets for the task-file and CSV parsers and the board's link (clang only:
+# TANDEM_FUZZ=ON).
+foreach(target fuzz_task_file fuzz_demonstration_csv fuzz_link)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE tandem_codegen)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
 target_compile_definitions(fuzz_task_file PRIVATE TANDEM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+target_include_directories(fuzz_link PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app ${PROJECT_SOURCE_DIR}/sim)
+target_link_libraries(fuzz_link PRIVATE tandem_protocol)

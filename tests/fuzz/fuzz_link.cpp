@@ -1,0 +1,98 @@
+// libFuzzer target for the board's link: arbitrary bytes through the LinkServer (its
+// FrameParser, the measurement decoder and the controller on a gantry robot). Checks that
+// every delivered frame is intact and newer than the last, and that every command the
+// board sends is finite and decodes (the controller never outputs NaN). Two bytes 0xFF in
+// a row advance the board's clock by 10 ms (the inter-byte timeout and watchdog paths).
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+
+#include "link_server.hpp"
+#include "plants/gantry_robot.hpp"
+#include "tandem/protocol/crc32.hpp"
+#include "tandem_codegen/task_tables.hpp"
+
+using namespace tandem;
+
+namespace {
+
+constexpr int N = 7;
+
+struct CheckingBoard {
+  static protocol::FrameParser* parser;
+  static void send(const std::uint8_t* data, std::size_t size) {
+    for (std::size_t i = 0; i < size; ++i) {
+      if (!parser->push(data[i])) continue;
+      protocol::CommandMessage<N> c;
+      if (protocol::decodeCommand(parser->frame(), c) != protocol::DecodeError::kNone) std::abort();
+      if (!c.command.tau.allFinite() || !std::isfinite(c.command.alpha_h) || !std::isfinite(c.command.tank_energy)) {
+        std::abort();  // the controller must never output NaN
+      }
+    }
+  }
+  static std::uint32_t counts() { return 0; }
+  static std::uint32_t lock() { return 0; }
+  static void unlock(std::uint32_t) {}
+};
+protocol::FrameParser* CheckingBoard::parser = nullptr;
+
+std::unique_ptr<codegen::TaskTables> line() {
+  codegen::DemonstrationRecording r;
+  for (int i = 0; i < 50; ++i) {
+    r.time.push_back(0.1 * i);
+    r.position.push_back({0.01 * i, 0.0, 0.3});
+    r.orientation.push_back({1, 0, 0, 0});
+    r.wrench.push_back({0, 0, i == 49 ? -5.0 : 0.0, 0, 0, 0});
+  }
+  return std::make_unique<codegen::TaskTables>(std::move(r), false);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::unique_ptr<codegen::TaskTables> tables = line();
+  static const sim::GantryRobot<N> robot;
+  ControllerParams<N> params;
+  ControllerState<N> state;
+  Placement placement;
+  if (!initialize(params, tables->demonstration(), placement, state).ok()) std::abort();
+  protocol::FrameParser host_parser;
+  CheckingBoard::parser = &host_parser;
+  link::LinkServer<sim::GantryRobot<N>, CheckingBoard> server(robot, params, tables->demonstration(), state);
+  server.configure(link::LinkConfig{});
+
+  // The parser on its own: what it delivers is intact and in order.
+  protocol::FrameParser parser;
+  bool have = false;
+  std::uint32_t last = 0;
+  std::uint32_t now = 0;
+  for (std::size_t i = 0; i < size; ++i) {
+    if (i > 0 && data[i] == 0xFF && data[i - 1] == 0xFF) {
+      now += 10;
+      parser.expire();
+      server.idle(now);
+    }
+    server.receive(data[i], now);
+    bool ready = parser.push(data[i]);
+    while (ready) {
+      const protocol::Frame& f = parser.frame();
+      if (f.length > protocol::kMaxPayload) std::abort();
+      const std::uint8_t* start = f.payload - protocol::kHeaderSize;
+      if (protocol::crc32(start + 2, protocol::kHeaderSize - 2 + f.length) != protocol::getU32(f.payload + f.length)) {
+        std::abort();
+      }
+      if (have && static_cast<std::int32_t>(f.sequence - last) <= 0) std::abort();
+      have = true;
+      last = f.sequence;
+      Measurement<N> m;
+      if (protocol::decodeMeasurement(f, m) == protocol::DecodeError::kNone) {
+        std::uint8_t again[protocol::measurementPayloadSize<N>(kMaxObstacles, true)];
+        const std::size_t n = protocol::encodeMeasurement(m, again);
+        if (n != f.length) std::abort();
+      }
+      ready = parser.poll();
+    }
+  }
+  server.idle(now + 1000);
+  return 0;
+}
