@@ -21,7 +21,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 
 if(CMAKE_CROSSCOMPILING)  # the firmware image: the core, a generated task, the FR3 dynamics
-  add_compile_options(-ffunction-sections -fdata-sections)
+  # Per-function stack use and call graphs for the static worst-case stack (toolchain/stack_usage.py).
+  add_compile_options(-ffunction-sections -fdata-sections -fstack-usage -fcallgraph-info=su)
   add_subdirectory(firmware/core)
   add_subdirectory(firmware/protocol)
   add_subdirectory(firmware)

@@ -49,3 +49,22 @@ target_compile_definitions(tandem-cost PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWAR
 target_link_libraries(tandem-cost PRIVATE tandem_board tandem_task_${TANDEM_FIRMWARE_TASK} tandem_robot_Fr3)
 target_link_options(tandem-cost PRIVATE ${board_link_options})
 set_target_properties(tandem-cost PROPERTIES SUFFIX .elf)
+
+# Static worst-case stack of the tick and of the main loop (with an interrupt on top), from
+# the objects' call graphs; the build fails above the budgets (the linker reserves 64 KiB).
+set(TANDEM_STACK_BUDGET_TICK 10240 CACHE STRING "worst-case stack of one tick (bytes)")
+set(TANDEM_STACK_BUDGET_LOOP 12288 CACHE STRING "worst-case stack of the main loop with an interrupt (bytes)")
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_custom_command(TARGET tandem-firmware POST_BUILD
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/toolchain/stack_usage.py
+          --elf $<TARGET_FILE:tandem-firmware>
+          --objects ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/tandem-firmware.dir
+          --objects ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/tandem_board.dir
+          --objects ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/tandem_task_${TANDEM_FIRMWARE_TASK}.dir
+          --objects ${PROJECT_BINARY_DIR}/firmware/core --objects ${PROJECT_BINARY_DIR}/firmware/protocol
+          --root "void tandem::tick<tandem::robots::Fr3>=${TANDEM_STACK_BUDGET_TICK}"
+          --root "firmware_main+isr=${TANDEM_STACK_BUDGET_LOOP}"
+          --isr SysTick_Handler --isr Uart0Rx_Handler
+          --report ${CMAKE_CURRENT_BINARY_DIR}/stack_usage.txt
+  COMMENT "Static worst-case stack (budgets: tick ${TANDEM_STACK_BUDGET_TICK} B, main loop ${TANDEM_STACK_BUDGET_LOOP} B)"
+  VERBATIM)

@@ -9,7 +9,7 @@ set(unit_groups
   Placement KdTree MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace Controller ControllerProperties
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
-  RobotDescription Protocol LinkServer)
+  RobotDescription Protocol LinkServer Elementary)
 
 find_package(orocos_kdl REQUIRED)
 find_package(Simbody REQUIRED)
@@ -34,6 +34,7 @@ add_executable(tandem_unit_tests
   unit/test_lasa.cpp
   unit/test_protocol.cpp
   unit/test_link_server.cpp
+  unit/test_elementary.cpp
   unit/test_robot_dynamics.cpp
   unit/test_robot_description.cpp
   unit/test_robot_dynamics_simbody.cpp

@@ -1,16 +1,23 @@
 #!/usr/bin/env bash
-# Builds the firmware image (Cortex-M7, QEMU mps2-an500), checks that a program that
-# allocates cannot link, runs the image's self-check under QEMU and compares its output
-# with the same self-check built for the host.
-# Usage: toolchain/firmware.sh <host build dir>   (it provides tandem-codegen and the host check)
+# Builds the firmware images (Cortex-M7, QEMU mps2-an500) with the host build's
+# tandem-codegen; checks that a program that allocates cannot link; prints the image's
+# sizes and its static worst-case stack (the build fails above the budgets); runs the
+# self-check under QEMU against the same check built for the host.
+# With --cost: also replays a recorded 10-second button_press run to the image under
+# `-icount` and writes the executed instructions per tick (median, maximum; CSV, JSON, PNG)
+# to build/firmware/figures/.
+# Usage: toolchain/firmware.sh <host build dir> [--cost]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 host=${1:-build/host-release}
+cost=${2:-}
 cmake --preset firmware -DTANDEM_CODEGEN_EXECUTABLE="$PWD/$host/codegen/tandem-codegen" > /dev/null
 cmake --build --preset firmware -j "$(nproc)"
-image=build/firmware/firmware/tandem-self-check.elf
-echo "== image (bytes):"
+image=build/firmware/firmware/tandem-firmware.elf
+echo "== image (bytes), task button_press:"
 arm-none-eabi-size "$image"
+echo "== static worst-case stack (build/firmware/firmware/stack_usage.txt):"
+cat build/firmware/firmware/stack_usage.txt
 
 echo "== a program that allocates must not link:"
 if cmake --build --preset firmware --target tandem-firmware-heap-probe > build/firmware/heap_probe.log 2>&1; then
@@ -20,8 +27,9 @@ fi
 grep -m1 -E "__wrap_malloc|must not use a heap" build/firmware/heap_probe.log
 
 echo "== self-check under QEMU:"
-target_out=$(timeout 300 qemu-system-arm -M mps2-an500 -nographic -monitor none -serial none \
-  -chardev stdio,id=semi -semihosting-config enable=on,target=native,chardev=semi -kernel "$image" | tr -d '\r')
+target_out=$(timeout 300 qemu-system-arm -M mps2-an500 -display none -monitor none -serial none \
+  -chardev stdio,id=semi -semihosting-config enable=on,target=native,chardev=semi \
+  -kernel build/firmware/firmware/tandem-self-check.elf | tr -d '\r')
 echo "$target_out"
 cmake --build "$host" --target tandem_host_self_check > /dev/null
 host_out=$("$host/tests/tandem_host_self_check")
@@ -30,4 +38,16 @@ if [ "$target_out" != "$host_out" ]; then
   echo "$host_out" >&2
   exit 1
 fi
-echo "firmware: the image under QEMU and the host agree"
+echo "firmware: the self-check under QEMU and on the host agree"
+
+if [ "$cost" = "--cost" ]; then
+  out=build/firmware/figures
+  mkdir -p "$out"
+  cmake --build "$host" --target tandem-record tandem-replay > /dev/null
+  "$host/sim/tandem-record" --seconds 10 --out "$out/button_press_10s.tlog"
+  echo "== instructions per tick on the emulated M7 (10 s of button_press, -icount shift=7):"
+  "$host/firmware/host/tandem-replay" --image "$image" --recording "$out/button_press_10s.tlog" --count \
+    --csv "$out/tick_cost.csv" --summary "$out/tick_cost.json"
+  gnuplot -e "dir='$out'" toolchain/plot_tick_cost.gp
+  echo "figures: $out/tick_cost.png, $out/tick_cost.csv, $out/tick_cost.json"
+fi

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# The test command: set-up, coverage build, all tests, coverage report and its gate, the
-# firmware image under QEMU against the host, and the parsers' fuzz targets for 30 s each.
+# The test command: set-up; coverage build; the firmware images (heap-free link, stack
+# budget, self-check under QEMU equal to the host); all tests, the host's and those that run
+# the image under QEMU (the core's unit tests on the target, the link, the replay of a
+# recorded run); the coverage report and its gate; the instructions per tick on the
+# emulated M7 over a 10 s recorded run; the libFuzzer targets for 30 s each.
 # Fails if firmware/core line coverage is below 95 % or branch coverage below 85 %, if the
-# image links a heap or disagrees with the host, or if fuzzing finds a failing input.
+# image links a heap, exceeds its stack budget or disagrees with the host, or if fuzzing
+# finds a failing input.
 # Usage: toolchain/test.sh    (report: build/host-coverage/coverage/index.html)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +15,10 @@ toolchain/setup.sh
 jobs=$(nproc)
 cmake --preset host-coverage > /dev/null
 cmake --build --preset host-coverage -j "$jobs"
+
+# The firmware images (the QEMU tests in CTest run them).
+toolchain/firmware.sh build/host-coverage
+
 find build/host-coverage -name '*.gcda' -delete
 ctest --preset host-coverage -j "$jobs"
 
@@ -23,11 +31,11 @@ gcovr --root . --filter 'firmware/core/' \
   --exclude-unreachable-branches --exclude-throw-branches \
   --html-details "$out/index.html" --json-summary "$out/summary.json" \
   --fail-under-line 95 --fail-under-branch 85 --print-summary \
-  build/host-coverage/tests build/host-coverage/firmware
+  build/host-coverage/tests build/host-coverage/firmware/core
 echo "coverage report: $out/index.html"
 
-# The firmware image: heap-free link, its self-check under QEMU equal to the host's.
-toolchain/firmware.sh build/host-coverage
+# Instructions per tick on the emulated Cortex-M7 (figures in build/firmware/figures).
+toolchain/firmware.sh build/host-coverage --cost
 
-# The parsers under libFuzzer, briefly.
+# The parsers and the link under libFuzzer, briefly.
 toolchain/fuzz.sh 30

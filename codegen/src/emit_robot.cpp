@@ -56,8 +56,8 @@ void emitJointFrame(std::ostringstream& o, const RobotJoint& j, int i, const std
       << ";\n";
   }
   if ((j.axis - Vec3::UnitZ()).norm() < 1e-15) {
-    o << "    const double c" << s << " = std::cos(q[" << i << "]), s" << s << " = std::sin(q[" << i
-      << "]);\n"
+    o << "    double c" << s << ", s" << s << ";\n"
+      << "    sinCos(q[" << i << "], s" << s << ", c" << s << ");\n"
       << "    Mat3 r" << s << ";\n"
       << "    r" << s << ".col(0) = c" << s << " * a" << s << ".col(0) + s" << s << " * a" << s
       << ".col(1);\n"
@@ -66,8 +66,7 @@ void emitJointFrame(std::ostringstream& o, const RobotJoint& j, int i, const std
       << "    r" << s << ".col(2) = a" << s << ".col(2);\n"
       << "    " << axis_out << " = a" << s << ".col(2);\n";
   } else {
-    o << "    const Mat3 r" << s << " = a" << s << " * Eigen::AngleAxisd(q[" << i << "], " << vec(j.axis)
-      << ").toRotationMatrix();\n"
+    o << "    const Mat3 r" << s << " = a" << s << " * axisRotation(" << vec(j.axis) << ", q[" << i << "]);\n"
       << "    " << axis_out << " = a" << s << " * " << vec(j.axis) << ";\n";
   }
 }
@@ -154,7 +153,7 @@ std::string emitRobot(const RobotDescription& robot, const std::string& class_na
     << "). Do not edit.\n"
     << "// Robot '" << robot.name << "': " << n
     << " revolute joints; dynamics as in codegen/tandem_codegen/emit_robot.hpp.\n"
-    << "#pragma once\n\n#include <cmath>\n\n#include \"tandem/robot_model.hpp\"\n#include "
+    << "#pragma once\n\n#include <cmath>\n\n#include \"tandem/elementary.hpp\"\n#include \"tandem/robot_model.hpp\"\n#include "
        "\"tandem/so3.hpp\"\n\n"
     << "namespace tandem::robots {\n\n"
     << "class " << class_name << " {\n public:\n  static constexpr int kJoints = " << n << ";\n"

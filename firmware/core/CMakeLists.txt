@@ -3,6 +3,7 @@ add_library(tandem_core STATIC
   src/authority_arbitrator.cpp
   src/controller_params.cpp
   src/demonstration.cpp
+  src/elementary.cpp
   src/energy_tank.cpp
   src/impedance_controller.cpp
   src/kd_tree.cpp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tandem/elementary.hpp"
+
 namespace tandem {
 
 Check validate(const ArbitratorParams& p) {
@@ -23,7 +25,7 @@ double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& 
 }
 
 double authorityTarget(const ArbitratorParams& p, double w_diff) {
-  return 0.5 * (1.0 + std::tanh(3.0 / p.a * (w_diff - p.a - p.b)));  // eq (17)
+  return 0.5 * (1.0 + tanhDeterministic(3.0 / p.a * (w_diff - p.a - p.b)));  // eq (17)
 }
 
 double updateAuthority(const ArbitratorParams& p, double alpha_previous, double alpha_target) {

@@ -7,6 +7,9 @@ namespace tandem {
 
 Mat3 skew(const Vec3& v);
 
+// The rotation by `angle` about the unit vector `axis` (Rodrigues).
+Mat3 axisRotation(const Vec3& axis, double angle);
+
 // Unit quaternion of the rotation vector `phi` (angle |phi| about phi/|phi|).
 Quat expMap(const Vec3& phi);
 
