@@ -1,8 +1,8 @@
 // Records a run of the button_press task on the Franka Research 3 as the board would see
 // it: the in-process controller against the rigid-body plant of the generated dynamics,
 // with a button (a 3000 N/m spring below the press point) and a human who pushes the arm
-// sideways for one second (a hand modelled as a spring-damper). Writes every tick's measurement as a measurement frame (the
-// link's wire format, firmware/protocol), so that it can be replayed to the firmware.
+// sideways for one second (a hand modelled as a spring-damper). Writes every tick's measurement as a
+// measurement frame (the link's wire format, firmware/protocol), so that it can be replayed to the firmware.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -75,12 +75,13 @@ int main(int argc, char** argv) {
     std::uint8_t payload[protocol::measurementPayloadSize<7>(kMaxObstacles, true)];
     std::uint8_t frame[protocol::kMaxFrame];
     const std::size_t length = protocol::encodeMeasurement(m, payload);
-    const std::size_t size = protocol::encodeFrame(protocol::FrameType::kMeasurement, m.counter, payload, length,
-                                                   frame, sizeof frame);
+    const std::size_t size = protocol::encodeFrame(protocol::FrameType::kMeasurement, m.counter, payload,
+                                                   length, frame, sizeof frame);
     frames.append(reinterpret_cast<const char*>(frame), size);
     plant.step(robot, params.dt, cmd.tau, terms.jacobian.transpose() * (w_button + w_human));
     if (k % 500 == 0 || k == ticks) {
-      std::fprintf(stderr, "\rtandem-record: %5.1f/%.1f s  flange %.3f %.3f %.3f m  button %5.2f N  alpha_h %.2f", t,
+      std::fprintf(stderr,
+                   "\rtandem-record: %5.1f/%.1f s  flange %.3f %.3f %.3f m  button %5.2f N  alpha_h %.2f", t,
                    seconds, x.x(), x.y(), x.z(), w_button[2], cmd.alpha_h);
     }
   }

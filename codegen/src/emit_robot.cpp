@@ -101,8 +101,9 @@ void emitTerms(std::ostringstream& o, const RobotDescription& robot) {
       << "      Mat3& ib = ch.rotational[" << i << "];\n";
     for (int a = 0; a < 3; ++a) {
       for (int b = a; b < 3; ++b) {
-        o << "      ib(" << a << ", " << b << ") = ri.row(" << a << ").dot(r" << s << ".row(" << b << ")) - ch.mass["
-          << i << "] * (c[" << a << "] * c[" << b << "])" << (a == b ? " + mcc" : "") << ";\n";
+        o << "      ib(" << a << ", " << b << ") = ri.row(" << a << ").dot(r" << s << ".row(" << b
+          << ")) - ch.mass[" << i << "] * (c[" << a << "] * c[" << b << "])" << (a == b ? " + mcc" : "")
+          << ";\n";
         if (a != b) o << "      ib(" << b << ", " << a << ") = ib(" << a << ", " << b << ");\n";
       }
     }
@@ -116,8 +117,8 @@ void emitTerms(std::ostringstream& o, const RobotDescription& robot) {
     << "    double mc = 0.0;\n    Vec3 hc = Vec3::Zero();\n    Mat3 ic = Mat3::Zero();\n";
   for (int i = n - 1; i >= 0; --i) {
     const std::string s = std::to_string(i);
-    o << "    mc += ch.mass[" << s << "];\n    hc += ch.first_moment[" << s << "];\n    ic += ch.rotational[" << s
-      << "];\n"
+    o << "    mc += ch.mass[" << s << "];\n    hc += ch.first_moment[" << s << "];\n    ic += ch.rotational["
+      << s << "];\n"
       << "    t.gravity[" << s << "] = -(ch.axis[" << s << "].dot(hc.cross(g0)) + ch.moment[" << s
       << "].dot(mc * g0));\n"
       << "    {\n"
@@ -153,7 +154,8 @@ std::string emitRobot(const RobotDescription& robot, const std::string& class_na
     << "). Do not edit.\n"
     << "// Robot '" << robot.name << "': " << n
     << " revolute joints; dynamics as in codegen/tandem_codegen/emit_robot.hpp.\n"
-    << "#pragma once\n\n#include <cmath>\n\n#include \"tandem/elementary.hpp\"\n#include \"tandem/robot_model.hpp\"\n#include "
+    << "#pragma once\n\n#include <cmath>\n\n#include \"tandem/elementary.hpp\"\n#include "
+       "\"tandem/robot_model.hpp\"\n#include "
        "\"tandem/so3.hpp\"\n\n"
     << "namespace tandem::robots {\n\n"
     << "class " << class_name << " {\n public:\n  static constexpr int kJoints = " << n << ";\n"

@@ -66,7 +66,8 @@ extern "C" int firmware_main() {
     for (const char* p = line; *p; ++p) {
       if (*p != '=') continue;
       iterations = 0;
-      for (++p; *p >= '0' && *p <= '9'; ++p) iterations = 10 * iterations + static_cast<std::uint32_t>(*p - '0');
+      for (++p; *p >= '0' && *p <= '9'; ++p)
+        iterations = 10 * iterations + static_cast<std::uint32_t>(*p - '0');
       break;
     }
   }
@@ -86,8 +87,8 @@ extern "C" int firmware_main() {
         measure([&] { robot.computeTerms(m.q, m.qdot, terms); }),
         measure([&] { computeTaskSpace(terms, params.task_regularization, ts); }),
         measure([&] {
-          evaluateMotion(params.motion, task::demonstration, state.placement, terms.flange, 0.0, m.obstacles, 0,
-                         motion);
+          evaluateMotion(params.motion, task::demonstration, state.placement, terms.flange, 0.0, m.obstacles,
+                         0, motion);
         }),
         measure([&] { taskCoriolis(terms, ts, Vec6::Ones()); }),
         measure([&] { jointTorque(terms, ts, Vec6::Ones(), m.qdot); }),

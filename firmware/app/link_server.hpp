@@ -113,8 +113,8 @@ class LinkServer {
   void send() {
     message_.counters = counters();
     const std::size_t length = protocol::encodeCommand(message_, payload_);
-    const std::size_t size =
-        protocol::encodeFrame(protocol::FrameType::kCommand, ++sequence_, payload_, length, out_, sizeof out_);
+    const std::size_t size = protocol::encodeFrame(protocol::FrameType::kCommand, ++sequence_, payload_,
+                                                   length, out_, sizeof out_);
     Board::send(out_, size);
   }
 

@@ -69,8 +69,10 @@ extern "C" int firmware_main() {
     // Sleep until a byte or the next millisecond; an interrupt that arrives between the
     // check and WFI still wakes it (WFI returns on a pending interrupt).
     const std::uint32_t mask = board::disableInterrupts();
-    if (!board::uartRead(byte)) board::waitForInterrupt();
-    else server.receive(byte, board::milliseconds());
+    if (!board::uartRead(byte))
+      board::waitForInterrupt();
+    else
+      server.receive(byte, board::milliseconds());
     board::restoreInterrupts(mask);
   }
 }

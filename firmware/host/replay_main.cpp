@@ -43,13 +43,17 @@ int main(int argc, char** argv) {
   int limit = 0;
   CLI::App app{"Replay a recorded run to the firmware under QEMU and compare with the host core"};
   app.add_option("--image", image, "firmware image (.elf)")->required()->check(CLI::ExistingFile);
-  app.add_option("--recording", recording, "measurement frames (tandem-record)")->required()->check(CLI::ExistingFile);
+  app.add_option("--recording", recording, "measurement frames (tandem-record)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--csv", csv, "per-tick output (CSV)");
   app.add_option("--summary", summary, "summary (JSON)");
   app.add_option("--setting", settings, "key=value for the image (default watchdog_ms=10000)");
   app.add_flag("--count", count, "count executed instructions per tick (-icount)");
-  app.add_option("--tolerance", tolerance, "largest difference allowed to the host core")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--ticks", limit, "replay only the first N measurements (0: all)")->check(CLI::NonNegativeNumber);
+  app.add_option("--tolerance", tolerance, "largest difference allowed to the host core")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--ticks", limit, "replay only the first N measurements (0: all)")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -62,7 +66,8 @@ int main(int argc, char** argv) {
     task::applyParams(params);
     firmware::configureForFr3(params);
     ControllerState<7> state;
-    if (!initialize(params, task::demonstration, task::placement(), state).ok()) throw std::runtime_error("parameters");
+    if (!initialize(params, task::demonstration, task::placement(), state).ok())
+      throw std::runtime_error("parameters");
 
     host::QemuOptions options;
     options.image = image;
@@ -92,8 +97,8 @@ int main(int argc, char** argv) {
       }
       const double n = count ? std::round(reply.tick_cost * 5.0 / 16.0) : NAN;
       if (count) instructions.push_back(n);
-      rows << k + 1 << "," << reply.command.status << "," << reply.board_status << "," << reply.command.alpha_h
-           << "," << reply.command.tank_energy << "," << d << "," << n;
+      rows << k + 1 << "," << reply.command.status << "," << reply.board_status << ","
+           << reply.command.alpha_h << "," << reply.command.tank_energy << "," << d << "," << n;
       for (int j = 0; j < 7; ++j) rows << "," << reply.command.tau[j];
       rows << "\n";
       if ((k + 1) % 1000 == 0 || k + 1 == measurements.size()) {

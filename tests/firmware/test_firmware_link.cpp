@@ -26,7 +26,8 @@ Measurement<7> measurement(int k) {
 
 std::size_t frame(std::uint32_t sequence, const Measurement<7>& m, std::uint8_t* out) {
   std::uint8_t payload[measurementPayloadSize<7>(kMaxObstacles, true)];
-  return encodeFrame(FrameType::kMeasurement, sequence, payload, encodeMeasurement(m, payload), out, kMaxFrame);
+  return encodeFrame(FrameType::kMeasurement, sequence, payload, encodeMeasurement(m, payload), out,
+                     kMaxFrame);
 }
 
 void sleepMs(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }

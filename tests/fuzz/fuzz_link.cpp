@@ -25,7 +25,8 @@ struct CheckingBoard {
       if (!parser->push(data[i])) continue;
       protocol::CommandMessage<N> c;
       if (protocol::decodeCommand(parser->frame(), c) != protocol::DecodeError::kNone) std::abort();
-      if (!c.command.tau.allFinite() || !std::isfinite(c.command.alpha_h) || !std::isfinite(c.command.tank_energy)) {
+      if (!c.command.tau.allFinite() || !std::isfinite(c.command.alpha_h) ||
+          !std::isfinite(c.command.tank_energy)) {
         std::abort();  // the controller must never output NaN
       }
     }
@@ -78,7 +79,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const protocol::Frame& f = parser.frame();
       if (f.length > protocol::kMaxPayload) std::abort();
       const std::uint8_t* start = f.payload - protocol::kHeaderSize;
-      if (protocol::crc32(start + 2, protocol::kHeaderSize - 2 + f.length) != protocol::getU32(f.payload + f.length)) {
+      if (protocol::crc32(start + 2, protocol::kHeaderSize - 2 + f.length) !=
+          protocol::getU32(f.payload + f.length)) {
         std::abort();
       }
       if (have && static_cast<std::int32_t>(f.sequence - last) <= 0) std::abort();

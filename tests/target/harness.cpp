@@ -23,8 +23,10 @@ alignas(16) unsigned char g_test_memory[64 * 1024];
 }  // namespace
 
 Registrar::Registrar(TestInfo* info) {
-  if (g_last) g_last->next = info;
-  else g_first = info;
+  if (g_last)
+    g_last->next = info;
+  else
+    g_first = info;
   g_last = info;
 }
 
@@ -46,8 +48,8 @@ void failLongs(const char* file, int line, long long expected, long long actual)
 }
 void failDoubles(const char* file, int line, double expected, double actual, double tolerance) {
   char text[128];
-  std::snprintf(text, sizeof text, "expected <%.17g>\n\tbut was  <%.17g> threshold used was <%g>", expected, actual,
-                tolerance);
+  std::snprintf(text, sizeof text, "expected <%.17g>\n\tbut was  <%.17g> threshold used was <%g>", expected,
+                actual, tolerance);
   fail(file, line, text);
 }
 void failStrings(const char* file, int line, const char* expected, const char* actual) {
@@ -94,8 +96,10 @@ extern "C" int firmware_main() {
       ++failures;
     }
   }
-  if (failures == 0) std::printf("\nOK (%d tests, %ld checks)\n", tests, g_checks);
-  else std::printf("\nErrors (%d failures, %d tests, %ld checks)\n", failures, tests, g_checks);
+  if (failures == 0)
+    std::printf("\nOK (%d tests, %ld checks)\n", tests, g_checks);
+  else
+    std::printf("\nErrors (%d failures, %d tests, %ld checks)\n", failures, tests, g_checks);
   std::fflush(stdout);
   return failures;
 }
@@ -119,7 +123,8 @@ int _write(int, const char* data, int size) {
 void* _sbrk(std::ptrdiff_t increment) {
   alignas(16) static unsigned char arena[2 * 1024 * 1024];
   static std::size_t used = 0;
-  if (increment < 0 || used + static_cast<std::size_t>(increment) > sizeof arena) return reinterpret_cast<void*>(-1);
+  if (increment < 0 || used + static_cast<std::size_t>(increment) > sizeof arena)
+    return reinterpret_cast<void*>(-1);
   void* p = arena + used;
   used += static_cast<std::size_t>(increment);
   return p;

@@ -78,7 +78,8 @@ int compare(KdTree<kCapacity>& tree, const std::vector<std::array<double, 3>>& p
     KdNearest start;
     start.index = static_cast<std::int32_t>(rng() % pts.size());
     const auto& s = pts[static_cast<size_t>(start.index)];
-    start.squared_distance = (s[0] - q[0]) * (s[0] - q[0]) + (s[1] - q[1]) * (s[1] - q[1]) + (s[2] - q[2]) * (s[2] - q[2]);
+    start.squared_distance =
+        (s[0] - q[0]) * (s[0] - q[0]) + (s[1] - q[1]) * (s[1] - q[1]) + (s[2] - q[2]) * (s[2] - q[2]);
     const KdNearest c = kdNearest(tree.view(), q, start);
     LONGS_EQUAL(b.index, c.index);
     // With a budget of one leaf: never farther than the start; exact if it says so.

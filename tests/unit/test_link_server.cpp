@@ -41,7 +41,8 @@ struct Wire {
   std::size_t size = 0;
   void measurement(const Measurement<N>& m, std::uint32_t sequence) {
     std::uint8_t payload[measurementPayloadSize<N>(kMaxObstacles, true)];
-    size = encodeFrame(FrameType::kMeasurement, sequence, payload, encodeMeasurement(m, payload), data, sizeof data);
+    size = encodeFrame(FrameType::kMeasurement, sequence, payload, encodeMeasurement(m, payload), data,
+                       sizeof data);
   }
   void send(Server& server, std::uint32_t now_ms) const {
     for (std::size_t i = 0; i < size; ++i) server.receive(data[i], now_ms);
@@ -63,7 +64,8 @@ TEST_GROUP(LinkServer) {
     FakeBoard::commands = 0;
     FakeBoard::counts_now = 0;
     params.input.recovery_ticks = 3;
-    CHECK(initialize(params, tables->demonstration(), test::identityPlacement(tables->demonstration()), state).ok());
+    CHECK(initialize(params, tables->demonstration(), test::identityPlacement(tables->demonstration()), state)
+              .ok());
   }
 };
 

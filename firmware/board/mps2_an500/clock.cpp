@@ -3,12 +3,12 @@
 namespace tandem::board {
 namespace {
 
-struct SysTick {  // ARMv7-M system timer
+struct SysTick {               // ARMv7-M system timer
   volatile std::uint32_t csr;  // bit 0 enable, bit 1 interrupt, bit 2 processor clock
   volatile std::uint32_t rvr;
   volatile std::uint32_t cvr;
 };
-struct CmsdkTimer {  // ARM CMSDK APB timer: counts down from `reload`
+struct CmsdkTimer {             // ARM CMSDK APB timer: counts down from `reload`
   volatile std::uint32_t ctrl;  // bit 0 enable
   volatile std::uint32_t value;
   volatile std::uint32_t reload;

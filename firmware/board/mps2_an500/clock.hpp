@@ -11,9 +11,9 @@ namespace tandem::board {
 
 constexpr std::uint32_t kSystemClockHz = 25000000;
 
-void clockInit();                 // SysTick at 1 kHz and TIMER0 free-running
-std::uint32_t milliseconds();     // since clockInit(); wraps after 49 days
-std::uint32_t timerCounts();      // TIMER0, counting up (wraps every 171 s)
+void clockInit();              // SysTick at 1 kHz and TIMER0 free-running
+std::uint32_t milliseconds();  // since clockInit(); wraps after 49 days
+std::uint32_t timerCounts();   // TIMER0, counting up (wraps every 171 s)
 
 // Masks interrupts (the tick runs unpreempted, as in a real-time interrupt); returns the
 // previous PRIMASK for restoreInterrupts().
@@ -22,6 +22,8 @@ inline std::uint32_t disableInterrupts() {
   __asm volatile("mrs %0, primask\n cpsid i" : "=r"(primask)::"memory");
   return primask;
 }
-inline void restoreInterrupts(std::uint32_t primask) { __asm volatile("msr primask, %0" ::"r"(primask) : "memory"); }
+inline void restoreInterrupts(std::uint32_t primask) {
+  __asm volatile("msr primask, %0" ::"r"(primask) : "memory");
+}
 
 }  // namespace tandem::board

@@ -5,8 +5,8 @@ namespace {
 
 struct CmsdkUart {  // ARM CMSDK APB UART registers
   volatile std::uint32_t data;
-  volatile std::uint32_t state;  // bit 0: TX buffer full, bit 1: RX buffer full
-  volatile std::uint32_t ctrl;   // bit 0: TX enable, bit 1: RX enable, bit 3: RX interrupt
+  volatile std::uint32_t state;      // bit 0: TX buffer full, bit 1: RX buffer full
+  volatile std::uint32_t ctrl;       // bit 0: TX enable, bit 1: RX enable, bit 3: RX interrupt
   volatile std::uint32_t intstatus;  // write 1 to clear; bit 1: RX
   volatile std::uint32_t bauddiv;
 };

@@ -11,9 +11,9 @@
 namespace tandem::board {
 
 void uartInit();
-bool uartRead(std::uint8_t& byte);  // true if a byte was waiting
+bool uartRead(std::uint8_t& byte);                           // true if a byte was waiting
 void uartWrite(const std::uint8_t* data, std::size_t size);  // blocks until all are queued
-std::uint32_t uartDropped();  // bytes lost to a full ring buffer
-void waitForInterrupt();      // sleeps until the next interrupt (WFI)
+std::uint32_t uartDropped();                                 // bytes lost to a full ring buffer
+void waitForInterrupt();                                     // sleeps until the next interrupt (WFI)
 
 }  // namespace tandem::board

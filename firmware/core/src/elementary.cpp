@@ -83,10 +83,18 @@ void sinCos(double x, double& sine, double& cosine) {
   double s, c;
   sinCosReduced(r, s, c);
   switch (static_cast<long>(k) & 3) {
-    case 0: sine = s, cosine = c; break;
-    case 1: sine = c, cosine = -s; break;
-    case 2: sine = -s, cosine = -c; break;
-    default: sine = -c, cosine = s; break;
+    case 0:
+      sine = s, cosine = c;
+      break;
+    case 1:
+      sine = c, cosine = -s;
+      break;
+    case 2:
+      sine = -s, cosine = -c;
+      break;
+    default:
+      sine = -c, cosine = s;
+      break;
   }
 }
 
@@ -95,9 +103,9 @@ double atan2Deterministic(double y, double x) {
   const double ax = std::fabs(x), ay = std::fabs(y);
   if (ax == 0.0 && ay == 0.0) return std::signbit(x) ? std::copysign(kPi, y) : std::copysign(0.0, y);
   const bool swap = ay > ax;
-  double z = swap ? ax / ay : ay / ax;  // in [0, 1]
+  double z = swap ? ax / ay : ay / ax;                                 // in [0, 1]
   for (int h = 0; h < 3; ++h) z = z / (1.0 + std::sqrt(1.0 + z * z));  // half the angle
-  double a = 8.0 * atanSeries(z);                                       // in [0, pi/4]
+  double a = 8.0 * atanSeries(z);                                      // in [0, pi/4]
   if (swap) a = kPio2 - a;
   if (std::signbit(x)) a = kPi - a;
   return std::copysign(a, y);

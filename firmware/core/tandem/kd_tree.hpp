@@ -49,7 +49,7 @@ struct KdTreeView {
 struct KdNearest {
   std::int32_t index = -1;  // original index of the nearest point, -1 for an empty tree
   double squared_distance = 0.0;
-  bool exact = true;        // false: the leaf budget ran out first
+  bool exact = true;  // false: the leaf budget ran out first
 };
 
 // The nearest point to `query` (ties to the smallest index). `start`, if its index is >= 0,

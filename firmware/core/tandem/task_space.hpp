@@ -18,9 +18,9 @@ namespace tandem {
 
 template <int N>
 struct TaskSpace {
-  JointMatrix<N> l;              // M = L L^T (lower)
+  JointMatrix<N> l;               // M = L L^T (lower)
   Eigen::Matrix<double, N, 6> y;  // L^-1 J^T
-  Mat6 k;                        // Lambda^-1 = K K^T (lower)
+  Mat6 k;                         // Lambda^-1 = K K^T (lower)
 };
 
 // `regularization` is added to J M^-1 J^T before the inversion (near singularities).

@@ -36,7 +36,8 @@ std::string readText(const std::string& path) {
 
 QemuBoard::QemuBoard(const QemuOptions& options) {
   if (access(options.image.c_str(), R_OK) != 0) {
-    throw std::runtime_error("firmware image '" + options.image + "' not found (build the firmware preset first)");
+    throw std::runtime_error("firmware image '" + options.image +
+                             "' not found (build the firmware preset first)");
   }
   char pattern[] = "/tmp/tandem-qemu-XXXXXX";
   if (mkdtemp(pattern) == nullptr) throw std::runtime_error("cannot create a directory in /tmp");
@@ -45,14 +46,22 @@ QemuBoard::QemuBoard(const QemuOptions& options) {
   std::string semihosting = "enable=on,target=native,chardev=semi,arg=tandem";
   for (const std::string& s : options.settings) semihosting += ",arg=" + s;
   std::vector<std::string> args = {options.qemu,
-                                   "-M", "mps2-an500",
-                                   "-display", "none",
-                                   "-monitor", "none",
-                                   "-chardev", "file,id=semi,path=" + directory_ + "/console.log",
-                                   "-semihosting-config", semihosting,
-                                   "-chardev", "socket,id=link,path=" + socket_path + ",server=on,wait=on",
-                                   "-serial", "chardev:link",
-                                   "-kernel", options.image};
+                                   "-M",
+                                   "mps2-an500",
+                                   "-display",
+                                   "none",
+                                   "-monitor",
+                                   "none",
+                                   "-chardev",
+                                   "file,id=semi,path=" + directory_ + "/console.log",
+                                   "-semihosting-config",
+                                   semihosting,
+                                   "-chardev",
+                                   "socket,id=link,path=" + socket_path + ",server=on,wait=on",
+                                   "-serial",
+                                   "chardev:link",
+                                   "-kernel",
+                                   options.image};
   if (options.count_instructions) {
     args.push_back("-icount");
     args.push_back("shift=7,align=off,sleep=on");
@@ -73,7 +82,8 @@ QemuBoard::QemuBoard(const QemuOptions& options) {
     throw std::runtime_error("cannot start '" + options.qemu + "': " + std::strerror(rc));
   }
 
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.connect_timeout_s);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(options.connect_timeout_s);
   sockaddr_un address{};
   address.sun_family = AF_UNIX;
   std::snprintf(address.sun_path, sizeof address.sun_path, "%s", socket_path.c_str());
@@ -97,7 +107,8 @@ QemuBoard::QemuBoard(const QemuOptions& options) {
 
 QemuBoard::~QemuBoard() {
   stop();
-  for (const char* name : {"/link.sock", "/console.log", "/qemu.log"}) std::remove((directory_ + name).c_str());
+  for (const char* name : {"/link.sock", "/console.log", "/qemu.log"})
+    std::remove((directory_ + name).c_str());
   rmdir(directory_.c_str());
 }
 
@@ -105,7 +116,8 @@ void QemuBoard::write(const std::uint8_t* data, std::size_t size) {
   while (size > 0) {
     const ssize_t n = send(socket_, data, size, MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("the link to QEMU is closed (" + std::string(std::strerror(errno)) + ")");
+    if (n <= 0)
+      throw std::runtime_error("the link to QEMU is closed (" + std::string(std::strerror(errno)) + ")");
     data += n;
     size -= static_cast<std::size_t>(n);
   }

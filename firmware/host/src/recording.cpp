@@ -20,14 +20,15 @@ std::vector<Measurement<7>> readRecording(const std::string& path) {
     Measurement<7> m;
     const protocol::DecodeError e = protocol::decodeMeasurement(parser.frame(), m);
     if (e != protocol::DecodeError::kNone) {
-      throw std::runtime_error(path + ": frame " + std::to_string(out.size() + 1) + ": " + protocol::toString(e));
+      throw std::runtime_error(path + ": frame " + std::to_string(out.size() + 1) + ": " +
+                               protocol::toString(e));
     }
     out.push_back(m);
   }
   parser.expire();
   const protocol::ParserCounters& k = parser.counters();
-  const std::uint32_t rejected =
-      k.corrupted + k.truncated + k.oversized + k.bad_version + k.out_of_order + k.replayed + k.discarded_bytes;
+  const std::uint32_t rejected = k.corrupted + k.truncated + k.oversized + k.bad_version + k.out_of_order +
+                                 k.replayed + k.discarded_bytes;
   if (rejected != 0 || out.empty()) {
     throw std::runtime_error(path + ": not a clean recording (" + std::to_string(out.size()) + " frames, " +
                              std::to_string(k.corrupted) + " corrupted, " + std::to_string(k.truncated) +

@@ -27,8 +27,10 @@ void FrameParser::expire() {
     delivered_ = false;
   }
   while (size_ > 0) {  // every candidate left is incomplete: each one is truncated
-    if (buffer_[0] == kSync0) ++counters_.truncated;
-    else ++counters_.discarded_bytes;
+    if (buffer_[0] == kSync0)
+      ++counters_.truncated;
+    else
+      ++counters_.discarded_bytes;
     dropCandidate();
   }
 }
@@ -86,8 +88,10 @@ bool FrameParser::evaluate() {
       // Serial-number arithmetic: newer within half the number space (wraps at 2^32).
       const auto ahead = static_cast<std::int32_t>(sequence - last_sequence_);
       if (ahead <= 0) {
-        if (ahead == 0) ++counters_.replayed;
-        else ++counters_.out_of_order;
+        if (ahead == 0)
+          ++counters_.replayed;
+        else
+          ++counters_.out_of_order;
         dropBytes(total);
         continue;
       }

@@ -21,8 +21,8 @@ class FirmwareLink {
     std::uint8_t payload[protocol::measurementPayloadSize<N>(kMaxObstacles, true)];
     const std::size_t length = protocol::encodeMeasurement(m, payload);
     std::uint8_t frame[protocol::kMaxFrame];
-    const std::size_t size =
-        protocol::encodeFrame(protocol::FrameType::kMeasurement, ++sequence_, payload, length, frame, sizeof frame);
+    const std::size_t size = protocol::encodeFrame(protocol::FrameType::kMeasurement, ++sequence_, payload,
+                                                   length, frame, sizeof frame);
     board_.write(frame, size);
     return sequence_;
   }

@@ -11,9 +11,9 @@
 namespace tandem::host {
 
 struct QemuOptions {
-  std::string image;                   // the .elf to run
-  std::vector<std::string> settings;   // `key=value` for the image (semihosting arguments)
-  bool count_instructions = false;     // -icount shift=7: exact instruction counts in tick_cost
+  std::string image;                  // the .elf to run
+  std::vector<std::string> settings;  // `key=value` for the image (semihosting arguments)
+  bool count_instructions = false;    // -icount shift=7: exact instruction counts in tick_cost
   std::string qemu = "qemu-system-arm";
   double connect_timeout_s = 30.0;
 };

@@ -15,8 +15,8 @@ namespace tandem::protocol {
 // Board-side conditions carried by the command frame next to the controller's status.
 enum BoardStatus : std::uint32_t {
   kBoardOk = 0,
-  kBoardWatchdog = 1u << 0,      // no valid measurement within the watchdog time: safe state
-  kBoardHeartbeat = 1u << 1,     // sent by the watchdog, not in answer to a measurement
+  kBoardWatchdog = 1u << 0,        // no valid measurement within the watchdog time: safe state
+  kBoardHeartbeat = 1u << 1,       // sent by the watchdog, not in answer to a measurement
   kBoardBadMeasurement = 1u << 2,  // the last valid frame did not decode (see counters)
 };
 
@@ -96,7 +96,8 @@ std::size_t encodeMeasurement(const Measurement<N>& m, std::uint8_t* out) {
   detail::putVector(p, m.qdot);
   detail::putVector(p, m.w_est);
   detail::putVector(p, m.w_s);
-  const int count = m.obstacle_count < 0 ? 0 : (m.obstacle_count > kMaxObstacles ? kMaxObstacles : m.obstacle_count);
+  const int count =
+      m.obstacle_count < 0 ? 0 : (m.obstacle_count > kMaxObstacles ? kMaxObstacles : m.obstacle_count);
   out[2] = static_cast<std::uint8_t>(count);
   for (int k = 0; k < count; ++k) {
     detail::putVector(p, m.obstacles[k].center);
@@ -161,9 +162,9 @@ std::size_t encodeCommand(const CommandMessage<N>& c, std::uint8_t* out) {
   detail::putF64(p, c.command.alpha_h);
   detail::putF64(p, c.command.tank_energy);
   const LinkCounters& k = c.counters;
-  const std::uint32_t counters[kLinkCounterCount] = {k.frames,   k.corrupted, k.truncated,      k.oversized,
-                                                     k.bad_version, k.out_of_order, k.replayed, k.lost,
-                                                     k.discarded_bytes, k.malformed, k.watchdog_trips};
+  const std::uint32_t counters[kLinkCounterCount] = {
+      k.frames,   k.corrupted, k.truncated,       k.oversized, k.bad_version,   k.out_of_order,
+      k.replayed, k.lost,      k.discarded_bytes, k.malformed, k.watchdog_trips};
   for (std::uint32_t v : counters) {
     putU32(p, v);
     p += 4;
@@ -187,9 +188,9 @@ DecodeError decodeCommand(const Frame& f, CommandMessage<N>& c) {
   c.command.alpha_h = detail::getF64(p);
   c.command.tank_energy = detail::getF64(p);
   std::uint32_t* counters[kLinkCounterCount] = {
-      &c.counters.frames,       &c.counters.corrupted, &c.counters.truncated, &c.counters.oversized,
-      &c.counters.bad_version,  &c.counters.out_of_order, &c.counters.replayed, &c.counters.lost,
-      &c.counters.discarded_bytes, &c.counters.malformed, &c.counters.watchdog_trips};
+      &c.counters.frames,          &c.counters.corrupted,    &c.counters.truncated,     &c.counters.oversized,
+      &c.counters.bad_version,     &c.counters.out_of_order, &c.counters.replayed,      &c.counters.lost,
+      &c.counters.discarded_bytes, &c.counters.malformed,    &c.counters.watchdog_trips};
   for (std::uint32_t* v : counters) {
     *v = getU32(p);
     p += 4;
