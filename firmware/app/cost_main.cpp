@@ -23,21 +23,9 @@ ControllerState<7> state;
 Measurement<7> m;
 Command<7> cmd;
 
+// Timer counts as instructions: counts / 3.2, rounded.
 void print(const char* label, std::uint32_t counts) {
-  char text[64];
-  int n = 0;
-  for (const char* c = label; *c; ++c) text[n++] = *c;
-  std::uint32_t v = (counts * 5u + 8u) / 16u;  // counts / 3.2, rounded
-  char digits[12];
-  int d = 0;
-  do {
-    digits[d++] = static_cast<char>('0' + v % 10);
-    v /= 10;
-  } while (v > 0);
-  while (d > 0) text[n++] = digits[--d];
-  text[n++] = '\n';
-  text[n] = '\0';
-  board::semihostingWrite(text);
+  board::semihostingWriteNumber(label, (counts * 5ll + 8) / 16);
 }
 
 template <class F>

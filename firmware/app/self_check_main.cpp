@@ -20,26 +20,6 @@ ControllerState<N> state;
 Measurement<N> measurement;
 Command<N> command;
 
-void writeNumber(const char* label, long long value) {
-  char text[48];
-  int n = 0;
-  for (const char* c = label; *c; ++c) text[n++] = *c;
-  if (value < 0) {
-    text[n++] = '-';
-    value = -value;
-  }
-  char digits[24];
-  int d = 0;
-  do {
-    digits[d++] = static_cast<char>('0' + value % 10);
-    value /= 10;
-  } while (value > 0);
-  while (d > 0) text[n++] = digits[--d];
-  text[n++] = '\n';
-  text[n] = '\0';
-  board::semihostingWrite(text);
-}
-
 }  // namespace
 
 extern "C" int firmware_main() {
@@ -52,8 +32,8 @@ extern "C" int firmware_main() {
     board::semihostingWrite("initialize failed\n");
     return 2;
   }
-  writeNumber("tank energy (uJ): ", static_cast<long long>(1e6 * tank_energy));
-  writeNumber("checksum (1e-9 Nm): ", static_cast<long long>(1e9 * checksum));
-  writeNumber("bad ticks: ", bad);
+  board::semihostingWriteNumber("tank energy (uJ): ", static_cast<long long>(1e6 * tank_energy));
+  board::semihostingWriteNumber("checksum (1e-9 Nm): ", static_cast<long long>(1e9 * checksum));
+  board::semihostingWriteNumber("bad ticks: ", bad);
   return bad == 0 ? 0 : 1;
 }

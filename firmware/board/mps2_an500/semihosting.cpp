@@ -16,6 +16,24 @@ std::uint32_t call(std::uint32_t op, const void* arg) {
 
 void semihostingWrite(const char* text) { call(0x04, text); }  // SYS_WRITE0
 
+void semihostingWriteNumber(const char* label, long long value) {
+  char text[96];
+  int n = 0;
+  for (const char* c = label; *c && n < 64; ++c) text[n++] = *c;
+  unsigned long long magnitude = value < 0 ? 0ull - static_cast<unsigned long long>(value) : value;
+  if (value < 0) text[n++] = '-';
+  char digits[24];
+  int d = 0;
+  do {
+    digits[d++] = static_cast<char>('0' + magnitude % 10);
+    magnitude /= 10;
+  } while (magnitude > 0);
+  while (d > 0) text[n++] = digits[--d];
+  text[n++] = '\n';
+  text[n] = '\0';
+  semihostingWrite(text);
+}
+
 bool semihostingCommandLine(char* text, int capacity) {
   struct {
     char* text;
