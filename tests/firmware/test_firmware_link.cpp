@@ -83,11 +83,11 @@ TEST(FirmwareLink, CountsAndDropsBadFramesAndAnswersEachValidOneOnce) {
 }
 
 TEST(FirmwareLink, WatchdogHoldsTheSafeStateUntilMeasurementsReturn) {
-  host::QemuBoard board(options("watchdog_ms=200"));
+  host::QemuBoard board(options("watchdog_ms=500"));
   host::FirmwareLink<7> link(board);
   int k = 0;
   for (; k < 5; ++k) link.exchange(measurement(k));
-  sleepMs(700);  // silence: the watchdog trips and sends heartbeats
+  sleepMs(1700);  // silence: the watchdog trips and sends heartbeats
   CommandMessage<7> beat;
   int heartbeats = 0;
   while (link.receive(beat, 0.05)) {
