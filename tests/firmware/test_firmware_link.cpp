@@ -68,8 +68,11 @@ TEST(FirmwareLink, CountsAndDropsBadFramesAndAnswersEachValidOneOnce) {
   reply = link.exchange(measurement(8));  // sequence 3
   LONGS_EQUAL(3, reply.measurement_sequence);
   LONGS_EQUAL(3, reply.counters.frames);
-  LONGS_EQUAL(1, reply.counters.corrupted);
-  LONGS_EQUAL(1, reply.counters.truncated);
+  // The half frame counts as truncated when the board saw the 5 ms of silence after it;
+  // if QEMU delivered the next bytes before that (a loaded host), it absorbed them and
+  // counts as corrupted. (LinkServer's unit test covers the timeout deterministically.)
+  LONGS_EQUAL(2, reply.counters.corrupted + reply.counters.truncated);
+  CHECK(reply.counters.truncated <= 1);
   LONGS_EQUAL(1, reply.counters.oversized);
   LONGS_EQUAL(1, reply.counters.replayed);
   LONGS_EQUAL(1, reply.counters.out_of_order);
