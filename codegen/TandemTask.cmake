@@ -25,11 +25,11 @@ function(tandem_add_task name file)
   target_link_libraries(tandem_task_${name} PUBLIC ${TANDEM_CORE_TARGET})
 endfunction()
 
-# tandem_add_robot(NAME URDF [FLANGE link] [TOOL_MASS kg] [TOOL_COM x y z]): generates the
+# tandem_add_robot(NAME URDF [FLANGE link] [TOOL_MASS kg] [TOOL_COM x y z] [ARMATURE kg m^2]): generates the
 # robot's dynamics header <NAME>_dynamics.hpp (class tandem::robots::NAME) at build time
 # and makes the interface library tandem_robot_<NAME>.
 function(tandem_add_robot name urdf)
-  cmake_parse_arguments(ARG "" "FLANGE;TOOL_MASS" "TOOL_COM" ${ARGN})
+  cmake_parse_arguments(ARG "" "FLANGE;TOOL_MASS;ARMATURE" "TOOL_COM" ${ARGN})
   get_filename_component(urdf "${urdf}" ABSOLUTE)
   set(out "${CMAKE_CURRENT_BINARY_DIR}/tandem_robots/${name}")
   file(MAKE_DIRECTORY "${out}")
@@ -39,6 +39,9 @@ function(tandem_add_robot name urdf)
   endif()
   if(DEFINED ARG_TOOL_MASS)
     list(APPEND options --tool-mass ${ARG_TOOL_MASS})
+  endif()
+  if(DEFINED ARG_ARMATURE)
+    list(APPEND options --armature ${ARG_ARMATURE})
   endif()
   if(ARG_TOOL_COM)
     list(APPEND options --tool-com ${ARG_TOOL_COM})

@@ -19,7 +19,7 @@ using namespace tandem::codegen;
 int main(int argc, char** argv) {
   std::string task_file, robot_file, flange = "fr3_flange", name, out_dir;
   std::vector<double> tool_com;
-  double tool_mass = -1.0, torque_rate = 1000.0;
+  double tool_mass = -1.0, torque_rate = 1000.0, armature = 0.0;
   bool quiet = false;
   CLI::App app{"Tandem code generator: a task or a robot description -> C++"};
   auto* task_opt = app.add_option("--task", task_file, "task file (YAML)");
@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   app.add_option("--torque-rate", torque_rate, "robot: torque-rate limit (Nm/s)")
       ->needs(robot_opt)
       ->check(CLI::PositiveNumber);
+  app.add_option("--armature", armature, "robot: rotor inertia added to every joint (kg m^2)")
+      ->needs(robot_opt)
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--name", name, "name (a C++ identifier)")->required();
   app.add_option("--out", out_dir, "output folder")->required()->check(CLI::ExistingDirectory);
   app.add_flag("--quiet", quiet, "no summary");
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
       if (tool_com.size() == 3) tool.com = tandem::Vec3(tool_com[0], tool_com[1], tool_com[2]);
       RobotDescription robot = readRobotDescription(robot_file, flange, tool);
       robot.torque_rate = torque_rate;
+      robot.armature = armature;
       const std::string header =
           emitRobot(robot, name, fileName(robot_file), sha256OfFiles(robot_file, robot_file));
       writeAtomically(out_dir + "/" + name + "_dynamics.hpp", header);

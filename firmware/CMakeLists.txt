@@ -10,7 +10,7 @@ include(${PROJECT_SOURCE_DIR}/codegen/TandemTask.cmake)
 set(TANDEM_FIRMWARE_TASK button_press CACHE STRING "the task the image links (model/tasks/<name>)")
 set(TANDEM_WATCHDOG_MS 20 CACHE STRING "watchdog time without a valid measurement (ms)")
 tandem_add_task(${TANDEM_FIRMWARE_TASK} ${PROJECT_SOURCE_DIR}/model/tasks/${TANDEM_FIRMWARE_TASK}/task.yaml)
-tandem_add_robot(Fr3 ${PROJECT_SOURCE_DIR}/model/robots/fr3.urdf)
+tandem_add_robot(Fr3 ${PROJECT_SOURCE_DIR}/model/robots/fr3.urdf ARMATURE 0.1)
 
 add_library(tandem_board STATIC board/mps2_an500/startup.cpp board/mps2_an500/semihosting.cpp
             board/mps2_an500/uart.cpp board/mps2_an500/clock.cpp)

@@ -126,7 +126,7 @@ void emitTerms(std::ostringstream& o, const RobotDescription& robot) {
       << "      const Vec3 bottom = mc * ch.moment[" << s << "] - hc.cross(ch.axis[" << s << "]);\n";
     for (int k = 0; k <= i; ++k) {
       o << "      t.inertia(" << k << ", " << s << ") = ch.axis[" << k << "].dot(top) + ch.moment[" << k
-        << "].dot(bottom);\n";
+        << "].dot(bottom)" << (k == i && robot.armature > 0.0 ? " + kArmature" : "") << ";\n";
       if (k != i) o << "      t.inertia(" << s << ", " << k << ") = t.inertia(" << k << ", " << s << ");\n";
     }
     o << "    }\n";
@@ -159,7 +159,9 @@ std::string emitRobot(const RobotDescription& robot, const std::string& class_na
        "\"tandem/so3.hpp\"\n\n"
     << "namespace tandem::robots {\n\n"
     << "class " << class_name << " {\n public:\n  static constexpr int kJoints = " << n << ";\n"
-    << "  static constexpr double kGravity = " << num(kStandardGravity) << ";\n\n"
+    << "  static constexpr double kGravity = " << num(kStandardGravity) << ";\n"
+    << "  static constexpr double kArmature = " << num(robot.armature)
+    << ";  // rotor inertia on M's diagonal (kg m^2)\n\n"
     << "  " << class_name << "() {\n";
   auto list = [&](auto get) {
     std::string s;

@@ -40,6 +40,7 @@ struct RobotDescription {
   Mat3 flange_rotation = Mat3::Identity();  // last link frame -> flange frame
   Vec3 flange_position = Vec3::Zero();
   double torque_rate = 1000.0;  // Nm/s, every joint (not a URDF field)
+  double armature = 0.0;        // kg m^2, every joint: rotor inertia through the gear (not a URDF field)
 };
 
 struct ToolParameters {

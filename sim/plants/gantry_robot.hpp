@@ -50,7 +50,6 @@ class GantryRobot {
     t.jacobian.setZero();
     t.jacobian.template block<3, 3>(0, 0).setIdentity();
     SpatialChain<N>& ch = t.chain;  // the wrist axes pass through the flange point
-    ch.setZero();
     for (int k = 0; k < 3; ++k) {
       ch.axis[k].setZero();
       ch.moment[k] = Vec3::Unit(k);

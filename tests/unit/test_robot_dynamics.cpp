@@ -37,6 +37,7 @@ TEST(RobotDynamics, DescriptionHasThePublishedFigures) {
   const robots::Fr3 fr3;
   DOUBLES_EQUAL(4.5169, fr3.limits().q_upper[5], 0.0);
   DOUBLES_EQUAL(1000.0, fr3.limits().dtau_max[0], 0.0);
+  DOUBLES_EQUAL(0.1, robots::Fr3::kArmature, 0.0);
 }
 
 TEST(RobotDynamics, EqualsKdlOnAThousandRandomConfigurations) {
@@ -78,7 +79,9 @@ TEST(RobotDynamics, EqualsKdlOnAThousandRandomConfigurations) {
                                       relativeError(t.flange.orientation.toRotationMatrix(), r));
     worst[1] = std::max(worst[1], relativeError(t.jacobian, j.data));
     worst[2] = std::max(worst[2], relativeError(jacobian_dot, jd.data));
-    worst[3] = std::max(worst[3], relativeError(t.inertia, m.data));
+    // KDL models the links only: the generated M carries the rotor inertia on its diagonal.
+    const JointMatrix<N> links = t.inertia - robots::Fr3::kArmature * JointMatrix<N>::Identity();
+    worst[3] = std::max(worst[3], relativeError(links, m.data));
     worst[4] = std::max(worst[4], relativeError(coriolis * qde, c.data));
     worst[4] = std::max(worst[4], relativeError(test::coriolisTimesQdot(t, qde), c.data));
     worst[5] = std::max(worst[5], relativeError(t.gravity, g.data));

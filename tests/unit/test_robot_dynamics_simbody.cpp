@@ -39,7 +39,8 @@ TEST(RobotDynamicsSimbody, EqualsOnAThousandRandomConfigurations) {
     JointVector<N> c, g;
     TaskJacobian<N> j;
     simbody.compute(q, qd, robots::Fr3::kGravity, m, c, g, j);
-    worst[0] = std::max(worst[0], relativeError(t.inertia, m));
+    const JointMatrix<7> links = t.inertia - robots::Fr3::kArmature * JointMatrix<7>::Identity();  // links only
+    worst[0] = std::max(worst[0], relativeError(links, m));
     worst[1] = std::max(worst[1], relativeError(test::coriolisTimesQdot(t, qd), c));
     worst[2] = std::max(worst[2], relativeError(t.gravity, g));
     worst[3] = std::max(worst[3], relativeError(t.jacobian, j));

@@ -21,14 +21,12 @@ using JointMatrix = Eigen::Matrix<double, N, N>;
 template <int N>
 using TaskJacobian = Eigen::Matrix<double, 6, N>;
 
-// Not initialized on construction: computeTerms fills every field, every tick (zeroing
-// ~300 doubles per tick would cost more than a tenth of the tick on the target).
 template <int N>
 struct RobotTerms {
-  Pose flange;               // flange pose, world frame
-  TaskJacobian<N> jacobian;  // geometric J: [v; omega] = J qdot
-  JointMatrix<N> inertia;    // M(q)
-  JointVector<N> gravity;    // g(q)
+  Pose flange;                                          // flange pose, world frame
+  TaskJacobian<N> jacobian = TaskJacobian<N>::Zero();   // geometric J: [v; omega] = J qdot
+  JointMatrix<N> inertia = JointMatrix<N>::Identity();  // M(q)
+  JointVector<N> gravity = JointVector<N>::Zero();      // g(q)
   // The chain at (q, qdot): C(q, qdot) v and Jdot v for any v (chainProducts), with
   // Mdot - 2C skew-symmetric. Robots whose M is not that of their links (drive inertia)
   // leave the link inertias zero and keep Mdot = 0.

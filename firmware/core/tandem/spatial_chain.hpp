@@ -19,15 +19,15 @@ namespace tandem {
 
 template <int N>
 struct SpatialChain {
-  // Not initialized on construction (a robot model's computeTerms fills every field, every
-  // tick); setZero() for models that fill only some.
+  // Zero on construction: a robot model that fills only some fields (no link inertias,
+  // say) still gives C v = 0 for what it leaves out.
   // Joint j's motion subspace S_j = [axis; moment]: revolute about z through p:
   // [z; p x z]; prismatic along d: [0; d].
   Vec3 axis[N];
   Vec3 moment[N];
   // Link j (moved by joint j) about the world origin: mass, first moment h = m c,
   // rotational inertia Ibar = I_c - m [c]x^2.
-  double mass[N];
+  double mass[N];  // (set by setZero and the robot model)
   Vec3 first_moment[N];
   Mat3 rotational[N];
   // Link velocities V_j = sum_{i <= j} S_i qdot_i: angular, and linear at the world origin.
@@ -35,6 +35,7 @@ struct SpatialChain {
   Vec3 linear[N];
   Vec3 flange;  // the flange point (world)
 
+  SpatialChain() { setZero(); }
   void setZero() {
     for (int j = 0; j < N; ++j) {
       axis[j] = moment[j] = first_moment[j] = angular[j] = linear[j] = Vec3::Zero();
