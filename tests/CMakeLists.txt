@@ -95,6 +95,11 @@ set(qemu_run qemu-system-arm -M mps2-an500 -display none -monitor none -serial n
 # The core's unit tests, built for the Cortex-M7 against the project's harness.
 add_test(NAME target.UnitTests COMMAND ${qemu_run} ${TANDEM_FIRMWARE_BUILD_DIR}/tests/target/tandem-target-tests.elf)
 set_tests_properties(target.UnitTests PROPERTIES PASS_REGULAR_EXPRESSION "OK \\([0-9]+ tests" TIMEOUT 600)
+# ... and the harness reports failures: two planted ones, exit code 2.
+list(JOIN qemu_run " " qemu_line)
+add_test(NAME target.HarnessFails
+         COMMAND sh -c "out=$(${qemu_line} ${TANDEM_FIRMWARE_BUILD_DIR}/tests/target/tandem-harness-probe.elf); code=$?; \
+echo \"$out\"; [ $code -eq 2 ] && echo \"$out\" | grep -q 'Errors (2 failures, 3 tests'")
 # Link, protocol and watchdog over QEMU's serial socket.
 add_executable(tandem_firmware_tests firmware/main.cpp firmware/test_firmware_link.cpp)
 target_include_directories(tandem_firmware_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)

@@ -21,3 +21,11 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/codegen/src/task_tables.cpp ${
 target_link_options(tandem-target-tests PRIVATE -T${PROJECT_SOURCE_DIR}/firmware/board/mps2_an500/mps2_an500.ld
                     -Wl,--defsym=TANDEM_TEST_HEAP=1 -u _printf_float)
 set_target_properties(tandem-target-tests PROPERTIES SUFFIX .elf)
+
+# The harness's own negative test: an image whose tests fail on purpose.
+add_executable(tandem-harness-probe harness.cpp harness_probe.cpp)
+target_include_directories(tandem-harness-probe BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tandem-harness-probe PRIVATE tandem_board)
+target_link_options(tandem-harness-probe PRIVATE -T${PROJECT_SOURCE_DIR}/firmware/board/mps2_an500/mps2_an500.ld
+                    -Wl,--defsym=TANDEM_TEST_HEAP=1 -u _printf_float)
+set_target_properties(tandem-harness-probe PROPERTIES SUFFIX .elf)
