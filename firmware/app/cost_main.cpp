@@ -1,7 +1,8 @@
 // The cost breakdown image: runs the parts of one tick on the generated FR3 and the
 // image's task for a synthetic motion and prints each part's executed instructions (run
-// under QEMU with -icount shift=7: 3.2 counts of the 25 MHz timer per instruction).
-// toolchain/firmware-cost.sh runs it.
+// under QEMU with -icount shift=7: 3.2 counts of the 25 MHz timer per instruction), the
+// worst of `iterations=N` (200) ticks; `only_tick=1` runs only ticks (for execution traces).
+// `toolchain/firmware.sh <host build> --cost` runs it.
 #include <cstdint>
 
 #include "Fr3_dynamics.hpp"
@@ -48,29 +49,22 @@ extern "C" int firmware_main() {
   m.q = params.null_space.posture;
   std::uint32_t worst[8] = {};
   const std::uint32_t empty = measure([] {});
-  char line[64] = {};
-  std::uint32_t iterations = 200;  // `iterations=N` on the semihosting command line
-  if (board::semihostingCommandLine(line, sizeof line)) {
-    for (const char* p = line; *p; ++p) {
-      if (*p != '=') continue;
-      iterations = 0;
-      for (++p; *p >= '0' && *p <= '9'; ++p)
-        iterations = 10 * iterations + static_cast<std::uint32_t>(*p - '0');
-      break;
-    }
-  }
-  const bool only_tick = line[0] == 't';  // command line "tick iterations=N": ticks alone (for traces)
+  std::uint32_t iterations = 200, only_tick = 0;  // only_tick=1: ticks alone (for traces)
+  board::semihostingSetting("iterations", iterations);
+  board::semihostingSetting("only_tick", only_tick);
   for (std::uint32_t k = 1; k <= iterations; ++k) {
     m.counter = k;
     m.qdot.setConstant(0.1);
     m.q += params.dt * m.qdot;
-    if (only_tick) {
+    if (only_tick != 0) {
       tick(robot, params, task::demonstration, state, m, cmd);
       continue;
     }
     RobotTerms<7> terms;
     TaskSpace<7> ts;
     MotionOutput motion;
+    Vec6 coriolis;
+    JointVector<7> tau;
     const std::uint32_t c[8] = {
         measure([&] { robot.computeTerms(m.q, m.qdot, terms); }),
         measure([&] { computeTaskSpace(terms, params.task_regularization, ts); }),
@@ -78,8 +72,8 @@ extern "C" int firmware_main() {
           evaluateMotion(params.motion, task::demonstration, state.placement, terms.flange, 0.0, m.obstacles,
                          0, motion);
         }),
-        measure([&] { taskCoriolis(terms, ts, Vec6::Ones()); }),
-        measure([&] { jointTorque(terms, ts, Vec6::Ones(), m.qdot); }),
+        measure([&] { coriolis = taskCoriolis(terms, ts, Vec6::Ones()); }),
+        measure([&] { tau = jointTorque(terms, ts, Vec6::Ones(), m.qdot); }),
         measure([&] { tick(robot, params, task::demonstration, state, m, cmd); }),
         measure([&] {
           const Vec3 x = state.placement.toDemo(terms.flange.position);
@@ -88,17 +82,17 @@ extern "C" int firmware_main() {
         }),
         measure([&] { motion.omega_fb = logMap(terms.flange.orientation); }),
     };
-    volatile double sink = ts.k(0, 0) + motion.omega_fb[0] + motion.i_min;
+    volatile double sink = ts.k(0, 0) + motion.omega_fb[0] + motion.i_min + coriolis[0] + tau[0];
     (void)sink;
     for (int i = 0; i < 8; ++i) worst[i] = c[i] - empty > worst[i] ? c[i] - empty : worst[i];
   }
   print("computeTerms: ", worst[0]);
   print("computeTaskSpace: ", worst[1]);
-  print("evaluateMotion: ", worst[2]);
+  print("evaluateMotion (no warm start, leaf budget): ", worst[2]);
   print("taskCoriolis: ", worst[3]);
   print("jointTorque: ", worst[4]);
   print("tick: ", worst[5]);
-  print("kdNearest: ", worst[6]);
+  print("kdNearest (exact, no warm start): ", worst[6]);
   print("logMap: ", worst[7]);
   return 0;
 }

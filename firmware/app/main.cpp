@@ -28,30 +28,13 @@ ControllerParams<7> params;
 ControllerState<7> state;
 link::LinkServer<robots::Fr3, Mps2Board> server(robot, params, task::demonstration, state);
 
-// Reads `key=<decimal>` from the command line into `value` (unchanged if absent).
-void readSetting(const char* line, const char* key, std::uint32_t& value) {
-  for (const char* p = line; *p; ++p) {
-    const char* k = key;
-    const char* q = p;
-    while (*k && *q == *k) ++k, ++q;
-    if (*k || *q != '=' || (p != line && p[-1] != ' ')) continue;
-    std::uint32_t v = 0;
-    for (++q; *q >= '0' && *q <= '9'; ++q) v = 10 * v + static_cast<std::uint32_t>(*q - '0');
-    value = v;
-    return;
-  }
-}
-
 }  // namespace
 
 extern "C" int firmware_main() {
   link::LinkConfig config;
   config.watchdog_ms = TANDEM_WATCHDOG_MS;
-  static char line[256];
-  if (board::semihostingCommandLine(line, sizeof line)) {
-    readSetting(line, "watchdog_ms", config.watchdog_ms);
-    readSetting(line, "byte_timeout_ms", config.byte_timeout_ms);
-  }
+  board::semihostingSetting("watchdog_ms", config.watchdog_ms);
+  board::semihostingSetting("byte_timeout_ms", config.byte_timeout_ms);
   task::applyParams(params);
   firmware::configureForFr3(params);
   if (!initialize(params, task::demonstration, task::placement(), state).ok()) {

@@ -42,6 +42,23 @@ bool semihostingCommandLine(char* text, int capacity) {
   return call(0x15, &block) == 0;  // SYS_GET_CMDLINE
 }
 
+bool semihostingSetting(const char* key, std::uint32_t& value) {
+  char line[256];
+  if (!semihostingCommandLine(line, sizeof line)) return false;
+  for (const char* p = line; *p; ++p) {
+    if (p != line && p[-1] != ' ') continue;  // keys start a word
+    const char* k = key;
+    const char* q = p;
+    while (*k && *q == *k) ++k, ++q;
+    if (*k || *q != '=') continue;
+    std::uint32_t v = 0;
+    for (++q; *q >= '0' && *q <= '9'; ++q) v = 10 * v + static_cast<std::uint32_t>(*q - '0');
+    value = v;
+    return true;
+  }
+  return false;
+}
+
 void semihostingExit(int code) {
   // SYS_EXIT_EXTENDED with ADP_Stopped_ApplicationExit and the code.
   const std::uint32_t block[2] = {0x20026u, static_cast<std::uint32_t>(code)};

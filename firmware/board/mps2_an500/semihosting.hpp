@@ -1,6 +1,8 @@
 // ARM semihosting: text to the host and an exit code (QEMU: -semihosting-config enable=on).
 #pragma once
 
+#include <cstdint>
+
 namespace tandem::board {
 
 void semihostingWrite(const char* text);
@@ -10,5 +12,8 @@ void semihostingWriteNumber(const char* label, long long value);
 // The command line QEMU passes (`-semihosting-config arg=...`), NUL-terminated in `text`;
 // false if there is none or it does not fit.
 bool semihostingCommandLine(char* text, int capacity);
+// Reads `key=<decimal>` from that command line into `value`; false (value unchanged) if
+// the key is absent.
+bool semihostingSetting(const char* key, std::uint32_t& value);
 
 }  // namespace tandem::board
