@@ -100,6 +100,10 @@ list(JOIN qemu_run " " qemu_line)
 add_test(NAME target.HarnessFails
          COMMAND sh -c "out=$(${qemu_line} ${TANDEM_FIRMWARE_BUILD_DIR}/tests/target/tandem-harness-probe.elf); code=$?; \
 echo \"$out\"; [ $code -eq 2 ] && echo \"$out\" | grep -q 'Errors (2 failures, 3 tests'")
+# The self-check image under QEMU prints what the same check prints on the host.
+add_test(NAME firmware.SelfCheckEqualsHost
+         COMMAND sh -c "target=$(${qemu_line} ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-self-check.elf | tr -d '\\r'); \
+host=$($<TARGET_FILE:tandem_host_self_check>); echo \"$target\"; [ -n \"$host\" ] && [ \"$target\" = \"$host\" ]")
 # Link, protocol and watchdog over QEMU's serial socket.
 add_executable(tandem_firmware_tests firmware/main.cpp firmware/test_firmware_link.cpp)
 target_include_directories(tandem_firmware_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
