@@ -1,10 +1,10 @@
 // The generated Franka Research 3 dynamics against Simbody built from the same description
-// (Simbody's headers need exceptions: this file is built with them).
+// (Simbody's headers need exceptions: this file is built with them, and reaches the
+// generated model only through support/fr3_terms.hpp).
 #include <random>
 
-#include "Fr3_dynamics.hpp"
-#include "support/chain_matrices.hpp"
 #include "support/fixtures.hpp"
+#include "support/fr3_terms.hpp"
 #include "support/relative_error.hpp"
 #include "support/simbody_robot.hpp"
 
@@ -24,24 +24,22 @@ TEST_GROUP(RobotDynamicsSimbody) {
 
 TEST(RobotDynamicsSimbody, EqualsOnAThousandRandomConfigurations) {
   test::SimbodyRobot simbody(description);
-  const robots::Fr3 fr3;
+  const RobotLimits<N> limits = test::fr3Limits();
   std::mt19937 rng(123);
   double worst[4] = {0, 0, 0, 0};
   for (int trial = 0; trial < 1000; ++trial) {
     JointVector<N> q, qd;
     for (int i = 0; i < N; ++i) {
-      q[i] = std::uniform_real_distribution<double>(fr3.limits().q_lower[i], fr3.limits().q_upper[i])(rng);
-      qd[i] = std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * fr3.limits().qdot_max[i];
+      q[i] = std::uniform_real_distribution<double>(limits.q_lower[i], limits.q_upper[i])(rng);
+      qd[i] = std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * limits.qdot_max[i];
     }
-    RobotTerms<N> t;
-    fr3.computeTerms(q, qd, t);
+    const test::Fr3Terms t = test::fr3Terms(q, qd);
     JointMatrix<N> m;
     JointVector<N> c, g;
     TaskJacobian<N> j;
-    simbody.compute(q, qd, robots::Fr3::kGravity, m, c, g, j);
-    const JointMatrix<7> links = t.inertia - robots::Fr3::kArmature * JointMatrix<7>::Identity();  // links only
-    worst[0] = std::max(worst[0], relativeError(links, m));
-    worst[1] = std::max(worst[1], relativeError(test::coriolisTimesQdot(t, qd), c));
+    simbody.compute(q, qd, test::fr3Gravity(), m, c, g, j);
+    worst[0] = std::max(worst[0], relativeError(t.link_inertia, m));  // Simbody models the links only
+    worst[1] = std::max(worst[1], relativeError(t.coriolis_qdot, c));
     worst[2] = std::max(worst[2], relativeError(t.gravity, g));
     worst[3] = std::max(worst[3], relativeError(t.jacobian, j));
   }
