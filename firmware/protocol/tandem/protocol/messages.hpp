@@ -17,7 +17,6 @@ enum BoardStatus : std::uint32_t {
   kBoardOk = 0,
   kBoardWatchdog = 1u << 0,        // no valid measurement within the watchdog time: safe state
   kBoardHeartbeat = 1u << 1,       // sent by the watchdog, not in answer to a measurement
-  kBoardBadMeasurement = 1u << 2,  // the last valid frame did not decode (see counters)
 };
 
 // The board's link counters, reported in every command frame.
