@@ -29,10 +29,9 @@ int main(int argc, char** argv) {
   namespace task = tasks::button_press;
   const robots::Fr3 robot;
   ControllerParams<7> params;
-  task::applyParams(params);
-  firmware::configureForFr3(params);
   ControllerState<7> state;
-  const Check c = initialize(params, task::demonstration, task::placement(), state);
+  const Check c = firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(),
+                                             params, state);
   if (!c.ok()) {
     std::cerr << "tandem-record: " << c.field << ": " << c.reason << "\n";
     return 1;

@@ -6,7 +6,7 @@
 // tick's nearest point).
 #pragma once
 
-#include "tandem/controller_params.hpp"
+#include "tandem/controller.hpp"
 
 namespace tandem::firmware {
 
@@ -14,6 +14,16 @@ inline void configureForFr3(ControllerParams<7>& params) {
   params.gravity_in_command = false;
   params.null_space.posture << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;
   params.motion.search_leaf_budget = 4;
+}
+
+// The board's controller on a generated task: the task's parameters (`apply_params`, the
+// generated applyParams), then the settings above, then initialize().
+inline Check initializeForFr3(void (*apply_params)(ControllerParams<7>&), const Demonstration& demo,
+                              const Placement& placement, ControllerParams<7>& params,
+                              ControllerState<7>& state) {
+  apply_params(params);
+  configureForFr3(params);
+  return initialize(params, demo, placement, state);
 }
 
 }  // namespace tandem::firmware

@@ -35,9 +35,9 @@ extern "C" int firmware_main() {
   config.watchdog_ms = TANDEM_WATCHDOG_MS;
   board::semihostingSetting("watchdog_ms", config.watchdog_ms);
   board::semihostingSetting("byte_timeout_ms", config.byte_timeout_ms);
-  task::applyParams(params);
-  firmware::configureForFr3(params);
-  if (!initialize(params, task::demonstration, task::placement(), state).ok()) {
+  if (!firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(), params,
+                                  state)
+           .ok()) {
     board::semihostingWrite("tandem: controller parameters rejected\n");
     return 2;
   }

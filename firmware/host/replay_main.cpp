@@ -63,11 +63,10 @@ int main(int argc, char** argv) {
     namespace task = tasks::button_press;
     const robots::Fr3 robot;
     ControllerParams<7> params;
-    task::applyParams(params);
-    firmware::configureForFr3(params);
     ControllerState<7> state;
-    if (!initialize(params, task::demonstration, task::placement(), state).ok())
-      throw std::runtime_error("parameters");
+    const Check c = firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(),
+                                               params, state);
+    if (!c.ok()) throw std::runtime_error(std::string("controller: ") + c.field + ": " + c.reason);
 
     host::QemuOptions options;
     options.image = image;
