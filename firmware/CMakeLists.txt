@@ -41,7 +41,7 @@ add_executable(tandem-firmware-heap-probe EXCLUDE_FROM_ALL app/heap_probe.cpp)
 target_link_libraries(tandem-firmware-heap-probe PRIVATE tandem_board)
 target_link_options(tandem-firmware-heap-probe PRIVATE ${board_link_options})
 
-# The cost breakdown (parts of a tick, instructions under -icount): toolchain/firmware-cost.sh.
+# The cost breakdown (parts of a tick, instructions under -icount): toolchain/firmware.sh --cost.
 add_executable(tandem-cost app/cost_main.cpp)
 target_include_directories(tandem-cost PRIVATE app)
 target_compile_definitions(tandem-cost PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
