@@ -5,10 +5,12 @@ sample_reach: an S-shaped reach to above a button, then a 2 cm press with the ex
               rising to 15 N downward (one minimum-jerk timing for the whole motion).
 sample_loop:  a closed, counter-clockwise leaf-like curve in a horizontal plane with a
               constant 5 N downward polishing force; the last sample repeats the first.
-button_press: the reach of sample_reach, the press to 15 N along the approach direction
-              (down), then the release: the force falls to zero while the tool lifts 1 cm
-              on a path 1 cm to the side; the tool points down as a Franka Research 3's
-              flange does in its ready posture.
+button_press: the reach of sample_reach onto an emergency-stop button (top 0.115 m; the
+              simulation's snap-through button, sim/world/button.hpp): the exerted force
+              rises with the button's spring to 15 N at 12 mm travel, and the
+              demonstrator holds 15 N through the snap to the hard stop at 0.100 m, where
+              the demonstration ends (the goal: the robot keeps pressing). The tool points
+              down as a Franka Research 3's flange does in its ready posture.
 leaf_polish:  the loop of sample_loop (a leaf-shaped, counter-clockwise contour, 5 N),
               tool pointing down.
 Usage: toolchain/make_sample_demonstrations.py  (from the repository root)
@@ -40,7 +42,18 @@ def min_jerk(s):
     return 10 * s**3 - 15 * s**4 + 6 * s**5
 
 
-def reach(orientation=quat_z):
+def ramp_force(z, u):
+    return -15.0 * u
+
+
+def button_force(z, u):
+    """The force a demonstrator exerts on the snap-through button at height z: its spring
+    (0 at the top, 0.115 m, to 15 N at 0.103 m), then 15 N held to the hard stop."""
+    depth = 0.115 - z
+    return -15.0 * min(max(depth / 0.012, 0.0), 1.0)
+
+
+def reach(orientation=quat_z, force_at=ramp_force):
     """One minimum-jerk timing over the whole path, so the demonstrator never stops on the
     way; the last 2 cm descend onto the button while the force rises to 15 N."""
     rows = []
@@ -59,7 +72,7 @@ def reach(orientation=quat_z):
         else:
             u = (s - press) / (1.0 - press)
             x, y, z = b[0], b[1], b[2] + 0.02 * (1.0 - u)
-            force = -15.0 * u
+            force = force_at(z, u)
         qw, qx, qy, qz = orientation(0.3 * min(s / press, 1.0))
         rows.append((t, x, y, z, qw, qx, qy, qz, 0.0, 0.0, force, 0.0, 0.0, 0.0))
     return rows
@@ -80,15 +93,7 @@ def loop(orientation=(1.0, 0.0, 0.0, 0.0)):
 
 
 def button_press():
-    rows = reach(lambda a: quat_down(math.pi / 4 + a))
-    t_end, x, y, z = rows[-1][0], rows[-1][1], rows[-1][2], rows[-1][3]
-    q = rows[-1][4:8]
-    n, duration = 200, 1.0
-    for i in range(1, n + 1):
-        s = min_jerk(i / n)
-        t = t_end + duration * i / n
-        rows.append((t, x, y + 0.01 * s, z + 0.01 * s) + tuple(q) + (0.0, 0.0, -15.0 * (1.0 - s), 0.0, 0.0, 0.0))
-    return rows
+    return reach(lambda a: quat_down(math.pi / 4 + a), button_force)
 
 
 write("model/tasks/sample_reach/demonstration.csv", reach())

@@ -12,7 +12,8 @@ packages=(
   libnanoflann-dev          # kd-tree reference for the benchmark
   gnuplot-nox               # PNG figures from the CSV results
   libcli11-dev              # command-line parsing of the tools
-  libyaml-cpp-dev           # task files
+  libyaml-cpp-dev           # task files and simulation scenarios
+  nlohmann-json3-dev        # JSON summaries of the simulation
   libssl-dev                # SHA-256 of code generation inputs
   libmatio-dev              # the LASA dataset's MATLAB files
   clang libclang-rt-14-dev  # libFuzzer targets of the parsers

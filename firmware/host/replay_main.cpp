@@ -18,6 +18,7 @@
 #include "Fr3_dynamics.hpp"
 #include "button_press_task.hpp"
 #include "fr3_setup.hpp"
+#include "tandem/host/command_difference.hpp"
 #include "tandem/host/firmware_link.hpp"
 #include "tandem/host/recording.hpp"
 #include "tandem_codegen/output.hpp"
@@ -25,13 +26,6 @@
 using namespace tandem;
 
 namespace {
-
-double difference(const Command<7>& a, const Command<7>& b) {
-  double d = (a.tau - b.tau).cwiseAbs().maxCoeff();
-  d = std::max({d, std::abs(a.alpha_h - b.alpha_h), std::abs(a.tank_energy - b.tank_energy)});
-  if (a.status != b.status || a.i_min != b.i_min) d = INFINITY;
-  return d;
-}
 
 }  // namespace
 
@@ -89,7 +83,7 @@ int main(int argc, char** argv) {
       m.counter = reply.measurement_sequence;  // the board ticked on the link's numbering
       Command<7> reference;
       tick(robot, params, task::demonstration, state, m, reference);
-      const double d = difference(reply.command, reference);
+      const double d = host::commandDifference(reply.command, reference);
       if (!(d <= worst)) {
         worst = d;
         worst_tick = static_cast<int>(k + 1);

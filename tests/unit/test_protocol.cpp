@@ -235,6 +235,8 @@ TEST(Protocol, CommandRoundTrips) {
   c.command.tank_energy = 42.5;
   c.command.status = kStatusSafeState | kStatusTorqueLimited;
   c.command.i_min = -1;
+  c.command.x_ref << 0.5, -0.25, 0.125;
+  c.command.w_ref << 0, 0, -15, 0.5, 0, 0;
   c.counters.corrupted = 3;
   c.counters.watchdog_trips = 2;
   std::uint8_t payload[commandPayloadSize<7>()];
@@ -249,6 +251,9 @@ TEST(Protocol, CommandRoundTrips) {
   DOUBLES_EQUAL(42.5, d.command.tank_energy, 0.0);
   LONGS_EQUAL(c.command.status, d.command.status);
   LONGS_EQUAL(-1, d.command.i_min);
+  CHECK(d.command.x_ref == c.command.x_ref);
+  CHECK(d.command.w_ref == c.command.w_ref);
+  LONGS_EQUAL(212, sizeof payload);
   LONGS_EQUAL(3, d.counters.corrupted);
   LONGS_EQUAL(2, d.counters.watchdog_trips);
   CHECK(decodeCommand(Frame{FrameType::kMeasurement, 1, payload, sizeof payload}, d) == DecodeError::kType);

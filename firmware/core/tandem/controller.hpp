@@ -42,6 +42,8 @@ struct Command {
   double tank_energy = 0.0;  // psi
   std::uint32_t status = kStatusNotInitialized;
   std::int32_t i_min = -1;
+  Vec3 x_ref = Vec3::Zero();  // the reference position after this tick (diagnostics)
+  Vec6 w_ref = Vec6::Zero();  // the reference wrench of eq (15) this tick (diagnostics)
 };
 
 template <int N>
@@ -150,6 +152,8 @@ void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
   cmd.tank_energy = s.psi;
   cmd.status = status;
   cmd.i_min = -1;
+  cmd.x_ref = s.reference.pose.position;
+  cmd.w_ref = Vec6::Zero();
 }
 
 template <class Robot>
@@ -262,6 +266,8 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   cmd.tank_energy = s.psi;
   cmd.status = status;
   cmd.i_min = s.motion.i_min;
+  cmd.x_ref = s.reference.pose.position;
+  cmd.w_ref = s.motion.w_ref;
 }
 
 }  // namespace tandem

@@ -1,10 +1,10 @@
-# Press an emergency-stop button (about 15 N) at a new place, then release it.
+# Press an emergency-stop button (about 15 N) and keep pressing it.
 demonstration: demonstration.csv
 closed: false
 capacity: 2048
 placement:
   start: [0.40, -0.20, 0.32]   # m: the demonstration's own start
-  goal: [0.60, 0.21, 0.11]     # m: the demonstration ends after the release
+  goal: [0.60, 0.20, 0.10]     # m: the demonstration ends on the button's hard stop
 motion:
   lambda_linear: 2.0
   lambda_angular: 2.0

@@ -76,10 +76,11 @@ constexpr std::size_t measurementPayloadSize(int obstacles = 0, bool start_goal 
 }
 
 // Command payload: measurement sequence, board status, tick cost, controller status,
-// i_min, joint count (+3 reserved); tau (N), alpha_h, tank energy; the link counters.
+// i_min, joint count (+3 reserved); tau (N), alpha_h, tank energy, x_ref (3), w_ref (6);
+// the link counters.
 template <int N>
 constexpr std::size_t commandPayloadSize() {
-  return 24 + 8 * (N + 2) + 4 * kLinkCounterCount;
+  return 24 + 8 * (N + 11) + 4 * kLinkCounterCount;
 }
 
 template <int N>
@@ -160,6 +161,8 @@ std::size_t encodeCommand(const CommandMessage<N>& c, std::uint8_t* out) {
   detail::putVector(p, c.command.tau);
   detail::putF64(p, c.command.alpha_h);
   detail::putF64(p, c.command.tank_energy);
+  detail::putVector(p, c.command.x_ref);
+  detail::putVector(p, c.command.w_ref);
   const LinkCounters& k = c.counters;
   const std::uint32_t counters[kLinkCounterCount] = {
       k.frames,   k.corrupted, k.truncated,       k.oversized, k.bad_version,   k.out_of_order,
@@ -186,6 +189,8 @@ DecodeError decodeCommand(const Frame& f, CommandMessage<N>& c) {
   detail::getVector(p, c.command.tau);
   c.command.alpha_h = detail::getF64(p);
   c.command.tank_energy = detail::getF64(p);
+  detail::getVector(p, c.command.x_ref);
+  detail::getVector(p, c.command.w_ref);
   std::uint32_t* counters[kLinkCounterCount] = {
       &c.counters.frames,          &c.counters.corrupted,    &c.counters.truncated,     &c.counters.oversized,
       &c.counters.bad_version,     &c.counters.out_of_order, &c.counters.replayed,      &c.counters.lost,

@@ -1,0 +1,62 @@
+// The two controllers a simulation can close its loop with, both set up exactly as the
+// board sets itself up (firmware::configureForFr3):
+//   core:     the core in-process, on tables built at run time from the task file (the
+//             code generator's library; the same tables the image links as const arrays);
+//   firmware: the real image under QEMU, through the host bridge (measurement frames out,
+//             command frames back over the emulated UART).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "Fr3_dynamics.hpp"
+#include "tandem/controller.hpp"
+#include "tandem/host/firmware_link.hpp"
+#include "tandem/host/qemu_board.hpp"
+#include "tandem_codegen/task_file.hpp"
+#include "tandem_codegen/task_tables.hpp"
+
+namespace tandem::sim {
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual Command<7> exchange(const Measurement<7>& m) = 0;
+};
+
+// The task as the controller sees it: parameters, tables, placement.
+struct TaskSetup {
+  codegen::TaskModel model;
+  std::unique_ptr<codegen::TaskTables> tables;
+  ControllerParams<7> params;
+  Placement placement;
+};
+
+// Reads the task file and applies the board's settings; throws std::runtime_error naming
+// the file on any error. `v_dir`: an override of the guidance direction (core only).
+TaskSetup loadTask(const std::string& task_file, const Vec3* v_dir = nullptr);
+
+class CoreController : public Controller {
+ public:
+  explicit CoreController(const TaskSetup& task);  // throws if initialize() rejects it
+  Command<7> exchange(const Measurement<7>& m) override;
+  const ControllerState<7>& state() const { return state_; }
+
+ private:
+  const TaskSetup& task_;
+  robots::Fr3 robot_;
+  ControllerState<7> state_;
+};
+
+class FirmwareController : public Controller {
+ public:
+  explicit FirmwareController(const std::string& image);
+  Command<7> exchange(const Measurement<7>& m) override;
+  std::string console() const { return board_.console(); }
+
+ private:
+  host::QemuBoard board_;
+  host::FirmwareLink<7> link_;
+};
+
+}  // namespace tandem::sim

@@ -1,0 +1,214 @@
+#include "metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tandem/host/command_difference.hpp"
+
+namespace tandem::sim {
+namespace {
+
+double pathLength(const RunResult& run) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < run.ticks.size(); ++i) l += (run.ticks[i].x - run.ticks[i - 1].x).norm();
+  return l;
+}
+
+double distanceToPath(const std::vector<Vec3>& path, const Vec3& x) {
+  double best = INFINITY;
+  for (std::size_t i = 1; i < path.size(); ++i) {  // to the polyline's segments
+    const Vec3 a = path[i - 1], ab = path[i] - a;
+    const double u = ab.squaredNorm() > 0 ? std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + u * ab - x).norm());
+  }
+  return best;
+}
+
+// For each human action: when the human's force first exceeds 1 N, when alpha_h first
+// rises 0.05 above its value then, and at the action's end the distance of the reference
+// from the flange and the flange's largest speed in the next second.
+nlohmann::json takeOvers(const Scenario& sc, const RunResult& run) {
+  nlohmann::json out = nlohmann::json::array();
+  const double dt = run.ticks.size() > 1 ? run.ticks[1].t - run.ticks[0].t : 1e-3;
+  for (const HumanAction& a : sc.human) {
+    nlohmann::json j;
+    j["start_s"] = a.start;
+    j["end_s"] = a.end;
+    j["kind"] = a.kind == HumanAction::Kind::kPush ? "push" : "drag";
+    j["link"] = a.link + 1;
+    const auto begin = static_cast<std::size_t>(a.start / dt);
+    std::size_t onset = run.ticks.size();
+    for (std::size_t i = begin; i < run.ticks.size() && run.ticks[i].t <= a.end; ++i) {
+      if (run.ticks[i].f_human.norm() > 1.0) {
+        onset = i;
+        break;
+      }
+    }
+    if (onset == run.ticks.size()) {
+      j["touch_s"] = nullptr;
+      out.push_back(j);
+      continue;
+    }
+    j["touch_s"] = run.ticks[onset].t;
+    const double base = run.ticks[onset].alpha_h;
+    j["alpha_h_rise_delay_s"] = nullptr;
+    for (std::size_t i = onset; i < run.ticks.size(); ++i) {
+      if (run.ticks[i].alpha_h > base + 0.05) {
+        j["alpha_h_rise_delay_s"] = run.ticks[i].t - run.ticks[onset].t;
+        break;
+      }
+    }
+    double peak_alpha = 0.0;
+    for (std::size_t i = onset; i < run.ticks.size() && run.ticks[i].t <= a.end; ++i) {
+      peak_alpha = std::max(peak_alpha, run.ticks[i].alpha_h);
+    }
+    j["alpha_h_peak"] = peak_alpha;
+    const auto end = std::min(run.ticks.size() - 1, static_cast<std::size_t>(a.end / dt));
+    const TickRecord& at_end = run.ticks[end];
+    j["reference_to_flange_at_release_m"] = (at_end.x_ref - at_end.x).norm();
+    double speed = 0.0, moved = 0.0;
+    for (std::size_t i = end; i < run.ticks.size() && run.ticks[i].t <= a.end + 1.0; ++i) {
+      speed = std::max(speed, run.ticks[i].xdot.norm());
+      if (run.ticks[i].t <= a.end + 0.2) moved = std::max(moved, (run.ticks[i].x - at_end.x).norm());
+    }
+    j["peak_speed_after_release_m_s"] = speed;
+    j["moved_in_200ms_after_release_m"] = moved;
+    out.push_back(j);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Vec3> placedDemonstration(const TaskSetup& task) {
+  std::vector<Vec3> out;
+  const Demonstration& d = task.tables->demonstration();
+  for (int i = 0; i < d.count; ++i) {
+    out.push_back(task.placement.toWorld(Vec3(d.position[i][0], d.position[i][1], d.position[i][2])));
+  }
+  return out;
+}
+
+nlohmann::json buttonMetrics(const Scenario& sc, const TaskSetup& task, const RunResult& run) {
+  (void)task;
+  nlohmann::json j;
+  const Button button = sc.button.value_or(Button{});
+  double peak_button = 0.0, peak_measured = 0.0;
+  std::size_t press = run.ticks.size();
+  for (std::size_t i = 0; i < run.ticks.size(); ++i) {
+    const TickRecord& r = run.ticks[i];
+    peak_button = std::max(peak_button, r.button_force);
+    peak_measured = std::max(peak_measured, -r.f_s.z());
+    if (press == run.ticks.size() && r.button_travel >= button.d_peak) press = i;
+  }
+  j["peak_button_force_N"] = peak_button;
+  j["peak_measured_force_N"] = peak_measured;
+  j["pressed"] = press < run.ticks.size();
+  j["target_force_N"] = 15.0;
+  if (press < run.ticks.size()) {
+    const double t_press = run.ticks[press].t;
+    j["press_time_s"] = t_press;
+    // While producing force: from the press on, reference force on, no human acting.
+    double worst = 0.0, steady = 0.0;
+    int steady_n = 0;
+    for (std::size_t i = press; i < run.ticks.size(); ++i) {
+      const TickRecord& r = run.ticks[i];
+      if (r.human_active || std::abs(r.f_ref.z()) < 0.5) continue;
+      const double e = std::abs(r.f_ref.z() - r.f_s.z());
+      worst = std::max(worst, e);
+      if (r.t >= t_press + 2.5 && r.t < t_press + 3.0) {
+        steady += e;
+        ++steady_n;
+      }
+    }
+    j["largest_force_error_N"] = worst;
+    j["largest_force_error_paper_N"] = 1.313;
+    j["steady_state_force_error_N"] = steady_n ? nlohmann::json(steady / steady_n) : nlohmann::json(nullptr);
+    j["steady_state_force_error_paper_N"] = 0.142;
+  }
+  j["take_overs"] = takeOvers(sc, run);
+  j["alpha_h_rise_delay_paper_s"] = 0.150;
+  return j;
+}
+
+nlohmann::json obstacleMetrics(const Scenario& sc, const TaskSetup& task, const RunResult& run,
+                               const RunResult* unobstructed) {
+  (void)sc;
+  nlohmann::json j;
+  const std::vector<Vec3> path = placedDemonstration(task);
+  const Vec3 goal = path.back();
+  double clearance = INFINITY;
+  double t_goal = -1.0;
+  for (const TickRecord& r : run.ticks) {
+    clearance = std::min(clearance, r.obstacle_clearance);
+    if (t_goal < 0.0 && (r.x - goal).norm() < 0.01) t_goal = r.t;
+  }
+  j["goal_distance_at_end_m"] = (run.ticks.back().x - goal).norm();
+  j["goal_reached"] = (run.ticks.back().x - goal).norm() < 0.01;
+  j["goal_reached_at_s"] = t_goal >= 0.0 ? nlohmann::json(t_goal) : nlohmann::json(nullptr);
+  j["smallest_distance_to_sphere_surface_m"] = clearance;
+  j["path_length_m"] = pathLength(run);
+  if (unobstructed) {
+    j["unobstructed_path_length_m"] = pathLength(*unobstructed);
+    j["path_length_ratio"] = pathLength(run) / pathLength(*unobstructed);
+  }
+  return j;
+}
+
+nlohmann::json polishMetrics(const Scenario& sc, const TaskSetup& task, const RunResult& run) {
+  nlohmann::json j;
+  const std::vector<Vec3> path = placedDemonstration(task);
+  const int count = task.tables->demonstration().count;
+  int loops = 0;
+  double t_low = -1.0, clearance = INFINITY, error_sum = 0.0, error_max = 0.0;
+  int error_n = 0;
+  const double psi_low = task.params.tank.psi_low;
+  for (std::size_t i = 1; i < run.ticks.size(); ++i) {
+    const TickRecord& r = run.ticks[i];
+    if (r.i_min >= 0 && run.ticks[i - 1].i_min >= 0 && run.ticks[i - 1].i_min - r.i_min > count / 2) ++loops;
+    if (t_low < 0.0 && r.psi <= psi_low + 1e-9) t_low = r.t;
+    clearance = std::min(clearance, r.obstacle_clearance);
+    const bool near_obstacle = r.obstacle_clearance < 0.05;
+    if (t_low < 0.0 && r.t > 2.0 && !near_obstacle) {  // after the approach, while tracking
+      const double e = distanceToPath(path, r.x);
+      error_sum += e;
+      error_max = std::max(error_max, e);
+      ++error_n;
+    }
+  }
+  j["loops_completed"] = loops;
+  j["path_error_mean_m"] = error_n ? error_sum / error_n : 0.0;
+  j["path_error_max_m"] = error_max;
+  j["smallest_distance_to_sphere_surface_m"] = clearance;
+  j["psi_low_J"] = psi_low;
+  j["psi_low_reached_at_s"] = t_low >= 0.0 ? nlohmann::json(t_low) : nlohmann::json(nullptr);
+  j["psi_low_reached_at_paper_s"] = 55.0;
+  if (t_low >= 0.0) {  // low impedance after it: what the controller still commands
+    double tau = 0.0, speed = 0.0;
+    int n = 0, depleted = 0;
+    for (const TickRecord& r : run.ticks) {
+      if (r.t < t_low + 0.5) continue;
+      tau = std::max(tau, r.command.tau.norm());
+      speed += r.xdot.norm();
+      depleted += (r.status & kStatusTankDepleted) ? 1 : 0;
+      ++n;
+    }
+    j["after_psi_low_largest_torque_Nm"] = tau;
+    j["after_psi_low_mean_speed_m_s"] = n ? speed / n : 0.0;
+    j["after_psi_low_depleted_fraction"] = n ? static_cast<double>(depleted) / n : 0.0;
+  }
+  j["human_actions"] = sc.human.size();
+  return j;
+}
+
+nlohmann::json agreement(const RunResult& a, const RunResult& b) {
+  double command = 0.0, position = 0.0;
+  const std::size_t n = std::min(a.ticks.size(), b.ticks.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    command = std::max(command, host::commandDifference(a.ticks[i].command, b.ticks[i].command));
+    position = std::max(position, (a.ticks[i].x - b.ticks[i].x).norm());
+  }
+  return {{"ticks", n}, {"largest_command_difference", command}, {"largest_flange_difference_m", position}};
+}
+
+}  // namespace tandem::sim

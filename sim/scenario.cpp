@@ -1,0 +1,204 @@
+#include "scenario.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "tandem/controller.hpp"
+#include "tandem_codegen/yaml_section.hpp"
+
+namespace tandem::sim {
+namespace {
+
+using Section = codegen::YamlSection<ScenarioError>;
+
+std::string folderOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+
+std::string baseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+double positive(Section& s, const char* key, double fallback) {
+  const double v = s.number(key, fallback);
+  if (!(v > 0.0)) s.failKey(key, "found " + std::to_string(v) + ", allowed: > 0");
+  return v;
+}
+
+double nonNegative(Section& s, const char* key, double fallback) {
+  const double v = s.number(key, fallback);
+  if (!(v >= 0.0)) s.failKey(key, "found " + std::to_string(v) + ", allowed: >= 0");
+  return v;
+}
+
+HumanAction readHuman(Section h, int joints) {
+  HumanAction a;
+  const std::string kind = h.text("kind");
+  if (kind == "push") {
+    a.kind = HumanAction::Kind::kPush;
+  } else if (kind == "drag") {
+    a.kind = HumanAction::Kind::kDrag;
+  } else {
+    h.failKey("kind", "found '" + kind + "', allowed: push or drag");
+  }
+  const double link = h.number("link", joints);
+  if (link != static_cast<int>(link) || link < 1 || link > joints) {
+    h.failKey("link", "found " + std::to_string(link) + ", allowed: 1 to " + std::to_string(joints));
+  }
+  a.link = static_cast<int>(link) - 1;
+  a.station = h.vector<3>("station", Vec3::Zero());
+  a.on_tool = h.flag("on_tool", false);
+  a.start = nonNegative(h, "start", 0.0);
+  a.end = h.number("end", a.start);
+  if (!(a.end > a.start)) h.failKey("end", "must be after start");
+  a.ramp = nonNegative(h, "ramp", 0.1);
+  a.force = h.vector<3>("force", Vec3::Zero());
+  a.offset = h.vector<3>("offset", Vec3::Zero());
+  a.stiffness = nonNegative(h, "stiffness", 300.0);
+  a.damping = nonNegative(h, "damping", 40.0);
+  a.travel = positive(h, "travel", 0.7);
+  if (a.travel > 1.0) h.failKey("travel", "allowed: a fraction in (0, 1]");
+  h.finish();
+  return a;
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": not YAML: " + e.msg);
+  }
+  Scenario sc;
+  sc.path = path;
+  Section top(path, root, "");
+  sc.name = top.text("name");
+  const std::string task = top.text("task");
+  sc.task = task[0] == '/' ? task : folderOf(path) + "/" + task;
+  sc.task_name = baseName(folderOf(sc.task));
+  sc.duration = positive(top, "duration", 10.0);
+  const double seed = top.number("seed", 1.0);
+  if (seed < 0 || seed != static_cast<unsigned>(seed)) top.failKey("seed", "allowed: a non-negative integer");
+  sc.seed = static_cast<unsigned>(seed);
+  constexpr int kJoints = 7;
+  if (top.has("initial_q")) sc.initial_q = top.vector<kJoints>("initial_q", JointVector<kJoints>::Zero());
+  top.raw("initial_q");
+
+  Section plant = top.child("plant");
+  sc.plant.armature = nonNegative(plant, "armature", 0.1);
+  sc.friction = plant.flag("friction", true);
+  sc.plant.gravity = nonNegative(plant, "gravity", 9.81);
+  const double substeps = plant.number("substeps", 1.0);
+  if (substeps < 1 || substeps > 100 || substeps != static_cast<int>(substeps)) {
+    plant.failKey("substeps", "allowed: an integer from 1 to 100");
+  }
+  sc.plant.substeps = static_cast<int>(substeps);
+  plant.finish();
+  if (sc.friction) {
+    const auto f = fr3Friction();
+    sc.plant.friction.assign(f.begin(), f.end());
+  }
+
+  Section sensors = top.child("sensors");
+  Section wrist = sensors.child("wrist");
+  sc.wrist.bias = wrist.vector<6>("bias", Vec6::Zero());
+  sc.wrist.stddev = wrist.vector<6>("stddev", Vec6::Zero());
+  if ((sc.wrist.stddev.array() < 0).any()) wrist.failKey("stddev", "allowed: >= 0");
+  sc.wrist.cutoff_hz = nonNegative(wrist, "cutoff_hz", 0.0);
+  wrist.finish();
+  Section joint = sensors.child("joint_torque");
+  sc.joint_torque.stddev = nonNegative(joint, "stddev", 0.0);
+  sc.joint_torque.observer_gain = positive(joint, "observer_gain", 50.0);
+  sc.joint_torque.cutoff_hz = nonNegative(joint, "cutoff_hz", 0.0);
+  joint.finish();
+  sensors.finish();
+
+  if (top.has("button")) {
+    Section b = top.child("button");
+    Button button;
+    button.top = b.vector<3>("top", button.top);
+    button.radius = positive(b, "radius", button.radius);
+    button.f_peak = positive(b, "f_peak", button.f_peak);
+    button.d_peak = positive(b, "d_peak", button.d_peak);
+    button.f_snap = nonNegative(b, "f_snap", button.f_snap);
+    button.d_snap = positive(b, "d_snap", button.d_snap);
+    button.d_stop = positive(b, "d_stop", button.d_stop);
+    button.k_stop = positive(b, "k_stop", button.k_stop);
+    button.c_stop = nonNegative(b, "c_stop", button.c_stop);
+    button.damping = nonNegative(b, "damping", button.damping);
+    if (!(button.d_peak < button.d_snap && button.d_snap <= button.d_stop)) {
+      b.failKey("d_snap", "allowed: d_peak < d_snap <= d_stop");
+    }
+    b.finish();
+    sc.button = button;
+  } else {
+    top.raw("button");
+  }
+  if (top.has("table")) {
+    Section t = top.child("table");
+    Table table;
+    table.height = t.number("height", table.height);
+    table.stiffness = positive(t, "stiffness", table.stiffness);
+    table.damping = nonNegative(t, "damping", table.damping);
+    table.mu = nonNegative(t, "mu", table.mu);
+    table.v_eps = positive(t, "v_eps", table.v_eps);
+    t.finish();
+    sc.table = table;
+  } else {
+    top.raw("table");
+  }
+  const YAML::Node obstacles = top.raw("obstacles");
+  if (codegen::present(obstacles)) {
+    if (!obstacles.IsSequence()) top.failKey("obstacles", "allowed: a list");
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      Section o(path, obstacles[i], "obstacles[" + std::to_string(i) + "].");
+      SphereObstacle s;
+      s.center = o.vector<3>("center", Vec3::Zero());
+      s.velocity = o.vector<3>("velocity", Vec3::Zero());
+      s.radius = positive(o, "radius", 0.03);
+      s.detected_at = nonNegative(o, "detected_at", 0.0);
+      o.finish();
+      sc.obstacles.push_back(s);
+    }
+    if (sc.obstacles.size() > static_cast<std::size_t>(kMaxObstacles)) {
+      top.failKey("obstacles", "more than " + std::to_string(kMaxObstacles));
+    }
+  }
+  const YAML::Node human = top.raw("human");
+  if (codegen::present(human)) {
+    if (!human.IsSequence()) top.failKey("human", "allowed: a list");
+    for (std::size_t i = 0; i < human.size(); ++i) {
+      sc.human.push_back(readHuman(Section(path, human[i], "human[" + std::to_string(i) + "]."), kJoints));
+    }
+  }
+  const std::string metrics = top.has("metrics") ? top.text("metrics") : std::string("none");
+  top.raw("metrics");
+  if (metrics == "button") {
+    sc.metrics = MetricsKind::kButton;
+  } else if (metrics == "obstacle") {
+    sc.metrics = MetricsKind::kObstacle;
+  } else if (metrics == "polish") {
+    sc.metrics = MetricsKind::kPolish;
+  } else if (metrics != "none") {
+    top.failKey("metrics", "found '" + metrics + "', allowed: button, obstacle, polish or none");
+  }
+  if (top.has("v_dir")) sc.v_dir = top.vector<3>("v_dir", Vec3::Zero());
+  top.raw("v_dir");
+  sc.compare_unobstructed = top.flag("compare_unobstructed", false);
+  top.finish();
+  return sc;
+}
+
+Scenario readScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseScenario(text.str(), path);
+}
+
+}  // namespace tandem::sim

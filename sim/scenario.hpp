@@ -1,0 +1,64 @@
+// A simulation scenario (YAML, sim/scenarios/*.yaml; every key in sim/README.md): the task,
+// the duration, the plant, the sensors, the world (button, table, obstacles), the human's
+// actions, and which metrics to compute. readScenario validates everything; an error names
+// the file, the line and the key.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "plants/simbody_arm.hpp"
+#include "world/button.hpp"
+#include "world/human.hpp"
+#include "world/sphere_obstacle.hpp"
+#include "world/table.hpp"
+
+namespace tandem::sim {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct WristSensorSpec {
+  Vec6 bias = Vec6::Zero(), stddev = Vec6::Zero();
+  double cutoff_hz = 0.0;
+};
+
+struct JointTorqueSpec {
+  double stddev = 0.0;         // Nm, on every joint
+  double observer_gain = 50.0; // 1/s
+  double cutoff_hz = 0.0;      // of the estimated wrench
+};
+
+enum class MetricsKind { kNone, kButton, kObstacle, kPolish };
+
+struct Scenario {
+  std::string path;       // the scenario file
+  std::string name;
+  std::string task;       // task file (resolved against the scenario's folder)
+  std::string task_name;  // the folder name of the task (the firmware image links one)
+  double duration = 10.0; // s
+  Eigen::VectorXd initial_q;  // default: the null-space posture
+  ArmOptions plant;
+  bool friction = true;
+  WristSensorSpec wrist;
+  JointTorqueSpec joint_torque;
+  unsigned seed = 1;
+  std::optional<Button> button;
+  std::optional<Table> table;
+  std::vector<SphereObstacle> obstacles;
+  std::vector<HumanAction> human;
+  MetricsKind metrics = MetricsKind::kNone;
+  // Overrides of the task's motion parameters (core controller only).
+  std::optional<Vec3> v_dir;
+  // Path-comparison run (obstacle metrics): the same scenario without obstacles.
+  bool compare_unobstructed = false;
+};
+
+Scenario readScenario(const std::string& path);
+Scenario parseScenario(const std::string& text, const std::string& path);
+
+}  // namespace tandem::sim

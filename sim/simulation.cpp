@@ -1,0 +1,150 @@
+#include "simulation.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "robot_interface.hpp"
+#include "sensors/momentum_observer.hpp"
+#include "sensors/sensor_noise.hpp"
+#include "tandem_codegen/robot_description.hpp"
+
+#ifndef TANDEM_SOURCE_DIR
+#error "TANDEM_SOURCE_DIR must name the repository (for model/robots/fr3.urdf)"
+#endif
+
+namespace tandem::sim {
+
+double RunResult::realTimeFactor() const {
+  return ticks.empty() || wall_seconds <= 0.0 ? 0.0 : ticks.back().t / wall_seconds;
+}
+
+RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& controller, const RunOptions& o) {
+  constexpr int N = 7;
+  const double dt = task.params.dt;
+  const double duration = o.duration > 0.0 ? o.duration : sc.duration;
+  const codegen::RobotDescription robot_description =
+      codegen::readRobotDescription(std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf", "fr3_flange");
+  SimbodyArm arm(robot_description, sc.plant);
+  const robots::Fr3 model;
+  const Vec3 flange = robot_description.flange_position;  // in the last link's frame
+  const int last = N - 1;
+
+  // World loads on the arm (evaluated on every integration stage).
+  std::vector<int> tool_loads;  // beyond the wrist sensor, at the flange point
+  int button_load = -1;
+  if (sc.button) {
+    const Button button = *sc.button;
+    button_load = arm.addLoad({last, flange, [button](double, const Vec3& p, const Vec3& v) { return button.force(p, v); }});
+    tool_loads.push_back(button_load);
+  }
+  if (sc.table) {
+    const Table table = *sc.table;
+    tool_loads.push_back(arm.addLoad({last, flange, [table](double, const Vec3& p, const Vec3& v) { return table.force(p, v); }}));
+  }
+  std::vector<HumanAction> human = sc.human;  // grasp state changes during the run
+  std::vector<int> human_loads;
+  for (const HumanAction& a : human) {
+    const HumanAction* action = &a;
+    human_loads.push_back(arm.addLoad(
+        {a.link, a.station, [action](double t, const Vec3& p, const Vec3& v) { return action->load(t, p, v); }}));
+  }
+
+  JointVector<N> q0 = task.params.null_space.posture;
+  if (sc.initial_q.size() == N) q0 = sc.initial_q;
+  arm.setState(q0, Eigen::VectorXd::Zero(N));
+
+  RobotInterface interface;
+  interface.effort = model.limits().tau_max;
+  interface.torque_rate = model.limits().dtau_max;
+  SensorNoise<6> wrist(sc.seed);
+  wrist.bias = sc.wrist.bias;
+  wrist.stddev = sc.wrist.stddev;
+  wrist.cutoff_hz = sc.wrist.cutoff_hz;
+  SensorNoise<N> joint_noise(sc.seed + 1);
+  joint_noise.stddev = JointVector<N>::Constant(sc.joint_torque.stddev);
+  SensorNoise<6> estimate_filter(sc.seed + 2);
+  estimate_filter.cutoff_hz = sc.joint_torque.cutoff_hz;
+  MomentumObserver<robots::Fr3> observer;
+  observer.gain = sc.joint_torque.observer_gain;
+
+  RunResult result;
+  const int ticks = static_cast<int>(duration / dt + 0.5);
+  result.ticks.reserve(static_cast<std::size_t>(ticks));
+  Eigen::VectorXd tau_motor = arm.gravityTorque();
+  const auto wall_start = std::chrono::steady_clock::now();
+  for (int k = 0; k < ticks; ++k) {
+    const double t = arm.time();
+    const JointVector<N> q = arm.q(), qdot = arm.qdot();
+    TickRecord r;
+    r.t = t;
+    r.x = arm.pointPosition(last, flange);
+    r.xdot = arm.pointVelocity(last, flange);
+
+    // Sensors. Wrist: the loads beyond it (tool side), as exerted by the robot.
+    Vec6 tool = Vec6::Zero();
+    for (int i : tool_loads) tool.head<3>() += arm.loadForce(i);
+    for (std::size_t i = 0; i < human.size(); ++i) {
+      const Vec3 f = arm.loadForce(human_loads[i]);
+      r.f_human += f;
+      r.human_active = r.human_active || human[i].active(t);
+      if (human[i].on_tool) {
+        tool.head<3>() += f;
+        tool.tail<3>() += (arm.pointPosition(human[i].link, human[i].station) - r.x).cross(f);
+      }
+    }
+    Measurement<N> m;
+    m.counter = static_cast<std::uint32_t>(k + 1);
+    m.q = q;
+    m.qdot = qdot;
+    m.w_s = wrist.measure(-tool, dt);
+    // Joint torque sensors: the motor torque minus friction (what reaches the links).
+    const JointVector<N> tau_j = joint_noise.measure(tau_motor - arm.frictionTorque(), dt);
+    m.w_est = estimate_filter.measure(-observer.update(model, q, qdot, tau_j, dt), dt);
+    if (!o.without_obstacles) {
+      m.obstacle_count = static_cast<int>(sc.obstacles.size());
+      for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
+        m.obstacles[i] = sc.obstacles[i].sensed(t);
+        r.obstacle_clearance = std::min(
+            r.obstacle_clearance, (r.x - sc.obstacles[i].centerAt(t)).norm() - sc.obstacles[i].radius);
+      }
+    }
+    if (button_load >= 0) {
+      r.button_travel = sc.button->travel(r.x);
+      r.button_force = arm.loadForce(button_load).z();
+    }
+
+    const Command<N> cmd = controller.exchange(m);
+    tau_motor = interface.motorTorque(cmd.tau, arm.gravityTorque(), dt);
+
+    for (HumanAction& a : human) {  // a hand grasps its point when its action starts
+      if (a.kind == HumanAction::Kind::kDrag && !a.grasped && t >= a.start) {
+        a.grasp = arm.pointPosition(a.link, a.station);
+        a.grasped = true;
+      }
+    }
+    arm.step(dt, tau_motor);
+
+    r.x_ref = cmd.x_ref;
+    r.f_ref = cmd.w_ref.head<3>();
+    r.f_s = m.w_s.head<3>();
+    r.f_est = m.w_est.head<3>();
+    r.alpha_h = cmd.alpha_h;
+    r.psi = cmd.tank_energy;
+    r.status = cmd.status;
+    r.i_min = cmd.i_min;
+    r.command = cmd;
+    result.ticks.push_back(r);
+    if (o.progress && ((k + 1) % 1000 == 0 || k + 1 == ticks)) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      std::fprintf(stderr, "\r%s: %6.1f/%.1f s simulated, %5.1fx real time, alpha_h %.2f, psi %5.1f J", o.label.c_str(),
+                   t + dt, duration, (t + dt) / wall, cmd.alpha_h, cmd.tank_energy);
+    }
+  }
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (o.progress) std::fprintf(stderr, "\n");
+  result.rate_limited = interface.rate_limited;
+  result.effort_limited = interface.effort_limited;
+  return result;
+}
+
+}  // namespace tandem::sim

@@ -1,0 +1,46 @@
+// One run of a scenario: the Simbody arm, the robot interface, the sensors, the world and
+// the human, closed at the control rate (1 kHz, zero-order hold) with a controller.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "controllers.hpp"
+#include "scenario.hpp"
+
+namespace tandem::sim {
+
+// What happened on one tick (world frame; forces exerted by the robot on its environment,
+// as the controller's convention; N, m, s).
+struct TickRecord {
+  double t = 0.0;
+  Vec3 x = Vec3::Zero(), xdot = Vec3::Zero(), x_ref = Vec3::Zero();
+  Vec3 f_ref = Vec3::Zero(), f_s = Vec3::Zero(), f_est = Vec3::Zero();
+  Vec3 f_human = Vec3::Zero();  // the human's force on the arm (sum of actions)
+  double alpha_h = 0.0, psi = 0.0;
+  std::uint32_t status = 0;
+  std::int32_t i_min = -1;
+  double button_travel = 0.0, button_force = 0.0;  // the button's force on the tool (N, up)
+  double obstacle_clearance = 1e9;  // smallest distance of the flange to a sphere surface (m)
+  bool human_active = false;
+  Command<7> command;
+};
+
+struct RunResult {
+  std::vector<TickRecord> ticks;
+  double wall_seconds = 0.0;
+  double realTimeFactor() const;  // simulated time / wall time
+  int rate_limited = 0, effort_limited = 0;
+};
+
+struct RunOptions {
+  double duration = -1.0;  // <= 0: the scenario's
+  bool without_obstacles = false;
+  bool progress = true;
+  std::string label = "tandem-sim";
+};
+
+RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& controller, const RunOptions& o);
+
+}  // namespace tandem::sim
