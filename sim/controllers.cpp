@@ -6,13 +6,12 @@
 
 namespace tandem::sim {
 
-TaskSetup loadTask(const std::string& task_file, const Vec3* v_dir) {
+TaskSetup loadTask(const std::string& task_file) {
   TaskSetup t;
   t.model = codegen::readTaskFile(task_file);
   t.tables = std::make_unique<codegen::TaskTables>(t.model.recording, t.model.closed);
   codegen::applyTaskParams(t.model.params, t.params);
   firmware::configureForFr3(t.params);
-  if (v_dir) t.params.motion.v_dir = *v_dir;
   t.placement = codegen::taskPlacement(t.model);
   return t;
 }
@@ -39,7 +38,8 @@ host::QemuOptions firmwareOptions(const std::string& image) {
 }
 }  // namespace
 
-FirmwareController::FirmwareController(const std::string& image) : board_(firmwareOptions(image)), link_(board_) {}
+FirmwareController::FirmwareController(const std::string& image)
+    : board_(firmwareOptions(image)), link_(board_) {}
 
 Command<7> FirmwareController::exchange(const Measurement<7>& m) { return link_.exchange(m).command; }
 

@@ -33,8 +33,8 @@ struct TaskSetup {
 };
 
 // Reads the task file and applies the board's settings; throws std::runtime_error naming
-// the file on any error. `v_dir`: an override of the guidance direction (core only).
-TaskSetup loadTask(const std::string& task_file, const Vec3* v_dir = nullptr);
+// the file on any error.
+TaskSetup loadTask(const std::string& task_file);
 
 class CoreController : public Controller {
  public:

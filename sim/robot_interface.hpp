@@ -11,9 +11,9 @@
 namespace tandem::sim {
 
 struct RobotInterface {
-  Eigen::VectorXd effort;        // Nm, per joint
-  Eigen::VectorXd torque_rate;   // Nm/s, per joint, of the commanded torque
-  Eigen::VectorXd previous;      // the last commanded torque after its rate limit
+  Eigen::VectorXd effort;                    // Nm, per joint
+  Eigen::VectorXd torque_rate;               // Nm/s, per joint, of the commanded torque
+  Eigen::VectorXd previous;                  // the last commanded torque after its rate limit
   int rate_limited = 0, effort_limited = 0;  // ticks on which a limit acted
 
   // The motor torques for the controller's `tau` (without gravity) and the gravity
@@ -21,7 +21,8 @@ struct RobotInterface {
   Eigen::VectorXd motorTorque(const Eigen::VectorXd& tau, const Eigen::VectorXd& g, double dt) {
     if (previous.size() != tau.size()) previous = Eigen::VectorXd::Zero(tau.size());
     const Eigen::ArrayXd step = torque_rate.array() * dt;
-    const Eigen::VectorXd limited = tau.array().max(previous.array() - step).min(previous.array() + step).matrix();
+    const Eigen::VectorXd limited =
+        tau.array().max(previous.array() - step).min(previous.array() + step).matrix();
     if ((limited - tau).cwiseAbs().maxCoeff() > 0.0) ++rate_limited;
     previous = limited;
     const Eigen::VectorXd motor = limited + g;

@@ -186,8 +186,6 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   } else if (metrics != "none") {
     top.failKey("metrics", "found '" + metrics + "', allowed: button, obstacle, polish or none");
   }
-  if (top.has("v_dir")) sc.v_dir = top.vector<3>("v_dir", Vec3::Zero());
-  top.raw("v_dir");
   sc.compare_unobstructed = top.flag("compare_unobstructed", false);
   top.finish();
   return sc;

@@ -28,19 +28,19 @@ struct WristSensorSpec {
 };
 
 struct JointTorqueSpec {
-  double stddev = 0.0;         // Nm, on every joint
-  double observer_gain = 50.0; // 1/s
-  double cutoff_hz = 0.0;      // of the estimated wrench
+  double stddev = 0.0;          // Nm, on every joint
+  double observer_gain = 50.0;  // 1/s
+  double cutoff_hz = 0.0;       // of the estimated wrench
 };
 
 enum class MetricsKind { kNone, kButton, kObstacle, kPolish };
 
 struct Scenario {
-  std::string path;       // the scenario file
+  std::string path;  // the scenario file
   std::string name;
-  std::string task;       // task file (resolved against the scenario's folder)
-  std::string task_name;  // the folder name of the task (the firmware image links one)
-  double duration = 10.0; // s
+  std::string task;           // task file (resolved against the scenario's folder)
+  std::string task_name;      // the folder name of the task (the firmware image links one)
+  double duration = 10.0;     // s
   Eigen::VectorXd initial_q;  // default: the null-space posture
   ArmOptions plant;
   bool friction = true;
@@ -52,8 +52,6 @@ struct Scenario {
   std::vector<SphereObstacle> obstacles;
   std::vector<HumanAction> human;
   MetricsKind metrics = MetricsKind::kNone;
-  // Overrides of the task's motion parameters (core controller only).
-  std::optional<Vec3> v_dir;
   // Path-comparison run (obstacle metrics): the same scenario without obstacles.
   bool compare_unobstructed = false;
 };

@@ -18,7 +18,8 @@ double RunResult::realTimeFactor() const {
   return ticks.empty() || wall_seconds <= 0.0 ? 0.0 : ticks.back().t / wall_seconds;
 }
 
-RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& controller, const RunOptions& o) {
+RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& controller,
+                      const RunOptions& o) {
   constexpr int N = 7;
   const double dt = task.params.dt;
   const double duration = o.duration > 0.0 ? o.duration : sc.duration;
@@ -34,19 +35,22 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
   int button_load = -1;
   if (sc.button) {
     const Button button = *sc.button;
-    button_load = arm.addLoad({last, flange, [button](double, const Vec3& p, const Vec3& v) { return button.force(p, v); }});
+    button_load = arm.addLoad(
+        {last, flange, [button](double, const Vec3& p, const Vec3& v) { return button.force(p, v); }});
     tool_loads.push_back(button_load);
   }
   if (sc.table) {
     const Table table = *sc.table;
-    tool_loads.push_back(arm.addLoad({last, flange, [table](double, const Vec3& p, const Vec3& v) { return table.force(p, v); }}));
+    tool_loads.push_back(arm.addLoad(
+        {last, flange, [table](double, const Vec3& p, const Vec3& v) { return table.force(p, v); }}));
   }
   std::vector<HumanAction> human = sc.human;  // grasp state changes during the run
   std::vector<int> human_loads;
   for (const HumanAction& a : human) {
     const HumanAction* action = &a;
-    human_loads.push_back(arm.addLoad(
-        {a.link, a.station, [action](double t, const Vec3& p, const Vec3& v) { return action->load(t, p, v); }}));
+    human_loads.push_back(arm.addLoad({a.link, a.station, [action](double t, const Vec3& p, const Vec3& v) {
+                                         return action->load(t, p, v);
+                                       }}));
   }
 
   JointVector<N> q0 = task.params.null_space.posture;
@@ -104,8 +108,8 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
       m.obstacle_count = static_cast<int>(sc.obstacles.size());
       for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
         m.obstacles[i] = sc.obstacles[i].sensed(t);
-        r.obstacle_clearance = std::min(
-            r.obstacle_clearance, (r.x - sc.obstacles[i].centerAt(t)).norm() - sc.obstacles[i].radius);
+        r.obstacle_clearance = std::min(r.obstacle_clearance,
+                                        (r.x - sc.obstacles[i].centerAt(t)).norm() - sc.obstacles[i].radius);
       }
     }
     if (button_load >= 0) {
@@ -135,9 +139,10 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
     r.command = cmd;
     result.ticks.push_back(r);
     if (o.progress && ((k + 1) % 1000 == 0 || k + 1 == ticks)) {
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-      std::fprintf(stderr, "\r%s: %6.1f/%.1f s simulated, %5.1fx real time, alpha_h %.2f, psi %5.1f J", o.label.c_str(),
-                   t + dt, duration, (t + dt) / wall, cmd.alpha_h, cmd.tank_energy);
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      std::fprintf(stderr, "\r%s: %6.1f/%.1f s simulated, %5.1fx real time, alpha_h %.2f, psi %5.1f J",
+                   o.label.c_str(), t + dt, duration, (t + dt) / wall, cmd.alpha_h, cmd.tank_energy);
     }
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -20,14 +20,16 @@ namespace {
 std::string trajectoryCsv(const RunResult& run) {
   std::ostringstream o;
   o.precision(9);
-  o << "t,x,y,z,x_ref,y_ref,z_ref,f_ref_x,f_ref_y,f_ref_z,f_s_x,f_s_y,f_s_z,f_est_x,f_est_y,f_est_z,f_ref,f_s,f_est,"
+  o << "t,x,y,z,x_ref,y_ref,z_ref,f_ref_x,f_ref_y,f_ref_z,f_s_x,f_s_y,f_s_z,f_est_x,f_est_y,f_est_z,f_ref,f_"
+       "s,f_est,"
        "f_human,alpha_h,psi,status,i_min,button_force,button_travel,obstacle_clearance,speed\n";
   for (std::size_t i = 0; i < run.ticks.size(); i += 10) {  // every 10 ms
     const TickRecord& r = run.ticks[i];
     o << r.t;
-    for (const Vec3* v : {&r.x, &r.x_ref, &r.f_ref, &r.f_s, &r.f_est}) o << "," << v->x() << "," << v->y() << "," << v->z();
-    o << "," << r.f_ref.norm() << "," << r.f_s.norm() << "," << r.f_est.norm() << "," << r.f_human.norm() << ","
-      << r.alpha_h << "," << r.psi << "," << r.status << "," << r.i_min << "," << r.button_force << ","
+    for (const Vec3* v : {&r.x, &r.x_ref, &r.f_ref, &r.f_s, &r.f_est})
+      o << "," << v->x() << "," << v->y() << "," << v->z();
+    o << "," << r.f_ref.norm() << "," << r.f_s.norm() << "," << r.f_est.norm() << "," << r.f_human.norm()
+      << "," << r.alpha_h << "," << r.psi << "," << r.status << "," << r.i_min << "," << r.button_force << ","
       << r.button_travel << "," << std::min(r.obstacle_clearance, 1.0) << "," << r.xdot.norm() << "\n";
   }
   return o.str();
@@ -41,12 +43,17 @@ std::string demonstrationCsv(const TaskSetup& task) {
   return o.str();
 }
 
-nlohmann::json metricsOf(const Scenario& sc, const TaskSetup& task, const RunResult& run, const RunResult* free_run) {
+nlohmann::json metricsOf(const Scenario& sc, const TaskSetup& task, const RunResult& run,
+                         const RunResult* free_run) {
   switch (sc.metrics) {
-    case MetricsKind::kButton: return buttonMetrics(sc, task, run);
-    case MetricsKind::kObstacle: return obstacleMetrics(sc, task, run, free_run);
-    case MetricsKind::kPolish: return polishMetrics(sc, task, run);
-    case MetricsKind::kNone: break;
+    case MetricsKind::kButton:
+      return buttonMetrics(sc, task, run);
+    case MetricsKind::kObstacle:
+      return obstacleMetrics(sc, task, run, free_run);
+    case MetricsKind::kPolish:
+      return polishMetrics(sc, task, run);
+    case MetricsKind::kNone:
+      break;
   }
   return nlohmann::json::object();
 }
@@ -58,22 +65,21 @@ int main(int argc, char** argv) {
   double seconds = -1.0;
   bool no_figures = false;
   CLI::App app{"Run a simulation scenario on the Simbody Franka Research 3"};
-  app.add_option("--scenario", scenario_file, "scenario file (sim/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
+  app.add_option("--scenario", scenario_file, "scenario file (sim/scenarios/*.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--controller", controller, "core (in-process), firmware (the image under QEMU) or both")
       ->check(CLI::IsMember({"core", "firmware", "both"}));
   app.add_option("--image", image, "the firmware image (--controller firmware/both)");
   app.add_option("--out", out, "output folder (created)")->required();
-  app.add_option("--seconds", seconds, "simulated time instead of the scenario's (s)")->check(CLI::Range(0.01, 3600.0));
+  app.add_option("--seconds", seconds, "simulated time instead of the scenario's (s)")
+      ->check(CLI::Range(0.01, 3600.0));
   app.add_flag("--no-figures", no_figures, "write CSV and JSON only");
   CLI11_PARSE(app, argc, argv);
 
   try {
     const Scenario sc = readScenario(scenario_file);
-    const TaskSetup task = loadTask(sc.task, sc.v_dir ? &*sc.v_dir : nullptr);
-    if (controller != "core" && sc.v_dir) {
-      throw std::runtime_error(scenario_file + ": v_dir overrides the task's parameters, which the firmware image "
-                               "links as compiled; use --controller core");
-    }
+    const TaskSetup task = loadTask(sc.task);
     std::filesystem::create_directories(out);
     nlohmann::json summary;
     summary["scenario"] = sc.name;
@@ -92,7 +98,8 @@ int main(int argc, char** argv) {
       FirmwareController f(image);
       options.label = "tandem-sim firmware";
       firmware_run = runScenario(sc, task, f, options);
-      summary["firmware"] = {{"real_time_factor", firmware_run.realTimeFactor()}, {"wall_s", firmware_run.wall_seconds},
+      summary["firmware"] = {{"real_time_factor", firmware_run.realTimeFactor()},
+                             {"wall_s", firmware_run.wall_seconds},
                              {"image", image}};
     }
     const RunResult& run = controller == "firmware" ? firmware_run : core_run;
@@ -118,8 +125,8 @@ int main(int argc, char** argv) {
     codegen::writeAtomically(out + "/summary.json", summary.dump(2) + "\n");
     std::cout << summary.dump(2) << "\n";
     if (!no_figures) {
-      const std::string command = "gnuplot -e \"dir='" + out + "'; title='" + sc.name + "'\" " + TANDEM_SOURCE_DIR +
-                                  "/sim/plot_scenario.gp";
+      const std::string command = "gnuplot -e \"dir='" + out + "'; title='" + sc.name + "'\" " +
+                                  TANDEM_SOURCE_DIR + "/sim/plot_scenario.gp";
       if (std::system(command.c_str()) != 0) throw std::runtime_error("gnuplot failed: " + command);
       std::cout << "tandem-sim: figures " << out << "/path.png " << out << "/timeseries.png\n";
     }

@@ -119,3 +119,6 @@ add_test(NAME firmware.ReplayEqualsHostCore
          COMMAND tandem-replay --image ${firmware_image} --recording ${CMAKE_CURRENT_BINARY_DIR}/button_press_10s.tlog
                  --ticks 2000 --tolerance 1e-12)
 set_tests_properties(firmware.ReplayEqualsHostCore PROPERTIES FIXTURES_REQUIRED recording TIMEOUT 600)
+
+# The simulation scenarios, shortened (sim/; the firmware comparison needs the cross build).
+add_subdirectory(sim)

@@ -1,22 +1,42 @@
 #!/usr/bin/env bash
-# The main job: set-up, Release build, the closed loop of the core against the gantry
-# plant on the two sample demonstrations, and their figures.
-# Usage: toolchain/main-job.sh    (results: build/demo/{reach,loop}/*.csv, *.png, summary.json)
+# The main job: set-up, Release build, generation of the button task, the firmware image,
+# and the paper's button-press experiment (Figs. 6-7) on the Simbody Franka Research 3 with
+# the firmware image in the loop under QEMU; then its figures and summary. Also the core's
+# closed loop against the gantry plant on the sample demonstrations (build/demo).
+# Usage: toolchain/main-job.sh [seconds]   (default: the scenario's 60 s; QEMU's UART
+#        carries about 70 ticks a second, so the full run takes about 15 minutes)
+# Results: build/sim/button_press_firmware/{trajectory.csv,summary.json,path.png,timeseries.png}
 set -euo pipefail
 cd "$(dirname "$0")/.."
+seconds=${1:-}
 
 toolchain/setup.sh
 cmake --preset host-release > /dev/null
 cmake --build --preset host-release -j "$(nproc)"
 
+echo "== generate the button task (tables and kd-tree as C++; the build does the same for the image)"
+mkdir -p build/generated/button_press
+build/host-release/codegen/tandem-codegen --task model/tasks/button_press/task.yaml --name button_press \
+  --out build/generated/button_press
+
+echo "== the firmware image"
+toolchain/firmware.sh build/host-release
+
+out=build/sim/button_press_firmware
+echo "== button press with take-overs, firmware image in the loop under QEMU -> $out"
+args=(--scenario sim/scenarios/button_press.yaml --controller firmware
+      --image build/firmware/firmware/tandem-firmware.elf --out "$out")
+if [ -n "$seconds" ]; then args+=(--seconds "$seconds"); fi
+build/host-release/sim/tandem-sim "${args[@]}"
+
 for run in "reach:model/tasks/sample_reach/demonstration.csv:10:" \
            "loop:model/tasks/sample_loop/demonstration.csv:20:--closed"; do
   IFS=: read -r name demo duration flag <<< "$run"
-  out=build/demo/$name
-  mkdir -p "$out"
-  echo "== $name: $demo"
+  demo_out=build/demo/$name
+  mkdir -p "$demo_out"
+  echo "== gantry demonstration $name: $demo"
   # shellcheck disable=SC2086  # $flag is empty or one flag
-  build/host-release/sim/tandem-demo --demo "$demo" --out "$out" --duration "$duration" $flag
-  gnuplot -e "dir='$out'" toolchain/plot_closed_loop_demo.gp
-  echo "figures: $out/field.png $out/timeseries.png"
+  build/host-release/sim/tandem-demo --demo "$demo" --out "$demo_out" --duration "$duration" $flag
+  gnuplot -e "dir='$demo_out'" toolchain/plot_closed_loop_demo.gp
 done
+echo "main job: $out/summary.json, $out/path.png, $out/timeseries.png"

@@ -123,7 +123,8 @@ SimbodyArm::SimbodyArm(const codegen::RobotDescription& robot, const ArmOptions&
     const SimTK::Inertia about_com(toSimTK(j.body.inertia));
     const SimTK::Body::Rigid body(
         SimTK::MassProperties(j.body.mass, com, about_com.shiftFromMassCenter(com, j.body.mass)));
-    const SimTK::Transform frame(SimTK::Rotation(toSimTK(j.origin_rotation), true), toSimTK(j.origin_position));
+    const SimTK::Transform frame(SimTK::Rotation(toSimTK(j.origin_rotation), true),
+                                 toSimTK(j.origin_position));
     SimTK::MobilizedBody::Pin pin(parent, frame, body, SimTK::Transform());
     m.links.push_back(pin);
     parent = pin;
@@ -150,8 +151,8 @@ Eigen::VectorXd SimbodyArm::qdot() const { return impl_->qdot; }
 void SimbodyArm::setState(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
   Impl& m = *impl_;
   if (q.size() != joints() || qdot.size() != joints() || !q.allFinite() || !qdot.allFinite()) {
-    throw std::invalid_argument("SimbodyArm::setState: q and qdot must be finite, " + std::to_string(joints()) +
-                                " each");
+    throw std::invalid_argument("SimbodyArm::setState: q and qdot must be finite, " +
+                                std::to_string(joints()) + " each");
   }
   m.q = q;
   m.qdot = qdot;
@@ -174,15 +175,19 @@ Vec3 SimbodyArm::loadForce(int index) const {
 
 Vec3 SimbodyArm::pointPosition(int link, const Vec3& station) const {
   const Impl& m = *impl_;
-  return fromSimTK(m.links.at(static_cast<std::size_t>(link)).findStationLocationInGround(m.state, toSimTK(station)));
+  return fromSimTK(
+      m.links.at(static_cast<std::size_t>(link)).findStationLocationInGround(m.state, toSimTK(station)));
 }
 
 Vec3 SimbodyArm::pointVelocity(int link, const Vec3& station) const {
   const Impl& m = *impl_;
-  return fromSimTK(m.links.at(static_cast<std::size_t>(link)).findStationVelocityInGround(m.state, toSimTK(station)));
+  return fromSimTK(
+      m.links.at(static_cast<std::size_t>(link)).findStationVelocityInGround(m.state, toSimTK(station)));
 }
 
-Vec3 SimbodyArm::flangePosition() const { return pointPosition(joints() - 1, fromSimTK(impl_->flange_position)); }
+Vec3 SimbodyArm::flangePosition() const {
+  return pointPosition(joints() - 1, fromSimTK(impl_->flange_position));
+}
 
 Mat3 SimbodyArm::flangeRotation() const {
   const Impl& m = *impl_;
@@ -195,7 +200,8 @@ Mat3 SimbodyArm::flangeRotation() const {
 
 Eigen::VectorXd SimbodyArm::gravityTorque() const {
   const Impl& m = *impl_;
-  SimTK::Vector_<SimTK::SpatialVec> weights(m.matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  SimTK::Vector_<SimTK::SpatialVec> weights(m.matter.getNumBodies(),
+                                            SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
   m.addWeights(weights);
   SimTK::Vector generalized;
   m.matter.multiplyBySystemJacobianTranspose(m.state, weights, generalized);

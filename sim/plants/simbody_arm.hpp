@@ -45,8 +45,8 @@ struct ArmOptions {
 // A load on a point of a link: the force (world frame, N) on the arm at that point, from
 // the time and the point's position and velocity (world frame).
 struct PointLoad {
-  int link = 0;                  // 0 .. joints-1: the body joint `link` moves
-  Vec3 station = Vec3::Zero();   // in that link's frame (m)
+  int link = 0;                 // 0 .. joints-1: the body joint `link` moves
+  Vec3 station = Vec3::Zero();  // in that link's frame (m)
   std::function<Vec3(double t, const Vec3& p, const Vec3& v)> force;
 };
 

@@ -18,8 +18,8 @@ template <class Robot>
 class MomentumObserver {
  public:
   static constexpr int N = Robot::kJoints;
-  double gain = 50.0;      // K_O (1/s)
-  double damping = 1e-3;   // lambda of the pseudo-inverse
+  double gain = 50.0;     // K_O (1/s)
+  double damping = 1e-3;  // lambda of the pseudo-inverse
 
   // tau_j: the joint torques measured (gravity included, as the interface applies it).
   // Returns the estimated external wrench on the robot at the flange.
@@ -48,7 +48,8 @@ class MomentumObserver {
 
  private:
   bool primed_ = false;
-  JointVector<N> p0_ = JointVector<N>::Zero(), integral_ = JointVector<N>::Zero(), r_ = JointVector<N>::Zero();
+  JointVector<N> p0_ = JointVector<N>::Zero(), integral_ = JointVector<N>::Zero(),
+                 r_ = JointVector<N>::Zero();
   JointMatrix<N> m_previous_ = JointMatrix<N>::Zero();
 };
 

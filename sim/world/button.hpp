@@ -15,8 +15,8 @@
 namespace tandem::sim {
 
 struct Button {
-  Vec3 top = Vec3(0.6, 0.2, 0.115);  // centre of the top surface (m)
-  double radius = 0.03;              // m
+  Vec3 top = Vec3(0.6, 0.2, 0.115);      // centre of the top surface (m)
+  double radius = 0.03;                  // m
   double f_peak = 15.0, d_peak = 0.012;  // N, m
   double f_snap = 5.0, d_snap = 0.013;   // N, m
   double d_stop = 0.015;                 // m

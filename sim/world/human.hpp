@@ -16,9 +16,9 @@ namespace tandem::sim {
 struct HumanAction {
   enum class Kind { kPush, kDrag };
   Kind kind = Kind::kPush;
-  int link = 6;                 // 0-based link index (6: the link the flange is on)
-  Vec3 station = Vec3::Zero();  // in that link's frame (m)
-  bool on_tool = false;         // beyond the wrist sensor (it measures the load)
+  int link = 6;                               // 0-based link index (6: the link the flange is on)
+  Vec3 station = Vec3::Zero();                // in that link's frame (m)
+  bool on_tool = false;                       // beyond the wrist sensor (it measures the load)
   double start = 0.0, end = 0.0, ramp = 0.1;  // s
   Vec3 force = Vec3::Zero();                  // push (N)
   Vec3 offset = Vec3::Zero();                 // drag: target - grasp point (m)

@@ -11,11 +11,11 @@
 namespace tandem::sim {
 
 struct Table {
-  double height = 0.15;       // m
-  double stiffness = 2e4;     // N/m
-  double damping = 200.0;     // N s/m
-  double mu = 0.3;            // friction coefficient
-  double v_eps = 0.005;       // m/s, friction regularization
+  double height = 0.15;    // m
+  double stiffness = 2e4;  // N/m
+  double damping = 200.0;  // N s/m
+  double mu = 0.3;         // friction coefficient
+  double v_eps = 0.005;    // m/s, friction regularization
   Vec3 force(const Vec3& p, const Vec3& v) const {
     const double d = height - p.z();
     if (d <= 0.0) return Vec3::Zero();

@@ -1,0 +1,50 @@
+# The simulation's scenarios, shortened, with their metrics checked against stated
+# tolerances (check_summary.py runs tandem-sim and reads its summary.json).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py --sim $<TARGET_FILE:tandem-sim>)
+set(scenarios ${PROJECT_SOURCE_DIR}/sim/scenarios)
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+
+# Fig. 5: the sphere is passed (clearance > 0), the goal reached, the path a little longer.
+add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
+  --check metrics.goal_reached == true
+  --check metrics.smallest_distance_to_sphere_surface_m ">" 0.0
+  --check metrics.path_length_ratio ">" 1.01
+  --check metrics.path_length_ratio "<" 1.5
+  -- --scenario ${scenarios}/obstacle_avoidance.yaml)
+
+# Figs. 6-7, the first 20 s: three take-overs by a hand, then the press. The human takes
+# authority within 300 ms of the touch; at each release the reference is on the robot
+# (within 2 cm: no snap back); the button snaps (15 N reached).
+add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
+  --check metrics.pressed == true
+  --check metrics.peak_button_force_N ">=" 15.0
+  --check metrics.take_overs.0.alpha_h_rise_delay_s "<=" 0.3
+  --check metrics.take_overs.1.alpha_h_rise_delay_s "<=" 0.3
+  --check metrics.take_overs.2.alpha_h_rise_delay_s "<=" 0.3
+  --check metrics.take_overs.0.reference_to_flange_at_release_m "<=" 0.02
+  --check metrics.take_overs.1.reference_to_flange_at_release_m "<=" 0.02
+  --check metrics.take_overs.2.reference_to_flange_at_release_m "<=" 0.02
+  --check metrics.take_overs.0.peak_speed_after_release_m_s "<=" 0.35
+  --check core.real_time_factor ">" 0.0
+  -- --scenario ${scenarios}/button_press.yaml --seconds 20)
+
+# Figs. 8-9, the first 40 s: the closed contour is followed in contact (loops, path error).
+add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
+  --check metrics.loops_completed ">=" 3
+  --check metrics.path_error_mean_m "<=" 0.03
+  -- --scenario ${scenarios}/leaf_polishing.yaml --seconds 40)
+
+# The firmware image under QEMU closes the same loop to the same bits as the core.
+add_test(NAME sim.CoreEqualsFirmware COMMAND ${check} --out ${out}/both
+  --check agreement.ticks == 1500
+  --check agreement.largest_command_difference "<=" 0.0
+  --check agreement.largest_flange_difference_m "<=" 0.0
+  -- --scenario ${scenarios}/button_press.yaml --controller both --seconds 1.5
+     --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
+
+# A bad scenario file: the error names the file, the line and the key.
+add_test(NAME sim.ScenarioErrorNamesLine COMMAND tandem-sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml
+  --out ${out}/bad)
+set_tests_properties(sim.ScenarioErrorNamesLine PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_scenario.yaml:7: plant.fricton: unknown key")
