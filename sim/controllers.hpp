@@ -40,7 +40,6 @@ class CoreController : public Controller {
  public:
   explicit CoreController(const TaskSetup& task);  // throws if initialize() rejects it
   Command<7> exchange(const Measurement<7>& m) override;
-  const ControllerState<7>& state() const { return state_; }
 
  private:
   const TaskSetup& task_;
@@ -52,7 +51,6 @@ class FirmwareController : public Controller {
  public:
   explicit FirmwareController(const std::string& image);
   Command<7> exchange(const Measurement<7>& m) override;
-  std::string console() const { return board_.console(); }
 
  private:
   host::QemuBoard board_;

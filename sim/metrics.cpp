@@ -89,8 +89,7 @@ std::vector<Vec3> placedDemonstration(const TaskSetup& task) {
   return out;
 }
 
-nlohmann::json buttonMetrics(const Scenario& sc, const TaskSetup& task, const RunResult& run) {
-  (void)task;
+nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   nlohmann::json j;
   const Button button = sc.button.value_or(Button{});
   double peak_button = 0.0, peak_measured = 0.0;
@@ -131,9 +130,7 @@ nlohmann::json buttonMetrics(const Scenario& sc, const TaskSetup& task, const Ru
   return j;
 }
 
-nlohmann::json obstacleMetrics(const Scenario& sc, const TaskSetup& task, const RunResult& run,
-                               const RunResult* unobstructed) {
-  (void)sc;
+nlohmann::json obstacleMetrics(const TaskSetup& task, const RunResult& run, const RunResult* unobstructed) {
   nlohmann::json j;
   const std::vector<Vec3> path = placedDemonstration(task);
   const Vec3 goal = path.back();
@@ -155,7 +152,7 @@ nlohmann::json obstacleMetrics(const Scenario& sc, const TaskSetup& task, const 
   return j;
 }
 
-nlohmann::json polishMetrics(const Scenario& sc, const TaskSetup& task, const RunResult& run) {
+nlohmann::json polishMetrics(const TaskSetup& task, const RunResult& run) {
   nlohmann::json j;
   const std::vector<Vec3> path = placedDemonstration(task);
   const int count = task.tables->demonstration().count;
@@ -197,7 +194,6 @@ nlohmann::json polishMetrics(const Scenario& sc, const TaskSetup& task, const Ru
     j["after_psi_low_mean_speed_m_s"] = n ? speed / n : 0.0;
     j["after_psi_low_depleted_fraction"] = n ? static_cast<double>(depleted) / n : 0.0;
   }
-  j["human_actions"] = sc.human.size();
   return j;
 }
 

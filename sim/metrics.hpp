@@ -12,11 +12,10 @@ namespace tandem::sim {
 // The demonstration placed in the world (the controller's initial placement).
 std::vector<Vec3> placedDemonstration(const TaskSetup& task);
 
-nlohmann::json buttonMetrics(const Scenario& sc, const TaskSetup& task, const RunResult& run);
+nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run);
 // `unobstructed`: the same scenario without obstacles (for the path-length ratio).
-nlohmann::json obstacleMetrics(const Scenario& sc, const TaskSetup& task, const RunResult& run,
-                               const RunResult* unobstructed);
-nlohmann::json polishMetrics(const Scenario& sc, const TaskSetup& task, const RunResult& run);
+nlohmann::json obstacleMetrics(const TaskSetup& task, const RunResult& run, const RunResult* unobstructed);
+nlohmann::json polishMetrics(const TaskSetup& task, const RunResult& run);
 
 // The largest difference between two runs' commands (tick by tick) and flange positions.
 nlohmann::json agreement(const RunResult& a, const RunResult& b);

@@ -16,11 +16,6 @@ std::string folderOf(const std::string& path) {
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
 }
 
-std::string baseName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 double positive(Section& s, const char* key, double fallback) {
   const double v = s.number(key, fallback);
   if (!(v > 0.0)) s.failKey(key, "found " + std::to_string(v) + ", allowed: > 0");
@@ -74,12 +69,10 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
     throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": not YAML: " + e.msg);
   }
   Scenario sc;
-  sc.path = path;
   Section top(path, root, "");
   sc.name = top.text("name");
   const std::string task = top.text("task");
   sc.task = task[0] == '/' ? task : folderOf(path) + "/" + task;
-  sc.task_name = baseName(folderOf(sc.task));
   sc.duration = positive(top, "duration", 10.0);
   const double seed = top.number("seed", 1.0);
   if (seed < 0 || seed != static_cast<unsigned>(seed)) top.failKey("seed", "allowed: a non-negative integer");
@@ -90,7 +83,7 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
 
   Section plant = top.child("plant");
   sc.plant.armature = nonNegative(plant, "armature", 0.1);
-  sc.friction = plant.flag("friction", true);
+  const bool friction = plant.flag("friction", true);
   sc.plant.gravity = nonNegative(plant, "gravity", 9.81);
   const double substeps = plant.number("substeps", 1.0);
   if (substeps < 1 || substeps > 100 || substeps != static_cast<int>(substeps)) {
@@ -98,7 +91,7 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   }
   sc.plant.substeps = static_cast<int>(substeps);
   plant.finish();
-  if (sc.friction) {
+  if (friction) {
     const auto f = fr3Friction();
     sc.plant.friction.assign(f.begin(), f.end());
   }

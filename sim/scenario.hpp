@@ -36,14 +36,11 @@ struct JointTorqueSpec {
 enum class MetricsKind { kNone, kButton, kObstacle, kPolish };
 
 struct Scenario {
-  std::string path;  // the scenario file
   std::string name;
   std::string task;           // task file (resolved against the scenario's folder)
-  std::string task_name;      // the folder name of the task (the firmware image links one)
   double duration = 10.0;     // s
   Eigen::VectorXd initial_q;  // default: the null-space posture
   ArmOptions plant;
-  bool friction = true;
   WristSensorSpec wrist;
   JointTorqueSpec joint_torque;
   unsigned seed = 1;

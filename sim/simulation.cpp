@@ -86,7 +86,11 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
 
     // Sensors. Wrist: the loads beyond it (tool side), as exerted by the robot.
     Vec6 tool = Vec6::Zero();
-    for (int i : tool_loads) tool.head<3>() += arm.loadForce(i);
+    for (int i : tool_loads) {
+      const Vec3 f = arm.loadForce(i);
+      tool.head<3>() += f;
+      if (i == button_load) r.button_force = f.z();
+    }
     for (std::size_t i = 0; i < human.size(); ++i) {
       const Vec3 f = arm.loadForce(human_loads[i]);
       r.f_human += f;
@@ -112,10 +116,7 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
                                         (r.x - sc.obstacles[i].centerAt(t)).norm() - sc.obstacles[i].radius);
       }
     }
-    if (button_load >= 0) {
-      r.button_travel = sc.button->travel(r.x);
-      r.button_force = arm.loadForce(button_load).z();
-    }
+    if (sc.button) r.button_travel = sc.button->travel(r.x);
 
     const Command<N> cmd = controller.exchange(m);
     tau_motor = interface.motorTorque(cmd.tau, arm.gravityTorque(), dt);

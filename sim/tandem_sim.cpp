@@ -47,11 +47,11 @@ nlohmann::json metricsOf(const Scenario& sc, const TaskSetup& task, const RunRes
                          const RunResult* free_run) {
   switch (sc.metrics) {
     case MetricsKind::kButton:
-      return buttonMetrics(sc, task, run);
+      return buttonMetrics(sc, run);
     case MetricsKind::kObstacle:
-      return obstacleMetrics(sc, task, run, free_run);
+      return obstacleMetrics(task, run, free_run);
     case MetricsKind::kPolish:
-      return polishMetrics(sc, task, run);
+      return polishMetrics(task, run);
     case MetricsKind::kNone:
       break;
   }

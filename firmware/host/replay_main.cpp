@@ -25,10 +25,6 @@
 
 using namespace tandem;
 
-namespace {
-
-}  // namespace
-
 int main(int argc, char** argv) {
   std::string image, recording, csv, summary;
   std::vector<std::string> settings = {"watchdog_ms=10000"};

@@ -49,6 +49,9 @@ struct SimbodyArm::Impl {
   SimTK::Vector_<SimTK::SpatialVec> body_forces;
   SimTK::Vector mobility_forces, residual, zero;
   SimTK::Matrix mass;
+  Eigen::MatrixXd total_mass;  // M + diag(armature)
+  Eigen::VectorXd rhs;
+  Eigen::LLT<Eigen::MatrixXd> llt;
 
   int n() const { return static_cast<int>(links.size()); }
 
@@ -90,14 +93,13 @@ struct SimbodyArm::Impl {
     // residual = M 0 + C qdot - (applied): the forces that are left to accelerate the arm.
     matter.calcResidualForceIgnoringConstraints(state, mobility_forces, body_forces, zero, residual);
     matter.calcM(state, mass);
-    Eigen::MatrixXd m(n(), n());
-    Eigen::VectorXd rhs(n());
     for (int i = 0; i < n(); ++i) {
       rhs[i] = -residual[i];
-      for (int k = 0; k < n(); ++k) m(i, k) = mass(i, k);
-      m(i, i) += options.armature;
+      for (int k = 0; k < n(); ++k) total_mass(i, k) = mass(i, k);
+      total_mass(i, i) += options.armature;
     }
-    return m.llt().solve(rhs);
+    llt.compute(total_mass);
+    return llt.solve(rhs);
   }
 };
 
@@ -136,6 +138,9 @@ SimbodyArm::SimbodyArm(const codegen::RobotDescription& robot, const ArmOptions&
   m.body_forces.resize(m.matter.getNumBodies());
   m.mobility_forces.resize(n);
   m.zero = SimTK::Vector(n, 0.0);
+  m.total_mass = Eigen::MatrixXd::Zero(n, n);
+  m.rhs = Eigen::VectorXd::Zero(n);
+  m.llt = Eigen::LLT<Eigen::MatrixXd>(n);
   m.q = Eigen::VectorXd::Zero(n);
   m.qdot = Eigen::VectorXd::Zero(n);
   m.realize(0.0, m.q, m.qdot);

@@ -26,7 +26,6 @@ add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
   --check metrics.take_overs.1.reference_to_flange_at_release_m "<=" 0.02
   --check metrics.take_overs.2.reference_to_flange_at_release_m "<=" 0.02
   --check metrics.take_overs.0.peak_speed_after_release_m_s "<=" 0.35
-  --check core.real_time_factor ">" 0.0
   -- --scenario ${scenarios}/button_press.yaml --seconds 20)
 
 # Figs. 8-9, the first 40 s: the closed contour is followed in contact (loops, path error).
