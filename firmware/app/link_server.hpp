@@ -74,20 +74,7 @@ class LinkServer {
 
   bool tripped() const { return tripped_; }
   protocol::LinkCounters counters() const {
-    const protocol::ParserCounters& p = parser_.counters();
-    protocol::LinkCounters c;
-    c.frames = p.frames;
-    c.corrupted = p.corrupted;
-    c.truncated = p.truncated;
-    c.oversized = p.oversized;
-    c.bad_version = p.bad_version;
-    c.out_of_order = p.out_of_order;
-    c.replayed = p.replayed;
-    c.lost = p.lost;
-    c.discarded_bytes = p.discarded_bytes;
-    c.malformed = malformed_;
-    c.watchdog_trips = watchdog_trips_;
-    return c;
+    return protocol::LinkCounters{parser_.counters(), malformed_, watchdog_trips_};
   }
 
  private:

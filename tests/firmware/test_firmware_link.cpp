@@ -67,15 +67,15 @@ TEST(FirmwareLink, CountsAndDropsBadFramesAndAnswersEachValidOneOnce) {
   link.sendRaw(f, n);
   reply = link.exchange(measurement(8));  // sequence 3
   LONGS_EQUAL(3, reply.measurement_sequence);
-  LONGS_EQUAL(3, reply.counters.frames);
+  LONGS_EQUAL(3, reply.counters.parser.frames);
   // The half frame counts as truncated when the board saw the 5 ms of silence after it;
   // if QEMU delivered the next bytes before that (a loaded host), it absorbed them and
   // counts as corrupted. (LinkServer's unit test covers the timeout deterministically.)
-  LONGS_EQUAL(2, reply.counters.corrupted + reply.counters.truncated);
-  CHECK(reply.counters.truncated <= 1);
-  LONGS_EQUAL(1, reply.counters.oversized);
-  LONGS_EQUAL(1, reply.counters.replayed);
-  LONGS_EQUAL(1, reply.counters.out_of_order);
+  LONGS_EQUAL(2, reply.counters.parser.corrupted + reply.counters.parser.truncated);
+  CHECK(reply.counters.parser.truncated <= 1);
+  LONGS_EQUAL(1, reply.counters.parser.oversized);
+  LONGS_EQUAL(1, reply.counters.parser.replayed);
+  LONGS_EQUAL(1, reply.counters.parser.out_of_order);
   LONGS_EQUAL(0, reply.counters.watchdog_trips);
   CHECK((reply.command.status & kStatusSafeState) == 0);
   CHECK(reply.command.tau.allFinite());

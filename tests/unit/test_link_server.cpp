@@ -94,20 +94,20 @@ TEST(LinkServer, EveryValidMeasurementGivesOneCommandAndNothingElseDoes) {
   w.send(server, 6);
   LONGS_EQUAL(5, FakeBoard::commands);
   const LinkCounters c = server.counters();
-  LONGS_EQUAL(1, c.replayed);
-  LONGS_EQUAL(1, c.corrupted);
+  LONGS_EQUAL(1, c.parser.replayed);
+  LONGS_EQUAL(1, c.parser.corrupted);
   LONGS_EQUAL(1, c.malformed);
   // A partial frame, then silence: truncated after the byte timeout.
   w.measurement(m, 8);
   for (std::size_t i = 0; i < w.size / 2; ++i) server.receive(w.data[i], 7);
   server.idle(7 + config.byte_timeout_ms);
-  LONGS_EQUAL(0, server.counters().truncated);
+  LONGS_EQUAL(0, server.counters().parser.truncated);
   server.idle(8 + config.byte_timeout_ms);
-  LONGS_EQUAL(1, server.counters().truncated);
+  LONGS_EQUAL(1, server.counters().parser.truncated);
   // The next frame reports the counters.
   w.send(server, 14);
   LONGS_EQUAL(6, FakeBoard::commands);
-  LONGS_EQUAL(1, FakeBoard::last.counters.truncated);
+  LONGS_EQUAL(1, FakeBoard::last.counters.parser.truncated);
   LONGS_EQUAL(1, FakeBoard::last.counters.malformed);
 }
 

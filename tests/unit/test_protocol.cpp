@@ -237,7 +237,7 @@ TEST(Protocol, CommandRoundTrips) {
   c.command.i_min = -1;
   c.command.x_ref << 0.5, -0.25, 0.125;
   c.command.w_ref << 0, 0, -15, 0.5, 0, 0;
-  c.counters.corrupted = 3;
+  c.counters.parser.corrupted = 3;
   c.counters.watchdog_trips = 2;
   std::uint8_t payload[commandPayloadSize<7>()];
   LONGS_EQUAL(commandPayloadSize<7>(), encodeCommand(c, payload));
@@ -254,7 +254,7 @@ TEST(Protocol, CommandRoundTrips) {
   CHECK(d.command.x_ref == c.command.x_ref);
   CHECK(d.command.w_ref == c.command.w_ref);
   LONGS_EQUAL(212, sizeof payload);
-  LONGS_EQUAL(3, d.counters.corrupted);
+  LONGS_EQUAL(3, d.counters.parser.corrupted);
   LONGS_EQUAL(2, d.counters.watchdog_trips);
   CHECK(decodeCommand(Frame{FrameType::kMeasurement, 1, payload, sizeof payload}, d) == DecodeError::kType);
   CHECK(decodeCommand(Frame{FrameType::kCommand, 1, payload, sizeof payload - 4}, d) == DecodeError::kLength);

@@ -3,30 +3,43 @@
 // number becomes Measurement::counter, so a replayed frame could not pass as fresh input.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 
 #include "tandem/controller.hpp"
 #include "tandem/protocol/frame.hpp"
+#include "tandem/protocol/frame_parser.hpp"
 
 namespace tandem::protocol {
 
 // Board-side conditions carried by the command frame next to the controller's status.
 enum BoardStatus : std::uint32_t {
   kBoardOk = 0,
-  kBoardWatchdog = 1u << 0,        // no valid measurement within the watchdog time: safe state
-  kBoardHeartbeat = 1u << 1,       // sent by the watchdog, not in answer to a measurement
+  kBoardWatchdog = 1u << 0,   // no valid measurement within the watchdog time: safe state
+  kBoardHeartbeat = 1u << 1,  // sent by the watchdog, not in answer to a measurement
 };
 
 // The board's link counters, reported in every command frame.
 struct LinkCounters {
-  std::uint32_t frames = 0, corrupted = 0, truncated = 0, oversized = 0, bad_version = 0;
-  std::uint32_t out_of_order = 0, replayed = 0, lost = 0, discarded_bytes = 0;
+  ParserCounters parser;             // the board's frame parser
   std::uint32_t malformed = 0;       // valid frame, but wrong type, length or content
   std::uint32_t watchdog_trips = 0;  // times the watchdog put the controller in its safe state
 };
 constexpr int kLinkCounterCount = 11;
+static_assert(sizeof(LinkCounters) == 4 * kLinkCounterCount, "every counter is on the wire (linkCounterFields)");
+
+// The counters in their order on the wire (const or not).
+template <class Counters>
+auto linkCounterFields(Counters& k) {
+  using Field = decltype(&k.malformed);
+  const std::array<Field, kLinkCounterCount> fields = {
+      &k.parser.frames,          &k.parser.corrupted,    &k.parser.truncated, &k.parser.oversized,
+      &k.parser.bad_version,     &k.parser.out_of_order, &k.parser.replayed,  &k.parser.lost,
+      &k.parser.discarded_bytes, &k.malformed,           &k.watchdog_trips};
+  return fields;
+}
 
 // What the board answers: the controller's command plus the board's view of the link.
 template <int N>
@@ -163,12 +176,8 @@ std::size_t encodeCommand(const CommandMessage<N>& c, std::uint8_t* out) {
   detail::putF64(p, c.command.tank_energy);
   detail::putVector(p, c.command.x_ref);
   detail::putVector(p, c.command.w_ref);
-  const LinkCounters& k = c.counters;
-  const std::uint32_t counters[kLinkCounterCount] = {
-      k.frames,   k.corrupted, k.truncated,       k.oversized, k.bad_version,   k.out_of_order,
-      k.replayed, k.lost,      k.discarded_bytes, k.malformed, k.watchdog_trips};
-  for (std::uint32_t v : counters) {
-    putU32(p, v);
+  for (const std::uint32_t* v : linkCounterFields(c.counters)) {
+    putU32(p, *v);
     p += 4;
   }
   return static_cast<std::size_t>(p - out);
@@ -191,11 +200,7 @@ DecodeError decodeCommand(const Frame& f, CommandMessage<N>& c) {
   c.command.tank_energy = detail::getF64(p);
   detail::getVector(p, c.command.x_ref);
   detail::getVector(p, c.command.w_ref);
-  std::uint32_t* counters[kLinkCounterCount] = {
-      &c.counters.frames,          &c.counters.corrupted,    &c.counters.truncated,     &c.counters.oversized,
-      &c.counters.bad_version,     &c.counters.out_of_order, &c.counters.replayed,      &c.counters.lost,
-      &c.counters.discarded_bytes, &c.counters.malformed,    &c.counters.watchdog_trips};
-  for (std::uint32_t* v : counters) {
+  for (std::uint32_t* v : linkCounterFields(c.counters)) {
     *v = getU32(p);
     p += 4;
   }
