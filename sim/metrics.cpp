@@ -92,39 +92,53 @@ std::vector<Vec3> placedDemonstration(const TaskSetup& task) {
 nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   nlohmann::json j;
   const Button button = sc.button.value_or(Button{});
-  double peak_button = 0.0, peak_measured = 0.0;
-  std::size_t press = run.ticks.size();
+  const auto human_between = [&sc](double t0, double t1) {
+    for (const HumanAction& a : sc.human) {
+      if (a.start < t1 && a.end > t0) return true;
+    }
+    return false;
+  };
+  // Presses: the travel passes the snap point (d_peak) going down.
+  std::vector<double> presses;
+  double peak_button = 0.0, peak_measured = 0.0, worst = 0.0;
   for (std::size_t i = 0; i < run.ticks.size(); ++i) {
     const TickRecord& r = run.ticks[i];
     peak_button = std::max(peak_button, r.button_force);
     peak_measured = std::max(peak_measured, -r.f_s.z());
-    if (press == run.ticks.size() && r.button_travel >= button.d_peak) press = i;
+    if (i > 0 && r.button_travel >= button.d_peak && run.ticks[i - 1].button_travel < button.d_peak) {
+      presses.push_back(r.t);
+    }
+    // Producing force: on the button, reference force on, no human acting.
+    if (r.button_travel > 0.0 && std::abs(r.f_ref.z()) >= 0.5 && !r.human_active) {
+      worst = std::max(worst, std::abs(r.f_ref.z() - r.f_s.z()));
+    }
   }
   j["peak_button_force_N"] = peak_button;
   j["peak_measured_force_N"] = peak_measured;
-  j["pressed"] = press < run.ticks.size();
+  j["pressed"] = !presses.empty();
+  j["presses_s"] = presses;
   j["target_force_N"] = 15.0;
-  if (press < run.ticks.size()) {
-    const double t_press = run.ticks[press].t;
-    j["press_time_s"] = t_press;
-    // While producing force: from the press on, reference force on, no human acting.
-    double worst = 0.0, steady = 0.0;
-    int steady_n = 0;
-    for (std::size_t i = press; i < run.ticks.size(); ++i) {
-      const TickRecord& r = run.ticks[i];
-      if (r.human_active || std::abs(r.f_ref.z()) < 0.5) continue;
-      const double e = std::abs(r.f_ref.z() - r.f_s.z());
-      worst = std::max(worst, e);
+  j["largest_force_error_N"] = worst;
+  j["largest_force_error_paper_N"] = 1.313;
+  // Steady state: 2.5 s to 3.0 s after the first press that no human interrupts.
+  j["steady_state_force_error_N"] = nullptr;
+  for (double t_press : presses) {
+    if (human_between(t_press, t_press + 3.0)) continue;
+    double sum = 0.0;
+    int n = 0;
+    for (const TickRecord& r : run.ticks) {
       if (r.t >= t_press + 2.5 && r.t < t_press + 3.0) {
-        steady += e;
-        ++steady_n;
+        sum += std::abs(r.f_ref.z() - r.f_s.z());
+        ++n;
       }
     }
-    j["largest_force_error_N"] = worst;
-    j["largest_force_error_paper_N"] = 1.313;
-    j["steady_state_force_error_N"] = steady_n ? nlohmann::json(steady / steady_n) : nlohmann::json(nullptr);
-    j["steady_state_force_error_paper_N"] = 0.142;
+    if (n > 0) {
+      j["steady_state_press_s"] = t_press;
+      j["steady_state_force_error_N"] = sum / n;
+    }
+    break;
   }
+  j["steady_state_force_error_paper_N"] = 0.142;
   j["take_overs"] = takeOvers(sc, run);
   j["alpha_h_rise_delay_paper_s"] = 0.150;
   return j;

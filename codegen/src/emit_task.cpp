@@ -140,6 +140,7 @@ EmittedTask emitTask(const TaskModel& task, const std::string& name) {
     << "  p.tank.psi_high = " << num(p.tank.psi_high) << ";\n"
     << "  p.tank.psi_initial = " << num(p.tank.psi_initial) << ";\n"
     << "  p.reference.pull_gain = " << num(p.reference.pull_gain) << ";\n"
+    << "  p.reference.anchor_gain = " << num(p.reference.anchor_gain) << ";\n"
     << "  p.reference.position_error_limit = " << num(p.reference.position_error_limit) << ";\n"
     << "  p.reference.orientation_error_limit = " << num(p.reference.orientation_error_limit) << ";\n"
     << "  p.reference.limit_gain = " << num(p.reference.limit_gain) << ";\n"

@@ -174,6 +174,7 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
 
   Section ref = top.child("reference");
   p.reference.pull_gain = ref.number("pull_gain", p.reference.pull_gain);
+  p.reference.anchor_gain = ref.number("anchor_gain", p.reference.anchor_gain);
   p.reference.position_error_limit = ref.number("position_error_limit", p.reference.position_error_limit);
   p.reference.orientation_error_limit =
       ref.number("orientation_error_limit", p.reference.orientation_error_limit);

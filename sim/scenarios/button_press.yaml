@@ -12,9 +12,12 @@ sensors:
   # the wrist filter matches the observer's bandwidth (150 / 2 pi Hz): both see a contact alike
   wrist: {stddev: [0.05, 0.05, 0.05, 0.002, 0.002, 0.002], cutoff_hz: 24}
   joint_torque: {stddev: 0.02, observer_gain: 150}
-button: {top: [0.6, 0.2, 0.115], radius: 0.03, f_peak: 15, d_peak: 0.012, f_snap: 11, d_snap: 0.0125, d_stop: 0.015}
+# the hard stop is rubber (5000 N/m): a stiff one (5e4 N/m) made each impact a force error
+# large enough for eq (17) to hand authority to the human, and the robot let go
+button: {top: [0.6, 0.2, 0.115], radius: 0.03, f_peak: 15, d_peak: 0.012, f_snap: 11, d_snap: 0.0125, d_stop: 0.015,
+         k_stop: 5000, c_stop: 50}
 human:
   - {kind: drag, link: 7, station: [0, 0, 0.107], start: 1.0, end: 3.5, offset: [0.0, -0.12, 0.08]}
   - {kind: drag, link: 7, station: [0, 0, 0.107], start: 7.0, end: 9.5, offset: [-0.12, -0.05, 0.10]}
   - {kind: drag, link: 7, station: [0, 0, 0.107], start: 14.0, end: 16.5, offset: [0.05, -0.15, 0.08]}
-  - {kind: drag, link: 4, station: [0, 0, 0], start: 44, end: 46, offset: [0, 0.08, 0]}
+  - {kind: drag, link: 4, station: [0, 0, 0], start: 44, end: 46, offset: [0, 0.05, 0], stiffness: 300, damping: 30, travel: 0.3}

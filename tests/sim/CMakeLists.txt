@@ -13,20 +13,24 @@ add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
   --check metrics.path_length_ratio "<" 1.5
   -- --scenario ${scenarios}/obstacle_avoidance.yaml)
 
-# Figs. 6-7, the first 20 s: three take-overs by a hand, then the press. The human takes
-# authority within 300 ms of the touch; at each release the reference is on the robot
-# (within 2 cm: no snap back); the button snaps (15 N reached).
+# Figs. 6-7, the whole 60 s: three take-overs by a hand on the flange, the press, a push on
+# the body (link 4), the press again. The human takes authority within 300 ms of a touch;
+# at each release the reference is on the robot (within 2 cm: no snap back) and the flange
+# is slow; the button snaps (15 N reached); force errors (paper: 1.313 N, 0.142 N).
+set(take_over_checks "")
+foreach(k 0 1 2 3)
+  list(APPEND take_over_checks
+    --check metrics.take_overs.${k}.alpha_h_rise_delay_s "<=" 0.3
+    --check metrics.take_overs.${k}.reference_to_flange_at_release_m "<=" 0.02
+    --check metrics.take_overs.${k}.peak_speed_after_release_m_s "<=" 0.35)
+endforeach()
 add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
   --check metrics.pressed == true
   --check metrics.peak_button_force_N ">=" 15.0
-  --check metrics.take_overs.0.alpha_h_rise_delay_s "<=" 0.3
-  --check metrics.take_overs.1.alpha_h_rise_delay_s "<=" 0.3
-  --check metrics.take_overs.2.alpha_h_rise_delay_s "<=" 0.3
-  --check metrics.take_overs.0.reference_to_flange_at_release_m "<=" 0.02
-  --check metrics.take_overs.1.reference_to_flange_at_release_m "<=" 0.02
-  --check metrics.take_overs.2.reference_to_flange_at_release_m "<=" 0.02
-  --check metrics.take_overs.0.peak_speed_after_release_m_s "<=" 0.35
-  -- --scenario ${scenarios}/button_press.yaml --seconds 20)
+  --check metrics.largest_force_error_N "<=" 5.0
+  --check metrics.steady_state_force_error_N "<=" 0.2
+  ${take_over_checks}
+  -- --scenario ${scenarios}/button_press.yaml)
 
 # Figs. 8-9, the first 40 s: the closed contour is followed in contact (loops, path error).
 add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf

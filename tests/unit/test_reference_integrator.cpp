@@ -48,6 +48,17 @@ TEST(ReferenceIntegrator, SoftLimitOfTheError) {
   DOUBLES_EQUAL(50.0 * 0.3, r.angular.x(), 1e-9);
 }
 
+TEST(ReferenceIntegrator, AnchorGainDrawsTheReferenceAtAnyAuthority) {
+  measured.position = Vec3(0.02, 0, 0);
+  const Twist none = referenceTwist(p, s, measured, 0.0, Vec3::Zero(), Vec3::Zero());
+  DOUBLES_EQUAL(0.0, none.linear.x(), 0.0);
+  p.anchor_gain = 1.5;
+  const Twist t = referenceTwist(p, s, measured, 0.0, Vec3::Zero(), Vec3::Zero());
+  DOUBLES_EQUAL(1.5 * 0.02, t.linear.x(), 1e-15);
+  const Twist h = referenceTwist(p, s, measured, 1.0, Vec3::Zero(), Vec3::Zero());
+  DOUBLES_EQUAL((1.5 + p.pull_gain) * 0.02, h.linear.x(), 1e-15);
+}
+
 TEST(ReferenceIntegrator, AccelerationIsAFilteredDifference) {
   Twist t;
   t.linear = Vec3(0.001, 0, 0);  // a step of 1 mm/s in one tick: raw difference 1 m/s^2
@@ -67,6 +78,9 @@ TEST(ReferenceIntegrator, ValidationNamesTheField) {
   ReferenceParams bad = p;
   bad.pull_gain = -1;
   STRCMP_EQUAL("reference.pull_gain", validate(bad).field);
+  bad = p;
+  bad.anchor_gain = NAN;
+  STRCMP_EQUAL("reference.anchor_gain", validate(bad).field);
   bad = p;
   bad.position_error_limit = 0;
   STRCMP_EQUAL("reference.position_error_limit", validate(bad).field);

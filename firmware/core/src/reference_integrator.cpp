@@ -13,13 +13,14 @@ bool finiteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
 
 double pullFactor(const ReferenceParams& p, double alpha_h, double error_norm, double limit) {
   const double excess = std::max(0.0, error_norm - limit);
-  return p.pull_gain * alpha_h + (excess > 0.0 ? p.limit_gain * excess / error_norm : 0.0);
+  return p.anchor_gain + p.pull_gain * alpha_h + (excess > 0.0 ? p.limit_gain * excess / error_norm : 0.0);
 }
 
 }  // namespace
 
 Check validate(const ReferenceParams& p) {
   if (!finiteNonNegative(p.pull_gain)) return fail("reference.pull_gain", "must be finite and >= 0");
+  if (!finiteNonNegative(p.anchor_gain)) return fail("reference.anchor_gain", "must be finite and >= 0");
   if (!std::isfinite(p.position_error_limit) || !(p.position_error_limit > 0.0)) {
     return fail("reference.position_error_limit", "must be finite and > 0");
   }

@@ -1,10 +1,13 @@
 // The reference pose xi_ref as a controller state.
 //
 // xi_dot_ref = (motion generator output at the measured pose, eq 1) + kappa (xi - xi_ref),
-// kappa = pull_gain * alpha_h + limit_gain * max(0, |e| - error_limit) / |e|, separately
-// for translation and rotation. The first term re-anchors xi_ref on the robot while the
-// human has authority (no snap back when the human lets go); the second is a soft norm
-// limit of e. Both act through the velocity, so xi_ref stays smooth and the feed-forward
+// kappa = anchor_gain + pull_gain * alpha_h + limit_gain * max(0, |e| - error_limit) / |e|,
+// separately for translation and rotation. The first term draws xi_ref slowly onto the
+// robot at all times: the generator's velocity is evaluated at the measured pose, so where
+// it vanishes (at the goal) a reference that force feed-forward or a contact left behind
+// would otherwise stay there, its spring fighting the force loop. The second re-anchors
+// xi_ref on the robot while the human has authority (no snap back when the human lets go);
+// the third is a soft norm limit of e. Both act through the velocity, so xi_ref stays smooth and the feed-forward
 // terms of eq (21) remain consistent with it. xi_ddot_ref is a first-order low-pass of
 // the difference of xi_dot_ref.
 #pragma once
@@ -16,6 +19,7 @@ namespace tandem {
 
 struct ReferenceParams {
   double pull_gain = 20.0;                   // (1/s) at alpha_h = 1, >= 0
+  double anchor_gain = 0.0;                  // (1/s) at any alpha_h, >= 0
   double position_error_limit = 0.05;        // |x - x_ref| soft limit (m), > 0
   double orientation_error_limit = 0.3;      // rotation error soft limit (rad), > 0
   double limit_gain = 50.0;                  // (1/s), >= 0

@@ -20,3 +20,4 @@ impedance:
   k_i: 2.0
   integral_limit: 10.0
 tank: {psi_low: 10.0, psi_high: 100.0, psi_initial: 50.0}
+reference: {anchor_gain: 2.0}   # 1/s: the reference does not stay behind the robot at the goal
