@@ -114,7 +114,8 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
     lasa_wrench = lasa.vector<6>("wrench", lasa_wrench);
     lasa.finish();
   } else {
-    task.demonstration_path = folderOf(path) + "/" + top.text("demonstration");
+    const std::string demonstration = top.text("demonstration");
+    task.demonstration_path = demonstration[0] == '/' ? demonstration : folderOf(path) + "/" + demonstration;
   }
   task.closed = top.flag("closed", false);
   const double capacity = top.number("capacity", task.capacity);

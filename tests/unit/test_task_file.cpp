@@ -1,3 +1,4 @@
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -81,6 +82,17 @@ TEST(TaskFile, ReadsAValidTask) {
   const Placement p = codegen::taskPlacement(t);
   DOUBLES_EQUAL(2.0, p.scale, 1e-12);  // 1 m over a 0.5 m demonstration
   CHECK((p.toWorld(Vec3(0.5, 0, 0.2)) - Vec3(1, 1, 0)).norm() < 1e-9);
+}
+
+TEST(TaskFile, AnAbsoluteDemonstrationPathIsTakenAsIs) {
+  Files f;
+  f.task = "task_file_test_folder_free.yaml";
+  char cwd[4096];
+  CHECK(getcwd(cwd, sizeof cwd) != nullptr);
+  std::ofstream(f.task) << "demonstration: " << cwd << "/" << f.demo << "\n";
+  std::ofstream(f.demo) << demonstrationCsv(20, false);
+  LONGS_EQUAL(20, codegen::readTaskFile(f.task).recording.time.size());
+  CHECK(contains(errorOf("demonstration: /nonexistent/demo.csv\n"), "/nonexistent/demo.csv"));
 }
 
 TEST(TaskFile, ResamplesWhenAsked) {
