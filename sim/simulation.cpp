@@ -112,6 +112,7 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
       m.obstacle_count = static_cast<int>(sc.obstacles.size());
       for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
         m.obstacles[i] = sc.obstacles[i].sensed(t);
+        if (!m.obstacles[i].active) continue;  // clearance counts once the controller knows of it
         r.obstacle_clearance = std::min(r.obstacle_clearance,
                                         (r.x - sc.obstacles[i].centerAt(t)).norm() - sc.obstacles[i].radius);
       }

@@ -22,7 +22,7 @@ struct TickRecord {
   std::uint32_t status = 0;
   std::int32_t i_min = -1;
   double button_travel = 0.0, button_force = 0.0;  // the button's force on the tool (N, up)
-  double obstacle_clearance = 1e9;                 // smallest distance of the flange to a sphere surface (m)
+  double obstacle_clearance = 1e9;                 // to the nearest detected sphere surface (m)
   bool human_active = false;
   Command<7> command;
 };

@@ -32,10 +32,12 @@ add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
   ${take_over_checks}
   -- --scenario ${scenarios}/button_press.yaml)
 
-# Figs. 8-9, the first 40 s: the closed contour is followed in contact (loops, path error).
+# Figs. 8-9, the first 40 s: the closed contour is followed in contact (loops, path error),
+# the obstacle detected at 12 s is passed (clearance > 0).
 add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
   --check metrics.loops_completed ">=" 3
   --check metrics.path_error_mean_m "<=" 0.03
+  --check metrics.smallest_distance_to_sphere_surface_m ">" 0.0
   -- --scenario ${scenarios}/leaf_polishing.yaml --seconds 40)
 
 # The firmware image under QEMU closes the same loop to the same bits as the core.
