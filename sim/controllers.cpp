@@ -27,6 +27,14 @@ Command<7> CoreController::exchange(const Measurement<7>& m) {
   return cmd;
 }
 
+Command<7> GuidingController::exchange(const Measurement<7>& m) {
+  Command<7> cmd;
+  cmd.tau = -damping_ * m.qdot;
+  cmd.status = kStatusOk;
+  cmd.alpha_h = 1.0;  // the human leads
+  return cmd;
+}
+
 namespace {
 host::QemuOptions firmwareOptions(const std::string& image) {
   host::QemuOptions o;

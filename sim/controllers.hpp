@@ -47,6 +47,17 @@ class CoreController : public Controller {
   ControllerState<7> state_;
 };
 
+// Guiding mode for kinesthetic teaching, as a Franka's: no controller, the interface's
+// gravity compensation and a light joint damping, tau = -damping qdot.
+class GuidingController : public Controller {
+ public:
+  explicit GuidingController(double damping) : damping_(damping) {}
+  Command<7> exchange(const Measurement<7>& m) override;
+
+ private:
+  double damping_;
+};
+
 class FirmwareController : public Controller {
  public:
   explicit FirmwareController(const std::string& image);

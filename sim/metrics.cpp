@@ -211,6 +211,23 @@ nlohmann::json polishMetrics(const TaskSetup& task, const RunResult& run) {
   return j;
 }
 
+nlohmann::json teachingMetrics(const Scenario& sc, const RunResult& run) {
+  nlohmann::json j;
+  double peak = 0.0;
+  for (const TickRecord& r : run.ticks) peak = std::max(peak, r.f_s.norm());
+  j["peak_wrist_force_N"] = peak;
+  const HumanAction* last = nullptr;
+  for (const HumanAction& a : sc.human) {
+    if (!a.path.empty() && (!last || a.end > last->end)) last = &a;
+  }
+  if (last && last->absolute) {
+    const double dt = run.ticks.size() > 1 ? run.ticks[1].t - run.ticks[0].t : 1e-3;
+    const auto end = std::min(run.ticks.size() - 1, static_cast<std::size_t>(last->end / dt));
+    j["flange_to_last_waypoint_at_release_m"] = (run.ticks[end].x - last->path.back()).norm();
+  }
+  return j;
+}
+
 nlohmann::json agreement(const RunResult& a, const RunResult& b) {
   double command = 0.0, position = 0.0;
   const std::size_t n = std::min(a.ticks.size(), b.ticks.size());

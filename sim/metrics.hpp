@@ -16,6 +16,9 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run);
 // `unobstructed`: the same scenario without obstacles (for the path-length ratio).
 nlohmann::json obstacleMetrics(const TaskSetup& task, const RunResult& run, const RunResult* unobstructed);
 nlohmann::json polishMetrics(const TaskSetup& task, const RunResult& run);
+// Kinesthetic teaching: the largest force the wrist sensor measured (exerted by the robot),
+// and how far the flange ended from the hand's last waypoint.
+nlohmann::json teachingMetrics(const Scenario& sc, const RunResult& run);
 
 // The largest difference between two runs' commands (tick by tick) and flange positions.
 nlohmann::json agreement(const RunResult& a, const RunResult& b);

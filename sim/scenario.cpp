@@ -28,6 +28,19 @@ double nonNegative(Section& s, const char* key, double fallback) {
   return v;
 }
 
+// A point [x, y, z] of a list (m).
+Vec3 readPoint(const Section& s, const YAML::Node& n, const std::string& key) {
+  Vec3 p;
+  if (!n.IsSequence() || n.size() != 3)
+    s.fail(n, key + ": found " + codegen::show(n) + ", allowed: [x, y, z]");
+  for (int i = 0; i < 3; ++i) {
+    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], p[i]) || !std::isfinite(p[i])) {
+      s.fail(n, key + ": found " + codegen::show(n[i]) + ", allowed: a finite number");
+    }
+  }
+  return p;
+}
+
 HumanAction readHuman(Section h, int joints) {
   HumanAction a;
   const std::string kind = h.text("kind");
@@ -50,7 +63,20 @@ HumanAction readHuman(Section h, int joints) {
   if (!(a.end > a.start)) h.failKey("end", "must be after start");
   a.ramp = nonNegative(h, "ramp", 0.1);
   a.force = h.vector<3>("force", Vec3::Zero());
-  a.offset = h.vector<3>("offset", Vec3::Zero());
+  if (h.has("offset")) a.path.push_back(h.vector<3>("offset", Vec3::Zero()));
+  h.raw("offset");
+  const YAML::Node waypoints = h.raw("waypoints");
+  if (codegen::present(waypoints)) {
+    if (h.has("offset")) h.failKey("waypoints", "give offset or waypoints, not both");
+    if (!waypoints.IsSequence() || waypoints.size() == 0)
+      h.failKey("waypoints", "allowed: a list of [x, y, z]");
+    for (std::size_t i = 0; i < waypoints.size(); ++i) {
+      a.path.push_back(readPoint(h, waypoints[i], h.prefix() + "waypoints[" + std::to_string(i) + "]"));
+    }
+    a.absolute = true;
+  }
+  if (a.kind == HumanAction::Kind::kDrag && a.path.empty())
+    h.failKey("offset", "a drag needs offset or waypoints");
   a.stiffness = nonNegative(h, "stiffness", 300.0);
   a.damping = nonNegative(h, "damping", 40.0);
   a.travel = positive(h, "travel", 0.7);
@@ -176,10 +202,30 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
     sc.metrics = MetricsKind::kObstacle;
   } else if (metrics == "polish") {
     sc.metrics = MetricsKind::kPolish;
+  } else if (metrics == "teaching") {
+    sc.metrics = MetricsKind::kTeaching;
   } else if (metrics != "none") {
-    top.failKey("metrics", "found '" + metrics + "', allowed: button, obstacle, polish or none");
+    top.failKey("metrics", "found '" + metrics + "', allowed: button, obstacle, polish, teaching or none");
   }
   sc.compare_unobstructed = top.flag("compare_unobstructed", false);
+  if (top.has("guiding")) {
+    Section g = top.child("guiding");
+    sc.guiding = true;
+    sc.guiding_damping = nonNegative(g, "damping", sc.guiding_damping);
+    g.finish();
+  } else {
+    top.raw("guiding");
+  }
+  if (top.has("record")) {
+    Section r = top.child("record");
+    sc.record_file = r.text("file");
+    if (sc.record_file.find('/') != std::string::npos) r.failKey("file", "allowed: a file name (in --out)");
+    sc.record_period = positive(r, "period", sc.record_period);
+    r.finish();
+    if (sc.human.empty()) top.failKey("record", "records while a human acts; there is no human action");
+  } else {
+    top.raw("record");
+  }
   top.finish();
   return sc;
 }

@@ -33,7 +33,7 @@ struct JointTorqueSpec {
   double cutoff_hz = 0.0;       // of the estimated wrench
 };
 
-enum class MetricsKind { kNone, kButton, kObstacle, kPolish };
+enum class MetricsKind { kNone, kButton, kObstacle, kPolish, kTeaching };
 
 struct Scenario {
   std::string name;
@@ -51,6 +51,13 @@ struct Scenario {
   MetricsKind metrics = MetricsKind::kNone;
   // Path-comparison run (obstacle metrics): the same scenario without obstacles.
   bool compare_unobstructed = false;
+  // Kinesthetic teaching: the arm in guiding mode (gravity compensated by the interface, a
+  // light joint damping, no controller) while the human guides it; the run is recorded as
+  // a demonstration (model/ format) while a human acts, every `record_period`.
+  bool guiding = false;
+  double guiding_damping = 1.0;  // Nm s/rad
+  std::string record_file;       // in the output folder; empty: no recording
+  double record_period = 0.005;  // s
 };
 
 Scenario readScenario(const std::string& path);

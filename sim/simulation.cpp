@@ -83,6 +83,7 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
     r.t = t;
     r.x = arm.pointPosition(last, flange);
     r.xdot = arm.pointVelocity(last, flange);
+    r.orientation = Quat(arm.flangeRotation());
 
     // Sensors. Wrist: the loads beyond it (tool side), as exerted by the robot.
     Vec6 tool = Vec6::Zero();
@@ -132,6 +133,7 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
 
     r.x_ref = cmd.x_ref;
     r.f_ref = cmd.w_ref.head<3>();
+    r.w_s = m.w_s;
     r.f_s = m.w_s.head<3>();
     r.f_est = m.w_est.head<3>();
     r.alpha_h = cmd.alpha_h;

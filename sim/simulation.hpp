@@ -16,6 +16,8 @@ namespace tandem::sim {
 struct TickRecord {
   double t = 0.0;
   Vec3 x = Vec3::Zero(), xdot = Vec3::Zero(), x_ref = Vec3::Zero();
+  Quat orientation = Quat::Identity();  // of the flange
+  Vec6 w_s = Vec6::Zero();              // the wrist sensor's reading
   Vec3 f_ref = Vec3::Zero(), f_s = Vec3::Zero(), f_est = Vec3::Zero();
   Vec3 f_human = Vec3::Zero();  // the human's force on the arm (sum of actions)
   double alpha_h = 0.0, psi = 0.0;

@@ -2,6 +2,7 @@
 // core in-process or the firmware image under QEMU closing the loop, and writes
 // trajectory.csv, demonstration.csv, summary.json and the figures (gnuplot) to --out.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -43,6 +44,37 @@ std::string demonstrationCsv(const TaskSetup& task) {
   return o.str();
 }
 
+// The run as a demonstration in the model/ format (tandem-codegen reads it), sampled every
+// `period` while a human acts: flange pose, and the wrist sensor's wrench as exerted by the
+// robot (the demonstration's force convention).
+std::string recordedDemonstration(const Scenario& sc, const RunResult& run) {
+  double first = 1e300, last = -1e300;
+  for (const HumanAction& a : sc.human) {
+    first = std::min(first, a.start);
+    last = std::max(last, a.end);
+  }
+  std::ostringstream o;
+  o.precision(9);
+  o << "# recorded by tandem-sim, scenario " << sc.name << " (kinesthetic teaching in simulation)\n"
+    << "t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n";
+  double next = first;
+  Quat previous = Quat::Identity();
+  bool any = false;
+  for (const TickRecord& r : run.ticks) {
+    if (r.t + 1e-9 < next || r.t > last) continue;
+    next += sc.record_period;
+    Quat q = r.orientation;
+    if (any && q.coeffs().dot(previous.coeffs()) < 0.0) q.coeffs() = -q.coeffs();  // one hemisphere
+    previous = q;
+    any = true;
+    o << r.t - first << "," << r.x.x() << "," << r.x.y() << "," << r.x.z() << "," << q.w() << "," << q.x()
+      << "," << q.y() << "," << q.z();
+    for (int k = 0; k < 6; ++k) o << "," << r.w_s[k];
+    o << "\n";
+  }
+  return o.str();
+}
+
 nlohmann::json metricsOf(const Scenario& sc, const TaskSetup& task, const RunResult& run,
                          const RunResult* free_run) {
   switch (sc.metrics) {
@@ -52,6 +84,8 @@ nlohmann::json metricsOf(const Scenario& sc, const TaskSetup& task, const RunRes
       return obstacleMetrics(task, run, free_run);
     case MetricsKind::kPolish:
       return polishMetrics(task, run);
+    case MetricsKind::kTeaching:
+      return teachingMetrics(sc, run);
     case MetricsKind::kNone:
       break;
   }
@@ -88,7 +122,16 @@ int main(int argc, char** argv) {
     RunOptions options;
     options.duration = seconds;
     RunResult core_run, firmware_run;
-    if (controller == "core" || controller == "both") {
+    if (sc.guiding) {
+      if (controller != "core") {
+        throw std::runtime_error(scenario_file +
+                                 ": a guiding scenario runs without a controller; leave --controller");
+      }
+      GuidingController g(sc.guiding_damping);
+      options.label = "tandem-sim guiding";
+      core_run = runScenario(sc, task, g, options);
+      summary["core"] = {{"real_time_factor", core_run.realTimeFactor()}, {"wall_s", core_run.wall_seconds}};
+    } else if (controller == "core" || controller == "both") {
       CoreController c(task);
       options.label = "tandem-sim core";
       core_run = runScenario(sc, task, c, options);
@@ -122,6 +165,10 @@ int main(int argc, char** argv) {
     codegen::writeAtomically(out + "/trajectory.csv", trajectoryCsv(run));
     codegen::writeAtomically(out + "/demonstration.csv", demonstrationCsv(task));
     if (sc.compare_unobstructed) codegen::writeAtomically(out + "/unobstructed.csv", trajectoryCsv(free_run));
+    if (!sc.record_file.empty()) {
+      codegen::writeAtomically(out + "/" + sc.record_file, recordedDemonstration(sc, run));
+      summary["recorded_demonstration"] = out + "/" + sc.record_file;
+    }
     codegen::writeAtomically(out + "/summary.json", summary.dump(2) + "\n");
     std::cout << summary.dump(2) << "\n";
     if (!no_figures) {

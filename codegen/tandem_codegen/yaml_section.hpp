@@ -40,6 +40,7 @@ class YamlSection {
     fail(lookup(key), prefix_ + key + ": " + what);
   }
 
+  const std::string& prefix() const { return prefix_; }
   bool has(const char* key) const { return present(node_) && present(get(key)); }
   // The key's node, or the section's own (for the line of an error about a missing key).
   YAML::Node lookup(const char* key) const { return has(key) ? get(key) : node_; }

@@ -3,11 +3,14 @@
 //   push: a scripted force (world frame), f(t) = s(t) force;
 //   drag: a hand modelled as an impedance that guides the point along a target path,
 //         f = s(t) (K (target(t) - p) - D (v - target_dot(t))); the target moves from the
-//         grasp point (the point's position at `start`) by `offset`, minimum-jerk over the
-//         first `travel` fraction of the action, and holds there until the hand lets go.
+//         grasp point (the point's position at `start`) through `path` (offsets from the
+//         grasp point, or world positions if `absolute`), minimum-jerk on each segment,
+//         over the first `travel` fraction of the action, and holds at the last point until
+//         the hand lets go.
 #pragma once
 
 #include <algorithm>
+#include <vector>
 
 #include "tandem/types.hpp"
 
@@ -21,7 +24,8 @@ struct HumanAction {
   bool on_tool = false;                       // beyond the wrist sensor (it measures the load)
   double start = 0.0, end = 0.0, ramp = 0.1;  // s
   Vec3 force = Vec3::Zero();                  // push (N)
-  Vec3 offset = Vec3::Zero();                 // drag: target - grasp point (m)
+  std::vector<Vec3> path;                     // drag: where the hand takes the point (m)
+  bool absolute = false;                      // path in world positions, not offsets
   double stiffness = 300.0, damping = 40.0;   // drag (N/m, N s/m)
   double travel = 0.7;                        // drag: fraction of the action spent moving
 
@@ -29,12 +33,24 @@ struct HumanAction {
   bool grasped = false;
   Vec3 grasp = Vec3::Zero();
 
-  // Minimum-jerk progress along the drag (0 to 1) and its rate (1/s).
-  void progress(double t, double& u, double& u_dot) const {
-    const double span = std::max(travel * (end - start), 1e-9);
-    const double r = std::clamp((t - start) / span, 0.0, 1.0);
-    u = r * r * r * (10.0 - 15.0 * r + 6.0 * r * r);
-    u_dot = (r <= 0.0 || r >= 1.0) ? 0.0 : 30.0 * r * r * (1.0 - r) * (1.0 - r) / span;
+  // The hand's target and its velocity at t (minimum jerk on each segment of the path).
+  void target(double t, Vec3& x, Vec3& x_dot) const {
+    x = grasp;
+    x_dot.setZero();
+    if (path.empty()) return;
+    const int segments = static_cast<int>(path.size());
+    const double span = std::max(travel * (end - start), 1e-9) / segments;
+    const double r_all = std::clamp((t - start) / span, 0.0, static_cast<double>(segments));
+    const int k = std::min(static_cast<int>(r_all), segments - 1);
+    const double r = r_all - k;
+    const auto point = [this](int i) {
+      return i == 0 ? grasp : (absolute ? path[i - 1] : grasp + path[i - 1]);
+    };
+    const Vec3 a = point(k), b = point(k + 1);
+    const double u = r * r * r * (10.0 - 15.0 * r + 6.0 * r * r);
+    const double u_dot = (r <= 0.0 || r >= 1.0) ? 0.0 : 30.0 * r * r * (1.0 - r) * (1.0 - r) / span;
+    x = a + u * (b - a);
+    x_dot = u_dot * (b - a);
   }
 
   double fade(double t) const {
@@ -49,9 +65,9 @@ struct HumanAction {
     if (s == 0.0) return Vec3::Zero();
     if (kind == Kind::kPush) return s * force;
     if (!grasped) return Vec3::Zero();
-    double u = 0.0, u_dot = 0.0;
-    progress(t, u, u_dot);
-    return s * (stiffness * (grasp + u * offset - p) - damping * (v - u_dot * offset));
+    Vec3 x, x_dot;
+    target(t, x, x_dot);
+    return s * (stiffness * (x - p) - damping * (v - x_dot));
   }
 };
 

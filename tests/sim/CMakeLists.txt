@@ -53,3 +53,18 @@ add_test(NAME sim.ScenarioErrorNamesLine COMMAND tandem-sim --scenario ${CMAKE_C
   --out ${out}/bad)
 set_tests_properties(sim.ScenarioErrorNamesLine PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_scenario.yaml:7: plant.fricton: unknown key")
+
+# Kinesthetic teaching: the hand guides the arm in guiding mode onto the button and holds
+# about 15 N; the recording is a demonstration the code generator accepts.
+add_test(NAME sim.KinestheticTeaching COMMAND ${check} --out ${out}/kinesthetic
+  --check metrics.peak_wrist_force_N ">=" 13.0
+  --check metrics.flange_to_last_waypoint_at_release_m "<=" 0.02
+  --check recorded_demonstration == "\"${out}/kinesthetic/recorded_demonstration.csv\""
+  -- --scenario ${scenarios}/kinesthetic_button.yaml)
+set_tests_properties(sim.KinestheticTeaching PROPERTIES FIXTURES_SETUP taught)
+file(WRITE ${out}/kinesthetic/task.yaml "# the button task on the demonstration taught in simulation\n"
+     "demonstration: recorded_demonstration.csv\ncapacity: 2048\nresample: true\n")
+file(MAKE_DIRECTORY ${out}/kinesthetic/generated)
+add_test(NAME sim.TaughtDemonstrationGenerates COMMAND tandem-codegen --task ${out}/kinesthetic/task.yaml
+  --name taught --out ${out}/kinesthetic/generated)
+set_tests_properties(sim.TaughtDemonstrationGenerates PROPERTIES FIXTURES_REQUIRED taught)
