@@ -4,7 +4,7 @@
 # the firmware image in the loop under QEMU; then its figures and summary. Also the core's
 # closed loop against the gantry plant on the sample demonstrations (build/demo).
 # Usage: toolchain/main-job.sh [seconds]   (default: the scenario's 60 s; QEMU's UART
-#        carries about 70 ticks a second, so the full run takes about 15 minutes)
+#        carries about 60 ticks a second, so the full run takes about 18 minutes)
 # Results: build/sim/button_press_firmware/{trajectory.csv,summary.json,path.png,timeseries.png}
 set -euo pipefail
 cd "$(dirname "$0")/.."
