@@ -52,6 +52,7 @@ add_subdirectory(firmware/host)
 add_subdirectory(codegen)
 add_subdirectory(model)
 add_subdirectory(sim)
+add_subdirectory(verification)
 add_subdirectory(tests)
 
 # `cmake --install` gives a package that find_package(Tandem) finds: the core, the

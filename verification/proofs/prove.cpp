@@ -1,0 +1,231 @@
+// tandem-prove: SMT proofs (z3) of the discrete controller's bounds.
+//
+//   tandem-prove --list
+//   tandem-prove --proof NAME        exit 0 iff the result is the expected one
+//   tandem-prove --cross-check N     the z3 models against the C++ on N random inputs
+//
+// A proof asks z3 for an input that satisfies the hypotheses and violates the goal:
+// "unsat" proves the goal for every input; "sat" gives a counterexample. The negative
+// control (the continuous switching rule) must give a counterexample.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "authority_model.hpp"
+#include "tandem/authority_arbitrator.hpp"
+#include "tandem/energy_tank.hpp"
+#include "tank_model.hpp"
+
+namespace tandem::proofs {
+namespace {
+
+struct Obligation {
+  z3::expr hypotheses;
+  z3::expr goal;
+};
+
+struct Proof {
+  const char* name;
+  const char* statement;
+  bool expect_counterexample;
+  std::function<std::vector<Obligation>(z3::context&)> build;
+};
+
+TankTerms tankTerms(const FpModel& m) {
+  return {m.var("psi_low"), m.var("psi_high"), m.var("psi"),
+          m.var("dt"),      m.var("power_in"), m.var("power_u")};
+}
+
+std::vector<Obligation> tankBounds(z3::context& c, bool discrete) {
+  const FpModel m(c);
+  const TankTerms t = tankTerms(m);
+  const z3::expr next = discrete ? discreteTankNext(m, t) : continuousRuleTankNext(m, t);
+  return {{admittedTank(m, t) && nonNegativeOrNan(m, t.power_in), next >= t.psi_low && next <= t.psi_high}};
+}
+
+// P_in = sum_i e_i (d_i e_i) - phi e^T w_ref: each term, any sum of them and the phi part.
+std::vector<Obligation> tankInflowSign(z3::context& c) {
+  const FpModel m(c);
+  const z3::expr e = m.var("e"), d = m.var("d"), a = m.var("a"), b = m.var("b"), dot = m.var("dot");
+  const z3::expr zero = m.val(0.0), one = m.val(1.0);
+  const z3::expr phi = FpModel::select(dot < zero, one, zero);  // eq (28)
+  return {
+      {m.finite(d) && d > zero, nonNegativeOrNan(m, e * (d * e))},
+      {nonNegativeOrNan(m, a) && nonNegativeOrNan(m, b), nonNegativeOrNan(m, a + b)},
+      {nonNegativeOrNan(m, a), nonNegativeOrNan(m, a - phi * dot)},
+  };
+}
+
+AuthorityTerms authorityTerms(const FpModel& m) {
+  return {m.var("g_plus"), m.var("g_minus"), m.var("alpha_previous"), m.var("alpha_target")};
+}
+
+std::vector<Obligation> authorityBounds(z3::context& c) {
+  const FpModel m(c);
+  const AuthorityTerms t = authorityTerms(m);
+  const z3::expr next = authorityNext(m, t);
+  // Any alpha_previous and alpha_target, NaN and infinities included.
+  return {{admittedGains(t, m.val(0.0), m.val(1.0), m.val(0.5)), next >= m.val(0.0) && next <= m.val(1.0)}};
+}
+
+// Over the reals the filter is a convex step: the clamp never acts for inputs in [0, 1].
+std::vector<Obligation> authorityFilterReal(z3::context& c) {
+  const z3::expr zero = c.real_val(0), one = c.real_val(1), half = c.real_val(1, 2);
+  const AuthorityTerms t{c.real_const("g_plus"), c.real_const("g_minus"), c.real_const("alpha_previous"),
+                         c.real_const("alpha_target")};
+  const z3::expr next = unclampedAuthority(t, one);
+  const z3::expr in_unit =
+      t.alpha_previous >= zero && t.alpha_previous <= one && t.alpha_target >= zero && t.alpha_target <= one;
+  return {{admittedGains(t, zero, one, half) && in_unit, next >= zero && next <= one}};
+}
+
+const std::vector<Proof>& proofs() {
+  static const std::vector<Proof> all = {
+      {"tank-bounds",
+       "stepTank keeps psi_low <= psi <= psi_high for every binary64 input that validation admits, "
+       "any power_u (NaN, inf included) and power_in >= 0 or NaN",
+       false, [](z3::context& c) { return tankBounds(c, true); }},
+      {"tank-inflow-sign",
+       "edot^T Dbar edot - phi edot^T w_ref is >= 0 or NaN in binary64 (Dbar > 0), term by term, in any "
+       "summation order",
+       false, tankInflowSign},
+      {"authority-bounds", "updateAuthority returns alpha_h in [0, 1] for every binary64 input", false,
+       authorityBounds},
+      {"authority-filter-real",
+       "over the reals, eqs (18)-(19) map alpha_h, alpha_target in [0, 1] into [0, 1] without the clamp",
+       false, authorityFilterReal},
+      {"tank-bounds-continuous-rule",
+       "negative control: deciding zeta on psi_k >= psi_low alone (eq 27 sampled) lets psi fall below "
+       "psi_low",
+       true, [](z3::context& c) { return tankBounds(c, false); }},
+  };
+  return all;
+}
+
+// A counterexample's values as decimals (binary64 as %.17g, reals as fractions).
+void printModel(const z3::model& model) {
+  for (unsigned i = 0; i < model.size(); ++i) {
+    const z3::func_decl v = model[i];
+    const z3::expr value = model.get_const_interp(v);
+    if (value.is_fpa()) {
+      std::uint64_t bits = 0;
+      model.eval(value.mk_to_ieee_bv(), true).is_numeral_u64(bits);
+      double d = 0.0;
+      std::memcpy(&d, &bits, sizeof d);
+      std::printf("    %-16s = %.17g\n", v.name().str().c_str(), d);
+    } else {
+      std::printf("    %-16s = %s\n", v.name().str().c_str(), value.to_string().c_str());
+    }
+  }
+}
+
+int prove(const Proof& p) {
+  std::printf("%s: %s\n", p.name, p.statement);
+  const auto start = std::chrono::steady_clock::now();
+  z3::context c;
+  bool any_counterexample = false;
+  int index = 0;
+  for (const Obligation& o : p.build(c)) {
+    z3::solver s(c);
+    s.add(o.hypotheses && !o.goal);
+    const z3::check_result r = s.check();
+    ++index;
+    if (r == z3::unknown) {
+      std::printf("  obligation %d: unknown (%s)\n", index, s.reason_unknown().c_str());
+      return 2;
+    }
+    if (r == z3::sat) {
+      any_counterexample = true;
+      std::printf("  obligation %d: counterexample\n", index);
+      printModel(s.get_model());
+    } else {
+      std::printf("  obligation %d: proved\n", index);
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const bool as_expected = any_counterexample == p.expect_counterexample;
+  std::printf("%s: %s (%s), %.1f s\n", p.name, any_counterexample ? "COUNTEREXAMPLE" : "PROVED",
+              as_expected ? "as expected" : "NOT as expected", seconds);
+  return as_expected ? 0 : 1;
+}
+
+// The z3 terms evaluated on concrete doubles must equal the C++ bit for bit.
+bool sameDouble(z3::context& c, const z3::expr& term, double value) {
+  const z3::expr equal = (term == c.fpa_val(value)).simplify();
+  return equal.is_true();
+}
+
+int crossCheck(int n) {
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto wide = [&] { return (unit(rng) - 0.5) * std::pow(10.0, 8.0 * unit(rng) - 2.0); };
+  z3::context c;
+  const FpModel m(c);
+  int mismatches = 0;
+  for (int i = 0; i < n; ++i) {
+    TankParams p;
+    p.psi_low = 0.1 + 20.0 * unit(rng);
+    p.psi_high = p.psi_low + 100.0 * unit(rng) + 1e-9;
+    const double psi = p.psi_low + (p.psi_high - p.psi_low) * unit(rng);
+    const double dt = 1e-4 + 0.01 * unit(rng);
+    const double power_in = i % 7 == 0 ? 0.0 : std::abs(wide());
+    const double power_u = i % 5 == 0 ? (psi - p.psi_low) / dt + wide() * 1e-9 : wide();
+    const TankTerms t{m.val(p.psi_low), m.val(p.psi_high), m.val(psi),
+                      m.val(dt),        m.val(power_in),   m.val(power_u)};
+    const double psi_next = stepTank(p, psi, dt, power_in, power_u).psi_next;
+    if (!sameDouble(c, discreteTankNext(m, t), psi_next)) ++mismatches;
+    // The comparison itself can fail: the next double up must not match.
+    if (sameDouble(c, discreteTankNext(m, t), std::nextafter(psi_next, 1e300))) ++mismatches;
+
+    ArbitratorParams a;
+    a.g_plus = std::max(1e-6, unit(rng));
+    a.g_minus = std::max(1e-6, 0.5 * unit(rng));
+    const double previous = unit(rng), target = i % 3 == 0 ? previous : unit(rng);
+    const AuthorityTerms at{m.val(a.g_plus), m.val(a.g_minus), m.val(previous), m.val(target)};
+    const double alpha = updateAuthority(a, previous, target);
+    if (!sameDouble(c, authorityNext(m, at), alpha)) ++mismatches;
+    if (sameDouble(c, authorityNext(m, at), std::nextafter(alpha, -1.0))) ++mismatches;
+  }
+  std::printf("cross-check: %d random inputs, %d mismatches between the z3 models and the C++\n", n,
+              mismatches);
+  return mismatches == 0 ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace tandem::proofs
+
+int main(int argc, char** argv) {
+  using namespace tandem::proofs;
+  CLI::App app{"SMT proofs of the tank and authority bounds"};
+  std::string name;
+  int cross = 0;
+  bool list = false;
+  app.add_option("--proof", name, "the proof to run (all: every proof)");
+  app.add_option("--cross-check", cross, "compare the z3 models with the C++ on N random inputs");
+  app.add_flag("--list", list, "list the proofs");
+  CLI11_PARSE(app, argc, argv);
+  if (list) {
+    for (const Proof& p : proofs()) std::printf("%-28s %s\n", p.name, p.statement);
+    return 0;
+  }
+  if (cross > 0) return crossCheck(cross);
+  int status = 0;
+  bool found = false;
+  for (const Proof& p : proofs()) {
+    if (name != "all" && name != p.name) continue;
+    found = true;
+    status |= prove(p);
+  }
+  if (!found) {
+    std::fprintf(stderr, "tandem-prove: no proof named '%s' (see --list)\n", name.c_str());
+    return 2;
+  }
+  return status;
+}
