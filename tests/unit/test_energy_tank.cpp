@@ -71,3 +71,21 @@ TEST(EnergyTank, ValidationNamesTheField) {
   bad.psi_initial = NAN;
   STRCMP_EQUAL("tank.psi_initial", validate(bad).field);
 }
+
+TEST(EnergyTank, NegativeControlRulesAreRejectedAndBehaveAsNamed) {
+  TankParams control = p;
+  control.rule = TankRule::kSampledContinuous;
+  STRCMP_EQUAL("tank.rule", validate(control).field);
+  // Sampled eq (27): psi_k = 10.5 >= psi_low, so zeta = 1 and psi falls below psi_low.
+  TankStep s = stepTank(control, 10.5, 0.001, 100.0, 1000.0);
+  DOUBLES_EQUAL(1.0, s.zeta, 0.0);
+  DOUBLES_EQUAL(9.6, s.psi_next, 1e-12);
+  // Below psi_low it refuses.
+  s = stepTank(control, 9.6, 0.001, 100.0, 1000.0);
+  DOUBLES_EQUAL(0.0, s.zeta, 0.0);
+  control.rule = TankRule::kDisabled;
+  STRCMP_EQUAL("tank.rule", validate(control).field);
+  s = stepTank(control, 9.6, 0.001, 0.0, 1e4);
+  DOUBLES_EQUAL(1.0, s.zeta, 0.0);
+  DOUBLES_EQUAL(-0.4, s.psi_next, 1e-12);
+}

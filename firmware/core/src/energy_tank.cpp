@@ -15,6 +15,9 @@ Check validate(const TankParams& p) {
   if (!(p.psi_initial >= p.psi_low && p.psi_initial <= p.psi_high)) {
     return fail("tank.psi_initial", "must be in [psi_low, psi_high]");
   }
+  if (p.rule != TankRule::kDiscrete) {
+    return fail("tank.rule", "only the discrete rule may run a robot (the others are negative controls)");
+  }
   return Check{};
 }
 
@@ -24,6 +27,8 @@ TankStep stepTank(const TankParams& p, double psi, double dt, double power_in, d
   const double inflow = dt * (step.gamma * power_in);
   const double candidate = psi + (inflow - dt * power_u);
   step.zeta = candidate >= p.psi_low ? 1.0 : 0.0;  // eq (27), discrete
+  if (p.rule == TankRule::kSampledContinuous) step.zeta = psi >= p.psi_low ? 1.0 : 0.0;
+  if (p.rule == TankRule::kDisabled) step.zeta = 1.0;
   const double next = step.zeta == 1.0 ? candidate : psi + inflow;
   step.psi_next = std::min(p.psi_high, next);
   return step;

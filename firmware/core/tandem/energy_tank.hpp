@@ -15,10 +15,19 @@
 
 namespace tandem {
 
+// How zeta is decided. Only kDiscrete may run a robot (validate() rejects the others): they
+// are the negative controls of the passivity suite (verification/), which must fail it.
+enum class TankRule {
+  kDiscrete,           // zeta on the candidate psi_k+1 (above): psi_low <= psi always
+  kSampledContinuous,  // zeta = 1 iff psi_k >= psi_low: eq (27) sampled, psi may undershoot
+  kDisabled,           // zeta = 1 always: the tank only keeps account
+};
+
 struct TankParams {
   double psi_low = 10.0;      // lower threshold of eq (27) (J), > 0
   double psi_high = 100.0;    // upper threshold of eq (26) (J), > psi_low
   double psi_initial = 50.0;  // psi(0) (J), in [psi_low, psi_high]
+  TankRule rule = TankRule::kDiscrete;
 };
 
 Check validate(const TankParams& p);

@@ -1,0 +1,236 @@
+#include "passivity_run.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+#include "plants/cvode_plant.hpp"
+#include "tandem/controller.hpp"
+#include "tandem/spatial_spring.hpp"
+#include "tandem_codegen/task_tables.hpp"
+
+namespace tandem::verification {
+
+DemonstrationLibrary::DemonstrationLibrary(std::string task_folder, std::string lasa_folder)
+    : task_folder_(std::move(task_folder)), lasa_folder_(std::move(lasa_folder)) {
+  namespace fs = std::filesystem;
+  if (fs::is_directory(lasa_folder_)) {
+    for (const auto& e : fs::directory_iterator(lasa_folder_)) {
+      if (e.path().extension() == ".mat") lasa_shapes_.push_back(e.path().stem().string());
+    }
+  }
+  std::sort(lasa_shapes_.begin(), lasa_shapes_.end());
+}
+
+codegen::DemonstrationRecording DemonstrationLibrary::recording(const DemonstrationSource& s) {
+  if (s.kind == "task") {
+    auto it = tasks_.find(s.name);
+    if (it == tasks_.end()) {
+      it = tasks_
+               .emplace(s.name,
+                        codegen::readDemonstrationCsv(task_folder_ + "/" + s.name + "/demonstration.csv"))
+               .first;
+    }
+    return it->second;
+  }
+  auto it = lasa_.find(s.name);
+  if (it == lasa_.end())
+    it = lasa_.emplace(s.name, codegen::readLasa(lasa_folder_ + "/" + s.name + ".mat")).first;
+  const std::array<double, 6> wrench = {s.wrench_force.x(), s.wrench_force.y(), s.wrench_force.z(), 0, 0, 0};
+  return codegen::lasaDemonstration(it->second, {s.lasa_demo}, s.lasa_scale, Vec3(0.5, 0.0, 0.2),
+                                    Mat3::Identity(), wrench);
+}
+
+namespace {
+
+Vec6 asVector(const Twist& t) {
+  Vec6 v;
+  v << t.linear, t.angular;
+  return v;
+}
+
+Vec3 sample(const codegen::DemonstrationRecording& r, std::size_t i) {
+  return Vec3(r.position[i][0], r.position[i][1], r.position[i][2]);
+}
+
+// Everything one run needs, set up from its configuration.
+struct RunSetup {
+  std::unique_ptr<codegen::TaskTables> tables;
+  Placement placement;
+  Vec3 x_start = Vec3::Zero(), x_goal = Vec3::Zero();
+  Pose initial;
+  std::vector<MovingObstacle> obstacles;
+  Environment environment;
+};
+
+RunSetup setUp(const RunConfig& c, DemonstrationLibrary& library) {
+  RunSetup s;
+  const codegen::DemonstrationRecording rec = library.recording(c.demonstration);
+  s.tables = std::make_unique<codegen::TaskTables>(rec, c.demonstration.closed);
+  const Vec3 first = sample(rec, 0), last = sample(rec, rec.position.size() - 1);
+  PlacementError e;
+  if (c.demonstration.closed) {
+    e = explicitPlacement(first, 1.0, Mat3::Identity(), first + c.closed_translation, s.placement);
+  } else {
+    s.x_start = first + c.start_offset;
+    s.x_goal = last + c.goal_offset;
+    e = placementFromStartGoal(first, last, s.x_start, s.x_goal, s.placement);
+  }
+  if (e != PlacementError::kNone) throw std::runtime_error(std::string("placement: ") + toString(e));
+  const auto& o = rec.orientation[0];
+  const Quat demo_orientation(o[0], o[1], o[2], o[3]);
+  s.initial.position = s.placement.toWorld(first) + c.initial_offset;
+  s.initial.orientation =
+      (Quat(Eigen::AngleAxisd(c.initial_rotation.norm(), c.initial_rotation.norm() > 0
+                                                             ? c.initial_rotation.normalized()
+                                                             : Vec3::UnitX())) *
+       Quat(s.placement.rotation) * demo_orientation)
+          .normalized();
+  // Obstacles sit on the path (between a quarter and three quarters of it), off by a radius.
+  s.obstacles = c.obstacles;
+  for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
+    const std::size_t i = rec.position.size() * (1 + 2 * (c.seed % 1000 + 97 * k) % 1000 / 1000.0) / 4;
+    const double r = s.obstacles[k].obstacle.radius;
+    s.obstacles[k].obstacle.center = s.placement.toWorld(sample(rec, std::min(i, rec.position.size() - 1))) +
+                                     Vec3(0.0, 0.0, r * (k % 2 == 0 ? 1.0 : -1.0));
+  }
+  s.environment = c.environment;
+  s.environment.surface.height += s.initial.position.z();
+  return s;
+}
+
+class TraceFile {
+ public:
+  explicit TraceFile(const std::string& path) : path_(path), partial_(path + ".partial") {
+    if (path.empty()) return;
+    out_.open(partial_);
+    if (!out_) throw std::runtime_error(partial_ + ": cannot write");
+    out_
+        << "t,storage,kinetic,potential,psi,supplied,excess,allowance,cumulative_excess,cumulative_allowance,"
+           "zeta,alpha_h\n";
+  }
+  void row(double t, const StorageSample& s, const IntervalResult& r, double zeta, double alpha) {
+    if (!out_.is_open()) return;
+    out_ << t << ',' << s.storage() << ',' << s.kinetic << ',' << s.potential << ',' << s.psi << ','
+         << s.supplied << ',' << r.excess << ',' << r.allowance << ',' << r.cumulative_excess << ','
+         << r.cumulative_allowance << ',' << zeta << ',' << alpha << '\n';
+  }
+  void finish() {
+    if (!out_.is_open()) return;
+    out_.close();
+    std::filesystem::rename(partial_, path_);
+  }
+
+ private:
+  std::string path_, partial_;
+  std::ofstream out_;
+};
+
+}  // namespace
+
+RunResult runOnCvode(const RunConfig& c, const RunOptions& options, DemonstrationLibrary& library) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunSetup setup = setUp(c, library);
+  const InertialGantry robot(c.inertias);
+  const Demonstration& demo = setup.tables->demonstration();
+
+  ControllerState<6> state;
+  const Check init = initialize(c.params, demo, setup.placement, state);
+  if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
+  ControllerParams<6> params = c.params;  // validated; the negative controls change the rule after it
+  params.tank.rule = options.rule;
+
+  CvodePlant plant(robot, setup.environment, CvodeTolerances{});
+  JointVector<6> qdot0;
+  {
+    RobotTerms<6> t;
+    const JointVector<6> q0 = InertialGantry::jointsFor(setup.initial);
+    robot.computeTerms(q0, JointVector<6>::Zero(), t);
+    qdot0 = t.jacobian.partialPivLu().solve(c.initial_twist);
+    plant.reset(0.0, q0, qdot0);
+  }
+
+  StorageCheck check(options.tolerance);
+  TraceFile trace(options.trace_file);
+  RunResult result;
+  std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const long ticks = static_cast<long>(std::lround(c.duration / c.dt));
+  Measurement<6> m;
+  Command<6> cmd;
+  Vec6 held_reference_twist = Vec6::Zero();
+  bool have_held = false;
+  for (long k = 0; k < ticks; ++k) {
+    const double t = plant.time();
+    m.counter = static_cast<std::uint32_t>(k + 1);
+    m.q = plant.q();
+    m.qdot = plant.qdot();
+    RobotTerms<6> terms;
+    robot.computeTerms(m.q, m.qdot, terms);
+    const Vec6 twist = terms.jacobian * m.qdot;
+    const EnvironmentWrench w = setup.environment.evaluate(t, terms.flange.position, twist);
+    Vec6 n_s, n_est;
+    for (int i = 0; i < 6; ++i) {
+      n_s[i] = c.sensor_noise * noise(noise_rng);
+      n_est[i] = c.sensor_noise * noise(noise_rng);
+    }
+    m.w_s = -w.contact + c.sensor_bias + n_s;  // exerted by the robot
+    m.w_est = -(w.contact + w.human) + n_est;
+    m.obstacle_count = 0;
+    for (const MovingObstacle& o : setup.obstacles) {
+      if (t < o.detected_at) continue;
+      m.obstacles[m.obstacle_count] = o.obstacle;
+      m.obstacles[m.obstacle_count].center += t * o.velocity;
+      ++m.obstacle_count;
+    }
+    m.has_start_goal = !c.demonstration.closed;
+    m.x_start = setup.x_start;
+    m.x_goal = setup.x_goal + std::sin(2.0 * M_PI * c.goal_frequency * t) * c.goal_motion;
+
+    const bool primed = state.reference.primed && !state.safe;
+    const Pose reference_before = state.reference.pose;
+    const double psi = state.psi;
+    tick(robot, params, demo, state, m, cmd);
+    ++result.ticks;
+    if ((cmd.status & kStatusSafeState) != 0) {
+      if (result.safe_ticks++ == 0) result.first_safe_status = cmd.status;
+      check.restart();
+    } else {
+      TaskSpace<6> ts;
+      computeTaskSpace(terms, 0.0, ts);
+      const Vec6& e_dot = state.impedance.e_dot;
+      const PlantEnergy energy = plant.energy();
+      StorageSample s;
+      s.kinetic = 0.5 * e_dot.dot(applyLambda(ts, e_dot));
+      if (!have_held) held_reference_twist = asVector(state.reference_twist);  // no interval before
+      const Vec6 e_dot_held = twist - held_reference_twist;
+      s.kinetic_held = 0.5 * e_dot_held.dot(applyLambda(ts, e_dot_held));
+      s.potential =
+          springEnergy(params.impedance.k_bar, terms.flange, primed ? reference_before : terms.flange);
+      s.psi = psi;
+      s.supplied = energy.supplied;
+      s.throughput = energy.environment_absolute + energy.controller_absolute;
+      const IntervalResult r = check.add(s);
+      trace.row(t, s, r, state.impedance.zeta, state.alpha_h);
+      check.tank(params.tank, state.psi);
+      if (state.impedance.zeta == 0.0) ++result.depleted_ticks;
+    }
+    result.alpha_max = std::max(result.alpha_max, state.alpha_h);
+    HeldInput in;
+    in.tau = cmd.tau;
+    in.reference_twist = asVector(state.reference_twist);
+    held_reference_twist = in.reference_twist;
+    have_held = (cmd.status & kStatusSafeState) == 0;
+    in.task_wrench = state.task_wrench;
+    plant.advance(c.dt, in);
+  }
+  trace.finish();
+  result.check = check.summary();
+  result.plant_evaluations = plant.rhsEvaluations();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace tandem::verification

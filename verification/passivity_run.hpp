@@ -1,0 +1,52 @@
+// One run of the campaign: the core's tick (the firmware's discrete controller) in closed
+// loop with a plant, checked by StorageCheck.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "run_config.hpp"
+#include "storage_check.hpp"
+#include "tandem_codegen/demonstration_csv.hpp"
+#include "tandem_codegen/lasa.hpp"
+
+namespace tandem::verification {
+
+// Demonstrations by source, loaded once: the project's task CSVs and the LASA shapes.
+class DemonstrationLibrary {
+ public:
+  DemonstrationLibrary(std::string task_folder, std::string lasa_folder);
+  // The LASA shapes found in the folder (empty if it is absent).
+  const std::vector<std::string>& lasaShapes() const { return lasa_shapes_; }
+  codegen::DemonstrationRecording recording(const DemonstrationSource& s);
+
+ private:
+  std::string task_folder_, lasa_folder_;
+  std::vector<std::string> lasa_shapes_;
+  std::map<std::string, codegen::DemonstrationRecording> tasks_;
+  std::map<std::string, std::vector<codegen::LasaDemo>> lasa_;
+};
+
+struct RunOptions {
+  TankRule rule = TankRule::kDiscrete;
+  CheckTolerance tolerance;
+  std::string trace_file;  // per-tick CSV of the storage account, if not empty
+};
+
+struct RunResult {
+  CheckSummary check;
+  long ticks = 0;
+  long safe_ticks = 0;                  // the controller in its safe state (intervals not checked)
+  std::uint32_t first_safe_status = 0;  // the status that took it there first
+  long depleted_ticks = 0;              // zeta = 0
+  double alpha_max = 0.0;
+  double wall_seconds = 0.0;
+  long plant_evaluations = 0;  // right-hand sides (CVODE) or RK stages (Simbody)
+};
+
+// The CVODE task-space plant (plants/cvode_plant.hpp).
+RunResult runOnCvode(const RunConfig& config, const RunOptions& options, DemonstrationLibrary& library);
+
+}  // namespace tandem::verification

@@ -1,0 +1,63 @@
+// The task-space plant integrated by SUNDIALS CVODE:
+//   M(q) qddot + C(q, qdot) qdot + g(q) = tau + J^T w_env          (eq 20 through J)
+// with the controller's torque held between samples (zero-order hold). The integrator is
+// re-initialized at every sample (the held input is discontinuous there) and stops
+// exactly on it. Alongside the state it integrates the energy supplied on the port of the
+// paper's claim, the integral of e_dot^T w_env with e_dot = xi_dot - xi_dot_ref (the
+// reference twist held over the interval, as the controller advances xi_ref), and the
+// energy throughputs that scale the check's relative tolerance.
+#pragma once
+
+#include <memory>
+
+#include "../environment.hpp"
+#include "inertial_gantry.hpp"
+
+namespace tandem::verification {
+
+struct CvodeTolerances {
+  double relative = 1e-10;
+  double position = 1e-12;  // m, rad
+  double velocity = 1e-10;  // m/s, rad/s
+  double energy = 1e-12;    // J
+};
+
+// Held over one sample interval.
+struct HeldInput {
+  JointVector<6> tau = JointVector<6>::Zero();
+  Vec6 reference_twist = Vec6::Zero();  // xi_dot_ref [linear; angular]
+  Vec6 task_wrench = Vec6::Zero();      // the controller's task wrench (throughput only)
+};
+
+struct PlantEnergy {
+  double supplied = 0.0;              // int e_dot^T w_env dt
+  double environment_absolute = 0.0;  // int |e_dot^T w_env| dt
+  double controller_absolute = 0.0;   // int |e_dot^T w_task| dt
+};
+
+class CvodePlant {
+ public:
+  CvodePlant(const InertialGantry& robot, const Environment& environment, const CvodeTolerances& tolerances);
+  ~CvodePlant();
+  CvodePlant(const CvodePlant&) = delete;
+  CvodePlant& operator=(const CvodePlant&) = delete;
+
+  void reset(double t0, const JointVector<6>& q, const JointVector<6>& qdot);
+  // Integrates to t + dt with `input` held. Throws std::runtime_error on a CVODE failure.
+  void advance(double dt, const HeldInput& input);
+
+  double time() const { return t_; }
+  JointVector<6> q() const;
+  JointVector<6> qdot() const;
+  PlantEnergy energy() const;
+  long rhsEvaluations() const;
+  long steps() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  double t_ = 0.0;
+};
+
+}  // namespace tandem::verification

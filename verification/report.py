@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""Merges the JSON lines of a passivity campaign (any number of shards' files) into a report.
+
+Usage: verification/report.py OUT_DIR runs.jsonl [more.jsonl ...]
+Writes OUT_DIR/report.md, OUT_DIR/summary.json, OUT_DIR/runs.csv and OUT_DIR/margins.png
+(gnuplot): the figures the suite asks for and the worst runs with the command that
+reproduces each. Runs are keyed by (plant, campaign seed, run, tank rule); a run present in
+two files must be identical there (shards that overlap are an error).
+"""
+import json
+import os
+import subprocess
+import sys
+
+KEYS = ("plant", "campaign_seed", "run", "tank_rule")
+
+
+def load(paths):
+    runs = {}
+    for path in paths:
+        with open(path) as f:
+            for number, line in enumerate(f, 1):
+                if not line.strip():
+                    continue
+                try:
+                    r = json.loads(line)
+                except json.JSONDecodeError as e:
+                    sys.exit(f"{path}:{number}: not JSON: {e}")
+                key = tuple(r.get(k) for k in KEYS)
+                if None in key:
+                    sys.exit(f"{path}:{number}: missing one of {KEYS}")
+                if key in runs:
+                    sys.exit(f"{path}:{number}: run {key} appears twice")
+                runs[key] = r
+    return [runs[k] for k in sorted(runs, key=lambda k: (k[0], k[1], k[3], k[2]))]
+
+
+def finite(values):
+    return [v for v in values if isinstance(v, (int, float))]
+
+
+def summarize(runs):
+    groups = {}
+    for r in runs:
+        groups.setdefault((r["plant"], r["tank_rule"]), []).append(r)
+    out = []
+    for (plant, rule), rs in sorted(groups.items()):
+        wall = sum(r["wall_seconds"] for r in rs)
+        out.append({
+            "plant": plant, "tank_rule": rule, "runs": len(rs),
+            "tank_violations": sum(r["tank_violations"] for r in rs),
+            "runs_with_tank_violations": sum(r["tank_violations"] > 0 for r in rs),
+            "interval_violations": sum(r["interval_violations"] for r in rs),
+            "cumulative_violations": sum(r["cumulative_violations"] for r in rs),
+            "runs_with_storage_violations": sum(r["interval_violations"] + r["cumulative_violations"] > 0 for r in rs),
+            "worst_interval_margin": min(finite(r["worst_interval_margin"] for r in rs), default=None),
+            "worst_cumulative_margin": min(finite(r["worst_cumulative_margin"] for r in rs), default=None),
+            "smallest_psi": min(finite(r["psi_min"] for r in rs), default=None),
+            "smallest_psi_over_psi_low": min(finite(r["psi_min"] / r["psi_low"] for r in rs
+                                                    if isinstance(r["psi_min"], (int, float))), default=None),
+            "runs_depleting": sum(r["depleted_ticks"] > 0 for r in rs),
+            "runs_with_safe_state": sum(r["safe_ticks"] > 0 for r in rs),
+            "runs_per_second": len(rs) / wall if wall > 0 else None,
+        })
+    return out
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    out_dir = sys.argv[1]
+    runs = load(sys.argv[2:])
+    os.makedirs(out_dir, exist_ok=True)
+    summary = summarize(runs)
+    with open(os.path.join(out_dir, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1, sort_keys=True)
+    columns = ["plant", "tank_rule", "campaign_seed", "run", "seed", "dt", "duration", "tank_violations",
+               "interval_violations", "cumulative_violations", "worst_interval_margin", "worst_cumulative_margin",
+               "psi_min", "psi_low", "psi_high", "depleted_ticks", "safe_ticks", "wall_seconds"]
+    with open(os.path.join(out_dir, "runs.csv"), "w") as f:
+        f.write(",".join(columns) + "\n")
+        for r in runs:
+            f.write(",".join("" if r.get(c) is None else str(r.get(c)) for c in columns) + "\n")
+    lines = ["# Passivity campaign", "", "| plant | tank rule | runs | tank-bound violations (runs) | storage "
+             "violations: interval / cumulative (runs) | worst margin: interval / cumulative | smallest psi (J) | "
+             "smallest psi / psi_low | runs reaching zeta = 0 | runs with a safe state | runs/s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    fmt = lambda v: "n/a" if v is None else f"{v:.4g}"
+    for s in summary:
+        lines.append(f"| {s['plant']} | {s['tank_rule']} | {s['runs']} | {s['tank_violations']} "
+                     f"({s['runs_with_tank_violations']}) | {s['interval_violations']} / {s['cumulative_violations']} "
+                     f"({s['runs_with_storage_violations']}) | {fmt(s['worst_interval_margin'])} / "
+                     f"{fmt(s['worst_cumulative_margin'])} | {fmt(s['smallest_psi'])} | "
+                     f"{fmt(s['smallest_psi_over_psi_low'])} | {s['runs_depleting']} | {s['runs_with_safe_state']} | "
+                     f"{fmt(s['runs_per_second'])} |")
+    lines += ["", "Margin: 1 - excess / allowance (1 lossless, < 0 a violation); see verification/README.md.", "",
+              "## Worst runs (by cumulative margin), with the command that reproduces each", ""]
+    worst = sorted((r for r in runs if isinstance(r["worst_cumulative_margin"], (int, float))),
+                   key=lambda r: r["worst_cumulative_margin"])[:10]
+    for r in worst:
+        lines.append(f"- {r['plant']} {r['tank_rule']} run {r['run']}: cumulative margin "
+                     f"{r['worst_cumulative_margin']:.4g}, interval margin {r['worst_interval_margin']:.4g}, "
+                     f"psi_min {r['psi_min']:.4g} J ({r['description']}): `{r['reproduce']}`")
+    lines += ["", "![worst margins per run](margins.png)", ""]
+    with open(os.path.join(out_dir, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+    data = os.path.join(out_dir, "margins.dat")
+    with open(data, "w") as f:
+        for i, r in enumerate(sorted(finite(r["worst_cumulative_margin"] for r in runs))):
+            f.write(f"{i} {r}\n")
+    script = (f"set terminal pngcairo size 900,500; set output '{out_dir}/margins.png'; "
+              "set xlabel 'runs, sorted'; set ylabel 'worst cumulative margin'; set yrange [-5:5]; set grid; "
+              f"plot '{data}' using 1:2 with lines title 'worst cumulative margin of each run', 0 title 'violation below'")
+    subprocess.run(["gnuplot", "-e", script], check=False)
+    print("\n".join(lines[:4 + len(summary)]))
+
+
+if __name__ == "__main__":
+    main()

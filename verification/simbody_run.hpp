@@ -1,0 +1,10 @@
+// The campaign's runs on the simulation's Simbody Franka Research 3 (sim/plants).
+#pragma once
+
+#include "passivity_run.hpp"
+
+namespace tandem::verification {
+
+RunResult runOnSimbody(const RunConfig& config, const RunOptions& options, DemonstrationLibrary& library);
+
+}  // namespace tandem::verification

@@ -1,0 +1,122 @@
+// The check of each run: the storage of eq (23) against the energy supplied on the port
+// (e_dot, w_env), per sample interval and cumulatively, and the tank's bounds every tick.
+//
+//   V = 1/2 e_dot^T M_x e_dot + U(Kbar; xi, xi_ref) + psi       (eq 23; U of spatial_spring.hpp)
+//   passive on [t_i, t_j]:  V(t_j) - V(t_i) <= S(t_j) - S(t_i) + allowance,
+//   allowance = absolute + relative * (energy throughput on [t_i, t_j])
+// where S is the integral of e_dot^T w_env and the throughput is the integral of
+// |e_dot^T w_env| + |e_dot^T w_task| plus |psi(t_j) - psi(t_i)|: the scale of the
+// discretization error of a sampled controller on a continuous plant.
+// The reference twist xi_dot_ref is held over an interval and updated at each sample, so
+// e_dot, and with it the kinetic term, jumps there. The check treats the loop as the hybrid
+// system it is: over each interval (a flow) the storage at its end is taken with the
+// reference twist that was held (the left limit V-); the jumps at the samples, V+ - V-, are
+// the reference updates, recorded apart; the cumulative check takes V+ and so includes
+// every jump (the feed-forward M_x xi_ddot_ref of eq 21 pays them back over the next ticks).
+// Margin of an interval: 1 - excess / allowance with excess = dV - dS (1: lossless, > 1:
+// dissipative, < 0: a violation).
+#pragma once
+
+#include <algorithm>
+#include <limits>
+
+#include "tandem/energy_tank.hpp"
+
+namespace tandem::verification {
+
+struct CheckTolerance {
+  double absolute = 1e-9;  // J per interval (the integrator's accuracy)
+  double relative = 0.02;  // of the interval's energy throughput
+};
+
+struct StorageSample {
+  double kinetic = 0.0;       // 1/2 e_dot^T M_x e_dot, e_dot with the new xi_dot_ref (V+)
+  double kinetic_held = 0.0;  // the same with the xi_dot_ref held over the last interval (V-)
+  double potential = 0.0;     // U(Kbar)
+  double psi = 0.0;           // tank energy at the sample
+  double supplied = 0.0;      // S, cumulative
+  double throughput = 0.0;    // cumulative integral of |e_dot^T w_env| + |e_dot^T w_task|
+  double storage() const { return kinetic + potential + psi; }
+  double storageHeld() const { return kinetic_held + potential + psi; }
+};
+
+struct CheckSummary {
+  long intervals = 0;
+  long interval_violations = 0;
+  long cumulative_violations = 0;
+  long tank_violations = 0;  // ticks with psi outside [psi_low, psi_high] or s = sqrt(2 psi) not > 0
+  double worst_interval_margin = std::numeric_limits<double>::infinity();
+  double worst_cumulative_margin = std::numeric_limits<double>::infinity();
+  double worst_interval_excess = -std::numeric_limits<double>::infinity();  // J
+  double psi_min = std::numeric_limits<double>::infinity();
+  double psi_max = -std::numeric_limits<double>::infinity();
+  double storage_rise = 0.0;  // largest V(t) - V(0) (J)
+  double supplied = 0.0;      // S at the end (J)
+  double jump_max = 0.0;      // largest rise of V at a reference update (J)
+  double jump_sum = 0.0;      // their sum, signed (J)
+  long total_violations() const { return interval_violations + cumulative_violations + tank_violations; }
+};
+
+struct IntervalResult {
+  double excess = 0.0, allowance = 0.0, cumulative_excess = 0.0, cumulative_allowance = 0.0;
+};
+
+class StorageCheck {
+ public:
+  explicit StorageCheck(const CheckTolerance& tolerance) : tol_(tolerance) {}
+
+  // A sample at a tick; the first (or the first after restart()) opens the account.
+  IntervalResult add(const StorageSample& s) {
+    IntervalResult r;
+    if (!open_) {
+      first_ = previous_ = s;
+      open_ = true;
+      return r;
+    }
+    r.excess = (s.storageHeld() - previous_.storageHeld()) - (s.supplied - previous_.supplied);
+    summary_.jump_max = std::max(summary_.jump_max, s.kinetic - s.kinetic_held);
+    summary_.jump_sum += s.kinetic - s.kinetic_held;
+    r.allowance = tol_.absolute +
+                  tol_.relative * (s.throughput - previous_.throughput + std::abs(s.psi - previous_.psi));
+    path_throughput_ += s.throughput - previous_.throughput + std::abs(s.psi - previous_.psi);
+    r.cumulative_excess = (s.storage() - first_.storage()) - (s.supplied - first_.supplied);
+    r.cumulative_allowance =
+        tol_.absolute * static_cast<double>(++intervals_since_open_) + tol_.relative * path_throughput_;
+    ++summary_.intervals;
+    if (r.excess > r.allowance) ++summary_.interval_violations;
+    if (r.cumulative_excess > r.cumulative_allowance) ++summary_.cumulative_violations;
+    summary_.worst_interval_margin = std::min(summary_.worst_interval_margin, 1.0 - r.excess / r.allowance);
+    summary_.worst_cumulative_margin =
+        std::min(summary_.worst_cumulative_margin, 1.0 - r.cumulative_excess / r.cumulative_allowance);
+    summary_.worst_interval_excess = std::max(summary_.worst_interval_excess, r.excess);
+    summary_.storage_rise = std::max(summary_.storage_rise, s.storage() - first_.storage());
+    summary_.supplied = s.supplied;
+    previous_ = s;
+    return r;
+  }
+
+  // The controller left its nominal mode (safe state): intervals across it are not checked.
+  void restart() {
+    open_ = false;
+    path_throughput_ = 0.0;
+    intervals_since_open_ = 0;
+  }
+
+  void tank(const TankParams& p, double psi) {
+    summary_.psi_min = std::min(summary_.psi_min, psi);
+    summary_.psi_max = std::max(summary_.psi_max, psi);
+    if (!(psi >= p.psi_low && psi <= p.psi_high && psi > 0.0)) ++summary_.tank_violations;
+  }
+
+  const CheckSummary& summary() const { return summary_; }
+
+ private:
+  CheckTolerance tol_;
+  bool open_ = false;
+  StorageSample first_, previous_;
+  double path_throughput_ = 0.0;
+  long intervals_since_open_ = 0;
+  CheckSummary summary_;
+};
+
+}  // namespace tandem::verification

@@ -1,0 +1,180 @@
+// tandem-verify: the passivity campaign. Each run is drawn from a seed, simulated with the
+// core's discrete controller on a plant, and checked (storage_check.hpp).
+//
+//   tandem-verify --plant cvode --runs 500 --seed 1 [--shard 0/4] --out runs.jsonl
+//   tandem-verify --plant cvode --seed 1 --run 17 --trace run17.csv      (reproduce one run)
+//   tandem-verify ... --tank disabled|sampled-continuous --expect violations   (negative controls)
+//
+// Results are JSON lines, one per run (shards' files concatenate). Exit status: 0 iff the
+// outcome is the expected one (no violation, or with --expect violations at least one).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "passivity_run.hpp"
+#include "simbody_run.hpp"
+
+using namespace tandem;
+using namespace tandem::verification;
+
+namespace {
+
+const char* ruleName(TankRule r) {
+  switch (r) {
+    case TankRule::kDiscrete:
+      return "discrete";
+    case TankRule::kSampledContinuous:
+      return "sampled-continuous";
+    case TankRule::kDisabled:
+      return "disabled";
+  }
+  return "?";
+}
+
+nlohmann::json record(const std::string& plant, std::uint64_t campaign, long index, const RunConfig& c,
+                      TankRule rule, const RunResult& r) {
+  const CheckSummary& s = r.check;
+  nlohmann::json j;
+  j["plant"] = plant;
+  j["campaign_seed"] = campaign;
+  j["run"] = index;
+  j["seed"] = c.seed;
+  j["tank_rule"] = ruleName(rule);
+  j["description"] = describe(c);
+  j["dt"] = c.dt;
+  j["duration"] = c.duration;
+  j["ticks"] = r.ticks;
+  j["safe_ticks"] = r.safe_ticks;
+  j["first_safe_status"] = r.first_safe_status;
+  j["depleted_ticks"] = r.depleted_ticks;
+  j["intervals"] = s.intervals;
+  j["interval_violations"] = s.interval_violations;
+  j["cumulative_violations"] = s.cumulative_violations;
+  j["tank_violations"] = s.tank_violations;
+  j["violations"] = s.total_violations();
+  j["worst_interval_margin"] = s.worst_interval_margin;
+  j["worst_cumulative_margin"] = s.worst_cumulative_margin;
+  j["worst_interval_excess"] = s.worst_interval_excess;
+  j["psi_min"] = s.psi_min;
+  j["psi_max"] = s.psi_max;
+  j["psi_low"] = c.params.tank.psi_low;
+  j["psi_high"] = c.params.tank.psi_high;
+  j["storage_rise"] = s.storage_rise;
+  j["supplied"] = s.supplied;
+  j["jump_max"] = s.jump_max;
+  j["jump_sum"] = s.jump_sum;
+  j["alpha_max"] = r.alpha_max;
+  j["wall_seconds"] = r.wall_seconds;
+  j["plant_evaluations"] = r.plant_evaluations;
+  j["reproduce"] = "tandem-verify --plant " + plant + " --seed " + std::to_string(campaign) + " --run " +
+                   std::to_string(index) + " --tank " + ruleName(rule) + " --trace run" +
+                   std::to_string(index) + ".csv";
+  return j;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Passivity campaign of the discrete controller on CVODE and Simbody plants"};
+  std::string plant = "cvode", shard = "0/1", out, trace, tank = "discrete", expect = "pass", counted = "all";
+  long runs = 100, only = -1;
+  std::uint64_t seed = 1;
+  double relative = CheckTolerance{}.relative;
+  std::string source = TANDEM_SOURCE_DIR;
+  app.add_option("--plant", plant, "cvode (task-space plant) or simbody (the Franka Research 3)")
+      ->check(CLI::IsMember({"cvode", "simbody"}));
+  app.add_option("--runs", runs, "runs in the campaign")->check(CLI::PositiveNumber);
+  app.add_option("--seed", seed, "the campaign's seed");
+  app.add_option("--shard", shard, "i/k: this process runs the indices equal to i modulo k");
+  app.add_option("--run", only, "run only this index (reproduces a run of the campaign)");
+  app.add_option("--out", out, "JSON lines, one per run");
+  app.add_option("--trace", trace, "per-tick CSV of the storage account (with --run)");
+  app.add_option("--tank", tank, "the tank rule")
+      ->check(CLI::IsMember({"discrete", "sampled-continuous", "disabled"}));
+  app.add_option("--expect", expect, "pass: no violation; violations: at least one (negative controls)")
+      ->check(CLI::IsMember({"pass", "violations"}));
+  app.add_option("--check", counted, "what the exit status counts: tank (bounds), storage (eq 23), all")
+      ->check(CLI::IsMember({"tank", "storage", "all"}));
+  app.add_option("--relative-tolerance", relative, "of each interval's energy throughput");
+  app.add_option("--source", source, "the repository (model/tasks and ../shared/data/lasa)");
+  CLI11_PARSE(app, argc, argv);
+
+  long shard_index = 0, shard_count = 1;
+  if (std::sscanf(shard.c_str(), "%ld/%ld", &shard_index, &shard_count) != 2 || shard_count < 1 ||
+      shard_index < 0 || shard_index >= shard_count) {
+    std::fprintf(stderr, "tandem-verify: --shard %s: expected i/k with 0 <= i < k\n", shard.c_str());
+    return 2;
+  }
+  RunOptions options;
+  options.rule = tank == "discrete"   ? TankRule::kDiscrete
+                 : tank == "disabled" ? TankRule::kDisabled
+                                      : TankRule::kSampledContinuous;
+  options.tolerance.relative = relative;
+
+  DemonstrationLibrary library(source + "/model/tasks", codegen::lasaFolder(source + "/../shared/data/lasa"));
+  std::ofstream file;
+  const std::string partial = out + ".partial";
+  if (!out.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(out).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    file.open(partial);
+    if (!file) {
+      std::fprintf(stderr, "tandem-verify: %s: cannot write\n", partial.c_str());
+      return 2;
+    }
+  }
+
+  long done = 0, violating = 0, violations = 0, planned = 0, tank_violations = 0, storage_violations = 0;
+  double worst_margin = 1e300, psi_min = 1e300;
+  for (long i = shard_index; i < runs; i += shard_count) planned += (only < 0 || only == i) ? 1 : 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (long i = shard_index; i < runs || (only >= runs && i == only); i += shard_count) {
+    if (only >= 0 && i != only) continue;
+    const RunConfig config = drawRun(runSeed(seed, static_cast<std::uint64_t>(i)), library.lasaShapes());
+    if (only >= 0) options.trace_file = trace;
+    RunResult r;
+    try {
+      r = plant == "cvode" ? runOnCvode(config, options, library) : runOnSimbody(config, options, library);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tandem-verify: run %ld (seed %llu): %s\n", i,
+                   static_cast<unsigned long long>(config.seed), e.what());
+      return 2;
+    }
+    const nlohmann::json j = record(plant, seed, i, config, options.rule, r);
+    if (file.is_open()) file << j.dump() << '\n';
+    ++done;
+    const long storage = r.check.interval_violations + r.check.cumulative_violations;
+    const long counted_here = counted == "tank"      ? r.check.tank_violations
+                              : counted == "storage" ? storage
+                                                     : storage + r.check.tank_violations;
+    violations += counted_here;
+    violating += counted_here > 0 ? 1 : 0;
+    tank_violations += r.check.tank_violations;
+    storage_violations += storage;
+    worst_margin = std::min({worst_margin, r.check.worst_interval_margin, r.check.worst_cumulative_margin});
+    psi_min = std::min(psi_min, r.check.psi_min);
+    if (only >= 0) std::printf("%s\n", j.dump().c_str());
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\r[%ld/%ld] %.1f runs/s, %ld violating, ETA %.0f s   ", done, planned,
+                 done / elapsed, violating, (planned - done) * elapsed / done);
+    if (only >= 0) break;
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "\n");
+  if (file.is_open()) {
+    file.close();
+    std::filesystem::rename(partial, out);
+  }
+  std::printf(
+      "%s plant, tank %s: %ld runs, %ld with counted (%s) violations; tank-bound violations %ld, storage "
+      "violations %ld; worst normalized margin %.4g, smallest psi %.6g J, %.2f runs/s\n",
+      plant.c_str(), tank.c_str(), done, violating, counted.c_str(), tank_violations, storage_violations,
+      worst_margin, psi_min, done / elapsed);
+  const bool pass = violations == 0;
+  return (expect == "pass") == pass ? 0 : 1;
+}
