@@ -16,19 +16,21 @@ add_executable(tandem-verify tandem_verify.cpp)
 target_link_libraries(tandem-verify PRIVATE tandem_verification nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(tandem-verify PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The campaign in CTest: at least 500 randomized CVODE runs (two shards run in parallel) and
-# 20 Simbody runs must keep the tank's bounds; the negative controls must break them.
+# The campaign in CTest: 500 randomized CVODE runs (two shards in parallel) must pass every
+# check (storage per interval and cumulatively, tank bounds); 20 Simbody FR3 runs must keep
+# the tank's bounds (their storage figures are reported: see README.md); the negative
+# controls must fail.
 set(campaign ${CMAKE_CURRENT_BINARY_DIR}/campaign)
 foreach(shard 0 1)
   add_test(NAME verification.cvode.shard${shard}
-           COMMAND tandem-verify --plant cvode --runs 500 --seed 1 --shard ${shard}/2 --check tank
+           COMMAND tandem-verify --plant cvode --runs 500 --seed 1 --shard ${shard}/2 --check all
                    --out ${campaign}/cvode_${shard}.jsonl)
 endforeach()
 add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check tank
                                            --out ${campaign}/simbody.jsonl)
 foreach(rule disabled sampled-continuous)
   add_test(NAME verification.negative-control.${rule}
-           COMMAND tandem-verify --plant cvode --runs 150 --seed 3 --tank ${rule} --check tank --expect violations
+           COMMAND tandem-verify --plant cvode --runs 150 --seed 3 --tank ${rule} --check all --expect violations
                    --out ${campaign}/negative_${rule}.jsonl)
 endforeach()
 add_test(NAME verification.report

@@ -158,10 +158,10 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
   std::normal_distribution<double> noise(0.0, 1.0);
   const long ticks = static_cast<long>(std::lround(c.duration / c.dt));
+  Vec6 e_dot_previous = Vec6::Zero();
+  Vec6 wrench_previous = Vec6::Zero();
   Measurement<6> m;
   Command<6> cmd;
-  Vec6 held_reference_twist = Vec6::Zero();
-  bool have_held = false;
   for (long k = 0; k < ticks; ++k) {
     const double t = plant.time();
     m.counter = static_cast<std::uint32_t>(k + 1);
@@ -204,12 +204,12 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
       const PlantEnergy energy = plant.energy();
       StorageSample s;
       s.kinetic = 0.5 * e_dot.dot(applyLambda(ts, e_dot));
-      if (!have_held) held_reference_twist = asVector(state.reference_twist);  // no interval before
-      const Vec6 e_dot_held = twist - held_reference_twist;
-      s.kinetic_held = 0.5 * e_dot_held.dot(applyLambda(ts, e_dot_held));
       s.potential =
           springEnergy(params.impedance.k_bar, terms.flange, primed ? reference_before : terms.flange);
-      s.psi = psi;
+      s.psi = std::max(psi, 0.0);  // 1/2 s^2 of eq (23) is never negative (a negative control's psi is)
+      s.hold = 0.5 * c.dt *
+               ((e_dot - e_dot_previous).norm() * wrench_previous.norm() +
+                e_dot_previous.norm() * (state.task_wrench - wrench_previous).norm());
       s.supplied = energy.supplied;
       s.throughput = energy.environment_absolute + energy.controller_absolute;
       const IntervalResult r = check.add(s);
@@ -218,11 +218,12 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
       if (state.impedance.zeta == 0.0) ++result.depleted_ticks;
     }
     result.alpha_max = std::max(result.alpha_max, state.alpha_h);
+    e_dot_previous = state.impedance.e_dot;
+    wrench_previous = state.task_wrench;
     HeldInput in;
     in.tau = cmd.tau;
     in.reference_twist = asVector(state.reference_twist);
-    held_reference_twist = in.reference_twist;
-    have_held = (cmd.status & kStatusSafeState) == 0;
+    in.reference_acceleration = state.reference.acceleration;
     in.task_wrench = state.task_wrench;
     plant.advance(c.dt, in);
   }

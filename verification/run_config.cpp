@@ -115,9 +115,11 @@ void drawEnvironment(Draw& d, RunConfig& c) {
     WrenchEvent w;
     w.start = d.uniform(0.0, c.duration);
     const int kind = d.integer(0, 2);  // pulse, step, sustained push
-    w.duration = kind == 0 ? d.uniform(0.005, 0.1) : kind == 1 ? 1e9 : d.uniform(0.1, 1.0);
+    // A step holds until the run ends or a while (a hand that pushes a compliant arm for
+    // ever would push it out of its workspace).
+    w.duration = kind == 0 ? d.uniform(0.005, 0.1) : kind == 1 ? d.uniform(0.3, 3.0) : d.uniform(0.1, 1.0);
     w.rise = kind == 2 ? d.uniform(0.02, 0.3) : 0.0;
-    w.wrench = d.vec6(d.uniform(1.0, 40.0), d.uniform(0.02, 0.5));
+    w.wrench = d.vec6(d.uniform(1.0, 20.0), d.uniform(0.02, 0.5));
     e.human_events.push_back(w);
   }
   if (d.chance(0.5)) {

@@ -94,10 +94,10 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
   std::normal_distribution<double> noise(0.0, 1.0);
   const long ticks = static_cast<long>(std::lround(c.duration / c.dt));
+  Vec6 e_dot_previous = Vec6::Zero();
+  Vec6 wrench_previous = Vec6::Zero();
   Measurement<7> m;
   Command<7> cmd;
-  Vec6 held = Vec6::Zero();
-  bool have_held = false;
   double supplied = 0.0, throughput = 0.0, power_previous = 0.0, throughput_previous = 0.0;
   for (long k = 0; k < ticks; ++k) {
     now = arm.time();
@@ -116,9 +116,9 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       m.w_s[i] = -w.contact[i] + c.sensor_bias[i] + c.sensor_noise * noise(noise_rng);
       m.w_est[i] = -w_env[i] + c.sensor_noise * noise(noise_rng);
     }
-    // The energy supplied over the last interval (trapezoid on e_dot with the held twist).
-    const Vec6 e_dot_held = twist - held;
-    const double power = e_dot_held.dot(w_env);
+    // The energy supplied over the last interval (trapezoid; xi_dot_ref is continuous).
+    const Vec6 e_dot_now = twist - asVector(state.reference.twist);
+    const double power = e_dot_now.dot(w_env);
     if (k > 0) {
       supplied += 0.5 * c.dt * (power_previous + power);
       throughput += 0.5 * c.dt * (std::abs(power_previous) + std::abs(power)) + throughput_previous;
@@ -131,31 +131,31 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
     if ((cmd.status & kStatusSafeState) != 0) {
       if (result.safe_ticks++ == 0) result.first_safe_status = cmd.status;
       check.restart();
-      have_held = false;
     } else {
       TaskSpace<7> ts;
       computeTaskSpace(terms, 0.0, ts);
-      if (!have_held) held = asVector(state.reference_twist);
       const Vec6& e_dot = state.impedance.e_dot;
-      const Vec6 e_held = twist - held;
       StorageSample s;
       s.kinetic = 0.5 * e_dot.dot(applyLambda(ts, e_dot));
-      s.kinetic_held = 0.5 * e_held.dot(applyLambda(ts, e_held));
       s.potential =
           springEnergy(params.impedance.k_bar, terms.flange, primed ? reference_before : terms.flange);
-      s.psi = psi;
+      s.psi = std::max(psi, 0.0);  // 1/2 s^2 of eq (23) is never negative (a negative control's psi is)
+      s.hold = 0.5 * c.dt *
+               ((e_dot - e_dot_previous).norm() * wrench_previous.norm() +
+                e_dot_previous.norm() * (state.task_wrench - wrench_previous).norm());
       s.supplied = supplied;
       s.throughput = throughput;
       check.add(s);
       check.tank(params.tank, state.psi);
       if (state.impedance.zeta == 0.0) ++result.depleted_ticks;
-      have_held = true;
     }
     result.alpha_max = std::max(result.alpha_max, state.alpha_h);
-    held = asVector(state.reference_twist);
-    // The controller's task wrench on the new e_dot, for the throughput of the next interval.
-    throughput_previous = c.dt * std::abs((twist - held).dot(state.task_wrench));
-    power_previous = (twist - held).dot(w_env);
+    e_dot_previous = state.impedance.e_dot;
+    wrench_previous = state.task_wrench;
+    // The interval ahead starts from this tick's e_dot.
+    const Vec6 e_dot_start = twist - asVector(state.reference_twist);
+    throughput_previous = c.dt * std::abs(e_dot_start.dot(state.task_wrench));
+    power_previous = e_dot_start.dot(w_env);
     arm.step(c.dt, cmd.tau + arm.gravityTorque());  // the interface adds gravity compensation
   }
   result.check = check.summary();

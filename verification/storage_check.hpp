@@ -3,16 +3,16 @@
 //
 //   V = 1/2 e_dot^T M_x e_dot + U(Kbar; xi, xi_ref) + psi       (eq 23; U of spatial_spring.hpp)
 //   passive on [t_i, t_j]:  V(t_j) - V(t_i) <= S(t_j) - S(t_i) + allowance,
-//   allowance = absolute + relative * (energy throughput on [t_i, t_j])
-// where S is the integral of e_dot^T w_env and the throughput is the integral of
-// |e_dot^T w_env| + |e_dot^T w_task| plus |psi(t_j) - psi(t_i)|: the scale of the
-// discretization error of a sampled controller on a continuous plant.
-// The reference twist xi_dot_ref is held over an interval and updated at each sample, so
-// e_dot, and with it the kinetic term, jumps there. The check treats the loop as the hybrid
-// system it is: over each interval (a flow) the storage at its end is taken with the
-// reference twist that was held (the left limit V-); the jumps at the samples, V+ - V-, are
-// the reference updates, recorded apart; the cumulative check takes V+ and so includes
-// every jump (the feed-forward M_x xi_ddot_ref of eq 21 pays them back over the next ticks).
+//   allowance = absolute + relative * (energy throughput on [t_i, t_j]) + hold
+// where S is the integral of e_dot^T w_env, the throughput is the integral of
+// |e_dot^T w_env| + |e_dot^T w_task| plus |psi(t_j) - psi(t_i)|, and `hold` is the error
+// bound of the rectangle rule by which a sampled controller accounts its power: the tank
+// charges dt e_dot_k^T w_k for an interval over which the held wrench does the integral of
+// e_dot(t)^T w_k while the continuous loop would do that of e_dot(t)^T w(t); for e_dot and
+// w varying linearly over the interval both differences are bounded by
+//   hold = dt/2 (|e_dot_k+1 - e_dot_k| |w_k| + |e_dot_k| |w_k+1 - w_k|)
+// (Cauchy-Schwarz; O(dt^2) per interval, it vanishes with the sample time). w is the
+// controller's whole task wrench (feed-forward, gravity terms, impedance).
 // Margin of an interval: 1 - excess / allowance with excess = dV - dS (1: lossless, > 1:
 // dissipative, < 0: a violation).
 #pragma once
@@ -30,14 +30,13 @@ struct CheckTolerance {
 };
 
 struct StorageSample {
-  double kinetic = 0.0;       // 1/2 e_dot^T M_x e_dot, e_dot with the new xi_dot_ref (V+)
-  double kinetic_held = 0.0;  // the same with the xi_dot_ref held over the last interval (V-)
-  double potential = 0.0;     // U(Kbar)
-  double psi = 0.0;           // tank energy at the sample
-  double supplied = 0.0;      // S, cumulative
-  double throughput = 0.0;    // cumulative integral of |e_dot^T w_env| + |e_dot^T w_task|
+  double kinetic = 0.0;     // 1/2 e_dot^T M_x e_dot
+  double potential = 0.0;   // U(Kbar)
+  double psi = 0.0;         // tank energy at the sample
+  double supplied = 0.0;    // S, cumulative
+  double throughput = 0.0;  // cumulative integral of |e_dot^T w_env| + |e_dot^T w_task|
+  double hold = 0.0;        // the rectangle rule's error bound for the interval ending here
   double storage() const { return kinetic + potential + psi; }
-  double storageHeld() const { return kinetic_held + potential + psi; }
 };
 
 struct CheckSummary {
@@ -52,8 +51,6 @@ struct CheckSummary {
   double psi_max = -std::numeric_limits<double>::infinity();
   double storage_rise = 0.0;  // largest V(t) - V(0) (J)
   double supplied = 0.0;      // S at the end (J)
-  double jump_max = 0.0;      // largest rise of V at a reference update (J)
-  double jump_sum = 0.0;      // their sum, signed (J)
   long total_violations() const { return interval_violations + cumulative_violations + tank_violations; }
 };
 
@@ -73,15 +70,14 @@ class StorageCheck {
       open_ = true;
       return r;
     }
-    r.excess = (s.storageHeld() - previous_.storageHeld()) - (s.supplied - previous_.supplied);
-    summary_.jump_max = std::max(summary_.jump_max, s.kinetic - s.kinetic_held);
-    summary_.jump_sum += s.kinetic - s.kinetic_held;
-    r.allowance = tol_.absolute +
-                  tol_.relative * (s.throughput - previous_.throughput + std::abs(s.psi - previous_.psi));
-    path_throughput_ += s.throughput - previous_.throughput + std::abs(s.psi - previous_.psi);
+    r.excess = (s.storage() - previous_.storage()) - (s.supplied - previous_.supplied);
+    const double throughput = s.throughput - previous_.throughput + std::abs(s.psi - previous_.psi);
+    r.allowance = tol_.absolute + tol_.relative * throughput + s.hold;
+    path_throughput_ += throughput;
+    path_hold_ += s.hold;
     r.cumulative_excess = (s.storage() - first_.storage()) - (s.supplied - first_.supplied);
-    r.cumulative_allowance =
-        tol_.absolute * static_cast<double>(++intervals_since_open_) + tol_.relative * path_throughput_;
+    r.cumulative_allowance = tol_.absolute * static_cast<double>(++intervals_since_open_) +
+                             tol_.relative * path_throughput_ + path_hold_;
     ++summary_.intervals;
     if (r.excess > r.allowance) ++summary_.interval_violations;
     if (r.cumulative_excess > r.cumulative_allowance) ++summary_.cumulative_violations;
@@ -99,6 +95,7 @@ class StorageCheck {
   void restart() {
     open_ = false;
     path_throughput_ = 0.0;
+    path_hold_ = 0.0;
     intervals_since_open_ = 0;
   }
 
@@ -115,6 +112,7 @@ class StorageCheck {
   bool open_ = false;
   StorageSample first_, previous_;
   double path_throughput_ = 0.0;
+  double path_hold_ = 0.0;
   long intervals_since_open_ = 0;
   CheckSummary summary_;
 };

@@ -66,8 +66,7 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["psi_high"] = c.params.tank.psi_high;
   j["storage_rise"] = s.storage_rise;
   j["supplied"] = s.supplied;
-  j["jump_max"] = s.jump_max;
-  j["jump_sum"] = s.jump_sum;
+
   j["alpha_max"] = r.alpha_max;
   j["wall_seconds"] = r.wall_seconds;
   j["plant_evaluations"] = r.plant_evaluations;

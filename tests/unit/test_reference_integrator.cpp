@@ -19,9 +19,28 @@ TEST(ReferenceIntegrator, FollowsTheGeneratorWithoutHumanAuthority) {
   const Twist t = referenceTwist(p, s, measured, 0.0, Vec3(0.1, 0, 0), Vec3(0, 0, 0.2));
   DOUBLES_EQUAL(0.1, t.linear.x(), 0.0);
   DOUBLES_EQUAL(0.2, t.angular.z(), 0.0);
-  advanceReference(0.001, t, s);
-  DOUBLES_EQUAL(1e-4, s.pose.position.x(), 1e-15);
-  DOUBLES_EQUAL(2e-4, logMap(s.pose.orientation).z(), 1e-15);
+  // xi_dot_ref follows the desired twist with a lag of tau + dt = 11 ms.
+  for (int i = 0; i < 300; ++i) {
+    updateAcceleration(p, 0.001, t, s);
+    advanceReference(0.001, s);
+  }
+  DOUBLES_EQUAL(0.1, s.twist.linear.x(), 1e-12);
+  DOUBLES_EQUAL(0.2, s.twist.angular.z(), 1e-12);
+  // Travelled 0.3 s at 0.1 m/s less the lag's delay, tau + dt/2 for the sampled lag
+  // integrated exactly over each tick.
+  DOUBLES_EQUAL(0.1 * (0.3 - 0.0105), s.pose.position.x(), 1e-9);
+  DOUBLES_EQUAL(0.2 * (0.3 - 0.0105), logMap(s.pose.orientation).z(), 1e-9);
+}
+
+TEST(ReferenceIntegrator, IntegratesExactlyWithTheHeldAcceleration) {
+  p.acceleration_time_constant = 0.0;
+  Twist desired;
+  desired.linear = Vec3(0.2, 0, 0);
+  updateAcceleration(p, 0.001, desired, s);
+  DOUBLES_EQUAL(200.0, s.acceleration[0], 1e-12);  // reaches the desired twist in one tick
+  advanceReference(0.001, s);
+  DOUBLES_EQUAL(0.5 * 0.001 * 0.001 * 200.0, s.pose.position.x(), 1e-15);  // x = a dt^2 / 2
+  DOUBLES_EQUAL(0.2, s.twist.linear.x(), 1e-15);
 }
 
 TEST(ReferenceIntegrator, PulledToTheRobotUnderHumanAuthority) {
@@ -32,7 +51,8 @@ TEST(ReferenceIntegrator, PulledToTheRobotUnderHumanAuthority) {
   DOUBLES_EQUAL(20.0 * 0.1, t.angular.y(), 1e-12);
   // Integrated over time, xi_ref converges on the robot (no snap back on release).
   for (int i = 0; i < 2000; ++i) {
-    advanceReference(0.001, referenceTwist(p, s, measured, 1.0, Vec3::Zero(), Vec3::Zero()), s);
+    updateAcceleration(p, 0.001, referenceTwist(p, s, measured, 1.0, Vec3::Zero(), Vec3::Zero()), s);
+    advanceReference(0.001, s);
   }
   CHECK((s.pose.position - measured.position).norm() < 1e-9);
   CHECK(logMap(s.pose.orientation.conjugate() * measured.orientation).norm() < 1e-9);
@@ -59,18 +79,18 @@ TEST(ReferenceIntegrator, AnchorGainDrawsTheReferenceAtAnyAuthority) {
   DOUBLES_EQUAL((1.5 + p.pull_gain) * 0.02, h.linear.x(), 1e-15);
 }
 
-TEST(ReferenceIntegrator, AccelerationIsAFilteredDifference) {
+TEST(ReferenceIntegrator, AccelerationIsTheLagOfTheTwist) {
   Twist t;
-  t.linear = Vec3(0.001, 0, 0);  // a step of 1 mm/s in one tick: raw difference 1 m/s^2
+  t.linear = Vec3(0.001, 0, 0);
   updateAcceleration(p, 0.001, t, s);
   DOUBLES_EQUAL(0.001 / 0.011, s.acceleration[0], 1e-12);
-  updateAcceleration(p, 0.001, t, s);  // no further change: decays
+  advanceReference(0.001, s);
+  updateAcceleration(p, 0.001, t, s);  // the twist came closer: the acceleration decays
   DOUBLES_EQUAL(0.001 / 0.011 * (1.0 - 0.001 / 0.011), s.acceleration[0], 1e-12);
-  p.acceleration_time_constant = 0.0;  // unfiltered
+  p.acceleration_time_constant = 0.0;
   t.angular = Vec3(0, 0.002, 0);
   updateAcceleration(p, 0.001, t, s);
   DOUBLES_EQUAL(2.0, s.acceleration[4], 1e-12);
-  DOUBLES_EQUAL(0.0, s.acceleration[0], 1e-12);
 }
 
 TEST(ReferenceIntegrator, ValidationNamesTheField) {

@@ -20,6 +20,7 @@ struct CvodePlant::Impl {
   const InertialGantry& robot;
   const Environment& environment;
   HeldInput input;
+  double t_start = 0.0;  // the interval's sample time
   SUNContext context = nullptr;
   N_Vector y = nullptr;
   N_Vector abs_tol = nullptr;
@@ -54,7 +55,7 @@ struct CvodePlant::Impl {
     const Vec6 w_env = w.human + w.contact;
     const JointVector<6> qddot =
         terms.inertia.llt().solve(input.tau + terms.jacobian.transpose() * w_env - coriolis - terms.gravity);
-    const Vec6 e_dot = twist - input.reference_twist;
+    const Vec6 e_dot = twist - (input.reference_twist + (t - t_start) * input.reference_acceleration);
     for (int i = 0; i < 6; ++i) {
       ds[i] = qdot[i];
       ds[6 + i] = qddot[i];
@@ -121,6 +122,7 @@ void CvodePlant::reset(double t0, const JointVector<6>& q, const JointVector<6>&
 void CvodePlant::advance(double dt, const HeldInput& input) {
   Impl& m = *impl_;
   m.input = input;
+  m.t_start = t_;
   const double t_end = t_ + dt;
   require(CVodeReInit(m.cvode, t_, m.y), "CVodeReInit");
   require(CVodeSetStopTime(m.cvode, t_end), "CVodeSetStopTime");

@@ -3,8 +3,8 @@
 // with the controller's torque held between samples (zero-order hold). The integrator is
 // re-initialized at every sample (the held input is discontinuous there) and stops
 // exactly on it. Alongside the state it integrates the energy supplied on the port of the
-// paper's claim, the integral of e_dot^T w_env with e_dot = xi_dot - xi_dot_ref (the
-// reference twist held over the interval, as the controller advances xi_ref), and the
+// paper's claim, the integral of e_dot^T w_env with e_dot = xi_dot - xi_dot_ref(t) (the
+// reference's twist moving with its held acceleration, as the controller advances it), and the
 // energy throughputs that scale the check's relative tolerance.
 #pragma once
 
@@ -25,8 +25,9 @@ struct CvodeTolerances {
 // Held over one sample interval.
 struct HeldInput {
   JointVector<6> tau = JointVector<6>::Zero();
-  Vec6 reference_twist = Vec6::Zero();  // xi_dot_ref [linear; angular]
-  Vec6 task_wrench = Vec6::Zero();      // the controller's task wrench (throughput only)
+  Vec6 reference_twist = Vec6::Zero();         // xi_dot_ref at the sample [linear; angular]
+  Vec6 reference_acceleration = Vec6::Zero();  // xi_ddot_ref, held: xi_dot_ref(t) = twist + (t - t_k) a
+  Vec6 task_wrench = Vec6::Zero();             // the controller's task wrench (throughput only)
 };
 
 struct PlantEnergy {

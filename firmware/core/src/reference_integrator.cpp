@@ -52,17 +52,18 @@ Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, cons
   return t;
 }
 
-void updateAcceleration(const ReferenceParams& p, double dt, const Twist& twist, ReferenceState& state) {
-  Vec6 difference;
-  difference << (twist.linear - state.twist.linear) / dt, (twist.angular - state.twist.angular) / dt;
-  const double k = dt / (p.acceleration_time_constant + dt);
-  state.acceleration += k * (difference - state.acceleration);
-  state.twist = twist;
+void updateAcceleration(const ReferenceParams& p, double dt, const Twist& desired, ReferenceState& state) {
+  const double lag = p.acceleration_time_constant + dt;
+  state.acceleration << (desired.linear - state.twist.linear) / lag, (desired.angular - state.twist.angular) / lag;
 }
 
-void advanceReference(double dt, const Twist& twist, ReferenceState& state) {
-  state.pose.position += dt * twist.linear;
-  state.pose.orientation = (expMap(dt * twist.angular) * state.pose.orientation).normalized();
+void advanceReference(double dt, ReferenceState& state) {
+  const Vec3 a = state.acceleration.head<3>();
+  const Vec3 alpha = state.acceleration.tail<3>();
+  state.pose.position += dt * state.twist.linear + (0.5 * dt * dt) * a;
+  state.pose.orientation = (expMap(dt * state.twist.angular + (0.5 * dt * dt) * alpha) * state.pose.orientation).normalized();
+  state.twist.linear += dt * a;
+  state.twist.angular += dt * alpha;
 }
 
 }  // namespace tandem

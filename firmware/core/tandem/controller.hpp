@@ -214,9 +214,10 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
 
   // Motion generator, eqs (4)-(16), with alpha_h of the previous tick.
   evaluateMotion(p.motion, demo, s.placement, pose, s.alpha_h, m.obstacles, m.obstacle_count, s.motion);
-  const Twist ref_twist =
+  const Twist desired_twist =
       referenceTwist(p.reference, s.reference, pose, s.alpha_h, s.motion.xdot_ref, s.motion.omega_ref);
-  updateAcceleration(p.reference, p.dt, ref_twist, s.reference);
+  updateAcceleration(p.reference, p.dt, desired_twist, s.reference);
+  const Twist ref_twist = s.reference.twist;  // xi_dot_ref now; it moves towards the desired twist
   s.reference_twist = ref_twist;
 
   // Authority, eqs (17)-(19).
@@ -261,7 +262,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   s.force_integral = integral;
   cmd.tau = detail::limitTorque(robot.limits(), p.dt, tau, s.tau_previous, status);
   s.tau_previous = cmd.tau;
-  advanceReference(p.dt, ref_twist, s.reference);
+  advanceReference(p.dt, s.reference);
   cmd.alpha_h = s.alpha_h;
   cmd.tank_energy = s.psi;
   cmd.status = status;

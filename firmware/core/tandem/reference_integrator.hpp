@@ -7,9 +7,15 @@
 // it vanishes (at the goal) a reference that force feed-forward or a contact left behind
 // would otherwise stay there, its spring fighting the force loop. The second re-anchors
 // xi_ref on the robot while the human has authority (no snap back when the human lets go);
-// the third is a soft norm limit of e. Both act through the velocity, so xi_ref stays smooth and the feed-forward
-// terms of eq (21) remain consistent with it. xi_ddot_ref is a first-order low-pass of
-// the difference of xi_dot_ref.
+// the third is a soft norm limit of e. Both act through the velocity, so xi_ref stays smooth.
+//
+// That velocity is the *desired* twist. The reference itself is a double integrator that
+// follows it with a first-order lag: xi_ddot_ref = (desired - xi_dot_ref) / (tau + dt), held
+// over the tick, and xi_ref, xi_dot_ref are integrated exactly with it. So xi_dot_ref is
+// continuous in time, and the feed-forward M_x xi_ddot_ref of eq (21) is the reference's
+// true acceleration. The error dynamics of eq (21) then hold between samples up to the
+// zero-order hold, with no jump of e_dot at the samples (the passivity suite checks this;
+// verification/README.md).
 #pragma once
 
 #include "tandem/check.hpp"
@@ -23,14 +29,14 @@ struct ReferenceParams {
   double position_error_limit = 0.05;        // |x - x_ref| soft limit (m), > 0
   double orientation_error_limit = 0.3;      // rotation error soft limit (rad), > 0
   double limit_gain = 50.0;                  // (1/s), >= 0
-  double acceleration_time_constant = 0.01;  // low-pass of xi_ddot_ref (s), >= 0
+  double acceleration_time_constant = 0.01;  // tau, lag of xi_dot_ref behind the desired twist (s), >= 0
 };
 
 Check validate(const ReferenceParams& p);
 
 struct ReferenceState {
   Pose pose;                         // xi_ref
-  Twist twist;                       // xi_dot_ref of the last tick
+  Twist twist;                       // xi_dot_ref at this tick (continuous)
   Vec6 acceleration = Vec6::Zero();  // xi_ddot_ref
   bool primed = false;
 };
@@ -38,14 +44,16 @@ struct ReferenceState {
 // Puts xi_ref on the measured pose with zero velocity and acceleration.
 void anchorReference(const Pose& measured, ReferenceState& state);
 
-// xi_dot_ref for this tick from the motion generator's output and the pull terms.
+// The desired twist for this tick from the motion generator's output and the pull terms.
 Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, const Pose& measured,
                      double alpha_h, const Vec3& xdot_generated, const Vec3& omega_generated);
 
-// Updates xi_ddot_ref from this tick's xi_dot_ref (before the tick's control).
-void updateAcceleration(const ReferenceParams& p, double dt, const Twist& twist, ReferenceState& state);
+// xi_ddot_ref for this tick: (desired - xi_dot_ref) / (tau + dt); with tau = 0 xi_dot_ref
+// reaches the desired twist at the next tick.
+void updateAcceleration(const ReferenceParams& p, double dt, const Twist& desired, ReferenceState& state);
 
-// Integrates xi_ref over the tick: x += dt v, R <- exp(dt omega) R.
-void advanceReference(double dt, const Twist& twist, ReferenceState& state);
+// Integrates over the tick with xi_ddot_ref held: x += dt v + dt^2/2 a,
+// R <- exp(dt w + dt^2/2 alpha) R, then v += dt a, w += dt alpha.
+void advanceReference(double dt, ReferenceState& state);
 
 }  // namespace tandem
