@@ -159,7 +159,8 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   std::normal_distribution<double> noise(0.0, 1.0);
   const long ticks = static_cast<long>(std::lround(c.duration / c.dt));
   Vec6 e_dot_previous = Vec6::Zero();
-  Vec6 wrench_previous = Vec6::Zero();
+  WrenchParts parts_previous;
+  bool have_previous = false;
   Measurement<6> m;
   Command<6> cmd;
   for (long k = 0; k < ticks; ++k) {
@@ -197,6 +198,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     if ((cmd.status & kStatusSafeState) != 0) {
       if (result.safe_ticks++ == 0) result.first_safe_status = cmd.status;
       check.restart();
+      have_previous = false;
     } else {
       TaskSpace<6> ts;
       computeTaskSpace(terms, 0.0, ts);
@@ -207,9 +209,13 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
       s.potential =
           springEnergy(params.impedance.k_bar, terms.flange, primed ? reference_before : terms.flange);
       s.psi = std::max(psi, 0.0);  // 1/2 s^2 of eq (23) is never negative (a negative control's psi is)
-      s.hold = 0.5 * c.dt *
-               ((e_dot - e_dot_previous).norm() * wrench_previous.norm() +
-                e_dot_previous.norm() * (state.task_wrench - wrench_previous).norm());
+      const WrenchParts parts =
+          wrenchParts(state.task_wrench, state.impedance.wrench, params.impedance.k_bar,
+                      params.impedance.d_bar, terms.flange, primed ? reference_before : terms.flange, e_dot);
+      s.hold = have_previous ? holdBound(c.dt, e_dot_previous, e_dot, parts_previous, parts) : 0.0;
+      parts_previous = parts;
+      e_dot_previous = e_dot;
+      have_previous = true;
       s.supplied = energy.supplied;
       s.throughput = energy.environment_absolute + energy.controller_absolute;
       const IntervalResult r = check.add(s);
@@ -218,8 +224,6 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
       if (state.impedance.zeta == 0.0) ++result.depleted_ticks;
     }
     result.alpha_max = std::max(result.alpha_max, state.alpha_h);
-    e_dot_previous = state.impedance.e_dot;
-    wrench_previous = state.task_wrench;
     HeldInput in;
     in.tau = cmd.tau;
     in.reference_twist = asVector(state.reference_twist);

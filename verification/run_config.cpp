@@ -85,7 +85,9 @@ void drawController(Draw& d, RunConfig& c) {
   r.position_error_limit = d.uniform(0.01, 0.1);
   r.orientation_error_limit = d.uniform(0.05, 0.5);
   r.limit_gain = d.uniform(0.0, 100.0);
-  r.acceleration_time_constant = d.chance(0.3) ? 0.0 : d.uniform(0.0, 0.03);
+  r.acceleration_time_constant = d.chance(0.5) ? 0.0 : d.uniform(0.0, 0.03);
+  r.linear_acceleration_limit = d.logUniform(3.0, 100.0);
+  r.angular_acceleration_limit = d.logUniform(10.0, 300.0);
   p.null_space.stiffness.setZero();  // a non-redundant arm has no null space
   p.null_space.damping.setZero();
   p.task_regularization = 0.0;

@@ -95,7 +95,8 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   std::normal_distribution<double> noise(0.0, 1.0);
   const long ticks = static_cast<long>(std::lround(c.duration / c.dt));
   Vec6 e_dot_previous = Vec6::Zero();
-  Vec6 wrench_previous = Vec6::Zero();
+  WrenchParts parts_previous;
+  bool have_previous = false;
   Measurement<7> m;
   Command<7> cmd;
   double supplied = 0.0, throughput = 0.0, power_previous = 0.0, throughput_previous = 0.0;
@@ -131,6 +132,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
     if ((cmd.status & kStatusSafeState) != 0) {
       if (result.safe_ticks++ == 0) result.first_safe_status = cmd.status;
       check.restart();
+      have_previous = false;
     } else {
       TaskSpace<7> ts;
       computeTaskSpace(terms, 0.0, ts);
@@ -140,9 +142,13 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       s.potential =
           springEnergy(params.impedance.k_bar, terms.flange, primed ? reference_before : terms.flange);
       s.psi = std::max(psi, 0.0);  // 1/2 s^2 of eq (23) is never negative (a negative control's psi is)
-      s.hold = 0.5 * c.dt *
-               ((e_dot - e_dot_previous).norm() * wrench_previous.norm() +
-                e_dot_previous.norm() * (state.task_wrench - wrench_previous).norm());
+      const WrenchParts parts =
+          wrenchParts(state.task_wrench, state.impedance.wrench, params.impedance.k_bar,
+                      params.impedance.d_bar, terms.flange, primed ? reference_before : terms.flange, e_dot);
+      s.hold = have_previous ? holdBound(c.dt, e_dot_previous, e_dot, parts_previous, parts) : 0.0;
+      parts_previous = parts;
+      e_dot_previous = e_dot;
+      have_previous = true;
       s.supplied = supplied;
       s.throughput = throughput;
       check.add(s);
@@ -150,8 +156,6 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       if (state.impedance.zeta == 0.0) ++result.depleted_ticks;
     }
     result.alpha_max = std::max(result.alpha_max, state.alpha_h);
-    e_dot_previous = state.impedance.e_dot;
-    wrench_previous = state.task_wrench;
     // The interval ahead starts from this tick's e_dot.
     const Vec6 e_dot_start = twist - asVector(state.reference_twist);
     throughput_previous = c.dt * std::abs(e_dot_start.dot(state.task_wrench));

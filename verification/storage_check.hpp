@@ -6,13 +6,14 @@
 //   allowance = absolute + relative * (energy throughput on [t_i, t_j]) + hold
 // where S is the integral of e_dot^T w_env, the throughput is the integral of
 // |e_dot^T w_env| + |e_dot^T w_task| plus |psi(t_j) - psi(t_i)|, and `hold` is the error
-// bound of the rectangle rule by which a sampled controller accounts its power: the tank
-// charges dt e_dot_k^T w_k for an interval over which the held wrench does the integral of
-// e_dot(t)^T w_k while the continuous loop would do that of e_dot(t)^T w(t); for e_dot and
-// w varying linearly over the interval both differences are bounded by
-//   hold = dt/2 (|e_dot_k+1 - e_dot_k| |w_k| + |e_dot_k| |w_k+1 - w_k|)
-// (Cauchy-Schwarz; O(dt^2) per interval, it vanishes with the sample time). w is the
-// controller's whole task wrench (feed-forward, gravity terms, impedance).
+// bound of the rectangle rule by which a sampled controller accounts its power: over an
+// interval the held wrench w_k does the integral of e_dot(t)^T w_k, the tank charges
+// dt e_dot_k^T w_k, and the continuous loop the paper analyses would do the integral of
+// e_dot(t)^T w(t). For e_dot and w varying linearly over the interval both differences are
+// bounded by
+//   hold = dt/2 (|e_dot_k+1 - e_dot_k| sum_p |w_p,k| + |e_dot_k| sum_p |w_p,k+1 - w_p,k|)
+// (Cauchy-Schwarz; O(dt^2) per interval, it vanishes with the sample time), taken part by
+// part p (holdBound), so that parts which cancel in the sum do not hide their errors.
 // Margin of an interval: 1 - excess / allowance with excess = dV - dS (1: lossless, > 1:
 // dissipative, < 0: a violation).
 #pragma once
@@ -21,6 +22,7 @@
 #include <limits>
 
 #include "tandem/energy_tank.hpp"
+#include "tandem/spatial_spring.hpp"
 
 namespace tandem::verification {
 
@@ -38,6 +40,35 @@ struct StorageSample {
   double hold = 0.0;        // the rectangle rule's error bound for the interval ending here
   double storage() const { return kinetic + potential + psi; }
 };
+
+// The controller's task wrench in the parts the storage accounts apart: the model terms of
+// eq (21) (feed-forward, Coriolis, gravity: the task wrench less the impedance wrench), the
+// Kbar spring, the Dbar damper and u of eq (22) (the rest of the impedance wrench).
+struct WrenchParts {
+  Vec6 part[4];
+};
+
+inline WrenchParts wrenchParts(const Vec6& task_wrench, const Vec6& impedance_wrench, const Vec6& k_bar,
+                               const Vec6& d_bar, const Pose& pose, const Pose& reference,
+                               const Vec6& e_dot) {
+  WrenchParts w;
+  w.part[0] = task_wrench - impedance_wrench;
+  w.part[1] = -springWrench(k_bar, pose, reference);
+  w.part[2] = -d_bar.cwiseProduct(e_dot);
+  w.part[3] = impedance_wrench - w.part[1] - w.part[2];
+  return w;
+}
+
+// The rectangle rule's error bound for the interval from sample k to k+1 (above).
+inline double holdBound(double dt, const Vec6& e_dot_k, const Vec6& e_dot_next, const WrenchParts& k,
+                        const WrenchParts& next) {
+  double size = 0.0, change = 0.0;
+  for (int p = 0; p < 4; ++p) {
+    size += k.part[p].norm();
+    change += (next.part[p] - k.part[p]).norm();
+  }
+  return 0.5 * dt * ((e_dot_next - e_dot_k).norm() * size + e_dot_k.norm() * change);
+}
 
 struct CheckSummary {
   long intervals = 0;

@@ -145,6 +145,8 @@ EmittedTask emitTask(const TaskModel& task, const std::string& name) {
     << "  p.reference.orientation_error_limit = " << num(p.reference.orientation_error_limit) << ";\n"
     << "  p.reference.limit_gain = " << num(p.reference.limit_gain) << ";\n"
     << "  p.reference.acceleration_time_constant = " << num(p.reference.acceleration_time_constant) << ";\n"
+    << "  p.reference.linear_acceleration_limit = " << num(p.reference.linear_acceleration_limit) << ";\n"
+    << "  p.reference.angular_acceleration_limit = " << num(p.reference.angular_acceleration_limit) << ";\n"
     << "}\n\n}  // namespace tandem::tasks::" << name << "\n";
   e.header = h.str();
 

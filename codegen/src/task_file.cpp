@@ -182,6 +182,10 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   p.reference.limit_gain = ref.number("limit_gain", p.reference.limit_gain);
   p.reference.acceleration_time_constant =
       ref.number("acceleration_time_constant", p.reference.acceleration_time_constant);
+  p.reference.linear_acceleration_limit =
+      ref.number("linear_acceleration_limit", p.reference.linear_acceleration_limit);
+  p.reference.angular_acceleration_limit =
+      ref.number("angular_acceleration_limit", p.reference.angular_acceleration_limit);
   ref.finish();
   ref.check(validate(p.reference), "reference");
 

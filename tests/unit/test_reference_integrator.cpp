@@ -20,6 +20,7 @@ TEST(ReferenceIntegrator, FollowsTheGeneratorWithoutHumanAuthority) {
   DOUBLES_EQUAL(0.1, t.linear.x(), 0.0);
   DOUBLES_EQUAL(0.2, t.angular.z(), 0.0);
   // xi_dot_ref follows the desired twist with a lag of tau + dt = 11 ms.
+  p.acceleration_time_constant = 0.01;
   for (int i = 0; i < 300; ++i) {
     updateAcceleration(p, 0.001, t, s);
     advanceReference(0.001, s);
@@ -35,12 +36,12 @@ TEST(ReferenceIntegrator, FollowsTheGeneratorWithoutHumanAuthority) {
 TEST(ReferenceIntegrator, IntegratesExactlyWithTheHeldAcceleration) {
   p.acceleration_time_constant = 0.0;
   Twist desired;
-  desired.linear = Vec3(0.2, 0, 0);
+  desired.linear = Vec3(0.005, 0, 0);
   updateAcceleration(p, 0.001, desired, s);
-  DOUBLES_EQUAL(200.0, s.acceleration[0], 1e-12);  // reaches the desired twist in one tick
+  DOUBLES_EQUAL(5.0, s.acceleration[0], 1e-12);  // reaches the desired twist in one tick
   advanceReference(0.001, s);
-  DOUBLES_EQUAL(0.5 * 0.001 * 0.001 * 200.0, s.pose.position.x(), 1e-15);  // x = a dt^2 / 2
-  DOUBLES_EQUAL(0.2, s.twist.linear.x(), 1e-15);
+  DOUBLES_EQUAL(0.5 * 0.001 * 0.001 * 5.0, s.pose.position.x(), 1e-18);  // x = a dt^2 / 2
+  DOUBLES_EQUAL(0.005, s.twist.linear.x(), 1e-15);
 }
 
 TEST(ReferenceIntegrator, PulledToTheRobotUnderHumanAuthority) {
@@ -80,6 +81,7 @@ TEST(ReferenceIntegrator, AnchorGainDrawsTheReferenceAtAnyAuthority) {
 }
 
 TEST(ReferenceIntegrator, AccelerationIsTheLagOfTheTwist) {
+  p.acceleration_time_constant = 0.01;
   Twist t;
   t.linear = Vec3(0.001, 0, 0);
   updateAcceleration(p, 0.001, t, s);
@@ -91,6 +93,16 @@ TEST(ReferenceIntegrator, AccelerationIsTheLagOfTheTwist) {
   t.angular = Vec3(0, 0.002, 0);
   updateAcceleration(p, 0.001, t, s);
   DOUBLES_EQUAL(2.0, s.acceleration[4], 1e-12);
+}
+
+TEST(ReferenceIntegrator, AccelerationIsNormLimited) {
+  Twist t;
+  t.linear = Vec3(0.3, 0.4, 0);  // 500 m/s^2 in one tick
+  t.angular = Vec3(0, 0, 1.0);   // 1000 rad/s^2
+  updateAcceleration(p, 0.001, t, s);
+  DOUBLES_EQUAL(p.linear_acceleration_limit, s.acceleration.head<3>().norm(), 1e-12);
+  DOUBLES_EQUAL(0.6 * p.linear_acceleration_limit, s.acceleration[0], 1e-12);  // direction kept
+  DOUBLES_EQUAL(p.angular_acceleration_limit, s.acceleration[5], 1e-12);
 }
 
 TEST(ReferenceIntegrator, ValidationNamesTheField) {
@@ -113,4 +125,10 @@ TEST(ReferenceIntegrator, ValidationNamesTheField) {
   bad = p;
   bad.acceleration_time_constant = -0.1;
   STRCMP_EQUAL("reference.acceleration_time_constant", validate(bad).field);
+  bad = p;
+  bad.linear_acceleration_limit = 0.0;
+  STRCMP_EQUAL("reference.linear_acceleration_limit", validate(bad).field);
+  bad = p;
+  bad.angular_acceleration_limit = NAN;
+  STRCMP_EQUAL("reference.angular_acceleration_limit", validate(bad).field);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tandem/motion_generator.hpp"
 #include "tandem/so3.hpp"
 #include "tandem/spatial_spring.hpp"
 
@@ -31,6 +32,12 @@ Check validate(const ReferenceParams& p) {
   if (!finiteNonNegative(p.acceleration_time_constant)) {
     return fail("reference.acceleration_time_constant", "must be finite and >= 0");
   }
+  if (!std::isfinite(p.linear_acceleration_limit) || !(p.linear_acceleration_limit > 0.0)) {
+    return fail("reference.linear_acceleration_limit", "must be finite and > 0");
+  }
+  if (!std::isfinite(p.angular_acceleration_limit) || !(p.angular_acceleration_limit > 0.0)) {
+    return fail("reference.angular_acceleration_limit", "must be finite and > 0");
+  }
   return Check{};
 }
 
@@ -54,14 +61,16 @@ Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, cons
 
 void updateAcceleration(const ReferenceParams& p, double dt, const Twist& desired, ReferenceState& state) {
   const double lag = p.acceleration_time_constant + dt;
-  state.acceleration << (desired.linear - state.twist.linear) / lag, (desired.angular - state.twist.angular) / lag;
+  state.acceleration << limitNorm((desired.linear - state.twist.linear) / lag, p.linear_acceleration_limit),
+      limitNorm((desired.angular - state.twist.angular) / lag, p.angular_acceleration_limit);
 }
 
 void advanceReference(double dt, ReferenceState& state) {
   const Vec3 a = state.acceleration.head<3>();
   const Vec3 alpha = state.acceleration.tail<3>();
   state.pose.position += dt * state.twist.linear + (0.5 * dt * dt) * a;
-  state.pose.orientation = (expMap(dt * state.twist.angular + (0.5 * dt * dt) * alpha) * state.pose.orientation).normalized();
+  state.pose.orientation =
+      (expMap(dt * state.twist.angular + (0.5 * dt * dt) * alpha) * state.pose.orientation).normalized();
   state.twist.linear += dt * a;
   state.twist.angular += dt * alpha;
 }

@@ -10,8 +10,9 @@
 // the third is a soft norm limit of e. Both act through the velocity, so xi_ref stays smooth.
 //
 // That velocity is the *desired* twist. The reference itself is a double integrator that
-// follows it with a first-order lag: xi_ddot_ref = (desired - xi_dot_ref) / (tau + dt), held
-// over the tick, and xi_ref, xi_dot_ref are integrated exactly with it. So xi_dot_ref is
+// follows it with a first-order lag: xi_ddot_ref = (desired - xi_dot_ref) / (tau + dt),
+// norm-limited (a start or a re-anchoring would otherwise ask for the desired twist in one
+// tick), held over the tick, and xi_ref, xi_dot_ref are integrated exactly with it. So xi_dot_ref is
 // continuous in time, and the feed-forward M_x xi_ddot_ref of eq (21) is the reference's
 // true acceleration. The error dynamics of eq (21) then hold between samples up to the
 // zero-order hold, with no jump of e_dot at the samples (the passivity suite checks this;
@@ -24,12 +25,14 @@
 namespace tandem {
 
 struct ReferenceParams {
-  double pull_gain = 20.0;                   // (1/s) at alpha_h = 1, >= 0
-  double anchor_gain = 0.0;                  // (1/s) at any alpha_h, >= 0
-  double position_error_limit = 0.05;        // |x - x_ref| soft limit (m), > 0
-  double orientation_error_limit = 0.3;      // rotation error soft limit (rad), > 0
-  double limit_gain = 50.0;                  // (1/s), >= 0
-  double acceleration_time_constant = 0.01;  // tau, lag of xi_dot_ref behind the desired twist (s), >= 0
+  double pull_gain = 20.0;                    // (1/s) at alpha_h = 1, >= 0
+  double anchor_gain = 0.0;                   // (1/s) at any alpha_h, >= 0
+  double position_error_limit = 0.05;         // |x - x_ref| soft limit (m), > 0
+  double orientation_error_limit = 0.3;       // rotation error soft limit (rad), > 0
+  double limit_gain = 50.0;                   // (1/s), >= 0
+  double acceleration_time_constant = 0.0;    // tau, lag of xi_dot_ref behind the desired twist (s), >= 0
+  double linear_acceleration_limit = 30.0;    // |xi_ddot_ref| linear part at most (m/s^2), > 0
+  double angular_acceleration_limit = 100.0;  // |xi_ddot_ref| angular part at most (rad/s^2), > 0
 };
 
 Check validate(const ReferenceParams& p);
@@ -48,8 +51,8 @@ void anchorReference(const Pose& measured, ReferenceState& state);
 Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, const Pose& measured,
                      double alpha_h, const Vec3& xdot_generated, const Vec3& omega_generated);
 
-// xi_ddot_ref for this tick: (desired - xi_dot_ref) / (tau + dt); with tau = 0 xi_dot_ref
-// reaches the desired twist at the next tick.
+// xi_ddot_ref for this tick: (desired - xi_dot_ref) / (tau + dt), each part norm-limited;
+// with tau = 0 and within the limits xi_dot_ref reaches the desired twist at the next tick.
 void updateAcceleration(const ReferenceParams& p, double dt, const Twist& desired, ReferenceState& state);
 
 // Integrates over the tick with xi_ddot_ref held: x += dt v + dt^2/2 a,
