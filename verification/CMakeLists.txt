@@ -28,6 +28,9 @@ foreach(shard 0 1)
 endforeach()
 add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check tank
                                            --out ${campaign}/simbody.jsonl)
+add_test(NAME verification.simbody.no-torque-limits
+         COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check tank --no-torque-limits
+                 --out ${campaign}/simbody_no_torque_limits.jsonl)
 foreach(rule disabled sampled-continuous)
   add_test(NAME verification.negative-control.${rule}
            COMMAND tandem-verify --plant cvode --runs 150 --seed 3 --tank ${rule} --check all --expect violations
@@ -35,9 +38,10 @@ foreach(rule disabled sampled-continuous)
 endforeach()
 add_test(NAME verification.report
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/report.py ${campaign}/report ${campaign}/cvode_0.jsonl
-                 ${campaign}/cvode_1.jsonl ${campaign}/simbody.jsonl ${campaign}/negative_disabled.jsonl
+                 ${campaign}/cvode_1.jsonl ${campaign}/simbody.jsonl ${campaign}/simbody_no_torque_limits.jsonl
+                 ${campaign}/negative_disabled.jsonl
                  ${campaign}/negative_sampled-continuous.jsonl)
 set_tests_properties(verification.report PROPERTIES DEPENDS
-  "verification.cvode.shard0;verification.cvode.shard1;verification.simbody;verification.negative-control.disabled;verification.negative-control.sampled-continuous")
+  "verification.cvode.shard0;verification.cvode.shard1;verification.simbody;verification.simbody.no-torque-limits;verification.negative-control.disabled;verification.negative-control.sampled-continuous")
 add_test(NAME verification.shards-merge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_shards.sh $<TARGET_FILE:tandem-verify> ${campaign}/shards)

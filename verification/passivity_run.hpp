@@ -32,7 +32,8 @@ class DemonstrationLibrary {
 struct RunOptions {
   TankRule rule = TankRule::kDiscrete;
   CheckTolerance tolerance;
-  std::string trace_file;  // per-tick CSV of the storage account, if not empty
+  std::string trace_file;     // per-tick CSV of the storage account, if not empty
+  bool torque_limits = true;  // Simbody FR3: its torque and torque-rate limits in the loop
 };
 
 struct RunResult {
@@ -41,6 +42,7 @@ struct RunResult {
   long safe_ticks = 0;                  // the controller in its safe state (intervals not checked)
   std::uint32_t first_safe_status = 0;  // the status that took it there first
   long depleted_ticks = 0;              // zeta = 0
+  long limited_ticks = 0;               // a joint torque or its rate clipped (the FR3 has real limits)
   double alpha_max = 0.0;
   double wall_seconds = 0.0;
   long plant_evaluations = 0;  // right-hand sides (CVODE) or RK stages (Simbody)

@@ -16,12 +16,25 @@ namespace tandem::verification {
 namespace {
 
 // The run's 6-D parameters on the FR3 as the board sets it up (fr3_setup.hpp).
+// The FR3 runs at 1 kHz and its joints limit torque rates to 1000 Nm/s: the drawn gains are
+// scaled into what it can deliver (K_max at most 1000 N/m and 40 Nm/rad, Kbar at most 200
+// N/m and 5 Nm/rad, as the project's tasks use), so that the limiter rarely clips; how
+// often it still does is recorded (limited_ticks).
 ControllerParams<7> fr3Params(const ControllerParams<6>& p) {
   ControllerParams<7> q;
-  q.dt = p.dt;
+  q.dt = 0.001;
   q.motion = p.motion;
   q.arbitrator = p.arbitrator;
   q.impedance = p.impedance;
+  const Vec6 k_max_cap = (Vec6() << 1000, 1000, 1000, 40, 40, 40).finished();
+  const Vec6 k_bar_cap = (Vec6() << 200, 200, 200, 5, 5, 5).finished();
+  for (int i = 0; i < 6; ++i) {
+    const double k_scale = std::min(1.0, k_max_cap[i] / q.impedance.k_max[i]);
+    q.impedance.k_max[i] *= k_scale;
+    const double bar_scale = std::min(1.0, k_bar_cap[i] / q.impedance.k_bar[i]);
+    q.impedance.k_bar[i] *= bar_scale;
+    q.impedance.d_bar[i] *= std::sqrt(bar_scale);  // the same damping ratio
+  }
   q.tank = p.tank;
   q.reference = p.reference;
   q.input = p.input;
@@ -30,6 +43,25 @@ ControllerParams<7> fr3Params(const ControllerParams<6>& p) {
   q.motion.search_leaf_budget = 0;
   return q;
 }
+
+constexpr int kSupplySubsteps = 4;  // Runge-Kutta steps per control period
+
+// The generated FR3 with or without its torque and torque-rate limits.
+struct Fr3Model {
+  static constexpr int kJoints = 7;
+  robots::Fr3 fr3;
+  RobotLimits<7> limits_;
+  explicit Fr3Model(bool torque_limits) : limits_(fr3.limits()) {
+    if (!torque_limits) {
+      limits_.tau_max.setConstant(1e300);
+      limits_.dtau_max.setConstant(1e300);
+    }
+  }
+  const RobotLimits<7>& limits() const { return limits_; }
+  void computeTerms(const JointVector<7>& q, const JointVector<7>& qdot, RobotTerms<7>& t) const {
+    fr3.computeTerms(q, qdot, t);
+  }
+};
 
 Vec6 asVector(const Twist& t) {
   Vec6 v;
@@ -43,16 +75,16 @@ Vec6 asVector(const Twist& t) {
 // is of the controller; friction would only dissipate), the interface's gravity
 // compensation, the human's force and the surface's contact on the flange point. The
 // demonstration is placed to start at the arm's ready pose. The supplied energy is
-// integrated by the trapezoidal rule over the samples (the plant's loads are not exposed
-// between them), and M_x is the generated model's.
+// integrated by the trapezoidal rule over four sub-steps of each period (the plant's loads
+// are not exposed between them), and M_x is the generated model's.
 RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, DemonstrationLibrary& library) {
   const auto wall_start = std::chrono::steady_clock::now();
   static const codegen::RobotDescription description =
       codegen::readRobotDescription(std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf", "fr3_flange");
   sim::ArmOptions arm_options;
-  arm_options.substeps = 2;
+  arm_options.substeps = 1;  // per sub-step of kSupplySubsteps
   sim::SimbodyArm arm(description, arm_options);
-  const robots::Fr3 robot;
+  const Fr3Model robot(options.torque_limits);
   ControllerParams<7> params = fr3Params(c.params);
   Eigen::VectorXd q0 = params.null_space.posture;
   arm.setState(q0, Eigen::VectorXd::Zero(7));
@@ -93,13 +125,14 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   RunResult result;
   std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
   std::normal_distribution<double> noise(0.0, 1.0);
-  const long ticks = static_cast<long>(std::lround(c.duration / c.dt));
+  const double dt = params.dt;
+  const long ticks = static_cast<long>(std::lround(c.duration / dt));
   Vec6 e_dot_previous = Vec6::Zero();
   WrenchParts parts_previous;
   bool have_previous = false;
   Measurement<7> m;
   Command<7> cmd;
-  double supplied = 0.0, throughput = 0.0, power_previous = 0.0, throughput_previous = 0.0;
+  double supplied = 0.0, throughput = 0.0;
   for (long k = 0; k < ticks; ++k) {
     now = arm.time();
     m.counter = static_cast<std::uint32_t>(k + 1);
@@ -116,13 +149,6 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
     for (int i = 0; i < 6; ++i) {
       m.w_s[i] = -w.contact[i] + c.sensor_bias[i] + c.sensor_noise * noise(noise_rng);
       m.w_est[i] = -w_env[i] + c.sensor_noise * noise(noise_rng);
-    }
-    // The energy supplied over the last interval (trapezoid; xi_dot_ref is continuous).
-    const Vec6 e_dot_now = twist - asVector(state.reference.twist);
-    const double power = e_dot_now.dot(w_env);
-    if (k > 0) {
-      supplied += 0.5 * c.dt * (power_previous + power);
-      throughput += 0.5 * c.dt * (std::abs(power_previous) + std::abs(power)) + throughput_previous;
     }
     const bool primed = state.reference.primed && !state.safe;
     const Pose reference_before = state.reference.pose;
@@ -145,7 +171,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       const WrenchParts parts =
           wrenchParts(state.task_wrench, state.impedance.wrench, params.impedance.k_bar,
                       params.impedance.d_bar, terms.flange, primed ? reference_before : terms.flange, e_dot);
-      s.hold = have_previous ? holdBound(c.dt, e_dot_previous, e_dot, parts_previous, parts) : 0.0;
+      s.hold = have_previous ? holdBound(dt, e_dot_previous, e_dot, parts_previous, parts) : 0.0;
       parts_previous = parts;
       e_dot_previous = e_dot;
       have_previous = true;
@@ -156,14 +182,31 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       if (state.impedance.zeta == 0.0) ++result.depleted_ticks;
     }
     result.alpha_max = std::max(result.alpha_max, state.alpha_h);
-    // The interval ahead starts from this tick's e_dot.
-    const Vec6 e_dot_start = twist - asVector(state.reference_twist);
-    throughput_previous = c.dt * std::abs(e_dot_start.dot(state.task_wrench));
-    power_previous = e_dot_start.dot(w_env);
-    arm.step(c.dt, cmd.tau + arm.gravityTorque());  // the interface adds gravity compensation
+    // The interval ahead, in sub-steps with the torque held: the supplied energy by the
+    // trapezoidal rule on the sub-steps (xi_dot_ref moves with its held acceleration).
+    if ((cmd.status & (kStatusTorqueLimited | kStatusRateLimited)) != 0) ++result.limited_ticks;
+    const Vec6 reference_twist = asVector(state.reference_twist);
+    const Vec6 reference_acceleration = state.reference.acceleration;
+    const Eigen::VectorXd tau = cmd.tau + arm.gravityTorque();  // the interface's gravity compensation
+    double power = (twist - reference_twist).dot(w_env);
+    throughput += dt * std::abs((twist - reference_twist).dot(state.task_wrench));
+    const double h = dt / kSupplySubsteps;
+    for (int j = 1; j <= kSupplySubsteps; ++j) {
+      arm.step(h, tau);
+      RobotTerms<7> sub;
+      robot.computeTerms(arm.q(), arm.qdot(), sub);
+      const Vec6 sub_twist = sub.jacobian * arm.qdot();
+      EnvironmentWrench sw = environment.evaluate(arm.time(), arm.flangePosition(), sub_twist);
+      const Vec6 sub_w_env = (Vec6() << (sw.human + sw.contact).head<3>(), Vec3::Zero()).finished();
+      const double sub_power =
+          (sub_twist - (reference_twist + (j * h) * reference_acceleration)).dot(sub_w_env);
+      supplied += 0.5 * h * (power + sub_power);
+      throughput += 0.5 * h * (std::abs(power) + std::abs(sub_power));
+      power = sub_power;
+    }
   }
   result.check = check.summary();
-  result.plant_evaluations = ticks * 4 * arm_options.substeps;
+  result.plant_evaluations = ticks * 4 * kSupplySubsteps;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

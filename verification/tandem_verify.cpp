@@ -52,6 +52,7 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["safe_ticks"] = r.safe_ticks;
   j["first_safe_status"] = r.first_safe_status;
   j["depleted_ticks"] = r.depleted_ticks;
+  j["limited_ticks"] = r.limited_ticks;
   j["intervals"] = s.intervals;
   j["interval_violations"] = s.interval_violations;
   j["cumulative_violations"] = s.cumulative_violations;
@@ -70,9 +71,12 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["alpha_max"] = r.alpha_max;
   j["wall_seconds"] = r.wall_seconds;
   j["plant_evaluations"] = r.plant_evaluations;
-  j["reproduce"] = "tandem-verify --plant " + plant + " --seed " + std::to_string(campaign) + " --run " +
-                   std::to_string(index) + " --tank " + ruleName(rule) + " --trace run" +
-                   std::to_string(index) + ".csv";
+  const bool simbody = plant.rfind("simbody", 0) == 0;
+  j["reproduce"] = "tandem-verify --plant " + std::string(simbody ? "simbody" : "cvode") +
+                   (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
+                   std::to_string(campaign) + " --run " + std::to_string(index) + " --tank " +
+                   ruleName(rule) +
+                   (simbody ? std::string() : " --trace run" + std::to_string(index) + ".csv");
   return j;
 }
 
@@ -100,9 +104,15 @@ int main(int argc, char** argv) {
   app.add_option("--check", counted, "what the exit status counts: tank (bounds), storage (eq 23), all")
       ->check(CLI::IsMember({"tank", "storage", "all"}));
   app.add_option("--relative-tolerance", relative, "of each interval's energy throughput");
+  bool no_limits = false;
+  app.add_flag("--no-torque-limits", no_limits, "Simbody FR3: without its torque and torque-rate limits");
   app.add_option("--source", source, "the repository (model/tasks and ../shared/data/lasa)");
   CLI11_PARSE(app, argc, argv);
 
+  if (!trace.empty() && (plant != "cvode" || only < 0)) {
+    std::fprintf(stderr, "tandem-verify: --trace needs --plant cvode and --run\n");
+    return 2;
+  }
   long shard_index = 0, shard_count = 1;
   if (std::sscanf(shard.c_str(), "%ld/%ld", &shard_index, &shard_count) != 2 || shard_count < 1 ||
       shard_index < 0 || shard_index >= shard_count) {
@@ -114,6 +124,7 @@ int main(int argc, char** argv) {
                  : tank == "disabled" ? TankRule::kDisabled
                                       : TankRule::kSampledContinuous;
   options.tolerance.relative = relative;
+  options.torque_limits = !no_limits;
 
   DemonstrationLibrary library(source + "/model/tasks", codegen::lasaFolder(source + "/../shared/data/lasa"));
   std::ofstream file;
@@ -144,7 +155,8 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(config.seed), e.what());
       return 2;
     }
-    const nlohmann::json j = record(plant, seed, i, config, options.rule, r);
+    const std::string plant_name = plant == "simbody" && no_limits ? "simbody-no-torque-limits" : plant;
+    const nlohmann::json j = record(plant_name, seed, i, config, options.rule, r);
     if (file.is_open()) file << j.dump() << '\n';
     ++done;
     const long storage = r.check.interval_violations + r.check.cumulative_violations;
