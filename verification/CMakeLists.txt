@@ -37,7 +37,8 @@ foreach(rule disabled sampled-continuous)
                    --out ${campaign}/negative_${rule}.jsonl)
 endforeach()
 add_test(NAME verification.report
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/report.py ${campaign}/report ${campaign}/cvode_0.jsonl
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/report.py --tandem-verify $<TARGET_FILE:tandem-verify>
+                 ${campaign}/report ${campaign}/cvode_0.jsonl
                  ${campaign}/cvode_1.jsonl ${campaign}/simbody.jsonl ${campaign}/simbody_no_torque_limits.jsonl
                  ${campaign}/negative_disabled.jsonl
                  ${campaign}/negative_sampled-continuous.jsonl)

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Merges the JSON lines of a passivity campaign (any number of shards' files) into a report.
 
-Usage: verification/report.py OUT_DIR runs.jsonl [more.jsonl ...]
+Usage: verification/report.py [--tandem-verify PATH] OUT_DIR runs.jsonl [more.jsonl ...]
 Writes OUT_DIR/report.md, OUT_DIR/summary.json, OUT_DIR/runs.csv and OUT_DIR/margins.png
 (gnuplot): the figures the suite asks for and the worst runs with the command that
-reproduces each. Runs are keyed by (plant, campaign seed, run, tank rule); a run present in
+reproduces each. With --tandem-verify, the three worst CVODE runs of the firmware's rule
+are re-run with a trace and plotted (OUT_DIR/worst_RUN.png: storage change against supply
+and allowance, cumulatively and per interval, and the tank). Runs are keyed by (plant, campaign seed, run, tank rule); a run present in
 two files must be identical there (shards that overlap are an error).
 """
 import json
@@ -65,11 +67,41 @@ def summarize(runs):
     return out
 
 
+def plot_worst(verify, out_dir, runs, lines):
+    cvode = [r for r in runs if r["plant"] == "cvode" and r["tank_rule"] == "discrete"
+             and isinstance(r["worst_interval_margin"], (int, float))]
+    worst = sorted(cvode, key=lambda r: min(r["worst_interval_margin"], r["worst_cumulative_margin"]))[:3]
+    if not worst:
+        return
+    lines += ["", "## The worst runs of the firmware's rule, traced", ""]
+    for r in worst:
+        trace = os.path.join(out_dir, f"worst_{r['run']}.csv")
+        subprocess.run([verify, "--plant", "cvode", "--seed", str(r["campaign_seed"]), "--run", str(r["run"]),
+                        "--trace", trace], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        png = os.path.join(out_dir, f"worst_{r['run']}.png")
+        script = (f"set terminal pngcairo noenhanced size 1000,700; set output '{png}'; set datafile separator ','; "
+                  "set key autotitle columnhead; set multiplot layout 3,1 title 'run " + str(r["run"]) + "'; "
+                  "set ylabel 'J'; set grid; "
+                  f"plot '{trace}' using 1:9 with lines title 'cumulative excess V(t)-V(0)-S(t)', "
+                  f"'' using 1:10 with lines title 'cumulative allowance'; "
+                  f"plot '{trace}' using 1:7 with lines title 'interval excess', '' using 1:8 with lines title 'interval allowance'; "
+                  "set xlabel 't (s)'; "
+                  f"plot '{trace}' using 1:5 with lines title 'psi', '' using 1:($11*0+{r['psi_low']}) with lines title 'psi_low'; "
+                  "unset multiplot")
+        subprocess.run(["gnuplot", "-e", script], check=False)
+        lines.append(f"- run {r['run']} (interval margin {r['worst_interval_margin']:.4g}, cumulative "
+                     f"{r['worst_cumulative_margin']:.4g}; {r['description']}): ![run {r['run']}]({os.path.basename(png)})")
+
+
 def main():
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    verify = None
+    if args[:1] == ["--tandem-verify"]:
+        verify, args = args[1], args[2:]
+    if len(args) < 2:
         sys.exit(__doc__)
-    out_dir = sys.argv[1]
-    runs = load(sys.argv[2:])
+    out_dir = args[0]
+    runs = load(args[1:])
     os.makedirs(out_dir, exist_ok=True)
     summary = summarize(runs)
     with open(os.path.join(out_dir, "summary.json"), "w") as f:
@@ -102,6 +134,8 @@ def main():
                      f"{r['worst_cumulative_margin']:.4g}, interval margin {r['worst_interval_margin']:.4g}, "
                      f"psi_min {r['psi_min']:.4g} J ({r['description']}): `{r['reproduce']}`")
     lines += ["", "![worst margins per run](margins.png)", ""]
+    if verify:
+        plot_worst(verify, out_dir, runs, lines)
     with open(os.path.join(out_dir, "report.md"), "w") as f:
         f.write("\n".join(lines))
     data = os.path.join(out_dir, "margins.dat")

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "passivity_run.hpp"
 #include "simbody_run.hpp"
@@ -141,10 +142,15 @@ int main(int argc, char** argv) {
 
   long done = 0, violating = 0, violations = 0, planned = 0, tank_violations = 0, storage_violations = 0;
   double worst_margin = 1e300, psi_min = 1e300;
-  for (long i = shard_index; i < runs; i += shard_count) planned += (only < 0 || only == i) ? 1 : 0;
+  std::vector<long> indices;
+  if (only >= 0) {
+    indices.push_back(only);
+  } else {
+    for (long i = shard_index; i < runs; i += shard_count) indices.push_back(i);
+  }
+  planned = static_cast<long>(indices.size());
   const auto start = std::chrono::steady_clock::now();
-  for (long i = shard_index; i < runs || (only >= runs && i == only); i += shard_count) {
-    if (only >= 0 && i != only) continue;
+  for (const long i : indices) {
     const RunConfig config = drawRun(runSeed(seed, static_cast<std::uint64_t>(i)), library.lasaShapes());
     if (only >= 0) options.trace_file = trace;
     RunResult r;
@@ -173,7 +179,6 @@ int main(int argc, char** argv) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "\r[%ld/%ld] %.1f runs/s, %ld violating, ETA %.0f s   ", done, planned,
                  done / elapsed, violating, (planned - done) * elapsed / done);
-    if (only >= 0) break;
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "\n");
