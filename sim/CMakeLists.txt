@@ -24,3 +24,4 @@ set_source_files_properties(plants/simbody_arm.cpp PROPERTIES COMPILE_OPTIONS -U
 
 add_executable(tandem-sim tandem_sim.cpp)
 target_link_libraries(tandem-sim PRIVATE tandem_sim)
+add_subdirectory(lasa)

@@ -122,3 +122,9 @@ set_tests_properties(firmware.ReplayEqualsHostCore PROPERTIES FIXTURES_REQUIRED 
 
 # The simulation scenarios, shortened (sim/; the firmware comparison needs the cross build).
 add_subdirectory(sim)
+
+# The LASA benchmark's baselines (reads ../shared/data/lasa).
+add_executable(tandem_lasa_tests lasa/test_baselines.cpp)
+target_link_libraries(tandem_lasa_tests PRIVATE tandem_lasa tandem_codegen PkgConfig::CPPUTEST)
+target_compile_definitions(tandem_lasa_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME lasa.Baselines COMMAND tandem_lasa_tests -v)
