@@ -176,6 +176,10 @@ int main(int argc, char** argv) {
     worst_margin = std::min({worst_margin, r.check.worst_interval_margin, r.check.worst_cumulative_margin});
     psi_min = std::min(psi_min, r.check.psi_min);
     if (only >= 0) std::printf("%s\n", j.dump().c_str());
+    if (counted_here > 0 && only < 0) {
+      std::fprintf(stderr, "\nrun %ld: %ld violations; reproduce: %s\n", i, counted_here,
+                   j["reproduce"].get<std::string>().c_str());
+    }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "\r[%ld/%ld] %.1f runs/s, %ld violating, ETA %.0f s   ", done, planned,
                  done / elapsed, violating, (planned - done) * elapsed / done);
