@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "plants/cvode_plant.hpp"
+#include "storage_account.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/task_tables.hpp"
@@ -152,15 +153,12 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     plant.reset(0.0, q0, qdot0);
   }
 
-  StorageCheck check(options.tolerance);
+  StorageAccount<6> account(options.tolerance);
   TraceFile trace(options.trace_file);
   RunResult result;
   std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
   std::normal_distribution<double> noise(0.0, 1.0);
   const long ticks = static_cast<long>(std::lround(c.duration / c.dt));
-  Vec6 e_dot_previous = Vec6::Zero();
-  WrenchParts parts_previous;
-  bool have_previous = false;
   Measurement<6> m;
   Command<6> cmd;
   for (long k = 0; k < ticks; ++k) {
@@ -190,40 +188,15 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     m.x_start = setup.x_start;
     m.x_goal = setup.x_goal + std::sin(2.0 * M_PI * c.goal_frequency * t) * c.goal_motion;
 
-    const bool primed = state.reference.primed && !state.safe;
-    const Pose reference_before = state.reference.pose;
-    const double psi = state.psi;
+    account.beforeTick(state);
     tick(robot, params, demo, state, m, cmd);
-    ++result.ticks;
-    if ((cmd.status & kStatusSafeState) != 0) {
-      if (result.safe_ticks++ == 0) result.first_safe_status = cmd.status;
-      check.restart();
-      have_previous = false;
-    } else {
-      TaskSpace<6> ts;
-      computeTaskSpace(terms, 0.0, ts);
-      const Vec6& e_dot = state.impedance.e_dot;
-      const PlantEnergy energy = plant.energy();
-      StorageSample s;
-      s.kinetic = 0.5 * e_dot.dot(applyLambda(ts, e_dot));
-      s.potential =
-          springEnergy(params.impedance.k_bar, terms.flange, primed ? reference_before : terms.flange);
-      s.psi = std::max(psi, 0.0);  // 1/2 s^2 of eq (23) is never negative (a negative control's psi is)
-      const WrenchParts parts =
-          wrenchParts(state.task_wrench, state.impedance.wrench, params.impedance.k_bar,
-                      params.impedance.d_bar, terms.flange, primed ? reference_before : terms.flange, e_dot);
-      s.hold = have_previous ? holdBound(c.dt, e_dot_previous, e_dot, parts_previous, parts) : 0.0;
-      parts_previous = parts;
-      e_dot_previous = e_dot;
-      have_previous = true;
-      s.supplied = energy.supplied;
-      s.throughput = energy.environment_absolute + energy.controller_absolute;
-      const IntervalResult r = check.add(s);
-      trace.row(t, s, r, state.impedance.zeta, state.alpha_h);
-      check.tank(params.tank, state.psi);
-      if (state.impedance.zeta == 0.0) ++result.depleted_ticks;
+    const PlantEnergy energy = plant.energy();
+    const IntervalResult r =
+        account.afterTick(params, terms, state, cmd, energy.supplied,
+                          energy.environment_absolute + energy.controller_absolute, result);
+    if ((cmd.status & kStatusSafeState) == 0) {
+      trace.row(t, account.lastSample(), r, state.impedance.zeta, state.alpha_h);
     }
-    result.alpha_max = std::max(result.alpha_max, state.alpha_h);
     HeldInput in;
     in.tau = cmd.tau;
     in.reference_twist = asVector(state.reference_twist);
@@ -232,7 +205,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     plant.advance(c.dt, in);
   }
   trace.finish();
-  result.check = check.summary();
+  result.check = account.summary();
   result.plant_evaluations = plant.rhsEvaluations();
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

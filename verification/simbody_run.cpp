@@ -7,6 +7,7 @@
 #include "Fr3_dynamics.hpp"
 #include "fr3_setup.hpp"
 #include "plants/simbody_arm.hpp"
+#include "storage_account.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/robot_description.hpp"
@@ -112,36 +113,30 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
     env.surface.height += flange0.z();
     return env;
   }();
-  double now = 0.0;
-  Vec6 flange_twist = Vec6::Zero();
   arm.addLoad({6, description.flange_position, [&](double t, const Vec3& p, const Vec3& v) {
-                 Vec6 tw = flange_twist;
+                 Vec6 tw = Vec6::Zero();  // the surface reads the point's linear velocity
                  tw.head<3>() = v;
                  const EnvironmentWrench w = environment.evaluate(t, p, tw);
                  return Vec3((w.human + w.contact).head<3>());
                }});
 
-  StorageCheck check(options.tolerance);
+  StorageAccount<7> account(options.tolerance);
   RunResult result;
   std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
   std::normal_distribution<double> noise(0.0, 1.0);
   const double dt = params.dt;
   const long ticks = static_cast<long>(std::lround(c.duration / dt));
-  Vec6 e_dot_previous = Vec6::Zero();
-  WrenchParts parts_previous;
-  bool have_previous = false;
   Measurement<7> m;
   Command<7> cmd;
   double supplied = 0.0, throughput = 0.0;
   for (long k = 0; k < ticks; ++k) {
-    now = arm.time();
+    const double now = arm.time();
     m.counter = static_cast<std::uint32_t>(k + 1);
     m.q = arm.q();
     m.qdot = arm.qdot();
     RobotTerms<7> terms;
     robot.computeTerms(m.q, m.qdot, terms);
     const Vec6 twist = terms.jacobian * m.qdot;
-    flange_twist = twist;
     EnvironmentWrench w = environment.evaluate(now, arm.flangePosition(), twist);
     w.human.tail<3>().setZero();  // the plant takes forces on points
     w.contact.tail<3>().setZero();
@@ -150,41 +145,11 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       m.w_s[i] = -w.contact[i] + c.sensor_bias[i] + c.sensor_noise * noise(noise_rng);
       m.w_est[i] = -w_env[i] + c.sensor_noise * noise(noise_rng);
     }
-    const bool primed = state.reference.primed && !state.safe;
-    const Pose reference_before = state.reference.pose;
-    const double psi = state.psi;
+    account.beforeTick(state);
     tick(robot, params, tables.demonstration(), state, m, cmd);
-    ++result.ticks;
-    if ((cmd.status & kStatusSafeState) != 0) {
-      if (result.safe_ticks++ == 0) result.first_safe_status = cmd.status;
-      check.restart();
-      have_previous = false;
-    } else {
-      TaskSpace<7> ts;
-      computeTaskSpace(terms, 0.0, ts);
-      const Vec6& e_dot = state.impedance.e_dot;
-      StorageSample s;
-      s.kinetic = 0.5 * e_dot.dot(applyLambda(ts, e_dot));
-      s.potential =
-          springEnergy(params.impedance.k_bar, terms.flange, primed ? reference_before : terms.flange);
-      s.psi = std::max(psi, 0.0);  // 1/2 s^2 of eq (23) is never negative (a negative control's psi is)
-      const WrenchParts parts =
-          wrenchParts(state.task_wrench, state.impedance.wrench, params.impedance.k_bar,
-                      params.impedance.d_bar, terms.flange, primed ? reference_before : terms.flange, e_dot);
-      s.hold = have_previous ? holdBound(dt, e_dot_previous, e_dot, parts_previous, parts) : 0.0;
-      parts_previous = parts;
-      e_dot_previous = e_dot;
-      have_previous = true;
-      s.supplied = supplied;
-      s.throughput = throughput;
-      check.add(s);
-      check.tank(params.tank, state.psi);
-      if (state.impedance.zeta == 0.0) ++result.depleted_ticks;
-    }
-    result.alpha_max = std::max(result.alpha_max, state.alpha_h);
+    account.afterTick(params, terms, state, cmd, supplied, throughput, result);
     // The interval ahead, in sub-steps with the torque held: the supplied energy by the
     // trapezoidal rule on the sub-steps (xi_dot_ref moves with its held acceleration).
-    if ((cmd.status & (kStatusTorqueLimited | kStatusRateLimited)) != 0) ++result.limited_ticks;
     const Vec6 reference_twist = asVector(state.reference_twist);
     const Vec6 reference_acceleration = state.reference.acceleration;
     const Eigen::VectorXd tau = cmd.tau + arm.gravityTorque();  // the interface's gravity compensation
@@ -205,7 +170,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       power = sub_power;
     }
   }
-  result.check = check.summary();
+  result.check = account.summary();
   result.plant_evaluations = ticks * 4 * kSupplySubsteps;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -4,6 +4,8 @@
 #include <limits>
 #include <nlopt.hpp>
 
+#include "cobyla.hpp"
+
 #include "gmm.hpp"
 #include "scaled_data.hpp"
 
@@ -103,15 +105,7 @@ LpvDsResult learnLpvDs(const std::vector<Vec2>& positions, const std::vector<Vec
   {
     nlopt::opt opt(nlopt::LN_COBYLA, 3);
     opt.set_min_objective(lyapunovViolation, &lp);
-    opt.set_maxeval(2000);
-    opt.set_xtol_rel(1e-8);
-    opt.set_initial_step(0.2);
-    double v = 0.0;
-    try {
-      opt.optimize(tp, v);
-    } catch (const nlopt::roundoff_limited&) {
-    }
-    result.evaluations += static_cast<int>(opt.get_numevals());
+    result.evaluations += runCobyla(opt, tp, 2000, 1e-8, 0.2);
   }
   const Mat2 p = lyapunovMatrix(tp);
 
@@ -128,14 +122,7 @@ LpvDsResult learnLpvDs(const std::vector<Vec2>& positions, const std::vector<Vec
   std::vector<ConstraintData> constraints;
   for (int k = 0; k < components; ++k) constraints.push_back({&dp, k});
   for (ConstraintData& c : constraints) opt.add_inequality_constraint(pqlf, &c, 0.0);
-  opt.set_maxeval(o.evaluations);
-  opt.set_xtol_rel(1e-7);
-  opt.set_initial_step(0.2);
-  double best = 0.0;
-  try {
-    opt.optimize(ta, best);
-  } catch (const nlopt::roundoff_limited&) {
-  }
+  runCobyla(opt, ta, o.evaluations, 1e-7, 0.2);
   MixtureDs scaled;
   for (int k = 0; k < components; ++k) {
     Mat2 a = matrixA(ta, k);

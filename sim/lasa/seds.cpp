@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlopt.hpp>
 
+#include "cobyla.hpp"
+
 #include "gmm.hpp"
 #include "scaled_data.hpp"
 
@@ -100,15 +102,7 @@ SedsResult learnSeds(const std::vector<Vec2>& positions, const std::vector<Vec2>
   std::vector<ConstraintData> constraints;
   for (int k = 0; k < o.components; ++k) constraints.push_back({&problem, k});
   for (ConstraintData& c : constraints) opt.add_inequality_constraint(stability, &c, 0.0);
-  opt.set_maxeval(o.evaluations);
-  opt.set_xtol_rel(1e-6);
-  opt.set_initial_step(0.05);
-  double best = 0.0;
-  try {
-    opt.optimize(t, best);
-  } catch (const nlopt::roundoff_limited&) {
-    // the last point is kept; the constraints are checked below in any case
-  }
+  runCobyla(opt, t, o.evaluations, 1e-6, 0.05);
   // COBYLA may end marginally infeasible: pull each A_k back into the constraint.
   for (int k = 0; k < o.components; ++k) {
     double* p = &t[kPerComponent * k];

@@ -28,7 +28,7 @@ struct CvodePlant::Impl {
   SUNLinearSolver solver = nullptr;
   void* cvode = nullptr;
   double relative = 0.0;
-  long rhs = 0, steps = 0;
+  long rhs = 0;
 
   Impl(const InertialGantry& r, const Environment& e) : robot(r), environment(e) {}
 
@@ -128,9 +128,6 @@ void CvodePlant::advance(double dt, const HeldInput& input) {
   require(CVodeSetStopTime(m.cvode, t_end), "CVodeSetStopTime");
   double t = t_;
   require(CVode(m.cvode, t_end, m.y, &t, CV_NORMAL), "CVode");
-  long n = 0;
-  CVodeGetNumSteps(m.cvode, &n);
-  m.steps += n;
   t_ = t_end;
 }
 
@@ -145,6 +142,5 @@ PlantEnergy CvodePlant::energy() const {
   return {s[12], s[13], s[14]};
 }
 long CvodePlant::rhsEvaluations() const { return impl_->rhs; }
-long CvodePlant::steps() const { return impl_->steps; }
 
 }  // namespace tandem::verification

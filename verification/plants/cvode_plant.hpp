@@ -52,7 +52,6 @@ class CvodePlant {
   JointVector<6> qdot() const;
   PlantEnergy energy() const;
   long rhsEvaluations() const;
-  long steps() const;
 
   struct Impl;
 
