@@ -1,51 +1,27 @@
-// SEDS and LPV-DS on the LASA shape Line: stable by construction (the learned constraints'
-// eigenvalues), and each reproduces the shape within the stated tolerances.
+// The three methods of the LASA benchmark on the shape Line: SEDS and LPV-DS are stable by
+// construction (the learned constraints' eigenvalues, a Lyapunov function decreasing on a
+// grid), and every method, the project's generator included, reproduces the shape within
+// the stated tolerances.
 #include <cmath>
 #include <string>
 
+#include "evaluation.hpp"
 #include "lpv_ds.hpp"
 #include "seds.hpp"
 #include "tandem_codegen/lasa.hpp"
+#include "vpf_field.hpp"
 
 // CppUTest last: its leak detector redefines new.
-#include <CppUTest/CommandLineTestRunner.h>
 #include <CppUTest/TestHarness.h>
 
 using namespace tandem::lasa;
 
 namespace {
 
-struct Split {
-  std::vector<Vec2> train_x, train_v, test_x, test_v;
-  std::vector<Vec2> test_starts;
-  std::vector<std::vector<Vec2>> test_paths;
-};
-
-// The LPV-DS authors' protocol: demonstrations 1-4 train, 5-7 test, every 2nd sample.
-Split lineSplit() {
+ShapeSplit lineSplit() {
   const std::string folder =
       tandem::codegen::lasaFolder(std::string(TANDEM_SOURCE_DIR) + "/../shared/data/lasa");
-  const auto demos = tandem::codegen::readLasa(folder + "/Line.mat");
-  Split s;
-  for (int d = 0; d < 7; ++d) {
-    for (std::size_t i = 0; i < demos[d].pos.size(); i += 2) {
-      const Vec2 x(demos[d].pos[i][0], demos[d].pos[i][1]), v(demos[d].vel[i][0], demos[d].vel[i][1]);
-      (d < 4 ? s.train_x : s.test_x).push_back(x);
-      (d < 4 ? s.train_v : s.test_v).push_back(v);
-    }
-    if (d >= 4) {
-      s.test_starts.emplace_back(demos[d].pos[0][0], demos[d].pos[0][1]);
-      s.test_paths.emplace_back();
-      for (const auto& p : demos[d].pos) s.test_paths.back().emplace_back(p[0], p[1]);
-    }
-  }
-  return s;
-}
-
-double rmse(const MixtureDs& ds, const std::vector<Vec2>& x, const std::vector<Vec2>& v) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) sum += (ds.velocity(x[i]) - v[i]).squaredNorm();
-  return std::sqrt(sum / x.size());
+  return splitShape("Line", tandem::codegen::readLasa(folder + "/Line.mat"));
 }
 
 double meanSpeed(const std::vector<Vec2>& v) {
@@ -54,28 +30,15 @@ double meanSpeed(const std::vector<Vec2>& v) {
   return sum / v.size();
 }
 
-// Forward Euler, dt 0.01 s, at most 3000 steps (the protocol's simulation); returns the
-// largest distance of the reproduction from the demonstration's path, and its end.
-double simulate(const MixtureDs& ds, Vec2 x, const std::vector<Vec2>& path, Vec2& end) {
+// Largest distance of a path's points from the nearest point of another.
+double largestDeviation(const std::vector<Vec2>& path, const std::vector<Vec2>& from) {
   double worst = 0.0;
-  for (int i = 0; i < 3000 && x.norm() > 0.1; ++i) {
-    x += 0.01 * ds.velocity(x);
+  for (const Vec2& x : path) {
     double nearest = 1e300;
-    for (const Vec2& p : path) nearest = std::min(nearest, (p - x).norm());
+    for (const Vec2& p : from) nearest = std::min(nearest, (p - x).norm());
     worst = std::max(worst, nearest);
   }
-  end = x;
   return worst;
-}
-
-void checkReproductions(const MixtureDs& ds, const Split& split, double tolerance, const char* name) {
-  for (std::size_t d = 0; d < split.test_starts.size(); ++d) {
-    Vec2 end;
-    const double off = simulate(ds, split.test_starts[d], split.test_paths[d], end);
-    CHECK_TEXT(end.norm() <= 0.1, (std::string(name) + ": did not reach the target").c_str());
-    CHECK_TEXT(off <= tolerance,
-               (std::string(name) + " reproduction off the test path by " + std::to_string(off)).c_str());
-  }
 }
 
 // V = x^T P x decreases along f everywhere on a grid over the workspace.
@@ -94,36 +57,69 @@ bool lyapunovDecreasesOnGrid(const MixtureDs& ds, const Mat2& p) {
 
 // Tolerances for Line (extent about 50 dataset units, mean test speed 20 units/s). Its
 // recorded velocities are noisy (the first samples even point away from the target), so
-// the velocity error of any smooth field is large: the RMSE bound is loose, the path bound
-// is what "reproduces the shape" means.
-constexpr double kRelativeRmse =
-    0.7;  // test velocity RMSE / mean test speed (measured: SEDS 0.42, LPV-DS 0.63)
+// the velocity error of any smooth field is large: the RMSE bound is loose; the path bound
+// (a reproduction from each test start stays within it of that test demonstration) is
+// what "reproduces the shape" means.
+constexpr double kRelativeRmse = 0.7;   // test velocity RMSE / mean test speed
 constexpr double kPathTolerance = 5.0;  // dataset units (mm)
 
-TEST_GROUP(LasaBaselines) { Split split = lineSplit(); };
+TEST_GROUP(LasaLine) {
+  ShapeSplit split = lineSplit();
 
-TEST(LasaBaselines, SedsIsStableByConstructionAndReproducesLine) {
-  SedsOptions o;
-  const SedsResult r = learnSeds(split.train_x, split.train_v, Vec2::Zero(), o);
+  // From each test demonstration's first sample: arrives, and stays near that demonstration.
+  void checkReproduces(const Field& f, const char* name) {
+    const double relative = velocityRmse(f, split.test_x, split.test_v) / meanSpeed(split.test_v);
+    CHECK_TEXT(relative < kRelativeRmse,
+               (std::string(name) + ": RMSE / mean speed " + std::to_string(relative)).c_str());
+    for (const Trajectory& demo : split.test) {
+      const std::vector<Vec2> path = reproduce(f, demo.x.front(), split.target);
+      CHECK_TEXT((path.back() - split.target).norm() <= kArrivalRadius,
+                 (std::string(name) + ": did not reach the target").c_str());
+      const double off = largestDeviation(path, demo.x);
+      CHECK_TEXT(off <= kPathTolerance,
+                 (std::string(name) + ": off the test path by " + std::to_string(off)).c_str());
+    }
+    const TestScores s = score(f, split, 6);
+    DOUBLES_EQUAL_TEXT(1.0, s.grid_converged, 0.0,
+                       (std::string(name) + ": a grid start did not converge").c_str());
+  }
+};
+
+TEST(LasaLine, SedsIsStableByConstructionAndReproducesLine) {
+  const SedsResult r = learnSeds(split.train_x, split.train_v, split.target, SedsOptions{});
   for (const Mat2& a : r.ds.a) CHECK(largestEigenvalue(a + a.transpose()) < 0.0);  // A_k + A_k^T < 0
   for (const Mat2& c : r.ds.covariances) CHECK(-largestEigenvalue(-c) > 0.0);      // Sigma_k > 0
   CHECK(lyapunovDecreasesOnGrid(r.ds, Mat2::Identity()));
   CHECK(r.final_mse < r.initial_mse);  // the optimization improved on the EM start
-  const double relative = rmse(r.ds, split.test_x, split.test_v) / meanSpeed(split.test_v);
-  CHECK_TEXT(relative < kRelativeRmse, ("SEDS test RMSE / mean speed = " + std::to_string(relative)).c_str());
-  checkReproductions(r.ds, split, kPathTolerance, "SEDS");
+  checkReproduces([&](const Vec2& x) { return r.ds.velocity(x); }, "SEDS");
 }
 
-TEST(LasaBaselines, LpvDsIsStableByConstructionAndReproducesLine) {
-  LpvDsOptions o;
-  const LpvDsResult r = learnLpvDs(split.train_x, split.train_v, Vec2::Zero(), o);
+TEST(LasaLine, LpvDsIsStableByConstructionAndReproducesLine) {
+  const LpvDsResult r = learnLpvDs(split.train_x, split.train_v, split.target, LpvDsOptions{});
   CHECK(-largestEigenvalue(-r.p) > 0.0);  // P > 0
   for (const Mat2& a : r.ds.a) CHECK(largestEigenvalue(a.transpose() * r.p + r.p * a) < 0.0);
   CHECK(lyapunovDecreasesOnGrid(r.ds, r.p));
-  const double relative = rmse(r.ds, split.test_x, split.test_v) / meanSpeed(split.test_v);
-  CHECK_TEXT(relative < kRelativeRmse,
-             ("LPV-DS test RMSE / mean speed = " + std::to_string(relative)).c_str());
-  checkReproductions(r.ds, split, kPathTolerance, "LPV-DS");
+  checkReproduces([&](const Vec2& x) { return r.ds.velocity(x); }, "LPV-DS");
 }
 
-int main(int argc, char** argv) { return CommandLineTestRunner::RunAllTests(argc, argv); }
+TEST(LasaLine, VpfOfTheMeanDemonstrationReproducesLine) {
+  const VpfField f(meanTrajectory(split.train), VpfOptions{});
+  CHECK(f.velocity(split.target).norm() < 1e-9);  // the target is an equilibrium
+  checkReproduces([&](const Vec2& x) { return f.velocity(x); }, "VPF (mean)");
+}
+
+TEST(LasaLine, VpfOfTheBestSingleDemonstrationReproducesLine) {
+  const int best = bestSingleDemonstration(split, VpfOptions{});
+  CHECK(best >= 0 && best < kTrainDemos);
+  const VpfField f(split.train[static_cast<std::size_t>(best)], VpfOptions{});
+  checkReproduces([&](const Vec2& x) { return f.velocity(x); }, "VPF (best single)");
+}
+
+TEST(LasaLine, ProtocolSplitsDemonstrationsOneToFourFromFiveToSeven) {
+  LONGS_EQUAL(4, split.train.size());
+  LONGS_EQUAL(3, split.test.size());
+  LONGS_EQUAL(500, split.train[0].x.size());  // every 2nd of 1000, the last one moved to the end
+  LONGS_EQUAL(4 * 500, split.train_x.size());
+  CHECK(split.train[0].x.back().norm() == 0.0);  // ends at the target, at rest
+  CHECK(split.train[0].v.back().norm() == 0.0);
+}

@@ -1,0 +1,79 @@
+#include "benchmark.hpp"
+
+#include <chrono>
+
+namespace tandem::lasa {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOptions& options) {
+  std::vector<LearnedField> fields;
+
+  auto start = Clock::now();
+  auto seds =
+      std::make_shared<SedsResult>(learnSeds(split.train_x, split.train_v, split.target, options.seds));
+  fields.push_back({"SEDS",
+                    "demonstrations 1-4",
+                    seds->ds.components(),
+                    secondsSince(start),
+                    [seds](const Vec2& x) { return seds->ds.velocity(x); },
+                    seds,
+                    {}});
+
+  start = Clock::now();
+  auto lpv =
+      std::make_shared<LpvDsResult>(learnLpvDs(split.train_x, split.train_v, split.target, options.lpv_ds));
+  fields.push_back({"LPV-DS",
+                    "demonstrations 1-4",
+                    lpv->ds.components(),
+                    secondsSince(start),
+                    [lpv](const Vec2& x) { return lpv->ds.velocity(x); },
+                    lpv,
+                    {}});
+
+  start = Clock::now();
+  auto mean = std::make_shared<VpfField>(meanTrajectory(split.train), options.vpf);
+  fields.push_back({"VPF (mean)", "mean of demonstrations 1-4",
+                    static_cast<int>(mean->demonstration().x.size()), secondsSince(start),
+                    [mean](const Vec2& x) { return mean->velocity(x); }, mean, mean->demonstration().x});
+
+  start = Clock::now();
+  const int best = bestSingleDemonstration(split, options.vpf);
+  auto single = std::make_shared<VpfField>(split.train[static_cast<std::size_t>(best)], options.vpf);
+  fields.push_back({"VPF (best single)", "demonstration " + std::to_string(best + 1),
+                    static_cast<int>(single->demonstration().x.size()), secondsSince(start),
+                    [single](const Vec2& x) { return single->velocity(x); }, single,
+                    single->demonstration().x});
+  return fields;
+}
+
+MethodScores scoreField(const LearnedField& learned, const ShapeSplit& split, int grid) {
+  MethodScores m;
+  m.method = learned.method;
+  m.demonstration = learned.demonstration;
+  m.components = learned.components;
+  m.train_seconds = learned.train_seconds;
+  m.scores = score(learned.field, split, grid);
+
+  // Time per query: whole passes over the test samples until 20 ms have gone by.
+  Vec2 sink = Vec2::Zero();
+  long queries = 0;
+  const auto start = Clock::now();
+  do {
+    for (const Vec2& x : split.test_x) sink += learned.field(x);
+    queries += static_cast<long>(split.test_x.size());
+  } while (secondsSince(start) < 0.02);
+  m.query_seconds = secondsSince(start) / static_cast<double>(queries);
+  if (!sink.allFinite()) m.query_seconds = -1.0;  // keeps the loop observable; never expected
+  return m;
+}
+
+}  // namespace tandem::lasa

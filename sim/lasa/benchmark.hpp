@@ -1,0 +1,48 @@
+// One shape of the LASA benchmark: the four fields learned from the training
+// demonstrations (SEDS, LPV-DS, and the project's generator on the mean demonstration and
+// on the single best one), timed, and scored on the test demonstrations.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "evaluation.hpp"
+#include "lpv_ds.hpp"
+#include "seds.hpp"
+#include "vpf_field.hpp"
+
+namespace tandem::lasa {
+
+struct BenchmarkOptions {
+  SedsOptions seds;
+  LpvDsOptions lpv_ds;
+  VpfOptions vpf;
+  int grid = 10;  // convergence from grid x grid starts
+};
+
+struct LearnedField {
+  std::string method;         // "SEDS", "LPV-DS", "VPF (mean)", "VPF (best single)"
+  std::string demonstration;  // what it was learned from
+  int components = 0;         // Gaussians (SEDS, LPV-DS); demonstration samples (VPF)
+  double train_seconds = 0.0;
+  Field field;
+  std::shared_ptr<const void> owner;  // keeps what `field` refers to alive
+  std::vector<Vec2>
+      encoded;  // the demonstration a VPF encodes (empty otherwise)  // keeps what `field` refers to alive
+};
+
+struct MethodScores {
+  std::string method, demonstration;
+  int components = 0;
+  double train_seconds = 0.0, query_seconds = 0.0;  // learning; one evaluation of f
+  TestScores scores;
+};
+
+// The four fields of a shape, each timed.
+std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOptions& options);
+
+// Scores and the time per query (mean over repeated passes over the test samples).
+MethodScores scoreField(const LearnedField& learned, const ShapeSplit& split, int grid);
+
+}  // namespace tandem::lasa

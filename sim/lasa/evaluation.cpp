@@ -1,0 +1,133 @@
+#include "evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tandem::lasa {
+
+double velocityRmse(const Field& f, const std::vector<Vec2>& x, const std::vector<Vec2>& v) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) sum += (f(x[i]) - v[i]).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(x.size()));
+}
+
+double meanEdot(const Field& f, const std::vector<Vec2>& x, const std::vector<Vec2>& v) {
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Vec2 fi = f(x[i]);
+    const double norms = fi.norm() * v[i].norm();
+    if (!(norms > 0.0)) continue;
+    sum += std::abs(1.0 - fi.dot(v[i]) / norms);
+    ++count;
+  }
+  return count ? sum / count : 0.0;
+}
+
+std::vector<Vec2> reproduce(const Field& f, const Vec2& start, const Vec2& target) {
+  std::vector<Vec2> path{start};
+  Vec2 x = start;
+  for (int i = 0; i < kMaxSteps && (x - target).norm() > kArrivalRadius; ++i) {
+    x += kEulerStep * f(x);
+    if (!x.allFinite()) break;
+    path.push_back(x);
+  }
+  return path;
+}
+
+double dtwDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> previous(b.size() + 1, inf), current(b.size() + 1, inf);
+  previous[0] = 0.0;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    current[0] = inf;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const double d = (a[i - 1] - b[j - 1]).norm();
+      current[j] = d + std::min({previous[j], current[j - 1], previous[j - 1]});
+    }
+    std::swap(previous, current);
+  }
+  return previous[b.size()];
+}
+
+namespace {
+
+// Twice the signed area of a polygon (shoelace).
+double shoelace(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const Vec2 p[4] = {a, b, c, d};
+  double s = 0.0;
+  for (int i = 0; i < 4; ++i) s += p[i].x() * p[(i + 1) % 4].y() - p[(i + 1) % 4].x() * p[i].y();
+  return s;
+}
+
+}  // namespace
+
+double sweptErrorArea(const Field& f, const Trajectory& demo, int first) {
+  const std::size_t i0 = static_cast<std::size_t>(first);
+  const double t0 = demo.t[i0];
+  // Euler states every kEulerStep from the start, one past the demonstration's end.
+  std::vector<Vec2> states{demo.x[i0]};
+  while (kEulerStep * static_cast<double>(states.size() - 1) <= demo.t.back() - t0) {
+    states.push_back(states.back() + kEulerStep * f(states.back()));
+  }
+  // The reproduction at the demonstration's times (linear interpolation).
+  std::vector<Vec2> r;
+  for (std::size_t i = i0; i < demo.x.size(); ++i) {
+    const double s = (demo.t[i] - t0) / kEulerStep;
+    const std::size_t k = std::min(static_cast<std::size_t>(s), states.size() - 2);
+    r.push_back(states[k] + (s - static_cast<double>(k)) * (states[k + 1] - states[k]));
+  }
+  double area = 0.0;
+  for (std::size_t k = 0; k + 1 < r.size(); ++k) {
+    area += 0.5 * std::abs(shoelace(demo.x[i0 + k], demo.x[i0 + k + 1], r[k + 1], r[k]));
+  }
+  return area;
+}
+
+bool converges(const Field& f, const Vec2& start, const Vec2& target) {
+  return (reproduce(f, start, target).back() - target).norm() <= kArrivalRadius;
+}
+
+void boundingBox(const ShapeSplit& split, double margin, Vec2& low, Vec2& high) {
+  low = Vec2::Constant(std::numeric_limits<double>::infinity());
+  high = -low;
+  for (const auto* set : {&split.train, &split.test}) {
+    for (const Trajectory& tr : *set) {
+      for (const Vec2& x : tr.x) {
+        low = low.cwiseMin(x);
+        high = high.cwiseMax(x);
+      }
+    }
+  }
+  const Vec2 grow = margin * (high - low);
+  low -= grow;
+  high += grow;
+}
+
+TestScores score(const Field& f, const ShapeSplit& split, int grid_n) {
+  TestScores s;
+  s.rmse = velocityRmse(f, split.test_x, split.test_v);
+  s.edot = meanEdot(f, split.test_x, split.test_v);
+  for (const Trajectory& demo : split.test) {
+    const std::vector<Vec2> reference(demo.x.begin() + kReproductionStart, demo.x.end());
+    const std::vector<Vec2> path = reproduce(f, reference.front(), split.target);
+    s.dtwd += dtwDistance(reference, path) / static_cast<double>(split.test.size());
+    s.swept_area += sweptErrorArea(f, demo, kReproductionStart) / static_cast<double>(split.test.size());
+    if ((path.back() - split.target).norm() <= kArrivalRadius) ++s.converged_tests;
+  }
+  Vec2 low, high;
+  boundingBox(split, 0.25, low, high);
+  int converged = 0;
+  for (int i = 0; i < grid_n; ++i) {
+    for (int j = 0; j < grid_n; ++j) {
+      const Vec2 u((i + 0.5) / grid_n, (j + 0.5) / grid_n);
+      if (converges(f, low + u.cwiseProduct(high - low), split.target)) ++converged;
+    }
+  }
+  s.grid_starts = grid_n * grid_n;
+  s.grid_converged = s.grid_starts ? static_cast<double>(converged) / s.grid_starts : 0.0;
+  return s;
+}
+
+}  // namespace tandem::lasa

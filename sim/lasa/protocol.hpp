@@ -1,0 +1,41 @@
+// The LPV-DS authors' evaluation protocol on one LASA shape: demonstrations 1-4 train,
+// 5-7 test, every 2nd sample kept (Figueroa and Billard, CoRL 2018, and their public
+// evaluation code's conventions as summarized in ../shared/data/lasa/NOTES.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mixture_ds.hpp"
+#include "tandem_codegen/lasa.hpp"
+
+namespace tandem::lasa {
+
+// One demonstration after subsampling: positions, velocities and times (from 0).
+struct Trajectory {
+  std::vector<Vec2> x, v;
+  std::vector<double> t;
+};
+
+struct ShapeSplit {
+  std::string shape;
+  std::vector<Trajectory> train, test;  // demonstrations 1-4 and 5-7
+  std::vector<Vec2> train_x, train_v;   // all training samples, concatenated
+  std::vector<Vec2> test_x, test_v;     // all test samples, concatenated
+  Vec2 target = Vec2::Zero();           // where every demonstration ends
+};
+
+constexpr int kTrainDemos = 4;
+constexpr int kSubsample = 2;
+// The reproduction starts at this kept sample of a test demonstration (0-based 19: the
+// "20th kept sample" of the protocol).
+constexpr int kReproductionStart = 19;
+
+// Splits a shape's seven demonstrations. Throws std::invalid_argument naming the shape
+// if it does not have seven.
+ShapeSplit splitShape(const std::string& shape, const std::vector<codegen::LasaDemo>& demos);
+
+// Every 2nd sample of one demonstration, ending with its last (the target, at rest).
+Trajectory subsample(const codegen::LasaDemo& demo);
+
+}  // namespace tandem::lasa

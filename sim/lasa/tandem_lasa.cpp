@@ -1,0 +1,296 @@
+// tandem-lasa: the LASA handwriting benchmark of the project's motion generator against
+// SEDS and LPV-DS (the paper's Fig. 4, on every shape and with numbers).
+//
+//   tandem-lasa --out DIR [--data FOLDER] [--shapes A,B,...] [--figures A,B,...]
+//
+// Writes DIR/results.csv (one row per shape and method), DIR/results.md (the per-shape and
+// overall tables beside the published figures), DIR/results.json, and for each figure
+// shape DIR/fig4/<shape>/fig4.png with its data (streamlines, demonstrations,
+// reproductions). Progress goes to stderr.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "benchmark.hpp"
+#include "published.hpp"
+#include "streamlines.hpp"
+#include "tandem_codegen/output.hpp"
+
+namespace fs = std::filesystem;
+using namespace tandem::lasa;
+
+namespace {
+
+std::vector<std::string> allShapes(const std::string& folder) {
+  std::vector<std::string> shapes;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    if (e.path().extension() == ".mat") shapes.push_back(e.path().stem().string());
+  }
+  std::sort(shapes.begin(), shapes.end());
+  if (shapes.empty()) throw std::runtime_error(folder + ": no LASA .mat files");
+  return shapes;
+}
+
+bool singlePattern(const std::string& shape) { return shape.rfind("Multi_Models", 0) != 0; }
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+struct ShapeResult {
+  std::string shape;
+  std::vector<MethodScores> methods;
+};
+
+std::string csvText(const std::vector<ShapeResult>& results) {
+  std::ostringstream s;
+  s << std::setprecision(8)
+    << "shape,single_pattern,method,demonstration,components,train_s,query_us,rmse,edot,dtwd,swept_area,"
+       "converged_tests,test_starts,grid_converged,grid_starts\n";
+  for (const ShapeResult& r : results) {
+    for (const MethodScores& m : r.methods) {
+      s << r.shape << ',' << singlePattern(r.shape) << ',' << m.method << ',' << m.demonstration << ','
+        << m.components << ',' << m.train_seconds << ',' << 1e6 * m.query_seconds << ',' << m.scores.rmse
+        << ',' << m.scores.edot << ',' << m.scores.dtwd << ',' << m.scores.swept_area << ','
+        << m.scores.converged_tests << ",3," << m.scores.grid_converged << ',' << m.scores.grid_starts
+        << '\n';
+    }
+  }
+  return s.str();
+}
+
+struct Overall {
+  int shapes = 0, converged_tests = 0, test_starts = 0;
+  double rmse = 0, edot = 0, dtwd = 0, swept_area = 0, train_s = 0, query_us = 0;
+  double grid_min = 1.0, grid_mean = 0.0;
+};
+
+// Means over the shapes selected by `keep`, per method (in the order methods appear).
+std::vector<std::pair<std::string, Overall>> overall(const std::vector<ShapeResult>& results,
+                                                     bool single_only) {
+  std::vector<std::pair<std::string, Overall>> out;
+  for (const ShapeResult& r : results) {
+    if (single_only && !singlePattern(r.shape)) continue;
+    for (const MethodScores& m : r.methods) {
+      auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == m.method; });
+      if (it == out.end()) it = out.insert(out.end(), {m.method, Overall{}});
+      Overall& o = it->second;
+      ++o.shapes;
+      o.rmse += m.scores.rmse;
+      o.edot += m.scores.edot;
+      o.dtwd += m.scores.dtwd;
+      o.swept_area += m.scores.swept_area;
+      o.train_s += m.train_seconds;
+      o.query_us += 1e6 * m.query_seconds;
+      o.converged_tests += m.scores.converged_tests;
+      o.test_starts += 3;
+      o.grid_min = std::min(o.grid_min, m.scores.grid_converged);
+      o.grid_mean += m.scores.grid_converged;
+    }
+  }
+  for (auto& [name, o] : out) {
+    const double n = o.shapes;
+    o.rmse /= n, o.edot /= n, o.dtwd /= n, o.swept_area /= n, o.train_s /= n, o.query_us /= n,
+        o.grid_mean /= n;
+  }
+  return out;
+}
+
+std::string overallTable(const std::vector<std::pair<std::string, Overall>>& rows, bool with_published) {
+  std::ostringstream s;
+  s << "| method | shapes | velocity RMSE | edot | DTWD | swept area | converged from test starts | grid "
+       "converged, mean / worst shape | training s | query us |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, o] : rows) {
+    s << "| " << name << " | " << o.shapes << " | " << fixed(o.rmse, 3) << " | " << fixed(o.edot, 4) << " | "
+      << fixed(o.dtwd, 0) << " | " << fixed(o.swept_area, 0) << " | " << o.converged_tests << " / "
+      << o.test_starts << " | " << fixed(100 * o.grid_mean, 1) << " % / " << fixed(100 * o.grid_min, 0)
+      << " % | " << fixed(o.train_s, 2) << " | " << fixed(o.query_us, 2) << " |\n";
+  }
+  if (with_published) {
+    for (const PublishedFigure& p : kPublished) {
+      s << "| published: " << p.method << " | 26 | " << p.rmse << " | " << p.edot << " | " << p.dtwd
+        << " | | | | | |\n";
+    }
+  }
+  return s.str();
+}
+
+std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOptions& o) {
+  std::ostringstream s;
+  s << "# LASA benchmark: the project's virtual potential field (VPF) against SEDS and LPV-DS\n\n"
+    << "Protocol: demonstrations 1-4 train, 5-7 test, every 2nd sample. VPF (mean) encodes the "
+       "sample-by-sample mean of demonstrations 1-4 (the paper's choice); VPF (best single) the training "
+       "demonstration whose field has the smallest velocity RMSE over all training samples. VPF: Lambda_L = "
+    << o.vpf.lambda << " I 1/s, v_th = " << o.vpf.speed_factor
+    << " x the encoded demonstration's top speed. SEDS: " << o.seds.components
+    << " Gaussians, MSE objective, COBYLA " << o.seds.evaluations << " evaluations. LPV-DS: BIC over 1.."
+    << o.lpv_ds.max_components << " Gaussians, P-QLF, COBYLA " << o.lpv_ds.evaluations
+    << " evaluations. Reproductions: forward Euler, dt " << kEulerStep << " s, at most " << kMaxSteps
+    << " steps, from the 20th kept sample of each test demonstration; converged = within " << kArrivalRadius
+    << " unit of the target. Grid: " << o.grid << " x " << o.grid
+    << " starts over the demonstrations' bounding box grown by 25 % per side. DTWD and swept area are means "
+       "over the three test demonstrations, then over shapes. Units: the dataset's (mm), s.\n\n";
+  const auto single = overall(results, true);
+  if (!single.empty()) {
+    s << "## Overall, single-pattern shapes (the published figures' set)\n\n"
+      << overallTable(single, true) << "\n";
+  }
+  s << "## Overall, every evaluated shape\n\n" << overallTable(overall(results, false), false) << "\n";
+  s << "## SEDS on Leaf_1 and Leaf_2 beside its published figures\n\n| shape | RMSE (ours / published) | "
+       "DTWD "
+       "(ours / published) |\n|---|---|---|\n";
+  for (const PublishedShapeFigure& p : kPublishedSeds) {
+    for (const ShapeResult& r : results) {
+      if (r.shape != p.shape) continue;
+      const MethodScores& m = r.methods.front();
+      s << "| " << p.shape << " | " << fixed(m.scores.rmse, 2) << " / " << p.rmse << " | "
+        << fixed(m.scores.dtwd, 0) << " / " << p.dtwd << " |\n";
+    }
+  }
+  s << "\n## Per shape\n\n| shape | method | demonstration | components | velocity RMSE | edot | DTWD | "
+       "swept "
+       "area | converged tests | grid converged | training s | query us |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const ShapeResult& r : results) {
+    for (const MethodScores& m : r.methods) {
+      s << "| " << r.shape << " | " << m.method << " | " << m.demonstration << " | " << m.components << " | "
+        << fixed(m.scores.rmse, 3) << " | " << fixed(m.scores.edot, 4) << " | " << fixed(m.scores.dtwd, 0)
+        << " | " << fixed(m.scores.swept_area, 0) << " | " << m.scores.converged_tests << " / 3 | "
+        << fixed(100 * m.scores.grid_converged, 0) << " % | " << fixed(m.train_seconds, 3) << " | "
+        << fixed(1e6 * m.query_seconds, 2) << " |\n";
+    }
+  }
+  return s.str();
+}
+
+nlohmann::json jsonOf(const std::vector<ShapeResult>& results) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const ShapeResult& r : results) {
+    for (const MethodScores& m : r.methods) {
+      j.push_back({{"shape", r.shape},
+                   {"method", m.method},
+                   {"demonstration", m.demonstration},
+                   {"components", m.components},
+                   {"train_s", m.train_seconds},
+                   {"query_s", m.query_seconds},
+                   {"rmse", m.scores.rmse},
+                   {"edot", m.scores.edot},
+                   {"dtwd", m.scores.dtwd},
+                   {"swept_area", m.scores.swept_area},
+                   {"converged_tests", m.scores.converged_tests},
+                   {"grid_converged", m.scores.grid_converged}});
+    }
+  }
+  return j;
+}
+
+// Fig. 4 for one shape: per method its streamlines, the demonstrations, the encoded
+// demonstration (VPF) and the reproductions from every demonstration's start.
+void writeFigure(const std::string& dir, const ShapeSplit& split, const std::vector<LearnedField>& fields) {
+  fs::create_directories(dir);
+  Vec2 low, high;
+  boundingBox(split, 0.1, low, high);
+  std::vector<std::vector<Vec2>> demos;
+  for (const auto* set : {&split.train, &split.test}) {
+    for (const Trajectory& tr : *set) demos.push_back(tr.x);
+  }
+  tandem::codegen::writeAtomically(dir + "/demonstrations.dat", curvesText(demos));
+  for (std::size_t m = 0; m < fields.size(); ++m) {
+    const std::string k = std::to_string(m);
+    const auto lines = streamlines(fields[m].field, low, high, 18);
+    std::vector<std::vector<Vec2>> curves, reproductions;
+    for (const auto& l : lines) curves.push_back(l.points);
+    for (const auto& d : demos) reproductions.push_back(reproduce(fields[m].field, d.front(), split.target));
+    tandem::codegen::writeAtomically(dir + "/streamlines_" + k + ".dat", curvesText(curves));
+    tandem::codegen::writeAtomically(dir + "/arrows_" + k + ".dat",
+                                     arrowsText(lines, 0.02 * (high - low).norm()));
+    tandem::codegen::writeAtomically(dir + "/reproductions_" + k + ".dat", curvesText(reproductions));
+    std::vector<std::vector<Vec2>> encoded;
+    if (!fields[m].encoded.empty()) encoded.push_back(fields[m].encoded);
+    tandem::codegen::writeAtomically(dir + "/encoded_" + k + ".dat", curvesText(encoded));
+  }
+  std::ostringstream cmd;
+  cmd << "gnuplot -e \"dir='" << dir << "'; shape='" << split.shape << "'; xlo=" << low.x()
+      << "; xhi=" << high.x() << "; ylo=" << low.y() << "; yhi=" << high.y();
+  for (std::size_t m = 0; m < fields.size(); ++m) cmd << "; t" << m << "='" << fields[m].method << "'";
+  cmd << "\" " << TANDEM_SOURCE_DIR << "/sim/lasa/plot_fig4.gp";
+  if (std::system(cmd.str().c_str()) != 0) throw std::runtime_error("gnuplot failed: " + cmd.str());
+}
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream s(list);
+  for (std::string item; std::getline(s, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data = tandem::codegen::lasaFolder(std::string(TANDEM_SOURCE_DIR) + "/../shared/data/lasa");
+  std::string out, shapes_list, figures_list = "Leaf_1,Leaf_2,Sshape,Snake,Worm,heee";
+  BenchmarkOptions options;
+  CLI::App app{"The LASA benchmark: the project's motion generator against SEDS and LPV-DS"};
+  app.add_option("--out", out, "output folder (created)")->required();
+  app.add_option("--data", data, "the dataset's folder (default $TANDEM_LASA_DIR or ../shared/data/lasa)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--shapes", shapes_list, "comma-separated shapes (default: every .mat in --data)");
+  app.add_option("--figures", figures_list, "shapes to draw as Fig. 4 (among those evaluated)");
+  app.add_option("--grid", options.grid, "convergence grid: n x n starts")->check(CLI::Range(1, 100));
+  app.add_option("--lambda", options.vpf.lambda, "VPF feedback gain Lambda_L (1/s)")
+      ->check(CLI::Range(1e-3, 1e3));
+  app.add_option("--speed-factor", options.vpf.speed_factor, "VPF v_th / top demonstrated speed")
+      ->check(CLI::Range(0.1, 100.0));
+  app.add_option("--seds-components", options.seds.components, "SEDS Gaussians")->check(CLI::Range(1, 20));
+  app.add_option("--evaluations", options.seds.evaluations, "COBYLA budget of SEDS and LPV-DS")
+      ->check(CLI::Range(10, 1000000));
+  CLI11_PARSE(app, argc, argv);
+  options.lpv_ds.evaluations = options.seds.evaluations;
+
+  try {
+    const std::vector<std::string> shapes = shapes_list.empty() ? allShapes(data) : split(shapes_list);
+    const std::vector<std::string> figures = split(figures_list);
+    fs::create_directories(out);
+    std::vector<ShapeResult> results;
+    std::vector<std::pair<ShapeSplit, std::vector<LearnedField>>> drawn;  // after the tables
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      const std::string& shape = shapes[i];
+      std::cerr << "[" << i + 1 << "/" << shapes.size() << "] " << shape << ":" << std::flush;
+      const ShapeSplit sp = splitShape(shape, tandem::codegen::readLasa(data + "/" + shape + ".mat"));
+      const std::vector<LearnedField> fields = learnFields(sp, options);
+      ShapeResult r{shape, {}};
+      for (const LearnedField& f : fields) {
+        r.methods.push_back(scoreField(f, sp, options.grid));
+        std::cerr << " " << f.method << " RMSE " << fixed(r.methods.back().scores.rmse, 2) << " ("
+                  << fixed(f.train_seconds, 2) << " s);" << std::flush;
+      }
+      std::cerr << "\n";
+      if (std::find(figures.begin(), figures.end(), shape) != figures.end()) drawn.push_back({sp, fields});
+      results.push_back(std::move(r));
+    }
+    tandem::codegen::writeAtomically(out + "/results.csv", csvText(results));
+    tandem::codegen::writeAtomically(out + "/results.md", markdown(results, options));
+    tandem::codegen::writeAtomically(out + "/results.json", jsonOf(results).dump(2) + "\n");
+    std::cout << overallTable(overall(results, false), false);
+    std::cout << "tandem-lasa: " << out << "/results.md, results.csv, results.json\n";
+    for (const auto& [sp, fields] : drawn) {
+      writeFigure(out + "/fig4/" + sp.shape, sp, fields);
+      std::cout << "tandem-lasa: figure " << out << "/fig4/" << sp.shape << "/fig4.png\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "\ntandem-lasa: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
