@@ -20,8 +20,8 @@ do for [m=0:3] {
   plot dir."/streamlines_".k.".dat" with lines lc rgb "#b0b0b0" lw 1, \
        dir."/arrows_".k.".dat" with vectors head filled size screen 0.006,20 lc rgb "#808080", \
        dir."/demonstrations.dat" with lines lc rgb "red" lw 1.5, \
-       encoded with lines lc rgb ecolor dt edash lw 2, \
        dir."/reproductions_".k.".dat" with lines lc rgb "black" lw 2, \
+       encoded with lines lc rgb ecolor dt edash lw 2.5, \
        "+" using (0):(0) every ::0::0 with points pt 7 ps 1.5 lc rgb "black"
 }
 unset multiplot

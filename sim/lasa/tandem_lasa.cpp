@@ -9,6 +9,7 @@
 // reproductions). Progress goes to stderr.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -36,6 +37,12 @@ std::vector<std::string> allShapes(const std::string& folder) {
   std::sort(shapes.begin(), shapes.end());
   if (shapes.empty()) throw std::runtime_error(folder + ": no LASA .mat files");
   return shapes;
+}
+
+std::string significant(double v, int digits) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
 }
 
 bool singlePattern(const std::string& shape) { return shape.rfind("Multi_Models", 0) != 0; }
@@ -113,7 +120,7 @@ std::string overallTable(const std::vector<std::pair<std::string, Overall>>& row
     s << "| " << name << " | " << o.shapes << " | " << fixed(o.rmse, 3) << " | " << fixed(o.edot, 4) << " | "
       << fixed(o.dtwd, 0) << " | " << fixed(o.swept_area, 0) << " | " << o.converged_tests << " / "
       << o.test_starts << " | " << fixed(100 * o.grid_mean, 1) << " % / " << fixed(100 * o.grid_min, 0)
-      << " % | " << fixed(o.train_s, 2) << " | " << fixed(o.query_us, 2) << " |\n";
+      << " % | " << significant(o.train_s, 3) << " | " << fixed(o.query_us, 2) << " |\n";
   }
   if (with_published) {
     for (const PublishedFigure& p : kPublished) {
@@ -165,7 +172,7 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
       s << "| " << r.shape << " | " << m.method << " | " << m.demonstration << " | " << m.components << " | "
         << fixed(m.scores.rmse, 3) << " | " << fixed(m.scores.edot, 4) << " | " << fixed(m.scores.dtwd, 0)
         << " | " << fixed(m.scores.swept_area, 0) << " | " << m.scores.converged_tests << " / 3 | "
-        << fixed(100 * m.scores.grid_converged, 0) << " % | " << fixed(m.train_seconds, 3) << " | "
+        << fixed(100 * m.scores.grid_converged, 0) << " % | " << significant(m.train_seconds, 3) << " | "
         << fixed(1e6 * m.query_seconds, 2) << " |\n";
     }
   }
@@ -262,6 +269,7 @@ int main(int argc, char** argv) {
     const std::vector<std::string> shapes = shapes_list.empty() ? allShapes(data) : split(shapes_list);
     const std::vector<std::string> figures = split(figures_list);
     fs::create_directories(out);
+    const auto started = std::chrono::steady_clock::now();
     std::vector<ShapeResult> results;
     std::vector<std::pair<ShapeSplit, std::vector<LearnedField>>> drawn;  // after the tables
     for (std::size_t i = 0; i < shapes.size(); ++i) {
@@ -283,7 +291,9 @@ int main(int argc, char** argv) {
     tandem::codegen::writeAtomically(out + "/results.md", markdown(results, options));
     tandem::codegen::writeAtomically(out + "/results.json", jsonOf(results).dump(2) + "\n");
     std::cout << overallTable(overall(results, false), false);
-    std::cout << "tandem-lasa: " << out << "/results.md, results.csv, results.json\n";
+    std::cout << "tandem-lasa: " << shapes.size() << " shapes in "
+              << fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1)
+              << " s; " << out << "/results.md, results.csv, results.json\n";
     for (const auto& [sp, fields] : drawn) {
       writeFigure(out + "/fig4/" + sp.shape, sp, fields);
       std::cout << "tandem-lasa: figure " << out << "/fig4/" << sp.shape << "/fig4.png\n";
