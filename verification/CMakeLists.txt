@@ -26,6 +26,11 @@ foreach(shard 0 1)
            COMMAND tandem-verify --plant cvode --runs 500 --seed 1 --shard ${shard}/2 --check all
                    --out ${campaign}/cvode_${shard}.jsonl)
 endforeach()
+# Tanks that start nearly empty: every check must pass and at least 15 % of the runs must
+# reach zeta = 0 (the standard sweep drains the tank in about 3 % of its runs).
+add_test(NAME verification.cvode.depleting
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --sweep depleting --check all --min-depleted 0.15
+                 --out ${campaign}/cvode_depleting.jsonl)
 add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check tank
                                            --out ${campaign}/simbody.jsonl)
 add_test(NAME verification.simbody.no-torque-limits

@@ -178,9 +178,32 @@ void drawTask(Draw& d, RunConfig& c, const std::vector<std::string>& lasa_shapes
   }
 }
 
+// After the standard draw, so that a standard run's draws do not depend on this. The
+// reference anchors on the measured pose, so the offset only moves where the arm starts.
+void drawDepletion(Draw& d, RunConfig& c) {
+  TankParams& t = c.params.tank;
+  t.psi_initial = std::min(t.psi_high, t.psi_low + d.logUniform(1e-4, 1e-1));
+  const Vec3 direction = d.vec3(1.0).normalized();
+  c.initial_offset = d.uniform(0.02, 0.06) * direction;
+  // Most of the stiffness variable (outside Kbar, paid by the tank), a push that takes
+  // authority and displaces the arm, and time after it for the stiffness to pull it back.
+  ImpedanceParams& i = c.params.impedance;
+  for (int k = 0; k < 6; ++k) {
+    i.k_bar[k] = std::min(i.k_bar[k], d.uniform(0.02, 0.2) * i.k_max[k]);
+    i.d_bar[k] = d.uniform(0.3, 2.0) * 2.0 * std::sqrt(i.k_bar[k]);
+  }
+  c.duration = std::max(c.duration, 2.5);
+  WrenchEvent push;
+  push.start = d.uniform(0.1, 0.8);
+  push.duration = d.uniform(0.3, 1.0);
+  push.rise = d.uniform(0.02, 0.1);
+  push.wrench = d.vec6(d.uniform(10.0, 25.0), d.uniform(0.05, 0.5));
+  c.environment.human_events.push_back(push);
+}
+
 }  // namespace
 
-RunConfig drawRun(std::uint64_t seed, const std::vector<std::string>& lasa_shapes) {
+RunConfig drawRun(std::uint64_t seed, const std::vector<std::string>& lasa_shapes, Sweep sweep) {
   Draw d(seed);
   RunConfig c;
   c.seed = seed;
@@ -189,6 +212,7 @@ RunConfig drawRun(std::uint64_t seed, const std::vector<std::string>& lasa_shape
   drawPlant(d, c);
   drawEnvironment(d, c);
   drawTask(d, c, lasa_shapes);
+  if (sweep == Sweep::kDepleting) drawDepletion(d, c);
   return c;
 }
 

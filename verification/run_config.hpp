@@ -56,8 +56,15 @@ struct RunConfig {
 // The run's seed from the campaign's seed and the run's index (splitmix64).
 std::uint64_t runSeed(std::uint64_t campaign_seed, std::uint64_t index);
 
+// What a campaign draws. kDepleting: the standard draw, then the tank starts within
+// 0.1 mJ-0.1 J of psi_low, the arm 2-6 cm off its reference, and a human push comes in the
+// first second: the non-passive terms must be refused (zeta = 0) in most runs, which the
+// standard draw exercises in few.
+enum class Sweep { kStandard, kDepleting };
+
 // Draws a run. `lasa_shapes` may be empty (then only the project's task demonstrations).
-RunConfig drawRun(std::uint64_t seed, const std::vector<std::string>& lasa_shapes);
+RunConfig drawRun(std::uint64_t seed, const std::vector<std::string>& lasa_shapes,
+                  Sweep sweep = Sweep::kStandard);
 
 // A one-line summary of what was drawn (for the JSON record and the report).
 std::string describe(const RunConfig& c);

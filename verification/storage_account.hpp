@@ -45,8 +45,9 @@ class StorageAccount {
     sample.psi = std::max(psi_, 0.0);  // 1/2 s^2 of eq (23) is never negative (a negative control's psi is)
     sample.supplied = supplied;
     sample.throughput = throughput;
-    const WrenchParts parts = wrenchParts(s.task_wrench, s.impedance.wrench, p.impedance.k_bar,
-                                          p.impedance.d_bar, terms.flange, reference, e_dot);
+    const WrenchParts parts =
+        wrenchParts(s.task_wrench, s.impedance.wrench, p.impedance.k_bar, p.impedance.d_bar, terms.flange,
+                    reference, e_dot, s.limiter_wrench);
     sample.hold = have_previous_ ? holdBound(p.dt, e_dot_previous_, e_dot, parts_previous_, parts) : 0.0;
     parts_previous_ = parts;
     e_dot_previous_ = e_dot;

@@ -43,19 +43,22 @@ struct StorageSample {
 
 // The controller's task wrench in the parts the storage accounts apart: the model terms of
 // eq (21) (feed-forward, Coriolis, gravity: the task wrench less the impedance wrench), the
-// Kbar spring, the Dbar damper and u of eq (22) (the rest of the impedance wrench).
+// Kbar spring, the Dbar damper, u of eq (22) (the rest of the impedance wrench), and the
+// torque limits' share of the applied wrench (which the tank pays, controller.hpp).
 struct WrenchParts {
-  Vec6 part[4];
+  static constexpr int kParts = 5;
+  Vec6 part[kParts];
 };
 
 inline WrenchParts wrenchParts(const Vec6& task_wrench, const Vec6& impedance_wrench, const Vec6& k_bar,
-                               const Vec6& d_bar, const Pose& pose, const Pose& reference,
-                               const Vec6& e_dot) {
+                               const Vec6& d_bar, const Pose& pose, const Pose& reference, const Vec6& e_dot,
+                               const Vec6& limiter_wrench) {
   WrenchParts w;
   w.part[0] = task_wrench - impedance_wrench;
   w.part[1] = -springWrench(k_bar, pose, reference);
   w.part[2] = -d_bar.cwiseProduct(e_dot);
   w.part[3] = impedance_wrench - w.part[1] - w.part[2];
+  w.part[4] = limiter_wrench;
   return w;
 }
 
@@ -63,7 +66,7 @@ inline WrenchParts wrenchParts(const Vec6& task_wrench, const Vec6& impedance_wr
 inline double holdBound(double dt, const Vec6& e_dot_k, const Vec6& e_dot_next, const WrenchParts& k,
                         const WrenchParts& next) {
   double size = 0.0, change = 0.0;
-  for (int p = 0; p < 4; ++p) {
+  for (int p = 0; p < WrenchParts::kParts; ++p) {
     size += k.part[p].norm();
     change += (next.part[p] - k.part[p]).norm();
   }

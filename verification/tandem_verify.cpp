@@ -38,7 +38,7 @@ const char* ruleName(TankRule r) {
 }
 
 nlohmann::json record(const std::string& plant, std::uint64_t campaign, long index, const RunConfig& c,
-                      TankRule rule, const RunResult& r) {
+                      TankRule rule, const RunResult& r, const std::string& sweep) {
   const CheckSummary& s = r.check;
   nlohmann::json j;
   j["plant"] = plant;
@@ -69,6 +69,7 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["storage_rise"] = s.storage_rise;
   j["supplied"] = s.supplied;
 
+  j["sweep"] = sweep;
   j["alpha_max"] = r.alpha_max;
   j["wall_seconds"] = r.wall_seconds;
   j["plant_evaluations"] = r.plant_evaluations;
@@ -76,7 +77,7 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["reproduce"] = "tandem-verify --plant " + std::string(simbody ? "simbody" : "cvode") +
                    (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
                    std::to_string(campaign) + " --run " + std::to_string(index) + " --tank " +
-                   ruleName(rule) +
+                   ruleName(rule) + (sweep == "standard" ? std::string() : " --sweep " + sweep) +
                    (simbody ? std::string() : " --trace run" + std::to_string(index) + ".csv");
   return j;
 }
@@ -105,6 +106,13 @@ int main(int argc, char** argv) {
   app.add_option("--check", counted, "what the exit status counts: tank (bounds), storage (eq 23), all")
       ->check(CLI::IsMember({"tank", "storage", "all"}));
   app.add_option("--relative-tolerance", relative, "of each interval's energy throughput");
+  std::string sweep_name = "standard";
+  app.add_option("--sweep", sweep_name, "standard, or depleting (tanks that start nearly empty)")
+      ->check(CLI::IsMember({"standard", "depleting"}));
+  double min_depleted = 0.0;
+  app.add_option("--min-depleted", min_depleted,
+                 "fail unless at least this fraction of runs reaches zeta = 0 (the sweep exercises the tank)")
+      ->check(CLI::Range(0.0, 1.0));
   bool no_limits = false;
   app.add_flag("--no-torque-limits", no_limits, "Simbody FR3: without its torque and torque-rate limits");
   app.add_option("--source", source, "the repository (model/tasks and ../shared/data/lasa)");
@@ -126,6 +134,7 @@ int main(int argc, char** argv) {
                                       : TankRule::kSampledContinuous;
   options.tolerance.relative = relative;
   options.torque_limits = !no_limits;
+  const Sweep sweep = sweep_name == "depleting" ? Sweep::kDepleting : Sweep::kStandard;
 
   DemonstrationLibrary library(source + "/model/tasks", codegen::lasaFolder(source + "/../shared/data/lasa"));
   std::ofstream file;
@@ -140,6 +149,7 @@ int main(int argc, char** argv) {
     }
   }
 
+  long depleted_runs = 0;
   long done = 0, violating = 0, violations = 0, planned = 0, tank_violations = 0, storage_violations = 0;
   double worst_margin = 1e300, psi_min = 1e300;
   std::vector<long> indices;
@@ -151,7 +161,8 @@ int main(int argc, char** argv) {
   planned = static_cast<long>(indices.size());
   const auto start = std::chrono::steady_clock::now();
   for (const long i : indices) {
-    const RunConfig config = drawRun(runSeed(seed, static_cast<std::uint64_t>(i)), library.lasaShapes());
+    const RunConfig config =
+        drawRun(runSeed(seed, static_cast<std::uint64_t>(i)), library.lasaShapes(), sweep);
     if (only >= 0) options.trace_file = trace;
     RunResult r;
     try {
@@ -162,7 +173,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     const std::string plant_name = plant == "simbody" && no_limits ? "simbody-no-torque-limits" : plant;
-    const nlohmann::json j = record(plant_name, seed, i, config, options.rule, r);
+    const nlohmann::json j = record(plant_name, seed, i, config, options.rule, r, sweep_name);
     if (file.is_open()) file << j.dump() << '\n';
     ++done;
     const long storage = r.check.interval_violations + r.check.cumulative_violations;
@@ -175,6 +186,7 @@ int main(int argc, char** argv) {
     storage_violations += storage;
     worst_margin = std::min({worst_margin, r.check.worst_interval_margin, r.check.worst_cumulative_margin});
     psi_min = std::min(psi_min, r.check.psi_min);
+    if (r.depleted_ticks > 0) ++depleted_runs;
     if (only >= 0) std::printf("%s\n", j.dump().c_str());
     if (counted_here > 0 && only < 0) {
       std::fprintf(stderr, "\nrun %ld: %ld violations; reproduce: %s\n", i, counted_here,
@@ -195,6 +207,12 @@ int main(int argc, char** argv) {
       "violations %ld; worst normalized margin %.4g, smallest psi %.6g J, %.2f runs/s\n",
       plant.c_str(), tank.c_str(), done, violating, counted.c_str(), tank_violations, storage_violations,
       worst_margin, psi_min, done / elapsed);
+  std::printf("runs reaching zeta = 0: %ld of %ld (%.1f %%)\n", depleted_runs, done,
+              100.0 * depleted_runs / done);
+  if (depleted_runs < min_depleted * static_cast<double>(done)) {
+    std::printf("tandem-verify: fewer runs reach zeta = 0 than --min-depleted %.3g asks\n", min_depleted);
+    return 1;
+  }
   const bool pass = violations == 0;
   return (expect == "pass") == pass ? 0 : 1;
 }

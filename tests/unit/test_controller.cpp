@@ -291,3 +291,53 @@ TEST(Controller, WithoutGravityInTheCommand) {
   CHECK(cmd.status & kStatusSafeState);
   DOUBLES_EQUAL(0.0, cmd.tau.norm(), 0.0);  // the robot adds gravity itself
 }
+
+TEST(Controller, TheTankPaysTheLimitersWork) {
+  TankParams tank;
+  tank.psi_low = 1.0;
+  tank.psi_high = 5.0;
+  std::uint32_t status = 0;
+  // Work the limiter adds is drawn from the tank ...
+  DOUBLES_EQUAL(3.0 - 0.001 * 200.0, detail::payLimiter(tank, 0.001, 3.0, 200.0, status), 1e-15);
+  LONGS_EQUAL(0, status);
+  // ... unless that would take it below psi_low: then it is flagged and psi is kept.
+  DOUBLES_EQUAL(1.1, detail::payLimiter(tank, 0.001, 1.1, 200.0, status), 0.0);
+  CHECK(status & kStatusLimiterUnpaid);
+  // Work it takes away flows in, up to psi_high; none leaves psi as it was.
+  status = 0;
+  DOUBLES_EQUAL(3.2, detail::payLimiter(tank, 0.001, 3.0, -200.0, status), 1e-15);
+  DOUBLES_EQUAL(5.0, detail::payLimiter(tank, 0.001, 4.95, -200.0, status), 0.0);
+  DOUBLES_EQUAL(3.0, detail::payLimiter(tank, 0.001, 3.0, 0.0, status), 0.0);
+  // Not-a-number work keeps the bounds (the tank step's proof covers any power).
+  const double psi = detail::payLimiter(tank, 0.001, 3.0, NAN, status);
+  CHECK(psi >= tank.psi_low && psi <= tank.psi_high);
+  LONGS_EQUAL(0, status);
+}
+
+TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
+  params.impedance.k_bar = Vec6::Constant(1e5);
+  params.reference.position_error_limit = 10.0;
+  CHECK(
+      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  step();
+  int limited_ticks = 0;
+  for (int i = 0; i < 20; ++i) {
+    state.reference.pose.position = m.q.head<3>() + (i < 10 ? 1.0 : 0.0) * Vec3(0.5, -0.5, 0.5);
+    m.qdot.head<3>() = Vec3(0.2, -0.1, 0.1);  // moving, so that the difference does work
+    step();
+    const bool limited = (cmd.status & (kStatusRateLimited | kStatusTorqueLimited)) != 0;
+    if (!limited) {
+      DOUBLES_EQUAL(0.0, state.limiter_wrench.norm(), 0.0);
+      DOUBLES_EQUAL(state.impedance.psi_next, state.psi, 0.0);
+      continue;
+    }
+    ++limited_ticks;
+    CHECK(state.limiter_wrench.norm() > 0.0);
+    std::uint32_t status = 0;
+    const double expected = detail::payLimiter(params.tank, params.dt, state.impedance.psi_next,
+                                               state.impedance.e_dot.dot(state.limiter_wrench), status);
+    DOUBLES_EQUAL(expected, state.psi, 0.0);
+    CHECK(state.psi != state.impedance.psi_next);
+  }
+  CHECK(limited_ticks > 0);
+}

@@ -66,6 +66,7 @@ struct ControllerState {
   ImpedanceOutput impedance;
   Twist reference_twist;
   Vec6 task_wrench = Vec6::Zero();
+  Vec6 limiter_wrench = Vec6::Zero();  // Jbar^T (tau applied - tau computed): the limits' share
 };
 
 // Validates parameters and tables and resets the state. Returns the first failed check.
@@ -118,6 +119,23 @@ std::uint32_t checkMeasurement(const ControllerParams<N>& p, const RobotLimits<N
   return status;
 }
 
+// The torque limits change the torque the tank accounted: over the coming period the
+// difference does the work e_dot^T Jbar^T (tau_applied - tau) dt on the task's port (the
+// rectangle rule, as the tank accounts the rest; eq 24's balance with the applied wrench).
+// Work the limiter adds is drawn from the tank, if it holds it above psi_low (else it is
+// flagged unpaid); work it takes away flows in, up to psi_high. Both are tank steps of
+// eqs (25)-(27), so psi_low <= psi <= psi_high still holds.
+inline double payLimiter(const TankParams& tank, double dt, double psi, double limiter_power,
+                         std::uint32_t& status) {
+  if (limiter_power > 0.0) {
+    const TankStep t = stepTank(tank, psi, dt, 0.0, limiter_power);
+    if (t.zeta == 0.0) status |= kStatusLimiterUnpaid;
+    return t.psi_next;
+  }
+  if (limiter_power < 0.0) return stepTank(tank, psi, dt, -limiter_power, 0.0).psi_next;
+  return psi;
+}
+
 // Torque and torque-rate limits; sets the status flags of what was clipped.
 template <int N>
 JointVector<N> limitTorque(const RobotLimits<N>& limits, double dt, const JointVector<N>& tau,
@@ -147,6 +165,7 @@ void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
   status |= kStatusSafeState;
   cmd.tau = detail::limitTorque(robot.limits(), p.dt, target, s.tau_previous, status);
   s.tau_previous = cmd.tau;
+  s.limiter_wrench.setZero();  // no tank account in the safe state
   s.safe = true;
   cmd.alpha_h = s.alpha_h;
   cmd.tank_energy = s.psi;
@@ -262,6 +281,8 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   s.force_integral = integral;
   cmd.tau = detail::limitTorque(robot.limits(), p.dt, tau, s.tau_previous, status);
   s.tau_previous = cmd.tau;
+  s.limiter_wrench = applyJbarTransposed(ts, JointVector<N>(cmd.tau - tau));
+  s.psi = detail::payLimiter(p.tank, p.dt, s.psi, s.impedance.e_dot.dot(s.limiter_wrench), status);
   advanceReference(p.dt, s.reference);
   cmd.alpha_h = s.alpha_h;
   cmd.tank_energy = s.psi;

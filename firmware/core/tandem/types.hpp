@@ -45,6 +45,7 @@ enum Status : std::uint32_t {
   kStatusRateLimited = 1u << 8,       // a joint torque rate was clipped
   kStatusRecovering = 1u << 9,        // valid input again, waiting to leave the safe state
   kStatusNotInitialized = 1u << 10,   // parameters were never validated
+  kStatusLimiterUnpaid = 1u << 11,    // the tank could not pay the torque limiter's work
 };
 
 }  // namespace tandem
