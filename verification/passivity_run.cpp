@@ -1,4 +1,5 @@
 #include "passivity_run.hpp"
+#include "trace_file.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -102,33 +103,6 @@ RunSetup setUp(const RunConfig& c, DemonstrationLibrary& library) {
   return s;
 }
 
-class TraceFile {
- public:
-  explicit TraceFile(const std::string& path) : path_(path), partial_(path + ".partial") {
-    if (path.empty()) return;
-    out_.open(partial_);
-    if (!out_) throw std::runtime_error(partial_ + ": cannot write");
-    out_
-        << "t,storage,kinetic,potential,psi,supplied,excess,allowance,cumulative_excess,cumulative_allowance,"
-           "zeta,alpha_h\n";
-  }
-  void row(double t, const StorageSample& s, const IntervalResult& r, double zeta, double alpha) {
-    if (!out_.is_open()) return;
-    out_ << t << ',' << s.storage() << ',' << s.kinetic << ',' << s.potential << ',' << s.psi << ','
-         << s.supplied << ',' << r.excess << ',' << r.allowance << ',' << r.cumulative_excess << ','
-         << r.cumulative_allowance << ',' << zeta << ',' << alpha << '\n';
-  }
-  void finish() {
-    if (!out_.is_open()) return;
-    out_.close();
-    std::filesystem::rename(partial_, path_);
-  }
-
- private:
-  std::string path_, partial_;
-  std::ofstream out_;
-};
-
 }  // namespace
 
 RunResult runOnCvode(const RunConfig& c, const RunOptions& options, DemonstrationLibrary& library) {
@@ -195,7 +169,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
         account.afterTick(params, terms, state, cmd, energy.supplied,
                           energy.environment_absolute + energy.controller_absolute, result);
     if ((cmd.status & kStatusSafeState) == 0) {
-      trace.row(t, account.lastSample(), r, state.impedance.zeta, state.alpha_h);
+      trace.row(t, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
     }
     HeldInput in;
     in.tau = cmd.tau;

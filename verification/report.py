@@ -5,7 +5,7 @@ Usage: verification/report.py [--tandem-verify PATH] OUT_DIR runs.jsonl [more.js
 Writes OUT_DIR/report.md, OUT_DIR/summary.json, OUT_DIR/runs.csv and OUT_DIR/margins.png
 (gnuplot): the figures the suite asks for and the worst runs with the command that
 reproduces each. With --tandem-verify, the three worst CVODE runs of the firmware's rule
-are re-run with a trace and plotted (OUT_DIR/worst_RUN.png: storage change against supply
+are re-run with a trace and plotted (OUT_DIR/worst_PLANT_RUN.png: storage change against supply
 and allowance, cumulatively and per interval, and the tank). Runs are keyed by (plant, campaign seed, run, tank rule); a run present in
 two files must be identical there (shards that overlap are an error).
 """
@@ -68,19 +68,29 @@ def summarize(runs):
 
 
 def plot_worst(verify, out_dir, runs, lines):
-    cvode = [r for r in runs if r["plant"] == "cvode" and r["tank_rule"] == "discrete"
-             and isinstance(r["worst_interval_margin"], (int, float))]
-    worst = sorted(cvode, key=lambda r: min(r["worst_interval_margin"], r["worst_cumulative_margin"]))[:3]
+    def worst_of(plant, count):
+        rs = [r for r in runs if r["plant"] == plant and r["tank_rule"] == "discrete"
+              and isinstance(r["worst_interval_margin"], (int, float))]
+        return sorted(rs, key=lambda r: min(r["worst_interval_margin"], r["worst_cumulative_margin"]))[:count]
+
+    # The three worst CVODE runs and the worst Simbody FR3 run (with its torque limits).
+    worst = worst_of("cvode", 3) + worst_of("simbody", 1)
     if not worst:
         return
     lines += ["", "## The worst runs of the firmware's rule, traced", ""]
     for r in worst:
-        trace = os.path.join(out_dir, f"worst_{r['run']}.csv")
-        subprocess.run([verify, "--plant", "cvode", "--seed", str(r["campaign_seed"]), "--run", str(r["run"]),
-                        "--trace", trace], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        png = os.path.join(out_dir, f"worst_{r['run']}.png")
+        name = f"{r['plant']}_{r['run']}"
+        trace = os.path.join(out_dir, f"worst_{name}.csv")
+        # The record's own reproduce command, with the trace's path.
+        command = r["reproduce"].split()
+        command = [verify] + command[1:command.index("--trace")] + ["--trace", trace]
+        # A violating run exits 1 by design; the trace must exist either way.
+        done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if done.returncode not in (0, 1) or not os.path.isfile(trace):
+            raise RuntimeError(f"re-running {' '.join(command)} failed: {done.stderr.strip()}")
+        png = os.path.join(out_dir, f"worst_{name}.png")
         script = (f"set terminal pngcairo noenhanced size 1000,700; set output '{png}'; set datafile separator ','; "
-                  "set key autotitle columnhead; set multiplot layout 3,1 title 'run " + str(r["run"]) + "'; "
+                  "set key autotitle columnhead; set multiplot layout 3,1 title '" + r["plant"] + " run " + str(r["run"]) + "'; "
                   "set ylabel 'J'; set grid; "
                   f"plot '{trace}' using 1:9 with lines title 'cumulative excess V(t)-V(0)-S(t)', "
                   f"'' using 1:10 with lines title 'cumulative allowance'; "
@@ -89,7 +99,7 @@ def plot_worst(verify, out_dir, runs, lines):
                   f"plot '{trace}' using 1:5 with lines title 'psi', '' using 1:($11*0+{r['psi_low']}) with lines title 'psi_low'; "
                   "unset multiplot")
         subprocess.run(["gnuplot", "-e", script], check=False)
-        lines.append(f"- run {r['run']} (interval margin {r['worst_interval_margin']:.4g}, cumulative "
+        lines.append(f"- {r['plant']} run {r['run']} (interval margin {r['worst_interval_margin']:.4g}, cumulative "
                      f"{r['worst_cumulative_margin']:.4g}; {r['description']}): ![run {r['run']}]({os.path.basename(png)})")
 
 

@@ -12,6 +12,7 @@
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/robot_description.hpp"
 #include "tandem_codegen/task_tables.hpp"
+#include "trace_file.hpp"
 
 namespace tandem::verification {
 namespace {
@@ -121,6 +122,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
                }});
 
   StorageAccount<7> account(options.tolerance);
+  TraceFile trace(options.trace_file);
   RunResult result;
   std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -147,7 +149,10 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
     }
     account.beforeTick(state);
     tick(robot, params, tables.demonstration(), state, m, cmd);
-    account.afterTick(params, terms, state, cmd, supplied, throughput, result);
+    const IntervalResult r = account.afterTick(params, terms, state, cmd, supplied, throughput, result);
+    if ((cmd.status & kStatusSafeState) == 0) {
+      trace.row(now, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
+    }
     // The interval ahead, in sub-steps with the torque held: the supplied energy by the
     // trapezoidal rule on the sub-steps (xi_dot_ref moves with its held acceleration).
     const Vec6 reference_twist = asVector(state.reference_twist);
@@ -170,6 +175,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       power = sub_power;
     }
   }
+  trace.finish();
   result.check = account.summary();
   result.plant_evaluations = ticks * 4 * kSupplySubsteps;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

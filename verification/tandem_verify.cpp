@@ -78,7 +78,7 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
                    (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
                    std::to_string(campaign) + " --run " + std::to_string(index) + " --tank " +
                    ruleName(rule) + (sweep == "standard" ? std::string() : " --sweep " + sweep) +
-                   (simbody ? std::string() : " --trace run" + std::to_string(index) + ".csv");
+                   " --trace run" + std::to_string(index) + ".csv";
   return j;
 }
 
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
   app.add_option("--source", source, "the repository (model/tasks and ../shared/data/lasa)");
   CLI11_PARSE(app, argc, argv);
 
-  if (!trace.empty() && (plant != "cvode" || only < 0)) {
-    std::fprintf(stderr, "tandem-verify: --trace needs --plant cvode and --run\n");
+  if (!trace.empty() && only < 0) {
+    std::fprintf(stderr, "tandem-verify: --trace needs --run\n");
     return 2;
   }
   long shard_index = 0, shard_count = 1;
