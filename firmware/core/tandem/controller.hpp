@@ -281,8 +281,11 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   s.force_integral = integral;
   cmd.tau = detail::limitTorque(robot.limits(), p.dt, tau, s.tau_previous, status);
   s.tau_previous = cmd.tau;
-  s.limiter_wrench = applyJbarTransposed(ts, JointVector<N>(cmd.tau - tau));
-  s.psi = detail::payLimiter(p.tank, p.dt, s.psi, s.impedance.e_dot.dot(s.limiter_wrench), status);
+  s.limiter_wrench.setZero();
+  if ((status & (kStatusTorqueLimited | kStatusRateLimited)) != 0) {  // the limits changed tau
+    s.limiter_wrench = applyJbarTransposed(ts, JointVector<N>(cmd.tau - tau));
+    s.psi = detail::payLimiter(p.tank, p.dt, s.psi, s.impedance.e_dot.dot(s.limiter_wrench), status);
+  }
   advanceReference(p.dt, s.reference);
   cmd.alpha_h = s.alpha_h;
   cmd.tank_energy = s.psi;
