@@ -173,6 +173,10 @@ nlohmann::json polishMetrics(const TaskSetup& task, const RunResult& run) {
   int loops = 0;
   double t_low = -1.0, clearance = INFINITY, error_sum = 0.0, error_max = 0.0;
   int error_n = 0;
+  // The contact: the wrist force's largest value after the first touch-down (impacts), and
+  // its median while the force reference is on, away from the obstacle (the polishing).
+  double first_contact = -1.0, peak_after_contact = 0.0;
+  std::vector<double> contact;
   const double psi_low = task.params.tank.psi_low;
   for (std::size_t i = 1; i < run.ticks.size(); ++i) {
     const TickRecord& r = run.ticks[i];
@@ -186,7 +190,17 @@ nlohmann::json polishMetrics(const TaskSetup& task, const RunResult& run) {
       error_max = std::max(error_max, e);
       ++error_n;
     }
+    const double force = r.f_s.norm();
+    if (first_contact < 0.0 && force > 1.0) first_contact = r.t;
+    if (first_contact >= 0.0 && r.t > first_contact + 1.0) {  // the first touch-down settled
+      peak_after_contact = std::max(peak_after_contact, force);
+      if (t_low < 0.0 && !near_obstacle && r.f_ref.norm() > 0.5) contact.push_back(force);
+    }
   }
+  std::sort(contact.begin(), contact.end());
+  j["contact_force_median_N"] = contact.empty() ? 0.0 : contact[contact.size() / 2];
+  j["contact_force_p10_N"] = contact.empty() ? 0.0 : contact[contact.size() / 10];
+  j["contact_force_peak_N"] = peak_after_contact;  // re-contacts after the obstacle included
   j["loops_completed"] = loops;
   j["path_error_mean_m"] = error_n ? error_sum / error_n : 0.0;
   j["path_error_max_m"] = error_max;

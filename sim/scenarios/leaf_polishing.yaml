@@ -1,7 +1,8 @@
 # The paper's closed-loop polishing (Figs. 8-9): the leaf-shaped contour, counter-clockwise,
 # in light contact (5 N) with a table; at 12 s an obstacle on the contour is detected and
-# the arm passes it; the tank drains through the damping until it reaches its lower
-# threshold (psi_low = 10 J), after which the arm is in low-impedance mode.
+# the arm passes over it (guidance +z) and comes back to the surface. The paper's tank drains
+# to its lower threshold (psi_low = 10 J) at 55 s; here it gains from the dampers instead
+# (sim/README.md, "Fig. 9").
 name: leaf_polishing
 task: ../../model/tasks/leaf_polish/task.yaml
 duration: 80

@@ -36,8 +36,12 @@ add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
 # the obstacle detected at 12 s is passed (clearance > 0).
 add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
   --check metrics.loops_completed ">=" 3
-  --check metrics.path_error_mean_m "<=" 0.03
+  --check metrics.path_error_mean_m "<=" 0.01
   --check metrics.smallest_distance_to_sphere_surface_m ">" 0.0
+  --check metrics.contact_force_median_N ">=" 4.0
+  --check metrics.contact_force_median_N "<=" 6.5
+  --check metrics.contact_force_p10_N ">=" 3.0
+  --check metrics.contact_force_peak_N "<=" 15.0
   -- --scenario ${scenarios}/leaf_polishing.yaml --seconds 40)
 
 # The firmware image under QEMU closes the same loop to the same bits as the core.

@@ -100,6 +100,8 @@ TEST(GeneratedTask, ParametersAreTheTaskFilesAndValid) {
   DOUBLES_EQUAL(0.2, p.motion.v_th, 0.0);
   DOUBLES_EQUAL(60.0, p.tank.psi_high, 0.0);
   DOUBLES_EQUAL(0.05, p.motion.v_dir.z(), 0.0);
+  DOUBLES_EQUAL(0.05, p.arbitrator.c2, 0.0);
+  DOUBLES_EQUAL(0.3, p.reference.anchor_gain, 0.0);
   CHECK(validate(p).ok());
   const codegen::TaskModel task =
       codegen::readTaskFile(test::sourcePath("model/tasks/leaf_polish/task.yaml"));
