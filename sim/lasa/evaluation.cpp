@@ -63,20 +63,19 @@ double shoelace(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
 
 }  // namespace
 
-double sweptErrorArea(const Field& f, const Trajectory& demo, int first) {
+double sweptErrorArea(const Trajectory& demo, int first, const std::vector<Vec2>& reproduction) {
   const std::size_t i0 = static_cast<std::size_t>(first);
   const double t0 = demo.t[i0];
-  // Euler states every kEulerStep from the start, one past the demonstration's end.
-  std::vector<Vec2> states{demo.x[i0]};
-  while (kEulerStep * static_cast<double>(states.size() - 1) <= demo.t.back() - t0) {
-    states.push_back(states.back() + kEulerStep * f(states.back()));
-  }
-  // The reproduction at the demonstration's times (linear interpolation).
+  // The reproduction at the demonstration's times (linear interpolation between states).
   std::vector<Vec2> r;
   for (std::size_t i = i0; i < demo.x.size(); ++i) {
     const double s = (demo.t[i] - t0) / kEulerStep;
-    const std::size_t k = std::min(static_cast<std::size_t>(s), states.size() - 2);
-    r.push_back(states[k] + (s - static_cast<double>(k)) * (states[k + 1] - states[k]));
+    const std::size_t k = static_cast<std::size_t>(s);
+    if (k + 1 >= reproduction.size()) {
+      r.push_back(reproduction.back());
+    } else {
+      r.push_back(reproduction[k] + (s - static_cast<double>(k)) * (reproduction[k + 1] - reproduction[k]));
+    }
   }
   double area = 0.0;
   for (std::size_t k = 0; k + 1 < r.size(); ++k) {
@@ -113,7 +112,7 @@ TestScores score(const Field& f, const ShapeSplit& split, int grid_n) {
     const std::vector<Vec2> reference(demo.x.begin() + kReproductionStart, demo.x.end());
     const std::vector<Vec2> path = reproduce(f, reference.front(), split.target);
     s.dtwd += dtwDistance(reference, path) / static_cast<double>(split.test.size());
-    s.swept_area += sweptErrorArea(f, demo, kReproductionStart) / static_cast<double>(split.test.size());
+    s.swept_area += sweptErrorArea(demo, kReproductionStart, path) / static_cast<double>(split.test.size());
     if ((path.back() - split.target).norm() <= kArrivalRadius) ++s.converged_tests;
   }
   Vec2 low, high;

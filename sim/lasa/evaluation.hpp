@@ -36,9 +36,10 @@ std::vector<Vec2> reproduce(const Field& f, const Vec2& start, const Vec2& targe
 // Sum of Euclidean distances along the best warping path between two paths.
 double dtwDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
-// The swept error area between `demo` (from sample `first`) and the field's reproduction
-// from the same point, sampled at the demonstration's times.
-double sweptErrorArea(const Field& f, const Trajectory& demo, int first);
+// The swept error area between `demo` (from sample `first`) and `reproduction`, the states
+// every kEulerStep from demo.x[first] that reproduce() returns (held at its last state once
+// it has arrived), taken at the demonstration's times.
+double sweptErrorArea(const Trajectory& demo, int first, const std::vector<Vec2>& reproduction);
 
 bool converges(const Field& f, const Vec2& start, const Vec2& target);
 

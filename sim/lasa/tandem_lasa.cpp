@@ -81,7 +81,7 @@ struct Overall {
   double grid_min = 1.0, grid_mean = 0.0;
 };
 
-// Means over the shapes selected by `keep`, per method (in the order methods appear).
+// Means per method (in the order methods appear) over every shape, or the single-pattern ones.
 std::vector<std::pair<std::string, Overall>> overall(const std::vector<ShapeResult>& results,
                                                      bool single_only) {
   std::vector<std::pair<std::string, Overall>> out;

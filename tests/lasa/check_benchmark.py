@@ -43,14 +43,15 @@ def main():
         check(methods == METHODS, f"{shape}: methods {methods}")
     for r in rows:
         name = f"{r['shape']} {r['method']}"
-        for key in ["train_s", "query_us", "rmse", "edot", "dtwd", "swept_area", "grid_converged"]:
+        for key in ["train_s", "query_us", "rmse", "dtwd", "swept_area"]:
             value = float(r[key])
             check(math.isfinite(value) and value >= 0.0, f"{name}: {key} = {r[key]}")
+        # Fractions and edot in their ranges. Grid convergence (within 30 s) is reported, not
+        # asserted: a learned A_k may be stable by construction yet slow (LPV-DS on
+        # Multi_Models_1 has an eigenvalue of -0.006 1/s).
+        check(0.0 <= float(r["grid_converged"]) <= 1.0, f"{name}: grid convergence {r['grid_converged']}")
+        check(0.0 <= float(r["edot"]) <= 2.0, f"{name}: edot {r['edot']} outside [0, 2]")
         check(int(r["converged_tests"]) == 3, f"{name}: converged from {r['converged_tests']} of 3 test starts")
-        # Grid convergence (within 30 s) is reported, not asserted: a learned A_k may be stable
-        # by construction yet slow (LPV-DS on Multi_Models_1 has an eigenvalue of -0.006 1/s).
-        check(float(r["grid_converged"]) <= 1.0, f"{name}: grid convergence {r['grid_converged']}")
-        check(float(r["edot"]) <= 2.0, f"{name}: edot {r['edot']} above its range")
 
     with open(os.path.join(out, "results.md")) as f:
         md = f.read()

@@ -52,10 +52,10 @@ TEST(LasaMetrics, DtwOfIdenticalShiftedAndResampledPaths) {
 TEST(LasaMetrics, SweptAreaIsZeroForTheExactFieldAndTheStripForAnOffset) {
   const Trajectory demo = straight();
   const Field exact = [](const Vec2& x) { return x.x() < 0.0 ? Vec2(5.0, 0.0) : Vec2(0.0, 0.0); };
-  DOUBLES_EQUAL(0.0, sweptErrorArea(exact, demo, 0), 1e-9);
+  DOUBLES_EQUAL(0.0, sweptErrorArea(demo, 0, reproduce(exact, demo.x[0], Vec2::Zero())), 1e-9);
   // Drifting sideways at 1 unit/s: the area between the lines is 1/2 * 2 s * 2 units * 10 units.
   const Field drift = [](const Vec2& x) { return x.x() < 0.0 ? Vec2(5.0, 1.0) : Vec2(0.0, 1.0); };
-  DOUBLES_EQUAL(10.0, sweptErrorArea(drift, demo, 0), 0.15);
+  DOUBLES_EQUAL(10.0, sweptErrorArea(demo, 0, reproduce(drift, demo.x[0], Vec2::Zero())), 0.15);
 }
 
 TEST(LasaMetrics, ReproductionStopsOnArrivalOrAfterTheStepLimit) {

@@ -308,9 +308,8 @@ TEST(Controller, TheTankPaysTheLimitersWork) {
   DOUBLES_EQUAL(3.2, detail::payLimiter(tank, 0.001, 3.0, -200.0, status), 1e-15);
   DOUBLES_EQUAL(5.0, detail::payLimiter(tank, 0.001, 4.95, -200.0, status), 0.0);
   DOUBLES_EQUAL(3.0, detail::payLimiter(tank, 0.001, 3.0, 0.0, status), 0.0);
-  // Not-a-number work keeps the bounds (the tank step's proof covers any power).
-  const double psi = detail::payLimiter(tank, 0.001, 3.0, NAN, status);
-  CHECK(psi >= tank.psi_low && psi <= tank.psi_high);
+  // Not-a-number work is neither drawn nor credited: psi stays as it was, in its bounds.
+  DOUBLES_EQUAL(3.0, detail::payLimiter(tank, 0.001, 3.0, NAN, status), 0.0);
   LONGS_EQUAL(0, status);
 }
 

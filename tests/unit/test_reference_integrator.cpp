@@ -107,28 +107,24 @@ TEST(ReferenceIntegrator, AccelerationIsNormLimited) {
 
 TEST(ReferenceIntegrator, ValidationNamesTheField) {
   CHECK(validate(p).ok());
-  ReferenceParams bad = p;
-  bad.pull_gain = -1;
-  STRCMP_EQUAL("reference.pull_gain", validate(bad).field);
-  bad = p;
-  bad.anchor_gain = NAN;
-  STRCMP_EQUAL("reference.anchor_gain", validate(bad).field);
-  bad = p;
-  bad.position_error_limit = 0;
-  STRCMP_EQUAL("reference.position_error_limit", validate(bad).field);
-  bad = p;
-  bad.orientation_error_limit = NAN;
-  STRCMP_EQUAL("reference.orientation_error_limit", validate(bad).field);
-  bad = p;
-  bad.limit_gain = INFINITY;
-  STRCMP_EQUAL("reference.limit_gain", validate(bad).field);
-  bad = p;
-  bad.acceleration_time_constant = -0.1;
-  STRCMP_EQUAL("reference.acceleration_time_constant", validate(bad).field);
-  bad = p;
-  bad.linear_acceleration_limit = 0.0;
-  STRCMP_EQUAL("reference.linear_acceleration_limit", validate(bad).field);
-  bad = p;
-  bad.angular_acceleration_limit = NAN;
-  STRCMP_EQUAL("reference.angular_acceleration_limit", validate(bad).field);
+  // Each field set to a value validation must reject, with the name it must give.
+  const struct {
+    double ReferenceParams::*field;
+    double value;
+    const char* name;
+  } cases[] = {
+      {&ReferenceParams::pull_gain, -1.0, "reference.pull_gain"},
+      {&ReferenceParams::anchor_gain, NAN, "reference.anchor_gain"},
+      {&ReferenceParams::position_error_limit, 0.0, "reference.position_error_limit"},
+      {&ReferenceParams::orientation_error_limit, NAN, "reference.orientation_error_limit"},
+      {&ReferenceParams::limit_gain, INFINITY, "reference.limit_gain"},
+      {&ReferenceParams::acceleration_time_constant, -0.1, "reference.acceleration_time_constant"},
+      {&ReferenceParams::linear_acceleration_limit, 0.0, "reference.linear_acceleration_limit"},
+      {&ReferenceParams::angular_acceleration_limit, NAN, "reference.angular_acceleration_limit"},
+  };
+  for (const auto& c : cases) {
+    ReferenceParams bad = p;
+    bad.*c.field = c.value;
+    STRCMP_EQUAL(c.name, validate(bad).field);
+  }
 }
