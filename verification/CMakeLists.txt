@@ -31,10 +31,10 @@ endforeach()
 add_test(NAME verification.cvode.depleting
          COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --sweep depleting --check all --min-depleted 0.15
                  --out ${campaign}/cvode_depleting.jsonl)
-add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check tank
+add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check all
                                            --out ${campaign}/simbody.jsonl)
 add_test(NAME verification.simbody.no-torque-limits
-         COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check tank --no-torque-limits
+         COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check all --no-torque-limits
                  --out ${campaign}/simbody_no_torque_limits.jsonl)
 foreach(rule disabled sampled-continuous)
   add_test(NAME verification.negative-control.${rule}

@@ -61,6 +61,8 @@ def summarize(runs):
             "smallest_psi_over_psi_low": min(finite(r["psi_min"] / r["psi_low"] for r in rs
                                                     if isinstance(r["psi_min"], (int, float))), default=None),
             "runs_depleting": sum(r["depleted_ticks"] > 0 for r in rs),
+            "unpaid_intervals": sum(r.get("unpaid_intervals", 0) for r in rs),
+            "unpaid_J": sum(r.get("unpaid", 0.0) for r in rs),
             "runs_with_safe_state": sum(r["safe_ticks"] > 0 for r in rs),
             "runs_per_second": len(rs) / wall if wall > 0 else None,
         })
@@ -118,15 +120,17 @@ def main():
         json.dump(summary, f, indent=1, sort_keys=True)
     columns = ["plant", "tank_rule", "campaign_seed", "run", "seed", "dt", "duration", "tank_violations",
                "interval_violations", "cumulative_violations", "worst_interval_margin", "worst_cumulative_margin",
-               "psi_min", "psi_low", "psi_high", "depleted_ticks", "safe_ticks", "wall_seconds"]
+               "psi_min", "psi_low", "psi_high", "depleted_ticks", "safe_ticks", "unpaid_intervals", "unpaid",
+               "wall_seconds"]
     with open(os.path.join(out_dir, "runs.csv"), "w") as f:
         f.write(",".join(columns) + "\n")
         for r in runs:
             f.write(",".join("" if r.get(c) is None else str(r.get(c)) for c in columns) + "\n")
     lines = ["# Passivity campaign", "", "| plant | tank rule | runs | tank-bound violations (runs) | storage "
              "violations: interval / cumulative (runs) | worst margin: interval / cumulative | smallest psi (J) | "
-             "smallest psi / psi_low | runs reaching zeta = 0 | runs with a safe state | runs/s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "smallest psi / psi_low | runs reaching zeta = 0 | runs with a safe state | limits' unpaid work: "
+             "intervals, J | runs/s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     fmt = lambda v: "n/a" if v is None else f"{v:.4g}"
     for s in summary:
         lines.append(f"| {s['plant']} | {s['tank_rule']} | {s['runs']} | {s['tank_violations']} "
@@ -134,7 +138,7 @@ def main():
                      f"({s['runs_with_storage_violations']}) | {fmt(s['worst_interval_margin'])} / "
                      f"{fmt(s['worst_cumulative_margin'])} | {fmt(s['smallest_psi'])} | "
                      f"{fmt(s['smallest_psi_over_psi_low'])} | {s['runs_depleting']} | {s['runs_with_safe_state']} | "
-                     f"{fmt(s['runs_per_second'])} |")
+                     f"{s['unpaid_intervals']}, {fmt(s['unpaid_J'])} | {fmt(s['runs_per_second'])} |")
     lines += ["", "Margin: 1 - excess / allowance (1 lossless, < 0 a violation); see verification/README.md.", "",
               "## Worst runs (by cumulative margin), with the command that reproduces each", ""]
     worst = sorted((r for r in runs if isinstance(r["worst_cumulative_margin"], (int, float))),

@@ -46,7 +46,7 @@ ControllerParams<7> fr3Params(const ControllerParams<6>& p) {
   return q;
 }
 
-constexpr int kSupplySubsteps = 4;  // Runge-Kutta steps per control period
+constexpr int kSupplySubsteps = 16;  // Runge-Kutta steps per control period (4 left integration error)
 
 // The generated FR3 with or without its torque and torque-rate limits.
 struct Fr3Model {

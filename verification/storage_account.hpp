@@ -19,6 +19,7 @@ class StorageAccount {
     primed_ = s.reference.primed && !s.safe;
     reference_ = s.reference.pose;
     psi_ = s.psi;
+    unpaid_ = s.limiter_unpaid;  // of the command the plant ran since the last sample
   }
 
   // `terms` at the tick's measurement; `supplied` and `throughput` cumulative to this tick.
@@ -45,6 +46,7 @@ class StorageAccount {
     sample.psi = std::max(psi_, 0.0);  // 1/2 s^2 of eq (23) is never negative (a negative control's psi is)
     sample.supplied = supplied;
     sample.throughput = throughput;
+    sample.unpaid = unpaid_;
     const WrenchParts parts =
         wrenchParts(s.task_wrench, s.impedance.wrench, p.impedance.k_bar, p.impedance.d_bar, terms.flange,
                     reference, e_dot, s.limiter_wrench);
@@ -67,6 +69,7 @@ class StorageAccount {
   bool primed_ = false;
   Pose reference_;
   double psi_ = 0.0;
+  double unpaid_ = 0.0;
   bool have_previous_ = false;
   Vec6 e_dot_previous_ = Vec6::Zero();
   WrenchParts parts_previous_;

@@ -3,7 +3,7 @@
 //
 //   V = 1/2 e_dot^T M_x e_dot + U(Kbar; xi, xi_ref) + psi       (eq 23; U of spatial_spring.hpp)
 //   passive on [t_i, t_j]:  V(t_j) - V(t_i) <= S(t_j) - S(t_i) + allowance,
-//   allowance = absolute + relative * (energy throughput on [t_i, t_j]) + hold
+//   allowance = absolute + relative * (energy throughput on [t_i, t_j]) + hold + unpaid
 // where S is the integral of e_dot^T w_env, the throughput is the integral of
 // |e_dot^T w_env| + |e_dot^T w_task| plus |psi(t_j) - psi(t_i)|, and `hold` is the error
 // bound of the rectangle rule by which a sampled controller accounts its power: over an
@@ -14,6 +14,10 @@
 //   hold = dt/2 (|e_dot_k+1 - e_dot_k| sum_p |w_p,k| + |e_dot_k| sum_p |w_p,k+1 - w_p,k|)
 // (Cauchy-Schwarz; O(dt^2) per interval, it vanishes with the sample time), taken part by
 // part p (holdBound), so that parts which cancel in the sum do not hide their errors.
+// `unpaid` is the work of the torque limits that the core could not draw from a tank at
+// psi_low and reported (ControllerState::limiter_unpaid, kStatusLimiterUnpaid): the robot's
+// limits, not the controller, did it; it is allowed only as much as the core reported, and
+// the summary gives it.
 // Margin of an interval: 1 - excess / allowance with excess = dV - dS (1: lossless, > 1:
 // dissipative, < 0: a violation).
 #pragma once
@@ -38,6 +42,7 @@ struct StorageSample {
   double supplied = 0.0;    // S, cumulative
   double throughput = 0.0;  // cumulative integral of |e_dot^T w_env| + |e_dot^T w_task|
   double hold = 0.0;        // the rectangle rule's error bound for the interval ending here
+  double unpaid = 0.0;      // the torque limits' work over that interval the core reported unpaid (J)
   double storage() const { return kinetic + potential + psi; }
 };
 
@@ -85,6 +90,8 @@ struct CheckSummary {
   double psi_max = -std::numeric_limits<double>::infinity();
   double storage_rise = 0.0;  // largest V(t) - V(0) (J)
   double supplied = 0.0;      // S at the end (J)
+  long unpaid_intervals = 0;  // intervals with limiter work the tank could not pay (kStatusLimiterUnpaid)
+  double unpaid = 0.0;        // that work, summed (J); the allowance includes it, interval by interval
   long total_violations() const { return interval_violations + cumulative_violations + tank_violations; }
 };
 
@@ -106,9 +113,13 @@ class StorageCheck {
     }
     r.excess = (s.storage() - previous_.storage()) - (s.supplied - previous_.supplied);
     const double throughput = s.throughput - previous_.throughput + std::abs(s.psi - previous_.psi);
-    r.allowance = tol_.absolute + tol_.relative * throughput + s.hold;
+    r.allowance = tol_.absolute + tol_.relative * throughput + s.hold + std::max(s.unpaid, 0.0);
     path_throughput_ += throughput;
-    path_hold_ += s.hold;
+    path_hold_ += s.hold + std::max(s.unpaid, 0.0);
+    if (s.unpaid != 0.0) {
+      ++summary_.unpaid_intervals;
+      summary_.unpaid += s.unpaid;
+    }
     r.cumulative_excess = (s.storage() - first_.storage()) - (s.supplied - first_.supplied);
     r.cumulative_allowance = tol_.absolute * static_cast<double>(++intervals_since_open_) +
                              tol_.relative * path_throughput_ + path_hold_;

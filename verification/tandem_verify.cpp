@@ -68,6 +68,8 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["psi_high"] = c.params.tank.psi_high;
   j["storage_rise"] = s.storage_rise;
   j["supplied"] = s.supplied;
+  j["unpaid_intervals"] = s.unpaid_intervals;
+  j["unpaid"] = s.unpaid;
 
   j["sweep"] = sweep;
   j["alpha_max"] = r.alpha_max;
@@ -151,7 +153,8 @@ int main(int argc, char** argv) {
 
   long depleted_runs = 0;
   long done = 0, violating = 0, violations = 0, planned = 0, tank_violations = 0, storage_violations = 0;
-  double worst_margin = 1e300, psi_min = 1e300;
+  double worst_margin = 1e300, psi_min = 1e300, unpaid = 0.0;
+  long unpaid_intervals = 0;
   std::vector<long> indices;
   if (only >= 0) {
     indices.push_back(only);
@@ -186,6 +189,8 @@ int main(int argc, char** argv) {
     storage_violations += storage;
     worst_margin = std::min({worst_margin, r.check.worst_interval_margin, r.check.worst_cumulative_margin});
     psi_min = std::min(psi_min, r.check.psi_min);
+    unpaid += r.check.unpaid;
+    unpaid_intervals += r.check.unpaid_intervals;
     if (r.depleted_ticks > 0) ++depleted_runs;
     if (only >= 0) std::printf("%s\n", j.dump().c_str());
     if (counted_here > 0 && only < 0) {
@@ -209,6 +214,8 @@ int main(int argc, char** argv) {
       worst_margin, psi_min, done / elapsed);
   std::printf("runs reaching zeta = 0: %ld of %ld (%.1f %%)\n", depleted_runs, done,
               100.0 * depleted_runs / done);
+  std::printf("torque limits' work the tank could not pay (allowed as reported): %ld intervals, %.4g J\n",
+              unpaid_intervals, unpaid);
   if (depleted_runs < min_depleted * static_cast<double>(done)) {
     std::printf("tandem-verify: fewer runs reach zeta = 0 than --min-depleted %.3g asks\n", min_depleted);
     return 1;

@@ -337,6 +337,32 @@ TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
                                                state.impedance.e_dot.dot(state.limiter_wrench), status);
     DOUBLES_EQUAL(expected, state.psi, 0.0);
     CHECK(state.psi != state.impedance.psi_next);
+    DOUBLES_EQUAL(0.0, state.limiter_unpaid, 0.0);  // this tank can pay
   }
   CHECK(limited_ticks > 0);
+}
+
+TEST(Controller, TheLimitersWorkATankAtPsiLowCannotPayIsReported) {
+  params.impedance.k_bar = Vec6::Constant(1e5);
+  params.reference.position_error_limit = 10.0;
+  params.tank.psi_initial = params.tank.psi_low;  // nothing to pay with
+  CHECK(
+      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  step();
+  int unpaid_ticks = 0;
+  for (int i = 0; i < 20; ++i) {
+    state.reference.pose.position = m.q.head<3>() + (i < 10 ? 1.0 : 0.0) * Vec3(0.5, -0.5, 0.5);
+    m.qdot.head<3>() = Vec3(-0.2, 0.1, -0.1);  // away from the reference: the clipped pull does work
+    step();
+    const double work = params.dt * state.impedance.e_dot.dot(state.limiter_wrench);
+    if ((cmd.status & kStatusLimiterUnpaid) != 0) {
+      ++unpaid_ticks;
+      CHECK(work > 0.0);
+      DOUBLES_EQUAL(work, state.limiter_unpaid, 0.0);
+    } else {
+      DOUBLES_EQUAL(0.0, state.limiter_unpaid, 0.0);
+    }
+    CHECK(state.psi >= params.tank.psi_low);
+  }
+  CHECK(unpaid_ticks > 0);
 }

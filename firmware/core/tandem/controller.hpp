@@ -67,6 +67,7 @@ struct ControllerState {
   Twist reference_twist;
   Vec6 task_wrench = Vec6::Zero();
   Vec6 limiter_wrench = Vec6::Zero();  // Jbar^T (tau applied - tau computed): the limits' share
+  double limiter_unpaid = 0.0;         // J: the limits' work over the next period the tank could not pay
 };
 
 // Validates parameters and tables and resets the state. Returns the first failed check.
@@ -166,6 +167,7 @@ void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
   cmd.tau = detail::limitTorque(robot.limits(), p.dt, target, s.tau_previous, status);
   s.tau_previous = cmd.tau;
   s.limiter_wrench.setZero();  // no tank account in the safe state
+  s.limiter_unpaid = 0.0;
   s.safe = true;
   cmd.alpha_h = s.alpha_h;
   cmd.tank_energy = s.psi;
@@ -257,13 +259,12 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   computeImpedance(p.impedance, p.tank, p.dt, in, s.psi, integral, s.impedance);
   if (s.impedance.zeta == 0.0) status |= kStatusTankDepleted;
 
-  // Model terms of eq (21): M_x xi_ddot_ref + C_x xi_dot_ref (+ gravity in joint space).
+  // Model terms of eq (21): M_x xi_ddot_ref + C_x xi_dot_ref with the null-space coupling
+  // (taskCoriolisFeedForward), gravity in joint space.
   TaskSpace<N> ts;
   computeTaskSpace(terms, p.task_regularization, ts);
-  Vec6 xi_dot_ref;
-  xi_dot_ref << ref_twist.linear, ref_twist.angular;
-  const Vec6 wrench =
-      applyLambda(ts, s.reference.acceleration) + taskCoriolis(terms, ts, xi_dot_ref) + s.impedance.wrench;
+  const Vec6 wrench = applyLambda(ts, s.reference.acceleration) +
+                      taskCoriolisFeedForward(terms, ts, m.qdot, s.impedance.e_dot) + s.impedance.wrench;
   const auto& ns = p.null_space;
   const JointVector<N> tau_null =
       ns.stiffness.cwiseProduct(ns.posture - m.q) - ns.damping.cwiseProduct(m.qdot);
@@ -282,9 +283,12 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   cmd.tau = detail::limitTorque(robot.limits(), p.dt, tau, s.tau_previous, status);
   s.tau_previous = cmd.tau;
   s.limiter_wrench.setZero();
+  s.limiter_unpaid = 0.0;
   if ((status & (kStatusTorqueLimited | kStatusRateLimited)) != 0) {  // the limits changed tau
     s.limiter_wrench = applyJbarTransposed(ts, JointVector<N>(cmd.tau - tau));
-    s.psi = detail::payLimiter(p.tank, p.dt, s.psi, s.impedance.e_dot.dot(s.limiter_wrench), status);
+    const double limiter_power = s.impedance.e_dot.dot(s.limiter_wrench);
+    s.psi = detail::payLimiter(p.tank, p.dt, s.psi, limiter_power, status);
+    if ((status & kStatusLimiterUnpaid) != 0) s.limiter_unpaid = p.dt * limiter_power;
   }
   advanceReference(p.dt, s.reference);
   cmd.alpha_h = s.alpha_h;

@@ -2,7 +2,7 @@
 //
 //   Lambda = (J M^-1 J^T)^-1                 task-space inertia M_x
 //   Jbar   = M^-1 J^T Lambda                 dynamically consistent inverse
-//   mu v   = Jbar^T C Jbar v - Lambda Jdot Jbar v   (C_x applied to v)
+//   C_x v  = Jbar^T C Jbar v - Lambda Jdot Jbar v   (C_x applied to v)
 //   tau    = J^T w + (I - J^T Jbar^T) tau_null
 //
 // Kept as factors, never as inverses: M = L L^T, Y = L^-1 J^T, and
@@ -74,15 +74,33 @@ Eigen::Matrix<double, N, 6> jbarMatrix(const TaskSpace<N>& ts) {
   return m;
 }
 
-// C_x(q, qdot) v for a task-space vector v: Lambda (Y^T L^-1 C Jbar v - Jdot Jbar v).
+// (Jbar^T C(q, qdot) - Lambda Jdot) u for a joint-space u: Lambda (Y^T L^-1 C u - Jdot u).
+// With u = qdot it is the whole Coriolis and centrifugal wrench of the task-space dynamics.
+template <int N>
+Vec6 taskCoriolisOfJoint(const RobotTerms<N>& t, const TaskSpace<N>& ts, const JointVector<N>& u) {
+  JointVector<N> c_u;
+  Vec6 jdot_u;
+  chainProducts(t.chain, u, c_u, jdot_u);
+  solveLower(ts.l, c_u);
+  return applyLambda(ts, Vec6(ts.y.transpose() * c_u - jdot_u));
+}
+
+// C_x(q, qdot) v for a task-space vector v: the above with u = Jbar v.
 template <int N>
 Vec6 taskCoriolis(const RobotTerms<N>& t, const TaskSpace<N>& ts, const Vec6& v) {
-  const JointVector<N> joint_v = applyJbar(ts, v);
-  JointVector<N> c_v;
-  Vec6 jdot_v;
-  chainProducts(t.chain, joint_v, c_v, jdot_v);
-  solveLower(ts.l, c_v);
-  return applyLambda(ts, Vec6(ts.y.transpose() * c_v - jdot_v));
+  return taskCoriolisOfJoint(t, ts, applyJbar(ts, v));
+}
+
+// The Coriolis terms of eq (21) on a redundant arm: C_x xi_dot_ref plus the coupling to the
+// null-space velocity v_n = (I - Jbar J) qdot, which eq (20) carries in C_x(q, qdot, v_n).
+// With qdot = Jbar xi_dot + v_n and e_dot = xi_dot - xi_dot_ref the whole Coriolis wrench
+// less C_x e_dot is (Jbar^T C - Lambda Jdot)(qdot - Jbar e_dot); feeding that forward leaves
+// the error dynamics M_x e_ddot + C_x e_dot = ... of the paper's passivity argument, with
+// Mdot_x - 2 C_x skew, and no uncompensated null-space power e_dot^T C_xn v_n.
+template <int N>
+Vec6 taskCoriolisFeedForward(const RobotTerms<N>& t, const TaskSpace<N>& ts, const JointVector<N>& qdot,
+                             const Vec6& e_dot) {
+  return taskCoriolisOfJoint(t, ts, JointVector<N>(qdot - applyJbar(ts, e_dot)));
 }
 
 template <int N>
