@@ -14,7 +14,8 @@ target_link_libraries(tandem-record PRIVATE tandem_codegen tandem_sim_plants tan
 find_package(Simbody REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
-add_library(tandem_sim STATIC plants/simbody_arm.cpp scenario.cpp controllers.cpp simulation.cpp metrics.cpp)
+add_library(tandem_sim STATIC plants/simbody_arm.cpp scenario.cpp controllers.cpp simulation.cpp metrics.cpp
+            tank_account.cpp)
 target_include_directories(tandem_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/firmware/app)
 target_link_libraries(tandem_sim PUBLIC tandem_codegen tandem_firmware_host tandem_robot_Fr3 nlohmann_json::nlohmann_json
                       yaml-cpp PRIVATE SimTKsimbody)

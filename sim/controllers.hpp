@@ -15,6 +15,7 @@
 #include "tandem/host/qemu_board.hpp"
 #include "tandem_codegen/task_file.hpp"
 #include "tandem_codegen/task_tables.hpp"
+#include "tank_flows.hpp"
 
 namespace tandem::sim {
 
@@ -22,6 +23,8 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual Command<7> exchange(const Measurement<7>& m) = 0;
+  // The tank's flows of the last exchange, where the controller's state is visible (core).
+  virtual const TankFlows* tankFlows() const { return nullptr; }
 };
 
 // The task as the controller sees it: parameters, tables, placement.
@@ -40,11 +43,13 @@ class CoreController : public Controller {
  public:
   explicit CoreController(const TaskSetup& task);  // throws if initialize() rejects it
   Command<7> exchange(const Measurement<7>& m) override;
+  const TankFlows* tankFlows() const override { return &flows_; }
 
  private:
   const TaskSetup& task_;
   robots::Fr3 robot_;
   ControllerState<7> state_;
+  TankFlows flows_;
 };
 
 // Guiding mode for kinesthetic teaching, as a Franka's: no controller, the interface's

@@ -92,6 +92,7 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
       tool.head<3>() += f;
       if (i == button_load) r.button_force = f.z();
     }
+    r.tool_contact_power = -tool.head<3>().dot(r.xdot);
     for (std::size_t i = 0; i < human.size(); ++i) {
       const Vec3 f = arm.loadForce(human_loads[i]);
       r.f_human += f;
@@ -120,7 +121,12 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
     }
     if (sc.button) r.button_travel = sc.button->travel(r.x);
 
+    r.joint_friction_power = arm.frictionTorque().dot(qdot);
     const Command<N> cmd = controller.exchange(m);
+    if (const TankFlows* flows = controller.tankFlows()) {
+      r.has_tank_flows = true;
+      r.tank_flows = *flows;
+    }
     tau_motor = interface.motorTorque(cmd.tau, arm.gravityTorque(), dt);
 
     for (HumanAction& a : human) {  // a hand grasps its point when its action starts

@@ -27,6 +27,10 @@ struct TickRecord {
   double obstacle_clearance = 1e9;                 // to the nearest detected sphere surface (m)
   bool human_active = false;
   Command<7> command;
+  bool has_tank_flows = false;        // the controller exposes them (core)
+  TankFlows tank_flows;               // W into the tank, by term, this tick
+  double joint_friction_power = 0.0;  // W dissipated by the joints' friction
+  double tool_contact_power = 0.0;    // W the tool's contacts (table, button) take from the arm
 };
 
 struct RunResult {

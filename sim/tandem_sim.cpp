@@ -12,6 +12,7 @@
 #include "metrics.hpp"
 #include "simulation.hpp"
 #include "tandem_codegen/output.hpp"
+#include "tank_account.hpp"
 
 using namespace tandem;
 using namespace tandem::sim;
@@ -161,9 +162,12 @@ int main(int argc, char** argv) {
     summary["torque_effort_limited_ticks"] = run.effort_limited;
     summary["metrics"] = metricsOf(sc, task, run, sc.compare_unobstructed ? &free_run : nullptr);
     if (controller == "both") summary["agreement"] = agreement(core_run, firmware_run);
+    const nlohmann::json tank = tankAccount(task.params.tank.psi_low, run);
+    if (!tank.empty()) summary["tank"] = tank;
 
     codegen::writeAtomically(out + "/trajectory.csv", trajectoryCsv(run));
     codegen::writeAtomically(out + "/demonstration.csv", demonstrationCsv(task));
+    if (!tank.empty()) codegen::writeAtomically(out + "/tank.csv", tankAccountCsv(run));
     if (sc.compare_unobstructed) codegen::writeAtomically(out + "/unobstructed.csv", trajectoryCsv(free_run));
     if (!sc.record_file.empty()) {
       codegen::writeAtomically(out + "/" + sc.record_file, recordedDemonstration(sc, run));
@@ -176,6 +180,13 @@ int main(int argc, char** argv) {
                                   TANDEM_SOURCE_DIR + "/sim/plot_scenario.gp";
       if (std::system(command.c_str()) != 0) throw std::runtime_error("gnuplot failed: " + command);
       std::cout << "tandem-sim: figures " << out << "/path.png " << out << "/timeseries.png\n";
+      if (!tank.empty()) {
+        const std::string tank_plot = "gnuplot -e \"dir='" + out + "'; title='" + sc.name +
+                                      "'; psi_low=" + std::to_string(task.params.tank.psi_low) + "\" " +
+                                      TANDEM_SOURCE_DIR + "/sim/plot_tank.gp";
+        if (std::system(tank_plot.c_str()) != 0) throw std::runtime_error("gnuplot failed: " + tank_plot);
+        std::cout << "tandem-sim: figure " << out << "/tank.png\n";
+      }
     }
   } catch (const std::exception& e) {
     std::cerr << "tandem-sim: " << e.what() << "\n";

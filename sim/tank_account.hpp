@@ -1,0 +1,19 @@
+// The tank's account of a run (core controller only): the energy into the tank by term of
+// eq (25) (tank_flows.hpp), summed over the run, beside the energy the arm lost to its
+// joints' friction and to the tool's contacts; and, as a labelled what-if for Fig. 9, the
+// tank energy had the tank also paid that loss.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "simulation.hpp"
+
+namespace tandem::sim {
+
+// {} when the run has no tank flows (the firmware controller).
+nlohmann::json tankAccount(double psi_low, const RunResult& run);
+// t, psi, the cumulative energy of each term, the losses and the what-if psi, every 10 ms.
+std::string tankAccountCsv(const RunResult& run);
+
+}  // namespace tandem::sim
