@@ -46,7 +46,7 @@ ControllerParams<7> fr3Params(const ControllerParams<6>& p) {
   return q;
 }
 
-constexpr int kSupplySubsteps = 16;  // Runge-Kutta steps per control period (4 left integration error)
+constexpr int kSupplySubsteps = 32;  // Runge-Kutta steps per control period (4 and 16 left integration error)
 
 // The generated FR3 with or without its torque and torque-rate limits.
 struct Fr3Model {
@@ -77,8 +77,8 @@ Vec6 asVector(const Twist& t) {
 // is of the controller; friction would only dissipate), the interface's gravity
 // compensation, the human's force and the surface's contact on the flange point. The
 // demonstration is placed to start at the arm's ready pose. The supplied energy is
-// integrated by the trapezoidal rule over four sub-steps of each period (the plant's loads
-// are not exposed between them), and M_x is the generated model's.
+// integrated by the trapezoidal rule over the kSupplySubsteps Runge-Kutta sub-steps of each
+// period (the plant's loads are not exposed between them), and M_x is the generated model's.
 RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, DemonstrationLibrary& library) {
   const auto wall_start = std::chrono::steady_clock::now();
   static const codegen::RobotDescription description =
