@@ -9,10 +9,19 @@ namespace {
 constexpr const char* kTerms[] = {"dbar", "phi", "damper", "w_ref", "k_w", "k_i", "spring", "limiter", "cap"};
 constexpr int kTermCount = 9;
 
-void terms(const TankFlows& f, double out[kTermCount]) {
-  const double v[kTermCount] = {f.dbar, f.phi, f.damper, f.w_ref, f.k_w, f.k_i, f.spring, f.limiter, f.cap};
-  for (int i = 0; i < kTermCount; ++i) out[i] = v[i];
-}
+// The run's energies from its start, tick by tick.
+struct Cumulative {
+  double energy[kTermCount] = {};         // into the tank, by term (J)
+  double friction = 0.0, contacts = 0.0;  // the arm's losses (J)
+  void add(const TickRecord& r, double dt) {
+    const TankFlows& f = r.tank_flows;
+    const double p[kTermCount] = {f.dbar, f.phi, f.damper, f.w_ref, f.k_w, f.k_i, f.spring, f.limiter, f.cap};
+    for (int i = 0; i < kTermCount; ++i) energy[i] += dt * p[i];
+    friction += dt * r.joint_friction_power;
+    contacts += dt * r.tool_contact_power;
+  }
+  double psiIfLossesPaid(const TickRecord& r) const { return r.psi - (friction + contacts); }
+};
 
 bool hasFlows(const RunResult& run) { return !run.ticks.empty() && run.ticks.front().has_tank_flows; }
 
@@ -25,29 +34,27 @@ double tickLength(const RunResult& run) {
 nlohmann::json tankAccount(double psi_low, const RunResult& run) {
   if (!hasFlows(run)) return nlohmann::json::object();
   const double dt = tickLength(run);
-  double energy[kTermCount] = {}, friction = 0.0, contacts = 0.0, reached_if_paid = -1.0;
+  Cumulative c;
+  double reached_if_paid = -1.0;
   for (const TickRecord& r : run.ticks) {
-    double p[kTermCount];
-    terms(r.tank_flows, p);
-    for (int i = 0; i < kTermCount; ++i) energy[i] += dt * p[i];
-    friction += dt * r.joint_friction_power;
-    contacts += dt * r.tool_contact_power;
-    if (reached_if_paid < 0.0 && r.psi - (friction + contacts) <= psi_low) reached_if_paid = r.t;
+    c.add(r, dt);
+    if (reached_if_paid < 0.0 && c.psiIfLossesPaid(r) <= psi_low) reached_if_paid = r.t;
   }
   nlohmann::json j, into;
   double sum = 0.0;
   for (int i = 0; i < kTermCount; ++i) {
-    into[kTerms[i]] = energy[i];
-    sum += energy[i];
+    into[kTerms[i]] = c.energy[i];
+    sum += c.energy[i];
   }
   into["sum"] = sum;
   j["into_tank_J"] = into;
-  const double change =
+  // The cap closes each tick's account (tank_flows.hpp), so it is nonzero only where psi
+  // met psi_high, or where the other terms do not explain the tank's change.
+  j["cap_abs_J"] = std::abs(c.energy[kTermCount - 1]);
+  j["psi_change_J"] =
       run.ticks.back().psi - (run.ticks.front().psi - dt * run.ticks.front().tank_flows.sum());
-  j["psi_change_J"] = change;
-  j["account_residual_J"] = std::abs(sum - change);  // the terms add up to the tank's change (rounding)
-  j["lost_to_joint_friction_J"] = friction;
-  j["lost_to_tool_contacts_J"] = contacts;
+  j["lost_to_joint_friction_J"] = c.friction;
+  j["lost_to_tool_contacts_J"] = c.contacts;
   j["what_if_tank_paid_those_losses_psi_low_at_s"] =
       reached_if_paid >= 0.0 ? nlohmann::json(reached_if_paid) : nlohmann::json(nullptr);
   return j;
@@ -61,18 +68,14 @@ std::string tankAccountCsv(const RunResult& run) {
   for (const char* name : kTerms) o << "," << name;
   o << ",joint_friction,tool_contacts,psi_if_losses_paid\n";
   const double dt = tickLength(run);
-  double energy[kTermCount] = {}, friction = 0.0, contacts = 0.0;
+  Cumulative c;
   for (std::size_t k = 0; k < run.ticks.size(); ++k) {
     const TickRecord& r = run.ticks[k];
-    double p[kTermCount];
-    terms(r.tank_flows, p);
-    for (int i = 0; i < kTermCount; ++i) energy[i] += dt * p[i];
-    friction += dt * r.joint_friction_power;
-    contacts += dt * r.tool_contact_power;
+    c.add(r, dt);
     if (k % 10 != 0) continue;
     o << r.t << "," << r.psi;
-    for (double e : energy) o << "," << e;
-    o << "," << friction << "," << contacts << "," << r.psi - (friction + contacts) << "\n";
+    for (double e : c.energy) o << "," << e;
+    o << "," << c.friction << "," << c.contacts << "," << c.psiIfLossesPaid(r) << "\n";
   }
   return o.str();
 }

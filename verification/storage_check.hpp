@@ -42,7 +42,7 @@ struct StorageSample {
   double supplied = 0.0;    // S, cumulative
   double throughput = 0.0;  // cumulative integral of |e_dot^T w_env| + |e_dot^T w_task|
   double hold = 0.0;        // the rectangle rule's error bound for the interval ending here
-  double unpaid = 0.0;      // the torque limits' work over that interval the core reported unpaid (J)
+  double unpaid = 0.0;      // the torque limits' work over that interval the core reported unpaid (J, >= 0)
   double storage() const { return kinetic + potential + psi; }
 };
 
@@ -113,16 +113,17 @@ class StorageCheck {
     }
     r.excess = (s.storage() - previous_.storage()) - (s.supplied - previous_.supplied);
     const double throughput = s.throughput - previous_.throughput + std::abs(s.psi - previous_.psi);
-    r.allowance = tol_.absolute + tol_.relative * throughput + s.hold + std::max(s.unpaid, 0.0);
+    r.allowance = tol_.absolute + tol_.relative * throughput + s.hold + s.unpaid;
     path_throughput_ += throughput;
-    path_hold_ += s.hold + std::max(s.unpaid, 0.0);
+    path_hold_ += s.hold;
+    path_unpaid_ += s.unpaid;
     if (s.unpaid != 0.0) {
       ++summary_.unpaid_intervals;
       summary_.unpaid += s.unpaid;
     }
     r.cumulative_excess = (s.storage() - first_.storage()) - (s.supplied - first_.supplied);
     r.cumulative_allowance = tol_.absolute * static_cast<double>(++intervals_since_open_) +
-                             tol_.relative * path_throughput_ + path_hold_;
+                             tol_.relative * path_throughput_ + path_hold_ + path_unpaid_;
     ++summary_.intervals;
     if (r.excess > r.allowance) ++summary_.interval_violations;
     if (r.cumulative_excess > r.cumulative_allowance) ++summary_.cumulative_violations;
@@ -141,6 +142,7 @@ class StorageCheck {
     open_ = false;
     path_throughput_ = 0.0;
     path_hold_ = 0.0;
+    path_unpaid_ = 0.0;
     intervals_since_open_ = 0;
   }
 
@@ -158,6 +160,7 @@ class StorageCheck {
   StorageSample first_, previous_;
   double path_throughput_ = 0.0;
   double path_hold_ = 0.0;
+  double path_unpaid_ = 0.0;
   long intervals_since_open_ = 0;
   CheckSummary summary_;
 };

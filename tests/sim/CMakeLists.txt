@@ -30,7 +30,7 @@ add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
   --check metrics.largest_force_error_N "<=" 5.0
   --check metrics.steady_state_force_error_N "<=" 0.2
   ${take_over_checks}
-  --check tank.account_residual_J "<=" 1e-6
+  --check tank.cap_abs_J "<=" 1e-6
   -- --scenario ${scenarios}/button_press.yaml)
 
 # Figs. 8-9, the first 40 s: the closed contour is followed in contact (loops, path error),
@@ -43,7 +43,7 @@ add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
   --check metrics.contact_force_median_N "<=" 6.5
   --check metrics.contact_force_p10_N ">=" 3.0
   --check metrics.contact_force_peak_N "<=" 15.0
-  --check tank.account_residual_J "<=" 1e-6
+  --check tank.cap_abs_J "<=" 1e-6
   --check tank.lost_to_joint_friction_J ">" 1.0
   -- --scenario ${scenarios}/leaf_polishing.yaml --seconds 40)
 

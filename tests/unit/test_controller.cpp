@@ -42,6 +42,22 @@ TEST_GROUP(Controller) {
     m.counter = ++counter;
     tick(robot, params, line->demonstration(), state, m, cmd);
   }
+  // A stiff reference pull the torque-rate limit clips: start it with a tank at psi_initial.
+  void startClippedPull(double psi_initial) {
+    params.impedance.k_bar = Vec6::Constant(1e5);
+    params.reference.position_error_limit = 10.0;
+    params.tank.psi_initial = psi_initial;
+    CHECK(initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state)
+              .ok());
+    step();
+  }
+  // Tick i of it: the reference 0.87 m away for ten ticks, then back on the arm, which moves
+  // at `qdot` (so that the clipped difference does work).
+  void clippedPullTick(int i, const Vec3& qdot) {
+    state.reference.pose.position = m.q.head<3>() + (i < 10 ? 1.0 : 0.0) * Vec3(0.5, -0.5, 0.5);
+    m.qdot.head<3>() = qdot;
+    step();
+  }
 };
 
 TEST(Controller, ANominalTickGivesAFiniteCommand) {
@@ -314,16 +330,10 @@ TEST(Controller, TheTankPaysTheLimitersWork) {
 }
 
 TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
-  params.impedance.k_bar = Vec6::Constant(1e5);
-  params.reference.position_error_limit = 10.0;
-  CHECK(
-      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
-  step();
+  startClippedPull(params.tank.psi_initial);
   int limited_ticks = 0;
   for (int i = 0; i < 20; ++i) {
-    state.reference.pose.position = m.q.head<3>() + (i < 10 ? 1.0 : 0.0) * Vec3(0.5, -0.5, 0.5);
-    m.qdot.head<3>() = Vec3(0.2, -0.1, 0.1);  // moving, so that the difference does work
-    step();
+    clippedPullTick(i, Vec3(0.2, -0.1, 0.1));
     const bool limited = (cmd.status & (kStatusRateLimited | kStatusTorqueLimited)) != 0;
     if (!limited) {
       DOUBLES_EQUAL(0.0, state.limiter_wrench.norm(), 0.0);
@@ -343,17 +353,10 @@ TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
 }
 
 TEST(Controller, TheLimitersWorkATankAtPsiLowCannotPayIsReported) {
-  params.impedance.k_bar = Vec6::Constant(1e5);
-  params.reference.position_error_limit = 10.0;
-  params.tank.psi_initial = params.tank.psi_low;  // nothing to pay with
-  CHECK(
-      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
-  step();
+  startClippedPull(params.tank.psi_low);  // nothing to pay with
   int unpaid_ticks = 0;
   for (int i = 0; i < 20; ++i) {
-    state.reference.pose.position = m.q.head<3>() + (i < 10 ? 1.0 : 0.0) * Vec3(0.5, -0.5, 0.5);
-    m.qdot.head<3>() = Vec3(-0.2, 0.1, -0.1);  // away from the reference: the clipped pull does work
-    step();
+    clippedPullTick(i, Vec3(-0.2, 0.1, -0.1));  // away from the reference: the clipped pull does work
     const double work = params.dt * state.impedance.e_dot.dot(state.limiter_wrench);
     if ((cmd.status & kStatusLimiterUnpaid) != 0) {
       ++unpaid_ticks;
