@@ -23,9 +23,7 @@ CoreController::CoreController(const TaskSetup& task) : task_(task) {
 
 Command<7> CoreController::exchange(const Measurement<7>& m) {
   Command<7> cmd;
-  const ControllerState<7> before = state_;
   tick(robot_, task_.params, task_.tables->demonstration(), state_, m, cmd);
-  flows_ = sim::tankFlows(task_.params, before, state_, m);
   return cmd;
 }
 

@@ -15,7 +15,6 @@
 #include "tandem/host/qemu_board.hpp"
 #include "tandem_codegen/task_file.hpp"
 #include "tandem_codegen/task_tables.hpp"
-#include "tank_flows.hpp"
 
 namespace tandem::sim {
 
@@ -43,13 +42,13 @@ class CoreController : public Controller {
  public:
   explicit CoreController(const TaskSetup& task);  // throws if initialize() rejects it
   Command<7> exchange(const Measurement<7>& m) override;
-  const TankFlows* tankFlows() const override { return &flows_; }
+  const TankFlows* tankFlows() const override { return &state_.tank_flows; }
+  const ControllerState<7>& state() const { return state_; }
 
  private:
   const TaskSetup& task_;
   robots::Fr3 robot_;
   ControllerState<7> state_;
-  TankFlows flows_;
 };
 
 // Guiding mode for kinesthetic teaching, as a Franka's: no controller, the interface's

@@ -1,7 +1,6 @@
-// The tank's account of a run (core controller only): the energy into the tank by term of
-// eq (25) (tank_flows.hpp), summed over the run, beside the energy the arm lost to its
-// joints' friction and to the tool's contacts; and, as a labelled what-if for Fig. 9, the
-// tank energy had the tank also paid that loss.
+// The tank's account of a run (core controller only): the energy into the tank by term
+// (the core's ControllerState::tank_flows, tank_flows.hpp), summed over the run, beside the
+// energy the arm lost to its joints' friction and to the tool's contacts.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -13,7 +12,7 @@ namespace tandem::sim {
 
 // {} when the run has no tank flows (the firmware controller).
 nlohmann::json tankAccount(double psi_low, const RunResult& run);
-// t, psi, the cumulative energy of each term, the losses and the what-if psi, every 10 ms.
+// t, psi, the cumulative energy of each term and the losses, every 10 ms.
 std::string tankAccountCsv(const RunResult& run);
 
 }  // namespace tandem::sim

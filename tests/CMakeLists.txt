@@ -7,7 +7,7 @@ target_link_libraries(tandem_test_support INTERFACE tandem_core tandem_codegen t
 
 set(unit_groups
   Placement KdTree MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
-  ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling Controller ControllerProperties
+  ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
   RobotDescription Protocol LinkServer Elementary)
 
@@ -26,6 +26,7 @@ add_executable(tandem_unit_tests
   unit/test_reference_integrator.cpp
   unit/test_task_space.cpp
   unit/test_null_space_coupling.cpp
+  unit/test_tank_port.cpp
   unit/test_controller.cpp
   unit/test_controller_properties.cpp
   unit/test_closed_loop.cpp

@@ -19,7 +19,7 @@ class StorageAccount {
     primed_ = s.reference.primed && !s.safe;
     reference_ = s.reference.pose;
     psi_ = s.psi;
-    unpaid_ = s.limiter_unpaid;  // of the command the plant ran since the last sample
+    unpaid_ = s.unpaid_work;  // of the command the plant ran since the last sample
   }
 
   // `terms` at the tick's measurement; `supplied` and `throughput` cumulative to this tick.

@@ -15,7 +15,7 @@
 // (Cauchy-Schwarz; O(dt^2) per interval, it vanishes with the sample time), taken part by
 // part p (holdBound), so that parts which cancel in the sum do not hide their errors.
 // `unpaid` is the work of the torque limits that the core could not draw from a tank at
-// psi_low and reported (ControllerState::limiter_unpaid, kStatusLimiterUnpaid): the robot's
+// psi_low and reported (ControllerState::unpaid_work, kStatusLimiterUnpaid): the robot's
 // limits, not the controller, did it; it is allowed only as much as the core reported, and
 // the summary gives it.
 // Margin of an interval: 1 - excess / allowance with excess = dV - dS (1: lossless, > 1:

@@ -67,7 +67,7 @@ class LinkServer {
       message_.measurement_sequence = 0;
       message_.board_status = protocol::kBoardWatchdog | protocol::kBoardHeartbeat;
       message_.tick_cost = 0;
-      safeCommand(robot_, params_, state_, 0, message_.command);
+      safeCommand(robot_, params_, state_, nullptr, 0, message_.command);
       send();
     }
   }

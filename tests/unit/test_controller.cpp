@@ -1,3 +1,5 @@
+#include <utility>
+
 #include "support/fixtures.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -270,18 +272,50 @@ TEST(Controller, TorqueAndRateLimits) {
   CHECK(cmd.status & kStatusTorqueLimited);
 }
 
-TEST(Controller, TankDepletionIsReported) {
+TEST(Controller, TankDepletionLatchesLowImpedance) {
   params.tank.psi_initial = params.tank.psi_low;
+  params.reference.linear_acceleration_limit = 1e-12;  // no feed-forward to speak of
+  params.reference.angular_acceleration_limit = 1e-12;
   CHECK(
       initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
   step();
-  // Moving slowly towards a displaced reference: the variable spring would inject more
-  // power than the damping dissipates, and the empty tank cannot pay for it.
+  LONGS_EQUAL(0, cmd.status & kStatusTankDepleted);
+  // Moving towards a displaced reference: the variable spring would put in 800 N/m * 0.04 m
+  // * 0.1 m/s = 3.2 W, more than the dampers take in, and the empty tank cannot pay for it.
   m.qdot[0] = -0.1;
   state.reference.pose.position.x() -= 0.04;
+  const Vec3 x_ref = state.reference.pose.position;
   step();
   CHECK(cmd.status & kStatusTankDepleted);
+  DOUBLES_EQUAL(0.0, state.impedance.zeta, 0.0);
+  CHECK(state.low_impedance);
   CHECK(cmd.tank_energy >= params.tank.psi_low);
+  // Low impedance: the reference stands still (no pull at alpha_h = 0 within the error
+  // limit) and w = -Kbar e - Dbar xi_dot (+ phi w_ref, zero along x here).
+  DOUBLES_EQUAL(0.0, (state.reference.pose.position - x_ref).norm(), 1e-9);
+  DOUBLES_EQUAL(-50.0 * 0.04 + 14.0 * 0.1, state.task_wrench[0], 1e-9);
+  DOUBLES_EQUAL(0.0, state.tank_flows.spring + state.tank_flows.feed_forward, 0.0);
+  // Latched: at rest nothing would be drawn, yet the mode holds while psi < psi_resume ...
+  m.qdot.setZero();
+  for (int i = 0; i < 50; ++i) {
+    step();
+    CHECK(cmd.status & kStatusTankDepleted);
+    CHECK(cmd.tank_energy < params.tank.psi_resume);
+  }
+  // ... and ends once the tank holds psi_resume.
+  state.psi = params.tank.psi_resume;
+  step();
+  LONGS_EQUAL(0, cmd.status & kStatusTankDepleted);
+  DOUBLES_EQUAL(1.0, state.impedance.zeta, 0.0);
+  CHECK(!state.low_impedance);
+}
+
+TEST(Controller, TheLatchHoldsBelowPsiResume) {
+  TankParams tank;
+  CHECK(lowImpedanceAtStart(tank, true, tank.psi_resume - 1e-9));
+  CHECK(lowImpedanceAtStart(tank, true, NAN));
+  CHECK(!lowImpedanceAtStart(tank, true, tank.psi_resume));
+  CHECK(!lowImpedanceAtStart(tank, false, tank.psi_low));
 }
 
 TEST(Controller, NumericalFaultGivesTheSafeState) {
@@ -312,24 +346,33 @@ TEST(Controller, TheTankPaysTheLimitersWork) {
   TankParams tank;
   tank.psi_low = 1.0;
   tank.psi_high = 5.0;
-  std::uint32_t status = 0;
+  double flow = 0.0, cap = 0.0;
+  auto pay = [&](double psi, double power) {
+    flow = cap = 0.0;
+    const double unpaid = detail::payWork(tank, 0.001, power, psi, flow, cap);
+    return std::make_pair(psi, unpaid);
+  };
   // Work the limiter adds is drawn from the tank ...
-  DOUBLES_EQUAL(3.0 - 0.001 * 200.0, detail::payLimiter(tank, 0.001, 3.0, 200.0, status), 1e-15);
-  LONGS_EQUAL(0, status);
-  // ... unless that would take it below psi_low: then it is flagged and psi is kept.
-  DOUBLES_EQUAL(1.1, detail::payLimiter(tank, 0.001, 1.1, 200.0, status), 0.0);
-  CHECK(status & kStatusLimiterUnpaid);
-  // Work it takes away flows in, up to psi_high; none leaves psi as it was.
-  status = 0;
-  DOUBLES_EQUAL(3.2, detail::payLimiter(tank, 0.001, 3.0, -200.0, status), 1e-15);
-  DOUBLES_EQUAL(5.0, detail::payLimiter(tank, 0.001, 4.95, -200.0, status), 0.0);
-  DOUBLES_EQUAL(3.0, detail::payLimiter(tank, 0.001, 3.0, 0.0, status), 0.0);
+  DOUBLES_EQUAL(3.0 - 0.001 * 200.0, pay(3.0, 200.0).first, 1e-15);
+  DOUBLES_EQUAL(-200.0, flow, 0.0);
+  DOUBLES_EQUAL(0.0, pay(3.0, 200.0).second, 0.0);
+  // ... unless that would take it below psi_low: then psi is kept and the work is returned.
+  DOUBLES_EQUAL(1.1, pay(1.1, 200.0).first, 0.0);
+  DOUBLES_EQUAL(0.2, pay(1.1, 200.0).second, 1e-15);
+  DOUBLES_EQUAL(0.0, flow, 0.0);
+  // Work it takes away flows in, up to psi_high (the cap books the rest); none leaves psi.
+  DOUBLES_EQUAL(3.2, pay(3.0, -200.0).first, 1e-15);
+  DOUBLES_EQUAL(5.0, pay(4.95, -200.0).first, 0.0);
+  DOUBLES_EQUAL(200.0, flow, 0.0);
+  DOUBLES_EQUAL(-150.0, cap, 1e-9);  // 0.2 J offered, 0.05 J taken
+  DOUBLES_EQUAL(3.0, pay(3.0, 0.0).first, 0.0);
   // Not-a-number work is neither drawn nor credited: psi stays as it was, in its bounds.
-  DOUBLES_EQUAL(3.0, detail::payLimiter(tank, 0.001, 3.0, NAN, status), 0.0);
-  LONGS_EQUAL(0, status);
+  DOUBLES_EQUAL(3.0, pay(3.0, NAN).first, 0.0);
+  DOUBLES_EQUAL(0.0, flow, 0.0);
 }
 
 TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
+  params.tank.port = TankPort::kError;  // the error port pays e_dot^T Jbar^T (tau applied - tau)
   startClippedPull(params.tank.psi_initial);
   int limited_ticks = 0;
   for (int i = 0; i < 20; ++i) {
@@ -342,17 +385,17 @@ TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
     }
     ++limited_ticks;
     CHECK(state.limiter_wrench.norm() > 0.0);
-    std::uint32_t status = 0;
-    const double expected = detail::payLimiter(params.tank, params.dt, state.impedance.psi_next,
-                                               state.impedance.e_dot.dot(state.limiter_wrench), status);
-    DOUBLES_EQUAL(expected, state.psi, 0.0);
+    const double power = state.impedance.e_dot.dot(state.limiter_wrench);
+    DOUBLES_EQUAL(std::min(params.tank.psi_high, state.impedance.psi_next - params.dt * power), state.psi, 1e-12);
+    DOUBLES_EQUAL(-power, state.tank_flows.limiter, 0.0);
     CHECK(state.psi != state.impedance.psi_next);
-    DOUBLES_EQUAL(0.0, state.limiter_unpaid, 0.0);  // this tank can pay
+    DOUBLES_EQUAL(0.0, state.unpaid_work, 0.0);  // this tank can pay
   }
   CHECK(limited_ticks > 0);
 }
 
 TEST(Controller, TheLimitersWorkATankAtPsiLowCannotPayIsReported) {
+  params.tank.port = TankPort::kError;
   startClippedPull(params.tank.psi_low);  // nothing to pay with
   int unpaid_ticks = 0;
   for (int i = 0; i < 20; ++i) {
@@ -361,9 +404,9 @@ TEST(Controller, TheLimitersWorkATankAtPsiLowCannotPayIsReported) {
     if ((cmd.status & kStatusLimiterUnpaid) != 0) {
       ++unpaid_ticks;
       CHECK(work > 0.0);
-      DOUBLES_EQUAL(work, state.limiter_unpaid, 0.0);
+      DOUBLES_EQUAL(work, state.unpaid_work, 0.0);
     } else {
-      DOUBLES_EQUAL(0.0, state.limiter_unpaid, 0.0);
+      DOUBLES_EQUAL(0.0, state.unpaid_work, 0.0);
     }
     CHECK(state.psi >= params.tank.psi_low);
   }

@@ -44,6 +44,9 @@ ControllerParams<N> randomParams(std::mt19937& rng) {
   p.tank.psi_high = p.tank.psi_low + uniform(rng, 0.1, 100.0);
   p.tank.psi_initial =
       uniform(rng, 0.0, 1.0) < 0.3 ? p.tank.psi_low : uniform(rng, p.tank.psi_low, p.tank.psi_high);
+  p.tank.psi_resume = uniform(rng, p.tank.psi_low, p.tank.psi_high);
+  if (!(p.tank.psi_resume > p.tank.psi_low)) p.tank.psi_resume = p.tank.psi_high;
+  p.tank.port = uniform(rng, 0.0, 1.0) < 0.5 ? TankPort::kPhysical : TankPort::kError;
   p.reference.pull_gain = uniform(rng, 0.0, 50.0);
   return p;
 }
@@ -89,8 +92,12 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
       m.obstacles[0] =
           Obstacle{m.q.head<3>() + Vec3(uniform(rng, -0.2, 0.2), 0.05, 0.0), uniform(rng, 0.0, 0.1), true};
       m.obstacles[1] = Obstacle{m.q.head<3>(), 0.05, true};  // the robot inside an obstacle
+      const bool was_low = s.low_impedance;
+      const double psi_before = s.psi;
       tick(robot, p, demo, s, m, cmd);
       ++ticks;
+      // The latch: low impedance never ends below psi_resume.
+      if (was_low && psi_before < p.tank.psi_resume) CHECK(cmd.status & kStatusTankDepleted);
       CHECK(cmd.tau.allFinite());
       CHECK(cmd.tank_energy >= p.tank.psi_low && cmd.tank_energy <= p.tank.psi_high);
       CHECK(cmd.alpha_h >= 0.0 && cmd.alpha_h <= 1.0);

@@ -15,6 +15,12 @@ Check validate(const TankParams& p) {
   if (!(p.psi_initial >= p.psi_low && p.psi_initial <= p.psi_high)) {
     return fail("tank.psi_initial", "must be in [psi_low, psi_high]");
   }
+  if (!(p.psi_resume > p.psi_low && p.psi_resume <= p.psi_high)) {
+    return fail("tank.psi_resume", "must be in (psi_low, psi_high]");
+  }
+  if (p.port != TankPort::kPhysical && p.port != TankPort::kError) {
+    return fail("tank.port", "must be physical or error");
+  }
   if (p.rule != TankRule::kDiscrete) {
     return fail("tank.rule", "only the discrete rule may run a robot (the others are negative controls)");
   }
@@ -31,6 +37,7 @@ TankStep stepTank(const TankParams& p, double psi, double dt, double power_in, d
   if (p.rule == TankRule::kDisabled) step.zeta = 1.0;
   const double next = step.zeta == 1.0 ? candidate : psi + inflow;
   step.psi_next = std::min(p.psi_high, next);
+  step.discarded = (next - step.psi_next) + (dt * power_in - inflow);
   return step;
 }
 

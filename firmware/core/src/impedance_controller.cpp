@@ -36,39 +36,67 @@ Check validate(const ImpedanceParams& p) {
   return Check{};
 }
 
-void computeImpedance(const ImpedanceParams& p, const TankParams& tank, double dt, const ImpedanceInput& in,
-                      double psi, Vec6& force_integral, ImpedanceOutput& out) {
+Vec6 variableStiffness(const ImpedanceParams& p, double alpha_h) { return (1.0 - alpha_h) * p.k_max; }
+
+Vec6 variableDamping(const ImpedanceParams& p, const Vec6& stiffness) {
+  return 2.0 * p.damping_ratio * stiffness.cwiseSqrt();
+}
+
+void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const ImpedanceInput& in,
+                           const Vec6& force_integral, ImpedanceTerms& out, TankFlows& flows) {
   out.e = poseError(in.pose, in.reference);
-  out.e_dot = twistVector(in.twist) - twistVector(in.reference_twist);
+  const Vec6 xi_dot = twistVector(in.twist);
+  const Vec6 xi_dot_ref = twistVector(in.reference_twist);
+  out.e_dot = xi_dot - xi_dot_ref;
   const Vec6& e_dot = out.e_dot;
+  const bool physical = port == TankPort::kPhysical;
+  const Vec6& v = physical ? xi_dot : e_dot;  // the port's velocity
 
   // Variable impedance: K(t) = (1 - alpha_h) K_max, D(t) = 2 d sqrt(K(t)).
-  const Vec6 k = (1.0 - in.alpha_h) * p.k_max;
-  const Vec6 d = 2.0 * p.damping_ratio * k.cwiseSqrt();
+  const Vec6 k = variableStiffness(p, in.alpha_h);
+  const Vec6 d = variableDamping(p, k);
 
-  out.phi = e_dot.dot(in.w_ref) < 0.0 ? 1.0 : 0.0;  // eq (28)
+  out.phi = v.dot(in.w_ref) < 0.0 ? 1.0 : 0.0;  // eq (28) on the port's velocity
 
-  const Vec6 e_w = in.w_ref - in.w_s;  // force error, negative feedback
-  const Vec6 bracket = -springWrench(k, in.pose, in.reference) - d.cwiseProduct(e_dot) +
-                       (1.0 - out.phi) * in.w_ref + p.k_w.cwiseProduct(e_w) +
-                       p.k_i.cwiseProduct(force_integral);  // eq (22), inside zeta
+  out.spring_bar = springWrench(p.k_bar, in.pose, in.reference);
+  const Vec6 damper_bar = p.d_bar.cwiseProduct(e_dot);
+  out.passive = -out.spring_bar - damper_bar;
 
-  out.power_u = e_dot.dot(bracket);
-  out.power_in = e_dot.dot(p.d_bar.cwiseProduct(e_dot)) - out.phi * e_dot.dot(in.w_ref);
+  // eq (22), inside zeta, part by part.
+  out.e_w = in.w_ref - in.w_s;  // force error, negative feedback
+  const Vec6 spring = -springWrench(k, in.pose, in.reference);
+  const Vec6 damper = -d.cwiseProduct(e_dot);
+  const Vec6 w_ref = (1.0 - out.phi) * in.w_ref;
+  const Vec6 k_w = p.k_w.cwiseProduct(out.e_w);
+  const Vec6 k_i = p.k_i.cwiseProduct(force_integral);
+  out.bracket = spring + damper + w_ref + k_w + k_i;
 
-  const TankStep step = stepTank(tank, psi, dt, out.power_in, out.power_u);  // eqs (25)-(27)
-  out.zeta = step.zeta;
-  out.gamma = step.gamma;
-  out.psi_next = step.psi_next;
+  flows.dissipation = e_dot.dot(damper_bar);           // eq (25), first bracket
+  flows.phi = -(out.phi * v.dot(in.w_ref));            // >= 0
+  flows.reference = physical ? xi_dot_ref.dot(out.spring_bar + damper_bar) : 0.0;
+  flows.spring = -v.dot(spring);
+  flows.damper = -v.dot(damper);
+  flows.w_ref = -v.dot(w_ref);
+  flows.k_w = -v.dot(k_w);
+  flows.k_i = -v.dot(k_i);
+}
 
-  const Vec6 u = out.zeta * bracket + out.phi * in.w_ref;  // eq (22)
-  out.wrench = -springWrench(p.k_bar, in.pose, in.reference) - p.d_bar.cwiseProduct(e_dot) + u;
+Vec6 lowImpedanceWrench(const ImpedanceParams& p, const ImpedanceInput& in, ImpedanceTerms& out,
+                        TankFlows& flows) {
+  out.e = poseError(in.pose, in.reference);
+  out.e_dot = twistVector(in.twist);
+  const Vec6& xi_dot = out.e_dot;
+  out.phi = xi_dot.dot(in.w_ref) < 0.0 ? 1.0 : 0.0;  // eq (28)
+  out.spring_bar = springWrench(p.k_bar, in.pose, in.reference);
+  const Vec6 damper_bar = p.d_bar.cwiseProduct(xi_dot);
+  flows.dissipation = xi_dot.dot(damper_bar);
+  flows.phi = -(out.phi * xi_dot.dot(in.w_ref));
+  return -out.spring_bar - damper_bar + out.phi * in.w_ref;
+}
 
-  // Anti-windup: integrate only while the wrench is wanted and the tank can pay.
-  if (out.zeta == 1.0 && in.beta > 0.0) {
-    force_integral += dt * e_w;
-    force_integral = force_integral.cwiseMax(-p.integral_limit).cwiseMin(p.integral_limit);
-  }
+void integrateForce(const ImpedanceParams& p, double dt, const Vec6& e_w, Vec6& force_integral) {
+  force_integral += dt * e_w;
+  force_integral = force_integral.cwiseMax(-p.integral_limit).cwiseMin(p.integral_limit);
 }
 
 }  // namespace tandem

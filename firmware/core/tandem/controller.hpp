@@ -53,6 +53,7 @@ struct ControllerState {
   ReferenceState reference;
   double alpha_h = 0.0;
   double psi = 0.0;
+  bool low_impedance = false;  // latched until psi >= tank.psi_resume (lowImpedanceAtStart)
   Vec6 force_integral = Vec6::Zero();
   JointVector<N> tau_previous = JointVector<N>::Zero();
   JointVector<N> q_last_valid = JointVector<N>::Zero();
@@ -66,8 +67,9 @@ struct ControllerState {
   ImpedanceOutput impedance;
   Twist reference_twist;
   Vec6 task_wrench = Vec6::Zero();
-  Vec6 limiter_wrench = Vec6::Zero();  // Jbar^T (tau applied - tau computed): the limits' share
-  double limiter_unpaid = 0.0;         // J: the limits' work over the next period the tank could not pay
+  TankFlows tank_flows;                // the tank's account of this tick, by term (tank_flows.hpp)
+  Vec6 limiter_wrench = Vec6::Zero();  // error port: Jbar^T (tau applied - tau computed), the limits' share
+  double unpaid_work = 0.0;            // J: work over the next period the tank could not pay (limits, safe ramp)
 };
 
 // Validates parameters and tables and resets the state. Returns the first failed check.
@@ -120,21 +122,26 @@ std::uint32_t checkMeasurement(const ControllerParams<N>& p, const RobotLimits<N
   return status;
 }
 
-// The torque limits change the torque the tank accounted: over the coming period the
-// difference does the work e_dot^T Jbar^T (tau_applied - tau) dt on the task's port (the
-// rectangle rule, as the tank accounts the rest; eq 24's balance with the applied wrench).
-// Work the limiter adds is drawn from the tank, if it holds it above psi_low (else it is
-// flagged unpaid); work it takes away flows in, up to psi_high. Both are tank steps of
-// eqs (25)-(27), so psi_low <= psi <= psi_high still holds.
-inline double payLimiter(const TankParams& tank, double dt, double psi, double limiter_power,
-                         std::uint32_t& status) {
-  if (limiter_power > 0.0) {
-    const TankStep t = stepTank(tank, psi, dt, 0.0, limiter_power);
-    if (t.zeta == 0.0) status |= kStatusLimiterUnpaid;
-    return t.psi_next;
+// Work that goes out after the tank decided (the torque limits' difference, the safe
+// command's ramp): `power` (W) into the robot over the coming period, by the rectangle rule
+// as the tank accounts the rest. Work put in is drawn from the tank if it holds it above
+// psi_low; otherwise it is not paid and its amount (J) is returned, to be flagged: the
+// torque has already gone out, so the energy is made. Work taken away flows in, up to
+// psi_high. Both are tank steps of eqs (25)-(27), so psi_low <= psi <= psi_high holds.
+// `flow` and `cap` are the tank_flows.hpp terms it books into.
+inline double payWork(const TankParams& tank, double dt, double power, double& psi, double& flow, double& cap) {
+  if (power > 0.0) {
+    const TankStep t = stepTank(tank, psi, dt, 0.0, power);
+    if (t.zeta == 0.0) return dt * power;
+    psi = t.psi_next;
+    flow -= power;
+  } else if (power < 0.0) {
+    const TankStep t = stepTank(tank, psi, dt, -power, 0.0);
+    psi = t.psi_next;
+    flow -= power;
+    cap -= t.discarded / dt;
   }
-  if (limiter_power < 0.0) return stepTank(tank, psi, dt, -limiter_power, 0.0).psi_next;
-  return psi;
+  return 0.0;
 }
 
 // Torque and torque-rate limits; sets the status flags of what was clipped.
@@ -152,10 +159,13 @@ JointVector<N> limitTorque(const RobotLimits<N>& limits, double dt, const JointV
 }  // namespace detail
 
 // The safe command: gravity compensation at the last valid configuration (if the command
-// carries gravity), otherwise zero; no impedance, no force feed-forward; rate-limited.
+// carries gravity), otherwise zero; no impedance, no force feed-forward; rate-limited. On the
+// physical port the tank pays its ramp, qdot^T (tau - g(q)), at a finite measurement `m`
+// (without one, m = nullptr as on a watchdog's heartbeat, or a non-finite one, it cannot be
+// known, and kStatusSafeRampUnpaid says so).
 template <class Robot>
-void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
-                 ControllerState<Robot::kJoints>& s, std::uint32_t status, Command<Robot::kJoints>& cmd) {
+void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p, ControllerState<Robot::kJoints>& s,
+                 const Measurement<Robot::kJoints>* m, std::uint32_t status, Command<Robot::kJoints>& cmd) {
   constexpr int N = Robot::kJoints;
   JointVector<N> target = JointVector<N>::Zero();
   if (p.gravity_in_command && s.have_valid_q) {
@@ -166,8 +176,24 @@ void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
   status |= kStatusSafeState;
   cmd.tau = detail::limitTorque(robot.limits(), p.dt, target, s.tau_previous, status);
   s.tau_previous = cmd.tau;
-  s.limiter_wrench.setZero();  // no tank account in the safe state
-  s.limiter_unpaid = 0.0;
+  s.limiter_wrench.setZero();
+  s.tank_flows = TankFlows{};
+  s.unpaid_work = 0.0;
+  if (p.tank.port == TankPort::kPhysical) {
+    JointVector<N> gravity = JointVector<N>::Zero();
+    bool known = m != nullptr && m->q.allFinite() && m->qdot.allFinite();
+    if (known && p.gravity_in_command) {
+      RobotTerms<N> terms;
+      robot.computeTerms(m->q, JointVector<N>::Zero(), terms);
+      gravity = terms.gravity;
+      known = gravity.allFinite();
+    }
+    const double power = known ? m->qdot.dot(JointVector<N>(cmd.tau - gravity)) : 0.0;
+    if (known && std::isfinite(power)) {
+      s.unpaid_work = detail::payWork(p.tank, p.dt, power, s.psi, s.tank_flows.safe_ramp, s.tank_flows.cap);
+    }
+    if (!known || !std::isfinite(power) || s.unpaid_work > 0.0) status |= kStatusSafeRampUnpaid;
+  }
   s.safe = true;
   cmd.alpha_h = s.alpha_h;
   cmd.tank_energy = s.psi;
@@ -192,7 +218,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   s.have_counter = true;
   if (status != 0) {
     s.valid_streak = 0;
-    safeCommand(robot, p, s, status, cmd);
+    safeCommand(robot, p, s, &m, status, cmd);
     return;
   }
   const bool first_valid = !s.have_valid_q;
@@ -209,15 +235,16 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
 
   if (s.safe) {  // leave the safe state only after a run of valid measurements
     if (++s.valid_streak < p.input.recovery_ticks) {
-      safeCommand(robot, p, s, kStatusRecovering, cmd);
+      safeCommand(robot, p, s, &m, kStatusRecovering, cmd);
       return;
     }
     s.safe = false;
     s.reference.primed = false;
     s.force_integral.setZero();
   }
-  if (!s.reference.primed) {
-    anchorReference(pose, s.reference);
+  ReferenceState reference = s.reference;  // committed with the rest at the end of the tick
+  if (!reference.primed) {
+    anchorReference(pose, reference);
     // Start from gravity compensation rather than ramping up to it.
     if (p.gravity_in_command && first_valid) s.tau_previous = terms.gravity;
   }
@@ -235,62 +262,124 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
 
   // Motion generator, eqs (4)-(16), with alpha_h of the previous tick.
   evaluateMotion(p.motion, demo, s.placement, pose, s.alpha_h, m.obstacles, m.obstacle_count, s.motion);
-  const Twist desired_twist =
-      referenceTwist(p.reference, s.reference, pose, s.alpha_h, s.motion.xdot_ref, s.motion.omega_ref);
-  updateAcceleration(p.reference, p.dt, desired_twist, s.reference);
-  const Twist ref_twist = s.reference.twist;  // xi_dot_ref now; it moves towards the desired twist
-  s.reference_twist = ref_twist;
 
   // Authority, eqs (17)-(19).
   const double w_diff = wrenchDifference(p.arbitrator, m.w_s, m.w_est, s.motion.w_ref);
-  s.alpha_h = updateAuthority(p.arbitrator, s.alpha_h, authorityTarget(p.arbitrator, w_diff));
+  const double alpha_h = updateAuthority(p.arbitrator, s.alpha_h, authorityTarget(p.arbitrator, w_diff));
 
-  // Impedance, force control and tank, eqs (21)-(28).
+  TaskSpace<N> ts;
+  computeTaskSpace(terms, p.task_regularization, ts);
+  const bool physical = p.tank.port == TankPort::kPhysical;
+  const auto& ns = p.null_space;
+
   ImpedanceInput in;
   in.pose = pose;
   in.twist = twist;
-  in.reference = s.reference.pose;
-  in.reference_twist = ref_twist;
+  in.reference = reference.pose;
   in.w_ref = s.motion.w_ref;
   in.w_s = m.w_s;
-  in.alpha_h = s.alpha_h;
+  in.alpha_h = alpha_h;
   in.beta = s.motion.beta;
+  ImpedanceTerms it;
+  TankFlows flows;
+  TankStep step;
+  Vec6 wrench;
+  JointVector<N> tau_null;
+  Vec6 jbar_t_null;  // Jbar^T tau_null
   Vec6 integral = s.force_integral;
-  computeImpedance(p.impedance, p.tank, p.dt, in, s.psi, integral, s.impedance);
-  if (s.impedance.zeta == 0.0) status |= kStatusTankDepleted;
+  bool normal = false;
 
-  // Model terms of eq (21): M_x xi_ddot_ref + C_x xi_dot_ref with the null-space coupling
-  // (taskCoriolisFeedForward), gravity in joint space.
-  TaskSpace<N> ts;
-  computeTaskSpace(terms, p.task_regularization, ts);
-  const Vec6 wrench = applyLambda(ts, s.reference.acceleration) +
-                      taskCoriolisFeedForward(terms, ts, m.qdot, s.impedance.e_dot) + s.impedance.wrench;
-  const auto& ns = p.null_space;
-  const JointVector<N> tau_null =
-      ns.stiffness.cwiseProduct(ns.posture - m.q) - ns.damping.cwiseProduct(m.qdot);
-  JointVector<N> tau = jointTorque(terms, ts, wrench, tau_null);
+  if (!lowImpedanceAtStart(p.tank, s.low_impedance, s.psi)) {
+    // The normal mode: the reference follows the generator; eqs (21)-(22) with zeta = 1 if
+    // the tank can pay all it draws this tick.
+    const Twist desired =
+        referenceTwist(p.reference, reference, pose, s.alpha_h, s.motion.xdot_ref, s.motion.omega_ref);
+    updateAcceleration(p.reference, p.dt, desired, reference);
+    in.reference_twist = reference.twist;  // xi_dot_ref now; it moves towards the desired twist
+    computeImpedanceTerms(p.impedance, p.tank.port, in, integral, it, flows);
+    // Model terms of eq (21): M_x xi_ddot_ref + C_x xi_dot_ref with the null-space coupling
+    // (taskCoriolisFeedForward); gravity is added in joint space.
+    const Vec6 feed_forward =
+        applyLambda(ts, reference.acceleration) + taskCoriolisFeedForward(terms, ts, m.qdot, it.e_dot);
+    tau_null = ns.stiffness.cwiseProduct(ns.posture - m.q) - ns.damping.cwiseProduct(m.qdot);
+    jbar_t_null = applyJbarTransposed(ts, tau_null);
+    if (physical) {
+      flows.feed_forward = -xi_dot.dot(feed_forward);
+      flows.null_space = -(m.qdot.dot(tau_null) - xi_dot.dot(jbar_t_null));  // -qdot^T N^T tau_null
+    }
+    step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), flows.drawn());  // eqs (25)-(27)
+    if (step.zeta == 1.0) {
+      normal = true;
+      wrench = feed_forward + it.passive + it.bracket + it.phi * in.w_ref;  // eqs (21)-(22)
+      if (in.beta > 0.0) integrateForce(p.impedance, p.dt, it.e_w, integral);
+    }
+  }
+  if (!normal) {
+    // Low impedance (zeta = 0, latched): the reference stops and is only pulled onto the
+    // robot; no feed-forward, no bracket; Kbar, Dbar on xi_dot, phi w_ref and the
+    // null-space damping on v_n = (I - Jbar J) qdot act, and all of them dissipate.
+    flows = TankFlows{};
+    Twist pull = referenceTwist(p.reference, reference, pose, s.alpha_h, Vec3::Zero(), Vec3::Zero());
+    in.reference_twist = Twist{};
+    wrench = lowImpedanceWrench(p.impedance, in, it, flows);
+    const JointVector<N> v_n = m.qdot - applyJbar(ts, xi_dot);
+    tau_null = -ns.damping.cwiseProduct(v_n);
+    jbar_t_null = applyJbarTransposed(ts, tau_null);
+    flows.dissipation -= v_n.dot(tau_null);
+    // The pull relaxes the Kbar spring: pull^T s_bar >= 0 flows in (drawn only through rounding).
+    flows.reference = pull.linear.dot(it.spring_bar.head<3>()) + pull.angular.dot(it.spring_bar.tail<3>());
+    step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), -flows.reference);
+    if (step.zeta == 0.0) {  // the tank cannot even pay rounding: the reference stands still
+      pull = Twist{};
+      flows.reference = 0.0;
+      step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), 0.0);
+    }
+    reference.twist = pull;
+    reference.acceleration.setZero();
+    status |= kStatusTankDepleted;
+  }
+  flows.cap = -step.discarded / p.dt;
+  JointVector<N> tau = terms.jacobian.transpose() * (wrench - jbar_t_null) + tau_null;  // J^T w + N^T tau_null
   if (p.gravity_in_command) tau += terms.gravity;
 
-  if (!tau.allFinite() || !std::isfinite(s.impedance.psi_next)) {
-    safeCommand(robot, p, s, status | kStatusNumericalFault, cmd);
+  if (!tau.allFinite() || !std::isfinite(step.psi_next)) {  // nothing of this tick is committed
+    safeCommand(robot, p, s, &m, status | kStatusNumericalFault, cmd);
     return;
   }
 
   // Commit the tick.
-  s.task_wrench = wrench;
-  s.psi = s.impedance.psi_next;
+  s.alpha_h = alpha_h;
+  s.low_impedance = !normal;
+  s.psi = step.psi_next;
   s.force_integral = integral;
+  s.task_wrench = wrench;
+  s.reference_twist = in.reference_twist;
+  s.impedance.e = it.e;
+  s.impedance.e_dot = it.e_dot;
+  s.impedance.wrench = normal ? Vec6(it.passive + it.bracket + it.phi * in.w_ref) : wrench;
+  s.impedance.phi = it.phi;
+  s.impedance.zeta = normal ? 1.0 : 0.0;
+  s.impedance.gamma = step.gamma;
+  s.impedance.psi_next = step.psi_next;
   cmd.tau = detail::limitTorque(robot.limits(), p.dt, tau, s.tau_previous, status);
   s.tau_previous = cmd.tau;
   s.limiter_wrench.setZero();
-  s.limiter_unpaid = 0.0;
+  s.unpaid_work = 0.0;
   if ((status & (kStatusTorqueLimited | kStatusRateLimited)) != 0) {  // the limits changed tau
-    s.limiter_wrench = applyJbarTransposed(ts, JointVector<N>(cmd.tau - tau));
-    const double limiter_power = s.impedance.e_dot.dot(s.limiter_wrench);
-    s.psi = detail::payLimiter(p.tank, p.dt, s.psi, limiter_power, status);
-    if ((status & kStatusLimiterUnpaid) != 0) s.limiter_unpaid = p.dt * limiter_power;
+    const JointVector<N> difference = cmd.tau - tau;
+    double power = 0.0;
+    if (physical) {
+      power = m.qdot.dot(difference);  // the full difference on qdot
+    } else {
+      s.limiter_wrench = applyJbarTransposed(ts, difference);
+      power = it.e_dot.dot(s.limiter_wrench);
+    }
+    s.unpaid_work = detail::payWork(p.tank, p.dt, power, s.psi, flows.limiter, flows.cap);
+    if (s.unpaid_work > 0.0) status |= kStatusLimiterUnpaid;
   }
-  advanceReference(p.dt, s.reference);
+  s.tank_flows = flows;
+  advanceReference(p.dt, reference);
+  s.reference = reference;
   cmd.alpha_h = s.alpha_h;
   cmd.tank_energy = s.psi;
   cmd.status = status;

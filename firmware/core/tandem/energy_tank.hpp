@@ -3,12 +3,16 @@
 // The state is the tank energy psi = s^2 / 2 (no division by s). Per tick of length dt:
 //   gamma = 1 iff psi_k <= psi_high                                          eq (26)
 //   candidate = psi_k + dt (gamma P_in - P_u)                                eq (25)
-//   zeta  = 1 iff candidate >= psi_low (else the bracket of eq 22 is off)    eq (27)
+//   zeta  = 1 iff candidate >= psi_low (else the tick runs in low impedance) eq (27)
 //   psi_k+1 = min(psi_high, psi_k + dt (gamma P_in - zeta P_u))
-// with P_in = edot^T Dbar edot - phi edot^T w_ref >= 0 (dissipation flowing in) and P_u the
-// power edot^T (bracket of eq 22) drawn by the non-passive terms. Deciding zeta on the
-// same floating-point expression that becomes psi_k+1 keeps psi >= psi_low exactly, every
-// tick; the min() discards (dissipates) energy above psi_high, which passivity allows.
+// with P_in >= 0 the dissipation flowing in and P_u the power drawn by the parts of the
+// command that are neither conservative nor dissipative (which parts: the port, below, and
+// tank_flows.hpp). Deciding zeta on the same floating-point expression that becomes psi_k+1
+// keeps psi >= psi_low exactly, every tick; the min() discards (dissipates) energy above
+// psi_high, which passivity allows.
+//
+// Low impedance is latched (lowImpedanceAtStart): once zeta = 0, the controller stays in it
+// until psi has been refilled to psi_resume (interpretation.md, "The tank's port").
 #pragma once
 
 #include "tandem/check.hpp"
@@ -23,21 +27,37 @@ enum class TankRule {
   kDisabled,           // zeta = 1 always: the tank only keeps account
 };
 
+// Which port the tank keeps passive (interpretation.md, "The tank's port").
+enum class TankPort {
+  kPhysical,  // (qdot, tau_ext) of the whole robot: the tank pays every non-conservative,
+              // non-dissipative part of the command on the real motion (the default)
+  kError,     // (e_dot, w_env): eq (25) as the paper writes it (comparison, negative control)
+};
+
 struct TankParams {
   double psi_low = 10.0;      // lower threshold of eq (27) (J), > 0
   double psi_high = 100.0;    // upper threshold of eq (26) (J), > psi_low
   double psi_initial = 50.0;  // psi(0) (J), in [psi_low, psi_high]
+  double psi_resume = 20.0;   // low impedance ends once psi >= psi_resume (J), in (psi_low, psi_high]
+  TankPort port = TankPort::kPhysical;
   TankRule rule = TankRule::kDiscrete;
 };
 
 Check validate(const TankParams& p);
 
 struct TankStep {
-  double zeta = 0.0;      // eq (27)
-  double gamma = 0.0;     // eq (26)
-  double psi_next = 0.0;  // tank energy after the tick
+  double zeta = 0.0;       // eq (27)
+  double gamma = 0.0;      // eq (26)
+  double psi_next = 0.0;   // tank energy after the tick
+  double discarded = 0.0;  // J that gamma and the psi_high cap let go (>= 0)
 };
 
 TankStep stepTank(const TankParams& p, double psi, double dt, double power_in, double power_u);
+
+// Whether a tick starts in low impedance: the last tick ended in it and psi has not yet
+// been refilled to psi_resume (a NaN psi keeps it).
+inline bool lowImpedanceAtStart(const TankParams& p, bool low_impedance, double psi) {
+  return low_impedance && !(psi >= p.psi_resume);
+}
 
 }  // namespace tandem

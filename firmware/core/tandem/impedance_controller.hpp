@@ -5,13 +5,16 @@
 //   u     = zeta (-K(t) e - D(t) edot + (1 - phi) w_ref + K_w e_w + K_i int e_w)
 //           + phi w_ref                                                       eq (22)
 // with e_w = w_ref - w_s (the force error as negative feedback; see the interpretation),
-// K(t) = (1 - alpha_h) K_max, D(t) = 2 d sqrt(K(t)), and the tank of eqs (25)-(27).
-// The stiffness terms act through spatial_spring.hpp (they derive from a potential).
-// The model terms M_x xi_ddot_ref + C_x xi_dot_ref + g_x of eq (21) are added by the caller.
+// K(t) = (1 - alpha_h) K_max, D(t) = 2 d sqrt(K(t)), and the tank's flows of its parts
+// (tank_flows.hpp) on the tank's port. The stiffness terms act through spatial_spring.hpp
+// (they derive from a potential). The tick (controller.hpp) adds the model terms
+// M_x xi_ddot_ref + C_x xi_dot_ref of eq (21), decides zeta with the tank and, when the tank
+// cannot pay, runs the low-impedance wrench instead.
 #pragma once
 
 #include "tandem/check.hpp"
 #include "tandem/energy_tank.hpp"
+#include "tandem/tank_flows.hpp"
 #include "tandem/types.hpp"
 
 namespace tandem {
@@ -28,6 +31,10 @@ struct ImpedanceParams {
 
 Check validate(const ImpedanceParams& p);
 
+// K(t) = (1 - alpha_h) K_max and D(t) = 2 d sqrt(K(t)), elementwise.
+Vec6 variableStiffness(const ImpedanceParams& p, double alpha_h);
+Vec6 variableDamping(const ImpedanceParams& p, const Vec6& stiffness);
+
 struct ImpedanceInput {
   Pose pose;                  // xi (measured)
   Twist twist;                // xi_dot (measured)
@@ -39,20 +46,42 @@ struct ImpedanceInput {
   double beta = 0.0;  // gate of eq (16): the integral runs only while beta > 0
 };
 
-struct ImpedanceOutput {
-  Vec6 e = Vec6::Zero();       // pose error (rotation vector part), for reporting
-  Vec6 e_dot = Vec6::Zero();   // xi_dot - xi_dot_ref
-  Vec6 wrench = Vec6::Zero();  // -Kbar e - Dbar edot + u
-  double phi = 0.0;            // eq (28)
-  double zeta = 0.0;           // eq (27)
-  double gamma = 0.0;          // eq (26)
-  double power_u = 0.0;        // edot^T (bracket of eq 22)
-  double power_in = 0.0;       // edot^T Dbar edot - phi edot^T w_ref
-  double psi_next = 0.0;
+// The parts of eqs (21)-(22) at one tick, before the tank decides zeta.
+struct ImpedanceTerms {
+  Vec6 e = Vec6::Zero();           // pose error (rotation vector part), for reporting
+  Vec6 e_dot = Vec6::Zero();       // xi_dot - xi_dot_ref
+  Vec6 spring_bar = Vec6::Zero();  // the Kbar spring's wrench s_bar (the command applies -s_bar)
+  Vec6 passive = Vec6::Zero();     // -s_bar - Dbar e_dot
+  Vec6 bracket = Vec6::Zero();     // eq (22) inside zeta
+  Vec6 e_w = Vec6::Zero();         // w_ref - w_s
+  double phi = 0.0;                // eq (28), decided on the port's velocity
 };
 
-// One tick: the wrench, the tank and the force integral (updated in place).
-void computeImpedance(const ImpedanceParams& p, const TankParams& tank, double dt, const ImpedanceInput& in,
-                      double psi, Vec6& force_integral, ImpedanceOutput& out);
+// The parts, and the tank's flows of Dbar, phi w_ref, the moving reference (physical port)
+// and the bracket (zeta = 1) into `flows`; the other flows are left as they are.
+void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const ImpedanceInput& in,
+                           const Vec6& force_integral, ImpedanceTerms& out, TankFlows& flows);
+
+// Low impedance (zeta = 0), either port: the reference stands still for the damper and the
+// feed-forward, so w = -s_bar - Dbar xi_dot + phi w_ref with phi on xi_dot^T w_ref; every
+// part dissipates. Sets out.e, out.e_dot (= xi_dot), out.spring_bar, out.phi, and the flows
+// of Dbar and phi; returns the wrench.
+Vec6 lowImpedanceWrench(const ImpedanceParams& p, const ImpedanceInput& in, ImpedanceTerms& out,
+                        TankFlows& flows);
+
+// The force integral, with anti-windup: only while the wrench is wanted (beta > 0) and the
+// tank pays the bracket (zeta = 1); clamped to integral_limit.
+void integrateForce(const ImpedanceParams& p, double dt, const Vec6& e_w, Vec6& force_integral);
+
+// The diagnostics of the last tick kept in the controller's state.
+struct ImpedanceOutput {
+  Vec6 e = Vec6::Zero();
+  Vec6 e_dot = Vec6::Zero();   // the damper's velocity error (xi_dot in low impedance)
+  Vec6 wrench = Vec6::Zero();  // -Kbar e - Dbar edot + u (low impedance: its wrench)
+  double phi = 0.0;            // eq (28)
+  double zeta = 0.0;           // eq (27): 0 in low impedance
+  double gamma = 0.0;          // eq (26)
+  double psi_next = 0.0;       // the tank after the impedance (before the limits' account)
+};
 
 }  // namespace tandem

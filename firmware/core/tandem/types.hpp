@@ -40,12 +40,13 @@ enum Status : std::uint32_t {
   kStatusInputStale = 1u << 3,        // the measurement counter did not advance
   kStatusPlacementInvalid = 1u << 4,  // start/goal update rejected, previous kept
   kStatusNumericalFault = 1u << 5,    // a non-finite intermediate result
-  kStatusTankDepleted = 1u << 6,      // zeta = 0: low-impedance mode
+  kStatusTankDepleted = 1u << 6,      // zeta = 0: low-impedance mode (latched until psi >= psi_resume)
   kStatusTorqueLimited = 1u << 7,     // a joint torque was clipped
   kStatusRateLimited = 1u << 8,       // a joint torque rate was clipped
   kStatusRecovering = 1u << 9,        // valid input again, waiting to leave the safe state
   kStatusNotInitialized = 1u << 10,   // parameters were never validated
   kStatusLimiterUnpaid = 1u << 11,    // the tank could not pay the torque limiter's work
+  kStatusSafeRampUnpaid = 1u << 12,   // physical port: the tank could not pay (or know) the safe command's ramp
 };
 
 }  // namespace tandem
