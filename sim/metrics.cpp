@@ -181,7 +181,7 @@ nlohmann::json polishMetrics(const TaskSetup& task, const RunResult& run) {
   for (std::size_t i = 1; i < run.ticks.size(); ++i) {
     const TickRecord& r = run.ticks[i];
     if (r.i_min >= 0 && run.ticks[i - 1].i_min >= 0 && run.ticks[i - 1].i_min - r.i_min > count / 2) ++loops;
-    if (t_low < 0.0 && r.psi <= psi_low + 1e-9) t_low = r.t;
+    if (t_low < 0.0 && (r.status & kStatusTankDepleted) != 0) t_low = r.t;  // the tank could not pay
     clearance = std::min(clearance, r.obstacle_clearance);
     const bool near_obstacle = r.obstacle_clearance < 0.05;
     if (t_low < 0.0 && r.t > 2.0 && !near_obstacle) {  // after the approach, while tracking
@@ -206,21 +206,35 @@ nlohmann::json polishMetrics(const TaskSetup& task, const RunResult& run) {
   j["path_error_max_m"] = error_max;
   j["smallest_distance_to_sphere_surface_m"] = clearance;
   j["psi_low_J"] = psi_low;
+  // Fig. 9: the time the tank can no longer pay (low impedance from then on, latched), the
+  // mean power it paid until then, and what the arm does after it.
   j["psi_low_reached_at_s"] = t_low >= 0.0 ? nlohmann::json(t_low) : nlohmann::json(nullptr);
   j["psi_low_reached_at_paper_s"] = 55.0;
-  if (t_low >= 0.0) {  // low impedance after it: what the controller still commands
-    double tau = 0.0, speed = 0.0;
-    int n = 0, depleted = 0;
+  j["mean_drain_power_paper_W"] = 30.0 / 55.0;
+  if (t_low >= 0.0) {
+    double psi_at_low = 0.0, tau_norm = 0.0, tau_max = 0.0;
+    double rest_from = -1.0;   // from when on the flange stays below 1 cm/s
+    double first_slow = -1.0;  // when it is first below 1 cm/s
     for (const TickRecord& r : run.ticks) {
-      if (r.t < t_low + 0.5) continue;
-      tau = std::max(tau, r.command.tau.norm());
-      speed += r.xdot.norm();
-      depleted += (r.status & kStatusTankDepleted) ? 1 : 0;
-      ++n;
+      if (r.t < t_low) continue;
+      if (r.t == t_low) psi_at_low = r.psi;
+      tau_norm = std::max(tau_norm, r.command.tau.norm());
+      tau_max = std::max(tau_max, r.command.tau.cwiseAbs().maxCoeff());
+      if (first_slow < 0.0 && r.xdot.norm() < 0.01) first_slow = r.t;
+      if (r.xdot.norm() >= 0.01) {
+        rest_from = -1.0;
+      } else if (rest_from < 0.0) {
+        rest_from = r.t;
+      }
     }
-    j["after_psi_low_largest_torque_Nm"] = tau;
-    j["after_psi_low_mean_speed_m_s"] = n ? speed / n : 0.0;
-    j["after_psi_low_depleted_fraction"] = n ? static_cast<double>(depleted) / n : 0.0;
+    j["psi_at_low_impedance_J"] = psi_at_low;
+    j["mean_drain_power_W"] = t_low > 0.0 ? (task.params.tank.psi_initial - psi_at_low) / t_low : 0.0;
+    j["after_psi_low_time_below_1cm_s_s"] =
+        first_slow >= 0.0 ? nlohmann::json(first_slow - t_low) : nlohmann::json(nullptr);
+    j["after_psi_low_time_to_rest_s"] = rest_from >= 0.0 ? nlohmann::json(rest_from - t_low) : nlohmann::json(nullptr);
+    j["after_psi_low_largest_torque_norm_Nm"] = tau_norm;
+    j["after_psi_low_largest_joint_torque_Nm"] = tau_max;
+    j["after_psi_low_final_speed_m_s"] = run.ticks.back().xdot.norm();
   }
   return j;
 }

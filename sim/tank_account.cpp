@@ -1,5 +1,6 @@
 #include "tank_account.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -38,10 +39,14 @@ nlohmann::json tankAccount(double psi_low, const RunResult& run) {
   if (!hasFlows(run)) return nlohmann::json::object();
   const double dt = tickLength(run);
   Cumulative c;
-  double reached = -1.0;
-  for (const TickRecord& r : run.ticks) {
+  double reached = -1.0, psi_min = run.ticks.front().psi;
+  int mode_changes = 0;  // into or out of low impedance
+  for (std::size_t k = 0; k < run.ticks.size(); ++k) {
+    const TickRecord& r = run.ticks[k];
     c.add(r, dt);
     if (reached < 0.0 && r.psi <= psi_low) reached = r.t;
+    psi_min = std::min(psi_min, r.psi);
+    if (k > 0) mode_changes += ((r.status ^ run.ticks[k - 1].status) & kStatusTankDepleted) != 0;
   }
   nlohmann::json j, into;
   double sum = 0.0;
@@ -59,6 +64,9 @@ nlohmann::json tankAccount(double psi_low, const RunResult& run) {
   j["account_residual_J"] = j["psi_change_J"].get<double>() - sum;
   j["lost_to_joint_friction_J"] = c.friction;
   j["lost_to_tool_contacts_J"] = c.contacts;
+  j["psi_min_J"] = psi_min;
+  j["spent_J"] = run.ticks.front().psi - run.ticks.back().psi;
+  j["mode_changes"] = mode_changes;
   j["psi_low_reached_at_s"] = reached >= 0.0 ? nlohmann::json(reached) : nlohmann::json(nullptr);
   return j;
 }

@@ -170,6 +170,8 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   p.tank.psi_low = tank.number("psi_low", p.tank.psi_low);
   p.tank.psi_high = tank.number("psi_high", p.tank.psi_high);
   p.tank.psi_initial = tank.number("psi_initial", p.tank.psi_initial);
+  p.tank.psi_resume = tank.number("psi_resume", p.tank.psi_resume);
+  p.tank.port = tank.choice("port", {"physical", "error"}, 0) == 0 ? TankPort::kPhysical : TankPort::kError;
   tank.finish();
   tank.check(validate(p.tank), "tank");
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <initializer_list>
 #include <set>
 #include <string>
 
@@ -66,6 +67,20 @@ class YamlSection {
     const YAML::Node n = get(key);
     if (!n.IsScalar() || n.Scalar().empty()) failKey(key, "found " + show(n) + ", allowed: a file name");
     return n.Scalar();
+  }
+  // One of `options` (its index), or `fallback` when the key is absent.
+  int choice(const char* key, std::initializer_list<const char*> options, int fallback) {
+    used_.insert(key);
+    if (!has(key)) return fallback;
+    const YAML::Node n = get(key);
+    std::string allowed;
+    int index = 0;
+    for (const char* option : options) {
+      if (n.IsScalar() && n.Scalar() == option) return index;
+      allowed += (index++ == 0 ? "" : " or ") + std::string(option);
+    }
+    failKey(key, "found " + show(n) + ", allowed: " + allowed);
+    return fallback;
   }
   // A vector of K numbers, or one number for all K.
   template <int K>

@@ -30,11 +30,15 @@ add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
   --check metrics.largest_force_error_N "<=" 5.0
   --check metrics.steady_state_force_error_N "<=" 0.2
   ${take_over_checks}
-  --check tank.cap_abs_J "<=" 1e-6
+  --check tank.account_residual_J "<=" 1e-6
+  --check tank.account_residual_J ">=" -1e-6
+  --check tank.mode_changes == 0
   -- --scenario ${scenarios}/button_press.yaml)
 
-# Figs. 8-9, the first 40 s: the closed contour is followed in contact (loops, path error),
-# the obstacle detected at 12 s is passed (clearance > 0).
+# Figs. 8-9, the whole 120 s: the closed contour is followed in contact (loops, path error),
+# the obstacle detected at 12 s is passed (clearance > 0); on the physical port the tank pays
+# the arm's losses, reaches psi_low within the run, and the arm then comes to rest in low
+# impedance (below 1 cm/s within 2 s) without toggling out of it (one mode change).
 add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
   --check metrics.loops_completed ">=" 3
   --check metrics.path_error_mean_m "<=" 0.01
@@ -43,9 +47,15 @@ add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
   --check metrics.contact_force_median_N "<=" 6.5
   --check metrics.contact_force_p10_N ">=" 3.0
   --check metrics.contact_force_peak_N "<=" 15.0
-  --check tank.cap_abs_J "<=" 1e-6
+  --check metrics.psi_low_reached_at_s "<=" 118.0
+  --check metrics.after_psi_low_time_below_1cm_s_s "<=" 2.0
+  --check metrics.after_psi_low_time_to_rest_s "<=" 3.0
+  --check metrics.after_psi_low_final_speed_m_s "<=" 0.001
+  --check tank.mode_changes == 1
+  --check tank.account_residual_J "<=" 1e-6
+  --check tank.account_residual_J ">=" -1e-6
   --check tank.lost_to_joint_friction_J ">" 1.0
-  -- --scenario ${scenarios}/leaf_polishing.yaml --seconds 40)
+  -- --scenario ${scenarios}/leaf_polishing.yaml)
 
 # The firmware image under QEMU closes the same loop to the same bits as the core.
 add_test(NAME sim.CoreEqualsFirmware COMMAND ${check} --out ${out}/both

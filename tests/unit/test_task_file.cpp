@@ -76,12 +76,22 @@ TEST(TaskFile, ReadsAValidTask) {
   const codegen::TaskModel t = codegen::readTaskFile(f.task);
   DOUBLES_EQUAL(0.3, t.params.motion.v_th, 0.0);
   DOUBLES_EQUAL(2.0, t.params.motion.lambda_linear.y(), 0.0);
+  CHECK(t.params.tank.port == TankPort::kPhysical);  // the default
   LONGS_EQUAL(1, t.obstacles.size());
   CHECK(t.obstacles[0].active);
   LONGS_EQUAL(20, t.recording.time.size());
   const Placement p = codegen::taskPlacement(t);
   DOUBLES_EQUAL(2.0, p.scale, 1e-12);  // 1 m over a 0.5 m demonstration
   CHECK((p.toWorld(Vec3(0.5, 0, 0.2)) - Vec3(1, 1, 0)).norm() < 1e-9);
+}
+
+TEST(TaskFile, ReadsTheTanksPortAndResumeLevel) {
+  Files f;
+  std::ofstream(f.task) << kOpen << "tank: {psi_low: 5, psi_high: 30, psi_initial: 20, psi_resume: 12, port: error}\n";
+  std::ofstream(f.demo) << demonstrationCsv(20, false);
+  const codegen::TaskModel t = codegen::readTaskFile(f.task);
+  CHECK(t.params.tank.port == TankPort::kError);
+  DOUBLES_EQUAL(12.0, t.params.tank.psi_resume, 0.0);
 }
 
 TEST(TaskFile, AnAbsoluteDemonstrationPathIsTakenAsIs) {
@@ -131,6 +141,10 @@ TEST(TaskFile, EveryErrorNamesTheFileLineKeyAndWhatIsAllowed) {
                  ":3: impedance.k_bar: found a list of 6, allowed: must be finite and > 0"));
   CHECK(contains(errorOf(kOpen + "tank: {psi_low: 20, psi_high: 10}\n"),
                  "tank.psi_high: found '10', allowed: must be finite and > psi_low"));
+  CHECK(contains(errorOf(kOpen + "tank: {psi_low: 10, psi_high: 60, psi_resume: 10}\n"),
+                 "tank.psi_resume: found '10', allowed: must be in (psi_low, psi_high]"));
+  CHECK(contains(errorOf(kOpen + "tank: {port: joint}\n"),
+                 ":2: tank.port: found 'joint', allowed: physical or error"));
   CHECK(contains(errorOf(kOpen + "arbitrator: {g_minus: 0.7}\n"),
                  "arbitrator.g_minus: found '0.7', allowed: must be in (0, 0.5]"));
   CHECK(contains(errorOf(kOpen + "reference: {pull_gain: -2}\n"), "reference.pull_gain: found '-2'"));

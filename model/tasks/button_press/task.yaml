@@ -19,5 +19,8 @@ impedance:
   k_w: 0.5
   k_i: 2.0
   integral_limit: 10.0
-tank: {psi_low: 10.0, psi_high: 100.0, psi_initial: 50.0}
+# The tank is this task's energy budget on the physical port (model/README.md): the 60 s
+# scenario (reach, three take-overs, the press, a push on the body) spends 3.5 J, nearly all
+# of it on joint friction; the dampers refill a little. 10 J above psi_low is about three runs.
+tank: {psi_low: 10.0, psi_high: 30.0, psi_initial: 20.0, psi_resume: 15.0}
 reference: {anchor_gain: 2.0}   # 1/s: the reference does not stay behind the robot at the goal

@@ -12,7 +12,11 @@ motion:
   k_obs: 0.002
   rho: 0.06
   v_dir: [0.0, 0.0, 0.05]
-tank: {psi_low: 10.0, psi_high: 60.0, psi_initial: 40.0}
+# The paper's tank (Fig. 9): 40 J at the start, psi_low = 10 J. On the physical port it pays
+# the arm's losses to joint friction and to the table (0.31 W here, the paper's 0.55 W), so
+# the budget of 30 J lasts about 97 s of polishing; then the arm stops in low impedance,
+# and stays in it until psi is back at psi_resume.
+tank: {psi_low: 10.0, psi_high: 60.0, psi_initial: 40.0, psi_resume: 20.0}
 obstacles:
   - {center: [0.5, 0.1, 0.15], radius: 0.03, active: false}
 # The tool stays on a stiff surface, so a tool-side force error (c2 |w_ref - w_s| of eq 17)

@@ -23,6 +23,8 @@ impedance:
   k_w: 0.5
   k_i: 2.0
   integral_limit: 10.0
-tank: {psi_low: 10.0, psi_high: 100.0, psi_initial: 50.0}
+# The tank is this task's energy budget on the physical port (model/README.md): the reach
+# past the sphere spends 2.0 J (1.9 J on joint friction); 10 J above psi_low is five reaches.
+tank: {psi_low: 10.0, psi_high: 30.0, psi_initial: 20.0, psi_resume: 15.0}
 obstacles:
   - {center: [0.44, 0.085, 0.28], radius: 0.04, active: true}
