@@ -32,6 +32,12 @@ EnvironmentWrench Environment::evaluate(double t, const Vec3& flange, const Vec6
       w.contact[2] = normal;
       w.contact[0] = -surface.friction * twist[0];
       w.contact[1] = -surface.friction * twist[1];
+      const double speed = std::hypot(twist[0], twist[1]);
+      if (surface.coulomb > 0.0 && speed > 0.0) {
+        const double f = surface.coulomb * normal * std::tanh(speed / surface.coulomb_velocity) / speed;
+        w.contact[0] -= f * twist[0];
+        w.contact[1] -= f * twist[1];
+      }
     }
   }
   return w;

@@ -26,13 +26,15 @@ struct WrenchNoise {
 };
 
 // A horizontal surface below the tool: spring-damper normal force while penetrating (never
-// pulling) and viscous tangential friction. Passive.
+// pulling), viscous and (smoothed) Coulomb tangential friction. Passive.
 struct Surface {
   bool present = false;
   double height = 0.0;     // m, world z
   double stiffness = 1e4;  // N/m
   double damping = 20.0;   // N s/m
   double friction = 5.0;   // N s/m, tangential
+  double coulomb = 0.0;    // mu: mu N tanh(|v_t| / coulomb_velocity) against the tangential velocity
+  double coulomb_velocity = 0.005;  // m/s
 };
 
 struct EnvironmentWrench {

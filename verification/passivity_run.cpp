@@ -116,6 +116,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
   ControllerParams<6> params = c.params;  // validated; the negative controls change the rule after it
   params.tank.rule = options.rule;
+  params.tank.port = options.port;
 
   CvodePlant plant(robot, setup.environment, CvodeTolerances{});
   JointVector<6> qdot0;
@@ -127,7 +128,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     plant.reset(0.0, q0, qdot0);
   }
 
-  StorageAccount<6> account(options.tolerance);
+  StorageAccount<6> account(options.tolerance, options.check_port);
   TraceFile trace(options.trace_file);
   RunResult result;
   std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
@@ -165,9 +166,18 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     account.beforeTick(state);
     tick(robot, params, demo, state, m, cmd);
     const PlantEnergy energy = plant.energy();
-    const IntervalResult r =
-        account.afterTick(params, terms, state, cmd, energy.supplied,
-                          energy.environment_absolute + energy.controller_absolute, result);
+    PlantSample<6> sample;
+    if (options.check_port == TankPort::kPhysical) {
+      sample.supplied = energy.physical_supplied;
+      sample.throughput = energy.physical_environment_absolute + energy.physical_controller_absolute;
+      sample.kinetic = 0.5 * m.qdot.dot(terms.inertia * m.qdot);  // the plant is the model
+      sample.qdot = m.qdot;
+      sample.gravity = terms.gravity;
+    } else {
+      sample.supplied = energy.supplied;
+      sample.throughput = energy.environment_absolute + energy.controller_absolute;
+    }
+    const IntervalResult r = account.afterTick(params, terms, state, cmd, sample, result);
     if ((cmd.status & kStatusSafeState) == 0) {
       trace.row(t, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
     }

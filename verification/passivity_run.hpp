@@ -31,6 +31,8 @@ class DemonstrationLibrary {
 
 struct RunOptions {
   TankRule rule = TankRule::kDiscrete;
+  TankPort port = TankPort::kPhysical;        // the controller's (tank.port)
+  TankPort check_port = TankPort::kPhysical;  // the port the storage is checked on
   CheckTolerance tolerance;
   std::string trace_file;     // per-tick CSV of the storage account, if not empty
   bool torque_limits = true;  // Simbody FR3: its torque and torque-rate limits in the loop
@@ -46,6 +48,7 @@ struct RunResult {
   double alpha_max = 0.0;
   double wall_seconds = 0.0;
   long plant_evaluations = 0;  // right-hand sides (CVODE) or RK stages (Simbody)
+  double friction_dissipated = 0.0;  // J the plant's joint friction took (Simbody FR3)
 };
 
 // The CVODE task-space plant (plants/cvode_plant.hpp).

@@ -63,6 +63,7 @@ void drawController(Draw& d, RunConfig& c) {
   // Often start close to the lower threshold, so that the tank runs dry.
   t.psi_initial =
       t.psi_low + (d.chance(0.5) ? d.uniform(0.0, 0.05) : d.uniform(0.0, 1.0)) * (t.psi_high - t.psi_low);
+  t.psi_resume = t.psi_low + 0.5 * (t.psi_high - t.psi_low);  // no draw: the other draws stay as they were
   ArbitratorParams& a = p.arbitrator;
   a.a = d.uniform(0.5, 5.0);
   a.b = d.uniform(0.0, 5.0);
@@ -203,6 +204,29 @@ void drawDepletion(Draw& d, RunConfig& c) {
 
 }  // namespace
 
+// After the standard draw (see Sweep::kPolishing).
+void drawPolishing(Draw& d, RunConfig& c) {
+  DemonstrationSource& s = c.demonstration;
+  s = DemonstrationSource{};
+  s.kind = "task";
+  s.name = d.chance(0.5) ? "leaf_polish" : "sample_loop";
+  s.closed = true;
+  c.obstacles.clear();
+  c.initial_offset = Vec3(d.uniform(-0.005, 0.005), d.uniform(-0.005, 0.005), 0.0);
+  c.initial_rotation = d.vec3(0.05);
+  c.initial_twist = d.vec6(0.02, 0.05);
+  Surface& f = c.environment.surface;
+  f.present = true;
+  f.height = d.uniform(0.0, 0.004);  // the tool starts on it, pressed in up to 4 mm
+  f.stiffness = d.logUniform(3e3, 5e4);
+  f.damping = d.uniform(20.0, 200.0);
+  f.friction = d.uniform(0.0, 20.0);
+  f.coulomb = d.uniform(0.2, 0.8);
+  TankParams& t = c.params.tank;
+  t.psi_initial = std::min(t.psi_high, t.psi_low + d.logUniform(0.01, 0.5));
+  c.duration = d.uniform(2.0, 3.0);
+}
+
 RunConfig drawRun(std::uint64_t seed, const std::vector<std::string>& lasa_shapes, Sweep sweep) {
   Draw d(seed);
   RunConfig c;
@@ -213,6 +237,7 @@ RunConfig drawRun(std::uint64_t seed, const std::vector<std::string>& lasa_shape
   drawEnvironment(d, c);
   drawTask(d, c, lasa_shapes);
   if (sweep == Sweep::kDepleting) drawDepletion(d, c);
+  if (sweep == Sweep::kPolishing) drawPolishing(d, c);
   return c;
 }
 
@@ -224,7 +249,8 @@ std::string describe(const RunConfig& c) {
   s << " dt=" << c.dt << " T=" << c.duration << " Kmax=" << i.k_max[0] << " Kbar=" << i.k_bar[0] << " psi=["
     << c.params.tank.psi_low << "," << c.params.tank.psi_high << "]@" << c.params.tank.psi_initial
     << " events=" << c.environment.human_events.size() << " obstacles=" << c.obstacles.size()
-    << (c.environment.surface.present ? " surface" : "");
+    << (c.environment.surface.present ? " surface" : "")
+    << (c.environment.surface.coulomb > 0.0 ? " coulomb" : "");
   return s.str();
 }
 

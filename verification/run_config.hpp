@@ -60,7 +60,12 @@ std::uint64_t runSeed(std::uint64_t campaign_seed, std::uint64_t index);
 // 0.1 mJ-0.1 J of psi_low, the arm 2-6 cm off its reference, and a human push comes in the
 // first second: the non-passive terms must be refused (zeta = 0) in most runs, which the
 // standard draw exercises in few.
-enum class Sweep { kStandard, kDepleting };
+// kPolishing: the standard draw, then a closed demonstration followed on a surface with
+// Coulomb and viscous friction and contact damping, the tool starting on it, and a tank that
+// starts with a budget of 10 mJ-0.5 J above psi_low: the run's losses exceed it in most
+// runs, so the tank must refuse (low impedance), and a controller whose tank does not pay
+// the physical port (or no tank) is caught.
+enum class Sweep { kStandard, kDepleting, kPolishing };
 
 // Draws a run. `lasa_shapes` may be empty (then only the project's task demonstrations).
 RunConfig drawRun(std::uint64_t seed, const std::vector<std::string>& lasa_shapes,

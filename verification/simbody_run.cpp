@@ -73,8 +73,9 @@ Vec6 asVector(const Twist& t) {
 
 }  // namespace
 
-// The FR3 of the simulation (sim/plants/simbody_arm.hpp) without joint friction (the check
-// is of the controller; friction would only dissipate), the interface's gravity
+// The FR3 of the simulation (sim/plants/simbody_arm.hpp), with its rotor inertia; joint
+// friction on the physical port (it only dissipates; the run reports how much), off on the
+// error port (whose storage does not see it), the interface's gravity
 // compensation, the human's force and the surface's contact on the flange point. The
 // demonstration is placed to start at the arm's ready pose. The supplied energy is
 // integrated by the trapezoidal rule over the kSupplySubsteps Runge-Kutta sub-steps of each
@@ -85,6 +86,11 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       codegen::readRobotDescription(std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf", "fr3_flange");
   sim::ArmOptions arm_options;
   arm_options.substeps = 1;  // per sub-step of kSupplySubsteps
+  const bool physical = options.check_port == TankPort::kPhysical;
+  if (physical) {  // joint friction on: it only dissipates (reported)
+    const auto f = sim::fr3Friction();
+    arm_options.friction.assign(f.begin(), f.end());
+  }
   sim::SimbodyArm arm(description, arm_options);
   const Fr3Model robot(options.torque_limits);
   ControllerParams<7> params = fr3Params(c.params);
@@ -108,6 +114,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   const Check init = initialize(params, tables.demonstration(), placement, state);
   if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
   params.tank.rule = options.rule;
+  params.tank.port = options.port;
 
   const Environment environment = [&] {
     Environment env = c.environment;
@@ -121,7 +128,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
                  return Vec3((w.human + w.contact).head<3>());
                }});
 
-  StorageAccount<7> account(options.tolerance);
+  StorageAccount<7> account(options.tolerance, options.check_port);
   TraceFile trace(options.trace_file);
   RunResult result;
   std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
@@ -131,6 +138,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   Measurement<7> m;
   Command<7> cmd;
   double supplied = 0.0, throughput = 0.0;
+  double physical_supplied = 0.0, physical_throughput = 0.0, friction = 0.0;
   for (long k = 0; k < ticks; ++k) {
     const double now = arm.time();
     m.counter = static_cast<std::uint32_t>(k + 1);
@@ -149,7 +157,18 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
     }
     account.beforeTick(state);
     tick(robot, params, tables.demonstration(), state, m, cmd);
-    const IntervalResult r = account.afterTick(params, terms, state, cmd, supplied, throughput, result);
+    PlantSample<7> sample;
+    if (physical) {
+      sample.supplied = physical_supplied;
+      sample.throughput = physical_throughput;
+      sample.kinetic = arm.kineticEnergy();  // Simbody's own, rotor inertia included
+      sample.qdot = m.qdot;
+      sample.gravity = arm.gravityTorque();
+    } else {
+      sample.supplied = supplied;
+      sample.throughput = throughput;
+    }
+    const IntervalResult r = account.afterTick(params, terms, state, cmd, sample, result);
     if ((cmd.status & kStatusSafeState) == 0) {
       trace.row(now, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
     }
@@ -160,6 +179,11 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
     const Eigen::VectorXd tau = cmd.tau + arm.gravityTorque();  // the interface's gravity compensation
     double power = (twist - reference_twist).dot(w_env);
     throughput += dt * std::abs((twist - reference_twist).dot(state.task_wrench));
+    // The physical port: the point loads' power on the flange point, the controller's
+    // torque on qdot, and the joints' friction.
+    double physical_power = twist.head<3>().dot(w_env.head<3>());
+    double controller_power = std::abs(m.qdot.dot(cmd.tau));
+    double friction_power = arm.frictionTorque().dot(m.qdot);
     const double h = dt / kSupplySubsteps;
     for (int j = 1; j <= kSupplySubsteps; ++j) {
       arm.step(h, tau);
@@ -173,10 +197,21 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       supplied += 0.5 * h * (power + sub_power);
       throughput += 0.5 * h * (std::abs(power) + std::abs(sub_power));
       power = sub_power;
+      const double sub_physical = sub_twist.head<3>().dot(sub_w_env.head<3>());
+      const double sub_controller = std::abs(arm.qdot().dot(cmd.tau));
+      const double sub_friction = arm.frictionTorque().dot(arm.qdot());
+      physical_supplied += 0.5 * h * (physical_power + sub_physical);
+      physical_throughput += 0.5 * h * (std::abs(physical_power) + std::abs(sub_physical) + controller_power +
+                                        sub_controller);
+      friction += 0.5 * h * (friction_power + sub_friction);
+      physical_power = sub_physical;
+      controller_power = sub_controller;
+      friction_power = sub_friction;
     }
   }
   trace.finish();
   result.check = account.summary();
+  result.friction_dissipated = friction;
   result.plant_evaluations = ticks * 4 * kSupplySubsteps;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -37,8 +37,11 @@ const char* ruleName(TankRule r) {
   return "?";
 }
 
+const char* portName(TankPort p) { return p == TankPort::kPhysical ? "physical" : "error"; }
+
 nlohmann::json record(const std::string& plant, std::uint64_t campaign, long index, const RunConfig& c,
-                      TankRule rule, const RunResult& r, const std::string& sweep) {
+                      const RunOptions& options, const RunResult& r, const std::string& sweep) {
+  const TankRule rule = options.rule;
   const CheckSummary& s = r.check;
   nlohmann::json j;
   j["plant"] = plant;
@@ -46,6 +49,9 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["run"] = index;
   j["seed"] = c.seed;
   j["tank_rule"] = ruleName(rule);
+  j["port"] = portName(options.port);
+  j["check_port"] = portName(options.check_port);
+  j["relative_tolerance"] = options.tolerance.relative;
   j["description"] = describe(c);
   j["dt"] = c.dt;
   j["duration"] = c.duration;
@@ -70,6 +76,7 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["supplied"] = s.supplied;
   j["unpaid_intervals"] = s.unpaid_intervals;
   j["unpaid"] = s.unpaid;
+  j["friction_dissipated"] = r.friction_dissipated;
 
   j["sweep"] = sweep;
   j["alpha_max"] = r.alpha_max;
@@ -79,7 +86,8 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["reproduce"] = "tandem-verify --plant " + std::string(simbody ? "simbody" : "cvode") +
                    (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
                    std::to_string(campaign) + " --run " + std::to_string(index) + " --tank " +
-                   ruleName(rule) + (sweep == "standard" ? std::string() : " --sweep " + sweep) +
+                   ruleName(rule) + " --port " + portName(options.port) + " --check-port " +
+                   portName(options.check_port) + (sweep == "standard" ? std::string() : " --sweep " + sweep) +
                    " --trace run" + std::to_string(index) + ".csv";
   return j;
 }
@@ -93,6 +101,15 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   double relative = CheckTolerance{}.relative;
   std::string source = TANDEM_SOURCE_DIR;
+  std::string port = "physical", check_port;
+  double min_violating = 0.0;
+  app.add_option("--port", port, "the controller's tank port: physical (default) or error")
+      ->check(CLI::IsMember({"physical", "error"}));
+  app.add_option("--check-port", check_port, "the port the storage is checked on (default: --port)")
+      ->check(CLI::IsMember({"physical", "error"}));
+  app.add_option("--min-violating", min_violating,
+                 "with --expect violations: the fraction of runs that must violate (a negative control's "
+                 "detection rate)");
   app.add_option("--plant", plant, "cvode (task-space plant) or simbody (the Franka Research 3)")
       ->check(CLI::IsMember({"cvode", "simbody"}));
   app.add_option("--runs", runs, "runs in the campaign")->check(CLI::PositiveNumber);
@@ -109,8 +126,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"tank", "storage", "all"}));
   app.add_option("--relative-tolerance", relative, "of each interval's energy throughput");
   std::string sweep_name = "standard";
-  app.add_option("--sweep", sweep_name, "standard, or depleting (tanks that start nearly empty)")
-      ->check(CLI::IsMember({"standard", "depleting"}));
+  app.add_option("--sweep", sweep_name, "standard, depleting (tanks that start nearly empty) or polishing (a moving reference in contact)")
+      ->check(CLI::IsMember({"standard", "depleting", "polishing"}));
   double min_depleted = 0.0;
   app.add_option("--min-depleted", min_depleted,
                  "fail unless at least this fraction of runs reaches zeta = 0 (the sweep exercises the tank)")
@@ -135,8 +152,12 @@ int main(int argc, char** argv) {
                  : tank == "disabled" ? TankRule::kDisabled
                                       : TankRule::kSampledContinuous;
   options.tolerance.relative = relative;
+  options.port = port == "error" ? TankPort::kError : TankPort::kPhysical;
+  options.check_port = (check_port.empty() ? port : check_port) == "error" ? TankPort::kError : TankPort::kPhysical;
   options.torque_limits = !no_limits;
-  const Sweep sweep = sweep_name == "depleting" ? Sweep::kDepleting : Sweep::kStandard;
+  const Sweep sweep = sweep_name == "depleting"   ? Sweep::kDepleting
+                      : sweep_name == "polishing" ? Sweep::kPolishing
+                                                  : Sweep::kStandard;
 
   DemonstrationLibrary library(source + "/model/tasks", codegen::lasaFolder(source + "/../shared/data/lasa"));
   std::ofstream file;
@@ -153,7 +174,7 @@ int main(int argc, char** argv) {
 
   long depleted_runs = 0;
   long done = 0, violating = 0, violations = 0, planned = 0, tank_violations = 0, storage_violations = 0;
-  double worst_margin = 1e300, psi_min = 1e300, unpaid = 0.0;
+  double worst_margin = 1e300, psi_min = 1e300, unpaid = 0.0, friction = 0.0;
   long unpaid_intervals = 0;
   std::vector<long> indices;
   if (only >= 0) {
@@ -176,7 +197,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     const std::string plant_name = plant == "simbody" && no_limits ? "simbody-no-torque-limits" : plant;
-    const nlohmann::json j = record(plant_name, seed, i, config, options.rule, r, sweep_name);
+    const nlohmann::json j = record(plant_name, seed, i, config, options, r, sweep_name);
     if (file.is_open()) file << j.dump() << '\n';
     ++done;
     const long storage = r.check.interval_violations + r.check.cumulative_violations;
@@ -190,6 +211,7 @@ int main(int argc, char** argv) {
     worst_margin = std::min({worst_margin, r.check.worst_interval_margin, r.check.worst_cumulative_margin});
     psi_min = std::min(psi_min, r.check.psi_min);
     unpaid += r.check.unpaid;
+    friction += r.friction_dissipated;
     unpaid_intervals += r.check.unpaid_intervals;
     if (r.depleted_ticks > 0) ++depleted_runs;
     if (only >= 0) std::printf("%s\n", j.dump().c_str());
@@ -208,10 +230,13 @@ int main(int argc, char** argv) {
     std::filesystem::rename(partial, out);
   }
   std::printf(
-      "%s plant, tank %s: %ld runs, %ld with counted (%s) violations; tank-bound violations %ld, storage "
-      "violations %ld; worst normalized margin %.4g, smallest psi %.6g J, %.2f runs/s\n",
-      plant.c_str(), tank.c_str(), done, violating, counted.c_str(), tank_violations, storage_violations,
-      worst_margin, psi_min, done / elapsed);
+      "%s plant, tank %s, port %s checked on %s: %ld runs, %ld with counted (%s) violations (%.1f %%); "
+      "tank-bound violations %ld, storage violations %ld; worst normalized margin %.4g, smallest psi %.6g J, "
+      "%.2f runs/s\n",
+      plant.c_str(), tank.c_str(), portName(options.port), portName(options.check_port), done, violating,
+      counted.c_str(), 100.0 * violating / done, tank_violations, storage_violations, worst_margin, psi_min,
+      done / elapsed);
+  if (friction > 0.0) std::printf("joint friction dissipated %.4g J over the campaign\n", friction);
   std::printf("runs reaching zeta = 0: %ld of %ld (%.1f %%)\n", depleted_runs, done,
               100.0 * depleted_runs / done);
   std::printf("torque limits' work the tank could not pay (allowed as reported): %ld intervals, %.4g J\n",
@@ -221,5 +246,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   const bool pass = violations == 0;
+  if (expect != "pass" && violating < min_violating * static_cast<double>(done)) {
+    std::printf("tandem-verify: the negative control is caught in %.1f %% of the runs, fewer than "
+                "--min-violating %.3g asks\n",
+                100.0 * violating / done, min_violating);
+    return 1;
+  }
   return (expect == "pass") == pass ? 0 : 1;
 }

@@ -13,7 +13,8 @@
 namespace tandem::verification {
 
 namespace {
-constexpr int kStates = 15;  // q (6), qdot (6), supplied, |environment|, |controller|
+constexpr int kStates = 18;  // q (6), qdot (6); error port: supplied, |environment|, |controller|;
+                              // physical port: the same three
 }
 
 struct CvodePlant::Impl {
@@ -64,6 +65,10 @@ struct CvodePlant::Impl {
     ds[12] = p_env;
     ds[13] = std::fabs(p_env);
     ds[14] = std::fabs(e_dot.dot(input.task_wrench));
+    const double p_physical = twist.dot(w_env);  // qdot^T J^T w_env
+    ds[15] = p_physical;
+    ds[16] = std::fabs(p_physical);
+    ds[17] = std::fabs(qdot.dot(input.tau - terms.gravity));
   }
 };
 
@@ -139,7 +144,7 @@ JointVector<6> CvodePlant::qdot() const {
 }
 PlantEnergy CvodePlant::energy() const {
   const double* s = N_VGetArrayPointer(impl_->y);
-  return {s[12], s[13], s[14]};
+  return {s[12], s[13], s[14], s[15], s[16], s[17]};
 }
 long CvodePlant::rhsEvaluations() const { return impl_->rhs; }
 

@@ -4,7 +4,8 @@
 // re-initialized at every sample (the held input is discontinuous there) and stops
 // exactly on it. Alongside the state it integrates the energy supplied on the port of the
 // paper's claim, the integral of e_dot^T w_env with e_dot = xi_dot - xi_dot_ref(t) (the
-// reference's twist moving with its held acceleration, as the controller advances it), and the
+// reference's twist moving with its held acceleration, as the controller advances it), the
+// energy supplied on the robot's physical port, the integral of qdot^T J^T w_env, and the
 // energy throughputs that scale the check's relative tolerance.
 #pragma once
 
@@ -31,9 +32,12 @@ struct HeldInput {
 };
 
 struct PlantEnergy {
-  double supplied = 0.0;              // int e_dot^T w_env dt
+  double supplied = 0.0;              // int e_dot^T w_env dt             (the error port)
   double environment_absolute = 0.0;  // int |e_dot^T w_env| dt
   double controller_absolute = 0.0;   // int |e_dot^T w_task| dt
+  double physical_supplied = 0.0;     // int qdot^T J^T w_env dt          (the physical port)
+  double physical_environment_absolute = 0.0;  // int |qdot^T J^T w_env| dt
+  double physical_controller_absolute = 0.0;   // int |qdot^T (tau - g(q))| dt
 };
 
 class CvodePlant {

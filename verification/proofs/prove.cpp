@@ -20,6 +20,7 @@
 
 #include "authority_model.hpp"
 #include "tandem/authority_arbitrator.hpp"
+#include "tandem/controller.hpp"
 #include "tandem/energy_tank.hpp"
 #include "tank_model.hpp"
 
@@ -50,6 +51,33 @@ std::vector<Obligation> tankBounds(z3::context& c, bool discrete) {
   return {{admittedTank(m, t) && nonNegativeOrNan(m, t.power_in), next >= t.psi_low && next <= t.psi_high}};
 }
 
+// The tick's tank is one stepTank (the normal mode's, or low impedance's: tank-bounds, with
+// inflows >= 0 or NaN: tank-inflow-sign) and then payWork on the result: payWork keeps the
+// bounds for any power (NaN and infinities included).
+std::vector<Obligation> tickTankBounds(z3::context& c) {
+  const FpModel m(c);
+  const TankTerms t = tankTerms(m);
+  const z3::expr next = payWorkNext(m, t, m.var("power"));
+  return {{admittedTank(m, t), next >= t.psi_low && next <= t.psi_high}};
+}
+
+// The latch: a tick that follows one in low impedance starts in it while psi < psi_resume
+// (or psi is NaN), whatever that tick's tank did; and over the reals, a low-impedance tick
+// (all its parts dissipate: inflow >= 0, nothing drawn) never lowers psi, so once latched the
+// tank can only rise towards psi_resume.
+std::vector<Obligation> latchHolds(z3::context& c) {
+  const FpModel m(c);
+  const z3::expr psi = m.var("psi"), psi_resume = m.var("psi_resume");
+  const z3::expr low = c.bool_const("low");
+  const TankTerms t = tankTerms(m);
+  const z3::expr after_low_tick = discreteTankNext(m, t);  // a low tick: nothing drawn (power_u <= 0)
+  return {
+      {low && (psi < psi_resume || m.nan(psi)), lowAtStart(low, psi, psi_resume)},
+      {!low, !lowAtStart(low, psi, psi_resume)},
+      {admittedTank(m, t) && nonNegativeOrNan(m, t.power_in) && t.power_u <= m.val(0.0), after_low_tick >= t.psi},
+  };
+}
+
 // P_in = sum_i e_i (d_i e_i) - phi e^T w_ref: each term, any sum of them and the phi part.
 std::vector<Obligation> tankInflowSign(z3::context& c) {
   const FpModel m(c);
@@ -58,6 +86,7 @@ std::vector<Obligation> tankInflowSign(z3::context& c) {
   const z3::expr phi = FpModel::select(dot < zero, one, zero);  // eq (28)
   return {
       {m.finite(d) && d > zero, nonNegativeOrNan(m, e * (d * e))},
+      {m.finite(d) && d >= zero, nonNegativeOrNan(m, e * (d * e))},  // the null-space damping may be 0
       {nonNegativeOrNan(m, a) && nonNegativeOrNan(m, b), nonNegativeOrNan(m, a + b)},
       {nonNegativeOrNan(m, a), nonNegativeOrNan(m, a - phi * dot)},
   };
@@ -96,6 +125,15 @@ const std::vector<Proof>& proofs() {
        "edot^T Dbar edot - phi edot^T w_ref is >= 0 or NaN in binary64 (Dbar > 0), term by term, in any "
        "summation order",
        false, tankInflowSign},
+      {"tank-tick-bounds",
+       "the limits' and the safe ramp's work (payWork: paid, unpaid or credited) after the tick's tank "
+       "step keeps psi_low <= psi <= psi_high for any binary64 power; with tank-bounds and "
+       "tank-inflow-sign, the whole tick's tank does",
+       false, tickTankBounds},
+      {"latch-holds",
+       "low impedance cannot end below psi_resume (or at a NaN psi), and a low-impedance tick never "
+       "lowers psi",
+       false, latchHolds},
       {"authority-bounds", "updateAuthority returns alpha_h in [0, 1] for every binary64 input", false,
        authorityBounds},
       {"authority-filter-real",
@@ -183,6 +221,18 @@ int crossCheck(int n) {
     if (!sameDouble(c, discreteTankNext(m, t), psi_next)) ++mismatches;
     // The comparison itself can fail: the next double up must not match.
     if (sameDouble(c, discreteTankNext(m, t), std::nextafter(psi_next, 1e300))) ++mismatches;
+
+    // payWork after the step, on the same tank.
+    const double power = i % 4 == 0 ? -std::abs(wide()) : wide();
+    double paid = psi, flow = 0.0, cap = 0.0;
+    detail::payWork(p, dt, power, paid, flow, cap);
+    if (!sameDouble(c, payWorkNext(m, t, m.val(power)), paid)) ++mismatches;
+    if (sameDouble(c, payWorkNext(m, t, m.val(power)), std::nextafter(paid, 1e300))) ++mismatches;
+
+    p.psi_resume = p.psi_low + (p.psi_high - p.psi_low) * unit(rng);
+    const bool low = i % 2 == 0;
+    const z3::expr latch = lowAtStart(c.bool_val(low), m.val(psi), m.val(p.psi_resume)).simplify();
+    if (latch.is_true() != lowImpedanceAtStart(p, low, psi)) ++mismatches;
 
     ArbitratorParams a;
     a.g_plus = std::max(1e-6, unit(rng));

@@ -21,6 +21,28 @@ inline z3::expr discreteTankNext(const FpModel& m, const TankTerms& t) {
   return FpModel::stdMin(t.psi_high, next);
 }
 
+// payWork (controller.hpp): after the normal mode's or low impedance's tank step, the work
+// of the torque limits (or the safe ramp) at `power`: drawn if the tank holds it above
+// psi_low, else unpaid (psi kept); credited if negative; nothing if zero or NaN.
+inline z3::expr payWorkNext(const FpModel& m, const TankTerms& t, const z3::expr& power) {
+  const z3::expr zero = m.val(0.0);
+  auto step = [&](const z3::expr& in, const z3::expr& u) {
+    TankTerms s = t;
+    s.power_in = in;
+    s.power_u = u;
+    return discreteTankNext(m, s);
+  };
+  const z3::expr gamma = FpModel::select(t.psi <= t.psi_high, m.val(1.0), zero);
+  const z3::expr affordable = t.psi + (t.dt * (gamma * zero) - t.dt * power) >= t.psi_low;
+  const z3::expr drawn = FpModel::select(affordable, step(zero, power), t.psi);
+  return FpModel::select(power > zero, drawn, FpModel::select(power < zero, step(-power, zero), t.psi));
+}
+
+// lowImpedanceAtStart (energy_tank.hpp).
+inline z3::expr lowAtStart(const z3::expr& low, const z3::expr& psi, const z3::expr& psi_resume) {
+  return low && !(psi >= psi_resume);
+}
+
 // The continuous rule sampled: zeta = 1 iff psi_k >= psi_low, then one Euler step.
 inline z3::expr continuousRuleTankNext(const FpModel& m, const TankTerms& t) {
   const z3::expr one = m.val(1.0), zero = m.val(0.0);
