@@ -171,8 +171,10 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
       sample.supplied = energy.physical_supplied;
       sample.throughput = energy.physical_environment_absolute + energy.physical_controller_absolute;
       sample.kinetic = 0.5 * m.qdot.dot(terms.inertia * m.qdot);  // the plant is the model
+      sample.q = m.q;
       sample.qdot = m.qdot;
       sample.gravity = terms.gravity;
+      sample.gravity_potential = energy.gravity_work;
     } else {
       sample.supplied = energy.supplied;
       sample.throughput = energy.environment_absolute + energy.controller_absolute;
@@ -190,6 +192,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   }
   trace.finish();
   result.check = account.summary();
+  result.sampling_error = account.samplingError();
   result.plant_evaluations = plant.rhsEvaluations();
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -14,7 +14,9 @@ import os
 import subprocess
 import sys
 
-KEYS = ("plant", "campaign_seed", "run", "tank_rule")
+KEYS = ("plant", "campaign_seed", "run", "tank_rule", "port", "check_port", "sweep")
+# Records written before the physical port had neither port field: they were the error port's.
+DEFAULTS = {"port": "error", "check_port": "error", "sweep": "standard"}
 
 
 def load(paths):
@@ -28,13 +30,15 @@ def load(paths):
                     r = json.loads(line)
                 except json.JSONDecodeError as e:
                     sys.exit(f"{path}:{number}: not JSON: {e}")
+                for k, v in DEFAULTS.items():
+                    r.setdefault(k, v)
                 key = tuple(r.get(k) for k in KEYS)
                 if None in key:
                     sys.exit(f"{path}:{number}: missing one of {KEYS}")
                 if key in runs:
                     sys.exit(f"{path}:{number}: run {key} appears twice")
                 runs[key] = r
-    return [runs[k] for k in sorted(runs, key=lambda k: (k[0], k[1], k[3], k[2]))]
+    return [runs[k] for k in sorted(runs, key=lambda k: (k[0], k[1], k[3], k[4], k[5], k[6], k[2]))]
 
 
 def finite(values):
@@ -44,12 +48,16 @@ def finite(values):
 def summarize(runs):
     groups = {}
     for r in runs:
-        groups.setdefault((r["plant"], r["tank_rule"]), []).append(r)
+        groups.setdefault((r["plant"], r["tank_rule"], r["port"], r["check_port"], r["sweep"]), []).append(r)
     out = []
-    for (plant, rule), rs in sorted(groups.items()):
+    for (plant, rule, port, check_port, sweep), rs in sorted(groups.items()):
         wall = sum(r["wall_seconds"] for r in rs)
         out.append({
-            "plant": plant, "tank_rule": rule, "runs": len(rs),
+            "plant": plant, "tank_rule": rule, "port": port, "check_port": check_port, "sweep": sweep,
+            "runs": len(rs),
+            # A negative control's detection rate: the share of its runs with any violation.
+            "violating_fraction": sum(r["violations"] > 0 for r in rs) / len(rs),
+            "friction_dissipated_J": sum(r.get("friction_dissipated", 0.0) for r in rs),
             "tank_violations": sum(r["tank_violations"] for r in rs),
             "runs_with_tank_violations": sum(r["tank_violations"] > 0 for r in rs),
             "interval_violations": sum(r["interval_violations"] for r in rs),
@@ -72,7 +80,7 @@ def summarize(runs):
 def plot_worst(verify, out_dir, runs, lines):
     def worst_of(plant, count):
         rs = [r for r in runs if r["plant"] == plant and r["tank_rule"] == "discrete"
-              and isinstance(r["worst_interval_margin"], (int, float))]
+              and r["port"] == r["check_port"] and isinstance(r["worst_interval_margin"], (int, float))]
         return sorted(rs, key=lambda r: min(r["worst_interval_margin"], r["worst_cumulative_margin"]))[:count]
 
     # The three worst CVODE runs and the worst Simbody FR3 run (with its torque limits).
@@ -118,7 +126,7 @@ def main():
     summary = summarize(runs)
     with open(os.path.join(out_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1, sort_keys=True)
-    columns = ["plant", "tank_rule", "campaign_seed", "run", "seed", "dt", "duration", "tank_violations",
+    columns = ["plant", "tank_rule", "port", "check_port", "sweep", "campaign_seed", "run", "seed", "dt", "duration", "tank_violations",
                "interval_violations", "cumulative_violations", "worst_interval_margin", "worst_cumulative_margin",
                "psi_min", "psi_low", "psi_high", "depleted_ticks", "safe_ticks", "unpaid_intervals", "unpaid",
                "wall_seconds"]
@@ -126,14 +134,16 @@ def main():
         f.write(",".join(columns) + "\n")
         for r in runs:
             f.write(",".join("" if r.get(c) is None else str(r.get(c)) for c in columns) + "\n")
-    lines = ["# Passivity campaign", "", "| plant | tank rule | runs | tank-bound violations (runs) | storage "
+    lines = ["# Passivity campaign", "", "| plant | tank rule | port, checked on | sweep | runs | runs violating "
+             "(detection rate) | tank-bound violations (runs) | storage "
              "violations: interval / cumulative (runs) | worst margin: interval / cumulative | smallest psi (J) | "
              "smallest psi / psi_low | runs reaching zeta = 0 | runs with a safe state | limits' unpaid work: "
              "intervals, J | runs/s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     fmt = lambda v: "n/a" if v is None else f"{v:.4g}"
     for s in summary:
-        lines.append(f"| {s['plant']} | {s['tank_rule']} | {s['runs']} | {s['tank_violations']} "
+        lines.append(f"| {s['plant']} | {s['tank_rule']} | {s['port']}, {s['check_port']} | {s['sweep']} | {s['runs']} "
+                     f"| {100 * s['violating_fraction']:.1f} % | {s['tank_violations']} "
                      f"({s['runs_with_tank_violations']}) | {s['interval_violations']} / {s['cumulative_violations']} "
                      f"({s['runs_with_storage_violations']}) | {fmt(s['worst_interval_margin'])} / "
                      f"{fmt(s['worst_cumulative_margin'])} | {fmt(s['smallest_psi'])} | "
@@ -141,10 +151,11 @@ def main():
                      f"{s['unpaid_intervals']}, {fmt(s['unpaid_J'])} | {fmt(s['runs_per_second'])} |")
     lines += ["", "Margin: 1 - excess / allowance (1 lossless, < 0 a violation); see verification/README.md.", "",
               "## Worst runs (by cumulative margin), with the command that reproduces each", ""]
-    worst = sorted((r for r in runs if isinstance(r["worst_cumulative_margin"], (int, float))),
+    worst = sorted((r for r in runs if isinstance(r["worst_cumulative_margin"], (int, float))
+                    and r["tank_rule"] == "discrete" and r["port"] == r["check_port"]),
                    key=lambda r: r["worst_cumulative_margin"])[:10]
     for r in worst:
-        lines.append(f"- {r['plant']} {r['tank_rule']} run {r['run']}: cumulative margin "
+        lines.append(f"- {r['plant']} {r['tank_rule']} {r['port']}/{r['check_port']} {r['sweep']} run {r['run']}: cumulative margin "
                      f"{r['worst_cumulative_margin']:.4g}, interval margin {r['worst_interval_margin']:.4g}, "
                      f"psi_min {r['psi_min']:.4g} J ({r['description']}): `{r['reproduce']}`")
     lines += ["", "![worst margins per run](margins.png)", ""]

@@ -181,6 +181,7 @@ void drawTask(Draw& d, RunConfig& c, const std::vector<std::string>& lasa_shapes
 
 // After the standard draw, so that a standard run's draws do not depend on this. The
 // reference anchors on the measured pose, so the offset only moves where the arm starts.
+// No pull of the reference onto the arm: the push stretches the springs.
 void drawDepletion(Draw& d, RunConfig& c) {
   TankParams& t = c.params.tank;
   t.psi_initial = std::min(t.psi_high, t.psi_low + d.logUniform(1e-4, 1e-1));
@@ -200,6 +201,10 @@ void drawDepletion(Draw& d, RunConfig& c) {
   push.rise = d.uniform(0.02, 0.1);
   push.wrench = d.vec6(d.uniform(10.0, 25.0), d.uniform(0.05, 0.5));
   c.environment.human_events.push_back(push);
+  // The reference stays where the push leaves it (no re-anchoring under authority), so that
+  // when the hand lets go K(t) rises on a stretched spring: the energy a tank must refuse.
+  c.params.reference.pull_gain = 0.0;
+  c.params.reference.anchor_gain = 0.0;
 }
 
 }  // namespace

@@ -57,8 +57,9 @@ struct RunConfig {
 std::uint64_t runSeed(std::uint64_t campaign_seed, std::uint64_t index);
 
 // What a campaign draws. kDepleting: the standard draw, then the tank starts within
-// 0.1 mJ-0.1 J of psi_low, the arm 2-6 cm off its reference, and a human push comes in the
-// first second: the non-passive terms must be refused (zeta = 0) in most runs, which the
+// 0.1 mJ-0.1 J of psi_low, the arm 2-6 cm off its reference, a human push comes in the
+// first second and the reference is not pulled onto the arm (K(t) rises on the stretched
+// spring when the hand lets go): the non-passive terms must be refused (zeta = 0) in most runs, which the
 // standard draw exercises in few.
 // kPolishing: the standard draw, then a closed demonstration followed on a surface with
 // Coulomb and viscous friction and contact damping, the tool starting on it, and a tank that

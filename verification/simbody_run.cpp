@@ -162,8 +162,10 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       sample.supplied = physical_supplied;
       sample.throughput = physical_throughput;
       sample.kinetic = arm.kineticEnergy();  // Simbody's own, rotor inertia included
+      sample.q = m.q;
       sample.qdot = m.qdot;
       sample.gravity = arm.gravityTorque();
+      sample.gravity_potential = arm.gravityEnergy();
     } else {
       sample.supplied = supplied;
       sample.throughput = throughput;
@@ -212,6 +214,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   trace.finish();
   result.check = account.summary();
   result.friction_dissipated = friction;
+  result.sampling_error = account.samplingError();
   result.plant_evaluations = ticks * 4 * kSupplySubsteps;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -23,35 +23,32 @@ struct PlantSample {
   double supplied = 0.0;    // the checked port's supply (J)
   double throughput = 0.0;  // |supply| + |the controller's power| on that port (J)
   double kinetic = 0.0;     // physical port: 1/2 qdot^T M qdot of the plant
-  JointVector<N> qdot = JointVector<N>::Zero();     // physical port: the measured joint velocity
-  JointVector<N> gravity = JointVector<N>::Zero();  // physical port: the plant's g(q)
+  JointVector<N> q = JointVector<N>::Zero();        // physical port: the measured joint position
+  JointVector<N> qdot = JointVector<N>::Zero();     // and velocity
+  JointVector<N> gravity = JointVector<N>::Zero();  // the plant's g(q)
+  double gravity_potential = 0.0;                   // the plant's P(q) (g = dP/dq), or the integral of qdot^T g
 };
 
-// The physical port's rectangle-rule error over one interval (storage_check.hpp): the tank
-// charges each part's power v_k^T w_k at the sample, the plant does the integral of
-// v(t)^T w(t). The parts: the held torque tau_c (the command less the gravity it
-// compensates) on the varying qdot; the held gravity compensation g(q_k) against the plant's
-// g(q(t)) (w(t) = g(q_k) - g(q(t)), w_k = 0); and the Kbar spring's rate e_dot_U^T s_bar
-// (e_dot_U = xi_dot - the reference's velocity). With Taylor series of v and w in the
-// interval, written in the samples' differences (dv = v_k+1 - v_k, d2v its change from the
-// last interval, likewise dw, d2w):
-//   error = dt/2 (dv^T w_k + v_k^T dw) + dt/3 dv^T dw - dt/12 (d2v^T w_k + v_k^T d2w) + O(dt^4)
-// and each part is bounded by the absolute values (Cauchy-Schwarz). The second differences
-// stand for v'' dt^2, w'' dt^2; across a sample they also see the held torque's step, which
-// only makes them larger (conservative).
+// The physical port's sampling error over one interval, exactly: the tank charges each
+// period dt times the power at the sample, the plant does the integral over the period. With
+// the held torque tau_c (the command less the gravity it compensates), the held gravity
+// compensation g_k, the plant's gravity potential P and the Kbar spring's energy U:
+//   E = tau_c,k^T (q_k+1 - q_k) - dt qdot_k^T tau_c,k            the held torque on qdot(t)
+//     + g_k^T (q_k+1 - q_k) - (P_k+1 - P_k)                       held against real gravity
+//     + U(xi_k+1, xi_ref,k+1) - U_k - dt e_dot_U,k^T s_bar,k       the spring's rate at the sample
+// (e_dot_U = xi_dot - the reference's velocity). These are what a sampled controller makes or
+// loses against the continuous plant; O(dt^2) per interval. The check allows an interval
+// max(E, 0) (storage_check.hpp: hold) and the run reports the sum of E.
 template <int N>
 struct PhysicalSample {
-  JointVector<N> qdot = JointVector<N>::Zero(), tau_c = JointVector<N>::Zero(), gravity = JointVector<N>::Zero();
-  Vec6 spring_velocity = Vec6::Zero();         // e_dot_U at the sample
-  Vec6 reference_velocity_end = Vec6::Zero();  // the reference's velocity at the end of the interval
-  Vec6 spring = Vec6::Zero();                  // s_bar at the sample
+  JointVector<N> q = JointVector<N>::Zero(), qdot = JointVector<N>::Zero(), tau_c = JointVector<N>::Zero(),
+                 gravity = JointVector<N>::Zero();
+  double gravity_potential = 0.0;
+  double spring_energy = 0.0;           // U at the sample (the spring acting over the interval)
+  Vec6 spring_velocity = Vec6::Zero();  // e_dot_U at the sample
+  Vec6 spring = Vec6::Zero();           // s_bar at the sample
   bool spring_on = false;
 };
-
-// |error| of one part by the expansion above (norms of the vectors given).
-inline double partBound(double dt, double v, double dv, double d2v, double w, double dw, double d2w) {
-  return dt * (0.5 * (dv * w + v * dw) + dv * dw / 3.0 + (d2v * w + v * d2w) / 12.0);
-}
 
 template <int N>
 class StorageAccount {
@@ -123,49 +120,40 @@ class StorageAccount {
                       const Command<N>& cmd, const PlantSample<N>& plant, const Pose& reference, bool safe,
                       StorageSample& sample) {
     PhysicalSample<N> now;
+    now.q = plant.q;
     now.qdot = plant.qdot;
     now.gravity = plant.gravity;
+    now.gravity_potential = plant.gravity_potential;
     now.tau_c = cmd.tau - (p.gravity_in_command ? plant.gravity : JointVector<N>::Zero());
     const Vec6 twist = terms.jacobian * plant.qdot;
-    const Vec6 spring_here = springWrench(p.impedance.k_bar, terms.flange, reference);
+    const double spring_energy = springEnergy(p.impedance.k_bar, terms.flange, reference);
     sample.kinetic = plant.kinetic;
-    sample.potential = safe ? 0.0 : springEnergy(p.impedance.k_bar, terms.flange, reference);
+    sample.potential = safe ? 0.0 : spring_energy;  // the spring is off in the safe state
     now.spring_on = !safe;
     if (now.spring_on) {
       const Twist& v = s.low_impedance ? s.reference.twist : s.reference_twist;
       Vec6 v_ref;
       v_ref << v.linear, v.angular;
-      now.spring = spring_here;
+      now.spring_energy = spring_energy;
+      now.spring = springWrench(p.impedance.k_bar, terms.flange, reference);
       now.spring_velocity = twist - v_ref;
-      now.reference_velocity_end = v_ref;
-      if (!s.low_impedance) now.reference_velocity_end += p.dt * s.reference.acceleration;
     }
     if (have_previous_) {
       const PhysicalSample<N>& k = previous_;
-      const JointVector<N> dq = now.qdot - k.qdot;
-      const JointVector<N> dg = k.gravity - now.gravity;  // w = g(q_k) - g(q(t)): 0 at t_k
-      const double d2q = have_deltas_ ? (dq - dq_previous_).norm() : dq.norm();
-      const double d2g = have_deltas_ ? (dg - dg_previous_).norm() : dg.norm();
-      double hold = partBound(1.0, k.qdot.norm(), dq.norm(), d2q, k.tau_c.norm(), 0.0, 0.0) +
-                    partBound(1.0, k.qdot.norm(), dq.norm(), d2q, 0.0, dg.norm(), d2g);
-      if (k.spring_on) {
-        const Vec6 dv = (twist - k.reference_velocity_end) - k.spring_velocity;
-        const Vec6 dw = spring_here - k.spring;
-        const double d2v = have_deltas_ && spring_deltas_ ? (dv - dv_previous_).norm() : dv.norm();
-        const double d2w = have_deltas_ && spring_deltas_ ? (dw - dw_previous_).norm() : dw.norm();
-        hold += partBound(1.0, k.spring_velocity.norm(), dv.norm(), d2v, k.spring.norm(), dw.norm(), d2w);
-        dv_previous_ = dv;
-        dw_previous_ = dw;
-      }
-      spring_deltas_ = k.spring_on;
-      dq_previous_ = dq;
-      dg_previous_ = dg;
-      have_deltas_ = true;
-      sample.hold = p.dt * hold;
+      const JointVector<N> dq = now.q - k.q;
+      double error = k.tau_c.dot(dq) - p.dt * k.qdot.dot(k.tau_c) + k.gravity.dot(dq) -
+                     (now.gravity_potential - k.gravity_potential);
+      if (k.spring_on) error += spring_energy - k.spring_energy - p.dt * k.spring_velocity.dot(k.spring);
+      sample.hold = std::max(error, 0.0);
+      sampling_error_ += error;
     }
     previous_ = now;
     have_previous_ = true;
   }
+
+ public:
+  // The sum of the physical port's sampling errors E over the run (J; above).
+  double samplingError() const { return sampling_error_; }
 
  private:
   StorageCheck check_;
@@ -179,9 +167,7 @@ class StorageAccount {
   Vec6 e_dot_previous_ = Vec6::Zero();
   WrenchParts parts_previous_;
   PhysicalSample<N> previous_;
-  bool have_deltas_ = false, spring_deltas_ = false;  // the last interval's differences (second differences)
-  JointVector<N> dq_previous_ = JointVector<N>::Zero(), dg_previous_ = JointVector<N>::Zero();
-  Vec6 dv_previous_ = Vec6::Zero(), dw_previous_ = Vec6::Zero();
+  double sampling_error_ = 0.0;
   StorageSample last_;
 };
 

@@ -18,6 +18,9 @@
 // psi_low and reported (ControllerState::unpaid_work, kStatusLimiterUnpaid): the robot's
 // limits, not the controller, did it; it is allowed only as much as the core reported, and
 // the summary gives it.
+// On the physical port (storage_account.hpp) `hold` is instead the sampling error computed
+// exactly from the samples and the plant's potentials (its positive part), and the relative
+// term only covers the plant's integration error.
 // Margin of an interval: 1 - excess / allowance with excess = dV - dS (1: lossless, > 1:
 // dissipative, < 0: a violation).
 #pragma once
@@ -32,7 +35,7 @@ namespace tandem::verification {
 
 struct CheckTolerance {
   double absolute = 1e-9;  // J per interval (the integrator's accuracy)
-  double relative = 0.02;  // of the interval's energy throughput
+  double relative = 0.02;  // of the interval's energy throughput (tandem-verify: 1e-6 on the physical port)
 };
 
 struct StorageSample {

@@ -77,6 +77,7 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["unpaid_intervals"] = s.unpaid_intervals;
   j["unpaid"] = s.unpaid;
   j["friction_dissipated"] = r.friction_dissipated;
+  j["sampling_error"] = r.sampling_error;
 
   j["sweep"] = sweep;
   j["alpha_max"] = r.alpha_max;
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
   std::string plant = "cvode", shard = "0/1", out, trace, tank = "discrete", expect = "pass", counted = "all";
   long runs = 100, only = -1;
   std::uint64_t seed = 1;
-  double relative = CheckTolerance{}.relative;
+  double relative = -1.0;  // by the checked port (below)
   std::string source = TANDEM_SOURCE_DIR;
   std::string port = "physical", check_port;
   double min_violating = 0.0;
@@ -124,7 +125,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"pass", "violations"}));
   app.add_option("--check", counted, "what the exit status counts: tank (bounds), storage (eq 23), all")
       ->check(CLI::IsMember({"tank", "storage", "all"}));
-  app.add_option("--relative-tolerance", relative, "of each interval's energy throughput");
+  app.add_option("--relative-tolerance", relative,
+                 "of each interval's energy throughput (default: 1e-6, the plants' integration error, on the "
+                 "physical port; 0.02 on the error port)");
   std::string sweep_name = "standard";
   app.add_option("--sweep", sweep_name, "standard, depleting (tanks that start nearly empty) or polishing (a moving reference in contact)")
       ->check(CLI::IsMember({"standard", "depleting", "polishing"}));
@@ -151,9 +154,12 @@ int main(int argc, char** argv) {
   options.rule = tank == "discrete"   ? TankRule::kDiscrete
                  : tank == "disabled" ? TankRule::kDisabled
                                       : TankRule::kSampledContinuous;
-  options.tolerance.relative = relative;
   options.port = port == "error" ? TankPort::kError : TankPort::kPhysical;
   options.check_port = (check_port.empty() ? port : check_port) == "error" ? TankPort::kError : TankPort::kPhysical;
+  // The physical port's check computes the sampling error exactly (storage_account.hpp): what
+  // remains is the plants' integration error (CVODE at a relative tolerance of 1e-10, the
+  // Simbody FR3's Runge-Kutta at 32 steps a period). The error port's bound is to first order.
+  options.tolerance.relative = relative >= 0.0 ? relative : options.check_port == TankPort::kPhysical ? 1e-6 : 0.02;
   options.torque_limits = !no_limits;
   const Sweep sweep = sweep_name == "depleting"   ? Sweep::kDepleting
                       : sweep_name == "polishing" ? Sweep::kPolishing

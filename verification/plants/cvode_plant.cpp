@@ -13,8 +13,8 @@
 namespace tandem::verification {
 
 namespace {
-constexpr int kStates = 18;  // q (6), qdot (6); error port: supplied, |environment|, |controller|;
-                              // physical port: the same three
+constexpr int kStates = 19;  // q (6), qdot (6); error port: supplied, |environment|, |controller|;
+                              // physical port: the same three; the work of gravity, int qdot^T g
 }
 
 struct CvodePlant::Impl {
@@ -69,6 +69,7 @@ struct CvodePlant::Impl {
     ds[15] = p_physical;
     ds[16] = std::fabs(p_physical);
     ds[17] = std::fabs(qdot.dot(input.tau - terms.gravity));
+    ds[18] = qdot.dot(terms.gravity);  // dP/dt: the gravity potential's change
   }
 };
 
@@ -144,7 +145,7 @@ JointVector<6> CvodePlant::qdot() const {
 }
 PlantEnergy CvodePlant::energy() const {
   const double* s = N_VGetArrayPointer(impl_->y);
-  return {s[12], s[13], s[14], s[15], s[16], s[17]};
+  return {s[12], s[13], s[14], s[15], s[16], s[17], s[18]};
 }
 long CvodePlant::rhsEvaluations() const { return impl_->rhs; }
 

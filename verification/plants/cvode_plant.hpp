@@ -38,6 +38,7 @@ struct PlantEnergy {
   double physical_supplied = 0.0;     // int qdot^T J^T w_env dt          (the physical port)
   double physical_environment_absolute = 0.0;  // int |qdot^T J^T w_env| dt
   double physical_controller_absolute = 0.0;   // int |qdot^T (tau - g(q))| dt
+  double gravity_work = 0.0;                   // int qdot^T g(q) dt = P(q) - P(q_0)
 };
 
 class CvodePlant {
