@@ -62,6 +62,7 @@ nlohmann::json tankAccount(double psi_low, const RunResult& run) {
   j["psi_change_J"] =
       run.ticks.back().psi - (run.ticks.front().psi - dt * run.ticks.front().tank_flows.sum());
   j["account_residual_J"] = j["psi_change_J"].get<double>() - sum;
+  j["account_residual_abs_J"] = std::abs(j["account_residual_J"].get<double>());
   j["lost_to_joint_friction_J"] = c.friction;
   j["lost_to_tool_contacts_J"] = c.contacts;
   j["psi_min_J"] = psi_min;

@@ -16,38 +16,70 @@ add_executable(tandem-verify tandem_verify.cpp)
 target_link_libraries(tandem-verify PRIVATE tandem_verification nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(tandem-verify PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The campaign in CTest: 500 randomized CVODE runs (two shards in parallel) must pass every
-# check (storage per interval and cumulatively, tank bounds); 20 Simbody FR3 runs must keep
-# the tank's bounds (their storage figures are reported: see README.md); the negative
-# controls must fail.
+# The campaign in CTest (the README has the full campaigns and their commands). On the
+# physical port (the default): 500 randomized CVODE runs (two shards in parallel), 200 of the
+# polishing sweep and 100 of the depleting sweep (most reach zeta = 0), 20 Simbody FR3 runs
+# and 6 of its polishing sweep must pass every check (storage per interval and cumulatively,
+# tank bounds); a smaller error-port campaign likewise on its own port. The negative controls
+# must fail, each in at least the share of its runs given (its detection rate).
 set(campaign ${CMAKE_CURRENT_BINARY_DIR}/campaign)
 foreach(shard 0 1)
   add_test(NAME verification.cvode.shard${shard}
            COMMAND tandem-verify --plant cvode --runs 500 --seed 1 --shard ${shard}/2 --check all
                    --out ${campaign}/cvode_${shard}.jsonl)
 endforeach()
-# Tanks that start nearly empty: every check must pass and at least 15 % of the runs must
-# reach zeta = 0 (the standard sweep drains the tank in about 3 % of its runs).
+add_test(NAME verification.cvode.polishing
+         COMMAND tandem-verify --plant cvode --runs 200 --seed 5 --sweep polishing --check all --min-depleted 0.5
+                 --out ${campaign}/cvode_polishing.jsonl)
 add_test(NAME verification.cvode.depleting
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --sweep depleting --check all --min-depleted 0.15
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --sweep depleting --check all --min-depleted 0.5
                  --out ${campaign}/cvode_depleting.jsonl)
+add_test(NAME verification.cvode.error-port
+         COMMAND tandem-verify --plant cvode --runs 200 --seed 1 --port error --check all
+                 --out ${campaign}/cvode_error.jsonl)
+add_test(NAME verification.cvode.error-port.depleting
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --port error --sweep depleting --check all
+                 --min-depleted 0.15 --out ${campaign}/cvode_error_depleting.jsonl)
 add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check all
                                            --out ${campaign}/simbody.jsonl)
-add_test(NAME verification.simbody.no-torque-limits
-         COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check all --no-torque-limits
-                 --out ${campaign}/simbody_no_torque_limits.jsonl)
-foreach(rule disabled sampled-continuous)
-  add_test(NAME verification.negative-control.${rule}
-           COMMAND tandem-verify --plant cvode --runs 150 --seed 3 --tank ${rule} --check all --expect violations
-                   --out ${campaign}/negative_${rule}.jsonl)
+add_test(NAME verification.simbody.polishing
+         COMMAND tandem-verify --plant simbody --runs 6 --seed 5 --sweep polishing --check all
+                 --out ${campaign}/simbody_polishing.jsonl)
+add_test(NAME verification.simbody.error-port
+         COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --port error --check all
+                 --out ${campaign}/simbody_error.jsonl)
+# Negative controls. The error port's tank checked on the physical port, and no tank, on the
+# polishing sweep; no tank on the error port and the sampled continuous rule on the depleting
+# sweep.
+add_test(NAME verification.negative-control.error-port-on-physical
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep polishing --port error --check-port physical
+                 --check all --expect violations --min-violating 0.5
+                 --out ${campaign}/negative_error_port_on_physical.jsonl)
+add_test(NAME verification.negative-control.disabled
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep polishing --tank disabled --check all
+                 --expect violations --min-violating 0.5 --out ${campaign}/negative_disabled.jsonl)
+add_test(NAME verification.negative-control.disabled.error-port
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep depleting --port error --tank disabled
+                 --check all --expect violations --min-violating 0.15
+                 --out ${campaign}/negative_disabled_error_port.jsonl)
+add_test(NAME verification.negative-control.sampled-continuous
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep depleting --tank sampled-continuous
+                 --check all --expect violations --min-violating 0.5
+                 --out ${campaign}/negative_sampled-continuous.jsonl)
+set(campaign_tests verification.cvode.shard0 verification.cvode.shard1 verification.cvode.polishing
+    verification.cvode.depleting verification.cvode.error-port verification.cvode.error-port.depleting
+    verification.simbody verification.simbody.polishing verification.simbody.error-port
+    verification.negative-control.error-port-on-physical verification.negative-control.disabled
+    verification.negative-control.disabled.error-port verification.negative-control.sampled-continuous)
+set(campaign_files "")
+foreach(t IN ITEMS cvode_0 cvode_1 cvode_polishing cvode_depleting cvode_error cvode_error_depleting simbody
+        simbody_polishing simbody_error negative_error_port_on_physical negative_disabled
+        negative_disabled_error_port negative_sampled-continuous)
+  list(APPEND campaign_files ${campaign}/${t}.jsonl)
 endforeach()
 add_test(NAME verification.report
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/report.py --tandem-verify $<TARGET_FILE:tandem-verify>
-                 ${campaign}/report ${campaign}/cvode_0.jsonl
-                 ${campaign}/cvode_1.jsonl ${campaign}/simbody.jsonl ${campaign}/simbody_no_torque_limits.jsonl
-                 ${campaign}/negative_disabled.jsonl
-                 ${campaign}/negative_sampled-continuous.jsonl)
-set_tests_properties(verification.report PROPERTIES DEPENDS
-  "verification.cvode.shard0;verification.cvode.shard1;verification.simbody;verification.simbody.no-torque-limits;verification.negative-control.disabled;verification.negative-control.sampled-continuous")
+                 ${campaign}/report ${campaign_files})
+set_tests_properties(verification.report PROPERTIES DEPENDS "${campaign_tests}")
 add_test(NAME verification.shards-merge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_shards.sh $<TARGET_FILE:tandem-verify> ${campaign}/shards)

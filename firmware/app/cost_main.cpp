@@ -11,6 +11,7 @@
 #include "fr3_setup.hpp"
 #include "semihosting.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/spatial_spring.hpp"
 #include "tandem/so3.hpp"
 
 namespace {
@@ -47,7 +48,7 @@ extern "C" int firmware_main() {
   firmware::configureForFr3(params);
   if (!initialize(params, task::demonstration, task::placement(), state).ok()) return 2;
   m.q = params.null_space.posture;
-  std::uint32_t worst[8] = {};
+  std::uint32_t worst[11] = {};
   const std::uint32_t empty = measure([] {});
   std::uint32_t iterations = 200, only_tick = 0;  // only_tick=1: ticks alone (for traces)
   board::semihostingSetting("iterations", iterations);
@@ -65,7 +66,16 @@ extern "C" int firmware_main() {
     MotionOutput motion;
     Vec6 coriolis;
     JointVector<7> tau;
-    const std::uint32_t c[8] = {
+    ImpedanceInput in;
+    in.pose = terms.flange;
+    in.reference = state.reference.pose;
+    in.reference_twist = state.reference.twist;
+    in.w_ref = state.motion.w_ref;
+    ImpedanceTerms impedance;
+    TankFlows flows;
+    ReferenceState reference = state.reference;
+    Vec6 e = Vec6::Zero();
+    const std::uint32_t c[11] = {
         measure([&] { robot.computeTerms(m.q, m.qdot, terms); }),
         measure([&] { computeTaskSpace(terms, params.task_regularization, ts); }),
         measure([&] {
@@ -81,10 +91,19 @@ extern "C" int firmware_main() {
           motion.i_min = kdNearest(task::demonstration.tree, q).index;
         }),
         measure([&] { motion.omega_fb = logMap(terms.flange.orientation); }),
+        measure([&] {
+          computeImpedanceTerms(params.impedance, params.tank.port, in, state.force_integral, impedance, flows);
+        }),
+        measure([&] {
+          const Twist d = referenceTwist(params.reference, reference, terms.flange, 0.0, Vec3::Ones(), Vec3::Ones());
+          updateAcceleration(params.reference, params.dt, d, reference);
+        }),
+        measure([&] { e = poseError(terms.flange, reference.pose); }),
     };
-    volatile double sink = ts.k(0, 0) + motion.omega_fb[0] + motion.i_min + coriolis[0] + tau[0];
+    volatile double sink = ts.k(0, 0) + motion.omega_fb[0] + motion.i_min + coriolis[0] + tau[0] +
+                           impedance.bracket[0] + flows.spring + reference.acceleration[0] + e[0];
     (void)sink;
-    for (int i = 0; i < 8; ++i) worst[i] = c[i] - empty > worst[i] ? c[i] - empty : worst[i];
+    for (int i = 0; i < 11; ++i) worst[i] = c[i] - empty > worst[i] ? c[i] - empty : worst[i];
   }
   print("computeTerms: ", worst[0]);
   print("computeTaskSpace: ", worst[1]);
@@ -94,5 +113,8 @@ extern "C" int firmware_main() {
   print("tick: ", worst[5]);
   print("kdNearest (exact, no warm start): ", worst[6]);
   print("logMap: ", worst[7]);
+  print("computeImpedanceTerms: ", worst[8]);
+  print("referenceTwist + updateAcceleration: ", worst[9]);
+  print("poseError: ", worst[10]);
   return 0;
 }

@@ -30,8 +30,7 @@ add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
   --check metrics.largest_force_error_N "<=" 5.0
   --check metrics.steady_state_force_error_N "<=" 0.2
   ${take_over_checks}
-  --check tank.account_residual_J "<=" 1e-6
-  --check tank.account_residual_J ">=" -1e-6
+  --check tank.account_residual_abs_J "<=" 1e-6
   --check tank.mode_changes == 0
   -- --scenario ${scenarios}/button_press.yaml)
 
@@ -52,8 +51,7 @@ add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
   --check metrics.after_psi_low_time_to_rest_s "<=" 3.0
   --check metrics.after_psi_low_final_speed_m_s "<=" 0.001
   --check tank.mode_changes == 1
-  --check tank.account_residual_J "<=" 1e-6
-  --check tank.account_residual_J ">=" -1e-6
+  --check tank.account_residual_abs_J "<=" 1e-6
   --check tank.lost_to_joint_friction_J ">" 1.0
   -- --scenario ${scenarios}/leaf_polishing.yaml)
 

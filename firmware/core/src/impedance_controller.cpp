@@ -44,7 +44,6 @@ Vec6 variableDamping(const ImpedanceParams& p, const Vec6& stiffness) {
 
 void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const ImpedanceInput& in,
                            const Vec6& force_integral, ImpedanceTerms& out, TankFlows& flows) {
-  out.e = poseError(in.pose, in.reference);
   const Vec6 xi_dot = twistVector(in.twist);
   const Vec6 xi_dot_ref = twistVector(in.reference_twist);
   out.e_dot = xi_dot - xi_dot_ref;
@@ -58,13 +57,14 @@ void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const Impeda
 
   out.phi = v.dot(in.w_ref) < 0.0 ? 1.0 : 0.0;  // eq (28) on the port's velocity
 
-  out.spring_bar = springWrench(p.k_bar, in.pose, in.reference);
+  Vec6 spring_k;  // K(t)'s
+  springWrenches(p.k_bar, k, in.pose, in.reference, out.spring_bar, spring_k);
   const Vec6 damper_bar = p.d_bar.cwiseProduct(e_dot);
   out.passive = -out.spring_bar - damper_bar;
 
   // eq (22), inside zeta, part by part.
   out.e_w = in.w_ref - in.w_s;  // force error, negative feedback
-  const Vec6 spring = -springWrench(k, in.pose, in.reference);
+  const Vec6 spring = -spring_k;
   const Vec6 damper = -d.cwiseProduct(e_dot);
   const Vec6 w_ref = (1.0 - out.phi) * in.w_ref;
   const Vec6 k_w = p.k_w.cwiseProduct(out.e_w);
@@ -83,7 +83,6 @@ void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const Impeda
 
 Vec6 lowImpedanceWrench(const ImpedanceParams& p, const ImpedanceInput& in, ImpedanceTerms& out,
                         TankFlows& flows) {
-  out.e = poseError(in.pose, in.reference);
   out.e_dot = twistVector(in.twist);
   const Vec6& xi_dot = out.e_dot;
   out.phi = xi_dot.dot(in.w_ref) < 0.0 ? 1.0 : 0.0;  // eq (28)

@@ -50,7 +50,11 @@ void anchorReference(const Pose& measured, ReferenceState& state) {
 
 Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, const Pose& measured,
                      double alpha_h, const Vec3& xdot_generated, const Vec3& omega_generated) {
-  const Vec6 e = poseError(measured, state.pose);
+  return referenceTwist(p, poseError(measured, state.pose), alpha_h, xdot_generated, omega_generated);
+}
+
+Twist referenceTwist(const ReferenceParams& p, const Vec6& e, double alpha_h, const Vec3& xdot_generated,
+                     const Vec3& omega_generated) {
   const Vec3 e_t = e.head<3>();
   const Vec3 e_r = e.tail<3>();
   Twist t;

@@ -31,6 +31,18 @@ Vec6 springWrench(const Vec6& stiffness, const Pose& pose, const Pose& reference
   return w;
 }
 
+void springWrenches(const Vec6& k_a, const Vec6& k_b, const Pose& pose, const Pose& reference, Vec6& a, Vec6& b) {
+  const Vec3 dx = pose.position - reference.position;
+  const Quat q = relativeOrientation(pose, reference);
+  const Vec3 eps = q.vec();
+  const Vec3 ka_eps = k_a.tail<3>().cwiseProduct(eps);
+  const Vec3 kb_eps = k_b.tail<3>().cwiseProduct(eps);
+  a.head<3>() = k_a.head<3>().cwiseProduct(dx);
+  b.head<3>() = k_b.head<3>().cwiseProduct(dx);
+  a.tail<3>() = 2.0 * (reference.orientation * (q.w() * ka_eps + eps.cross(ka_eps)));
+  b.tail<3>() = 2.0 * (reference.orientation * (q.w() * kb_eps + eps.cross(kb_eps)));
+}
+
 double springEnergy(const Vec6& stiffness, const Pose& pose, const Pose& reference) {
   const Vec3 dx = pose.position - reference.position;
   const Vec3 eps = relativeOrientation(pose, reference).vec();

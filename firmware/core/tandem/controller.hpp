@@ -17,6 +17,7 @@
 #include "tandem/demonstration.hpp"
 #include "tandem/placement.hpp"
 #include "tandem/robot_model.hpp"
+#include "tandem/spatial_spring.hpp"
 #include "tandem/task_space.hpp"
 
 namespace tandem {
@@ -242,7 +243,9 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     s.reference.primed = false;
     s.force_integral.setZero();
   }
-  ReferenceState reference = s.reference;  // committed with the rest at the end of the tick
+  // A numerical fault below enters the safe state, which re-anchors xi_ref when it ends: the
+  // reference may be worked on in place; everything else is committed at the end.
+  ReferenceState& reference = s.reference;
   if (!reference.primed) {
     anchorReference(pose, reference);
     // Start from gravity compensation rather than ramping up to it.
@@ -281,7 +284,8 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   in.alpha_h = alpha_h;
   in.beta = s.motion.beta;
   ImpedanceTerms it;
-  TankFlows flows;
+  TankFlows& flows = s.tank_flows;  // this tick's account (the safe command clears it on a fault)
+  flows = TankFlows{};
   TankStep step;
   Vec6 wrench;
   JointVector<N> tau_null;
@@ -289,11 +293,11 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   Vec6 integral = s.force_integral;
   bool normal = false;
 
+  const Vec6 e = poseError(pose, reference.pose);
   if (!lowImpedanceAtStart(p.tank, s.low_impedance, s.psi)) {
     // The normal mode: the reference follows the generator; eqs (21)-(22) with zeta = 1 if
     // the tank can pay all it draws this tick.
-    const Twist desired =
-        referenceTwist(p.reference, reference, pose, s.alpha_h, s.motion.xdot_ref, s.motion.omega_ref);
+    const Twist desired = referenceTwist(p.reference, e, s.alpha_h, s.motion.xdot_ref, s.motion.omega_ref);
     updateAcceleration(p.reference, p.dt, desired, reference);
     in.reference_twist = reference.twist;  // xi_dot_ref now; it moves towards the desired twist
     computeImpedanceTerms(p.impedance, p.tank.port, in, integral, it, flows);
@@ -310,7 +314,8 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), flows.drawn());  // eqs (25)-(27)
     if (step.zeta == 1.0) {
       normal = true;
-      wrench = feed_forward + it.passive + it.bracket + it.phi * in.w_ref;  // eqs (21)-(22)
+      s.impedance.wrench = it.passive + it.bracket + it.phi * in.w_ref;  // eqs (21)-(22)
+      wrench = feed_forward + s.impedance.wrench;
       if (in.beta > 0.0) integrateForce(p.impedance, p.dt, it.e_w, integral);
     }
   }
@@ -319,9 +324,10 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     // robot; no feed-forward, no bracket; Kbar, Dbar on xi_dot, phi w_ref and the
     // null-space damping on v_n = (I - Jbar J) qdot act, and all of them dissipate.
     flows = TankFlows{};
-    Twist pull = referenceTwist(p.reference, reference, pose, s.alpha_h, Vec3::Zero(), Vec3::Zero());
+    Twist pull = referenceTwist(p.reference, e, s.alpha_h, Vec3::Zero(), Vec3::Zero());
     in.reference_twist = Twist{};
     wrench = lowImpedanceWrench(p.impedance, in, it, flows);
+    s.impedance.wrench = wrench;
     const JointVector<N> v_n = m.qdot - applyJbar(ts, xi_dot);
     tau_null = -ns.damping.cwiseProduct(v_n);
     jbar_t_null = applyJbarTransposed(ts, tau_null);
@@ -354,9 +360,8 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   s.force_integral = integral;
   s.task_wrench = wrench;
   s.reference_twist = in.reference_twist;
-  s.impedance.e = it.e;
+  s.impedance.e = e;
   s.impedance.e_dot = it.e_dot;
-  s.impedance.wrench = normal ? Vec6(it.passive + it.bracket + it.phi * in.w_ref) : wrench;
   s.impedance.phi = it.phi;
   s.impedance.zeta = normal ? 1.0 : 0.0;
   s.impedance.gamma = step.gamma;
@@ -377,9 +382,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     s.unpaid_work = detail::payWork(p.tank, p.dt, power, s.psi, flows.limiter, flows.cap);
     if (s.unpaid_work > 0.0) status |= kStatusLimiterUnpaid;
   }
-  s.tank_flows = flows;
   advanceReference(p.dt, reference);
-  s.reference = reference;
   cmd.alpha_h = s.alpha_h;
   cmd.tank_energy = s.psi;
   cmd.status = status;

@@ -46,15 +46,15 @@ struct ImpedanceInput {
   double beta = 0.0;  // gate of eq (16): the integral runs only while beta > 0
 };
 
-// The parts of eqs (21)-(22) at one tick, before the tank decides zeta.
+// The parts of eqs (21)-(22) at one tick, before the tank decides zeta. Filled by the
+// functions below (left uninitialized here: the tick builds one every tick on the board).
 struct ImpedanceTerms {
-  Vec6 e = Vec6::Zero();           // pose error (rotation vector part), for reporting
-  Vec6 e_dot = Vec6::Zero();       // xi_dot - xi_dot_ref
-  Vec6 spring_bar = Vec6::Zero();  // the Kbar spring's wrench s_bar (the command applies -s_bar)
-  Vec6 passive = Vec6::Zero();     // -s_bar - Dbar e_dot
-  Vec6 bracket = Vec6::Zero();     // eq (22) inside zeta
-  Vec6 e_w = Vec6::Zero();         // w_ref - w_s
-  double phi = 0.0;                // eq (28), decided on the port's velocity
+  Vec6 e_dot;       // xi_dot - xi_dot_ref
+  Vec6 spring_bar;  // the Kbar spring's wrench s_bar (the command applies -s_bar)
+  Vec6 passive;     // -s_bar - Dbar e_dot                 (computeImpedanceTerms only)
+  Vec6 bracket;     // eq (22) inside zeta                 (computeImpedanceTerms only)
+  Vec6 e_w;         // w_ref - w_s                         (computeImpedanceTerms only)
+  double phi = 0.0; // eq (28), decided on the port's velocity
 };
 
 // The parts, and the tank's flows of Dbar, phi w_ref, the moving reference (physical port)
@@ -64,7 +64,7 @@ void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const Impeda
 
 // Low impedance (zeta = 0), either port: the reference stands still for the damper and the
 // feed-forward, so w = -s_bar - Dbar xi_dot + phi w_ref with phi on xi_dot^T w_ref; every
-// part dissipates. Sets out.e, out.e_dot (= xi_dot), out.spring_bar, out.phi, and the flows
+// part dissipates. Sets out.e_dot (= xi_dot), out.spring_bar, out.phi, and the flows
 // of Dbar and phi; returns the wrench.
 Vec6 lowImpedanceWrench(const ImpedanceParams& p, const ImpedanceInput& in, ImpedanceTerms& out,
                         TankFlows& flows);
@@ -75,7 +75,7 @@ void integrateForce(const ImpedanceParams& p, double dt, const Vec6& e_w, Vec6& 
 
 // The diagnostics of the last tick kept in the controller's state.
 struct ImpedanceOutput {
-  Vec6 e = Vec6::Zero();
+  Vec6 e = Vec6::Zero();       // pose error (rotation vector part), for reporting
   Vec6 e_dot = Vec6::Zero();   // the damper's velocity error (xi_dot in low impedance)
   Vec6 wrench = Vec6::Zero();  // -Kbar e - Dbar edot + u (low impedance: its wrench)
   double phi = 0.0;            // eq (28)

@@ -47,7 +47,11 @@ struct ReferenceState {
 // Puts xi_ref on the measured pose with zero velocity and acceleration.
 void anchorReference(const Pose& measured, ReferenceState& state);
 
-// The desired twist for this tick from the motion generator's output and the pull terms.
+// The desired twist for this tick from the motion generator's output and the pull terms,
+// with e = poseError(measured, xi_ref) (the tick computes it once for all its users).
+Twist referenceTwist(const ReferenceParams& p, const Vec6& e, double alpha_h, const Vec3& xdot_generated,
+                     const Vec3& omega_generated);
+// The same from the measured pose and the reference state.
 Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, const Pose& measured,
                      double alpha_h, const Vec3& xdot_generated, const Vec3& omega_generated);
 

@@ -18,6 +18,10 @@ Vec6 poseError(const Pose& pose, const Pose& reference);
 // The spring's restoring direction: the control applies -springWrench(K, ...).
 Vec6 springWrench(const Vec6& stiffness, const Pose& pose, const Pose& reference);
 
+// Two springs on the same pose error at once (the geometry computed once): a = springWrench(k_a, ...),
+// b = springWrench(k_b, ...).
+void springWrenches(const Vec6& k_a, const Vec6& k_b, const Pose& pose, const Pose& reference, Vec6& a, Vec6& b);
+
 // Its potential energy U_t + U_r (J).
 double springEnergy(const Vec6& stiffness, const Pose& pose, const Pose& reference);
 
