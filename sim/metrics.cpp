@@ -231,7 +231,8 @@ nlohmann::json polishMetrics(const TaskSetup& task, const RunResult& run) {
     j["mean_drain_power_W"] = t_low > 0.0 ? (task.params.tank.psi_initial - psi_at_low) / t_low : 0.0;
     j["after_psi_low_time_below_1cm_s_s"] =
         first_slow >= 0.0 ? nlohmann::json(first_slow - t_low) : nlohmann::json(nullptr);
-    j["after_psi_low_time_to_rest_s"] = rest_from >= 0.0 ? nlohmann::json(rest_from - t_low) : nlohmann::json(nullptr);
+    j["after_psi_low_time_to_rest_s"] =
+        rest_from >= 0.0 ? nlohmann::json(rest_from - t_low) : nlohmann::json(nullptr);
     j["after_psi_low_largest_torque_norm_Nm"] = tau_norm;
     j["after_psi_low_largest_joint_torque_Nm"] = tau_max;
     j["after_psi_low_final_speed_m_s"] = run.ticks.back().xdot.norm();

@@ -29,11 +29,11 @@ struct WrenchNoise {
 // pulling), viscous and (smoothed) Coulomb tangential friction. Passive.
 struct Surface {
   bool present = false;
-  double height = 0.0;     // m, world z
-  double stiffness = 1e4;  // N/m
-  double damping = 20.0;   // N s/m
-  double friction = 5.0;   // N s/m, tangential
-  double coulomb = 0.0;    // mu: mu N tanh(|v_t| / coulomb_velocity) against the tangential velocity
+  double height = 0.0;              // m, world z
+  double stiffness = 1e4;           // N/m
+  double damping = 20.0;            // N s/m
+  double friction = 5.0;            // N s/m, tangential
+  double coulomb = 0.0;             // mu: mu N tanh(|v_t| / coulomb_velocity) against the tangential velocity
   double coulomb_velocity = 0.005;  // m/s
 };
 

@@ -47,7 +47,7 @@ struct RunResult {
   long limited_ticks = 0;               // a joint torque or its rate clipped (the FR3 has real limits)
   double alpha_max = 0.0;
   double wall_seconds = 0.0;
-  long plant_evaluations = 0;  // right-hand sides (CVODE) or RK stages (Simbody)
+  long plant_evaluations = 0;        // right-hand sides (CVODE) or RK stages (Simbody)
   double friction_dissipated = 0.0;  // J the plant's joint friction took (Simbody FR3)
   double sampling_error = 0.0;       // J the sampling made (physical port, storage_account.hpp)
 };

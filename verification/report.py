@@ -58,6 +58,9 @@ def summarize(runs):
             # A negative control's detection rate: the share of its runs with any violation.
             "violating_fraction": sum(r["violations"] > 0 for r in rs) / len(rs),
             "friction_dissipated_J": sum(r.get("friction_dissipated", 0.0) for r in rs),
+            # Physical port: the energy the sampling made (+) or took (-) against the continuous plant.
+            "sampling_error_J": sum(r.get("sampling_error", 0.0) for r in rs),
+            "largest_run_sampling_error_J": max((r.get("sampling_error", 0.0) for r in rs), default=0.0),
             "tank_violations": sum(r["tank_violations"] for r in rs),
             "runs_with_tank_violations": sum(r["tank_violations"] > 0 for r in rs),
             "interval_violations": sum(r["interval_violations"] for r in rs),
@@ -149,6 +152,10 @@ def main():
                      f"{fmt(s['worst_cumulative_margin'])} | {fmt(s['smallest_psi'])} | "
                      f"{fmt(s['smallest_psi_over_psi_low'])} | {s['runs_depleting']} | {s['runs_with_safe_state']} | "
                      f"{s['unpaid_intervals']}, {fmt(s['unpaid_J'])} | {fmt(s['runs_per_second'])} |")
+    lines += ["", "Sampling error on the physical port (J, sum over the runs; the largest run's):"]
+    lines += [f"- {s['plant']} {s['tank_rule']} {s['port']}/{s['check_port']} {s['sweep']}: "
+              f"{s['sampling_error_J']:.4g} ({s['largest_run_sampling_error_J']:.4g}); joint friction "
+              f"{s['friction_dissipated_J']:.4g} J" for s in summary if s["check_port"] == "physical"]
     lines += ["", "Margin: 1 - excess / allowance (1 lossless, < 0 a violation); see verification/README.md.", "",
               "## Worst runs (by cumulative margin), with the command that reproduces each", ""]
     worst = sorted((r for r in runs if isinstance(r["worst_cumulative_margin"], (int, float))

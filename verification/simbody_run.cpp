@@ -203,8 +203,8 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       const double sub_controller = std::abs(arm.qdot().dot(cmd.tau));
       const double sub_friction = arm.frictionTorque().dot(arm.qdot());
       physical_supplied += 0.5 * h * (physical_power + sub_physical);
-      physical_throughput += 0.5 * h * (std::abs(physical_power) + std::abs(sub_physical) + controller_power +
-                                        sub_controller);
+      physical_throughput +=
+          0.5 * h * (std::abs(physical_power) + std::abs(sub_physical) + controller_power + sub_controller);
       friction += 0.5 * h * (friction_power + sub_friction);
       physical_power = sub_physical;
       controller_power = sub_controller;

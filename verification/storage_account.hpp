@@ -20,13 +20,13 @@ namespace tandem::verification {
 // What the plant measured, cumulative to this tick, and at it.
 template <int N>
 struct PlantSample {
-  double supplied = 0.0;    // the checked port's supply (J)
-  double throughput = 0.0;  // |supply| + |the controller's power| on that port (J)
-  double kinetic = 0.0;     // physical port: 1/2 qdot^T M qdot of the plant
+  double supplied = 0.0;                            // the checked port's supply (J)
+  double throughput = 0.0;                          // |supply| + |the controller's power| on that port (J)
+  double kinetic = 0.0;                             // physical port: 1/2 qdot^T M qdot of the plant
   JointVector<N> q = JointVector<N>::Zero();        // physical port: the measured joint position
   JointVector<N> qdot = JointVector<N>::Zero();     // and velocity
   JointVector<N> gravity = JointVector<N>::Zero();  // the plant's g(q)
-  double gravity_potential = 0.0;                   // the plant's P(q) (g = dP/dq), or the integral of qdot^T g
+  double gravity_potential = 0.0;  // the plant's P(q) (g = dP/dq), or the integral of qdot^T g
 };
 
 // The physical port's sampling error over one interval, exactly: the tank charges each
@@ -63,8 +63,9 @@ class StorageAccount {
   }
 
   // `terms` at the tick's measurement (the controller's model).
-  IntervalResult afterTick(const ControllerParams<N>& p, const RobotTerms<N>& terms, const ControllerState<N>& s,
-                           const Command<N>& cmd, const PlantSample<N>& plant, RunResult& result) {
+  IntervalResult afterTick(const ControllerParams<N>& p, const RobotTerms<N>& terms,
+                           const ControllerState<N>& s, const Command<N>& cmd, const PlantSample<N>& plant,
+                           RunResult& result) {
     ++result.ticks;
     result.alpha_max = std::max(result.alpha_max, s.alpha_h);
     if ((cmd.status & (kStatusTorqueLimited | kStatusRateLimited)) != 0) ++result.limited_ticks;

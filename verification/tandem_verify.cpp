@@ -88,8 +88,9 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
                    (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
                    std::to_string(campaign) + " --run " + std::to_string(index) + " --tank " +
                    ruleName(rule) + " --port " + portName(options.port) + " --check-port " +
-                   portName(options.check_port) + (sweep == "standard" ? std::string() : " --sweep " + sweep) +
-                   " --trace run" + std::to_string(index) + ".csv";
+                   portName(options.check_port) +
+                   (sweep == "standard" ? std::string() : " --sweep " + sweep) + " --trace run" +
+                   std::to_string(index) + ".csv";
   return j;
 }
 
@@ -129,7 +130,9 @@ int main(int argc, char** argv) {
                  "of each interval's energy throughput (default: 1e-6, the plants' integration error, on the "
                  "physical port; 0.02 on the error port)");
   std::string sweep_name = "standard";
-  app.add_option("--sweep", sweep_name, "standard, depleting (tanks that start nearly empty) or polishing (a moving reference in contact)")
+  app.add_option(
+         "--sweep", sweep_name,
+         "standard, depleting (tanks that start nearly empty) or polishing (a moving reference in contact)")
       ->check(CLI::IsMember({"standard", "depleting", "polishing"}));
   double min_depleted = 0.0;
   app.add_option("--min-depleted", min_depleted,
@@ -155,11 +158,14 @@ int main(int argc, char** argv) {
                  : tank == "disabled" ? TankRule::kDisabled
                                       : TankRule::kSampledContinuous;
   options.port = port == "error" ? TankPort::kError : TankPort::kPhysical;
-  options.check_port = (check_port.empty() ? port : check_port) == "error" ? TankPort::kError : TankPort::kPhysical;
+  options.check_port =
+      (check_port.empty() ? port : check_port) == "error" ? TankPort::kError : TankPort::kPhysical;
   // The physical port's check computes the sampling error exactly (storage_account.hpp): what
   // remains is the plants' integration error (CVODE at a relative tolerance of 1e-10, the
   // Simbody FR3's Runge-Kutta at 32 steps a period). The error port's bound is to first order.
-  options.tolerance.relative = relative >= 0.0 ? relative : options.check_port == TankPort::kPhysical ? 1e-6 : 0.02;
+  options.tolerance.relative = relative >= 0.0                             ? relative
+                               : options.check_port == TankPort::kPhysical ? 1e-6
+                                                                           : 0.02;
   options.torque_limits = !no_limits;
   const Sweep sweep = sweep_name == "depleting"   ? Sweep::kDepleting
                       : sweep_name == "polishing" ? Sweep::kPolishing
@@ -253,9 +259,10 @@ int main(int argc, char** argv) {
   }
   const bool pass = violations == 0;
   if (expect != "pass" && violating < min_violating * static_cast<double>(done)) {
-    std::printf("tandem-verify: the negative control is caught in %.1f %% of the runs, fewer than "
-                "--min-violating %.3g asks\n",
-                100.0 * violating / done, min_violating);
+    std::printf(
+        "tandem-verify: the negative control is caught in %.1f %% of the runs, fewer than "
+        "--min-violating %.3g asks\n",
+        100.0 * violating / done, min_violating);
     return 1;
   }
   return (expect == "pass") == pass ? 0 : 1;

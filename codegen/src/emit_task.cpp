@@ -140,8 +140,8 @@ EmittedTask emitTask(const TaskModel& task, const std::string& name) {
     << "  p.tank.psi_high = " << num(p.tank.psi_high) << ";\n"
     << "  p.tank.psi_initial = " << num(p.tank.psi_initial) << ";\n"
     << "  p.tank.psi_resume = " << num(p.tank.psi_resume) << ";\n"
-    << "  p.tank.port = tandem::TankPort::"
-    << (p.tank.port == TankPort::kPhysical ? "kPhysical" : "kError") << ";\n"
+    << "  p.tank.port = tandem::TankPort::" << (p.tank.port == TankPort::kPhysical ? "kPhysical" : "kError")
+    << ";\n"
     << "  p.reference.pull_gain = " << num(p.reference.pull_gain) << ";\n"
     << "  p.reference.anchor_gain = " << num(p.reference.anchor_gain) << ";\n"
     << "  p.reference.position_error_limit = " << num(p.reference.position_error_limit) << ";\n"

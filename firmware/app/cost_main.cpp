@@ -11,8 +11,8 @@
 #include "fr3_setup.hpp"
 #include "semihosting.hpp"
 #include "tandem/controller.hpp"
-#include "tandem/spatial_spring.hpp"
 #include "tandem/so3.hpp"
+#include "tandem/spatial_spring.hpp"
 
 namespace {
 
@@ -92,10 +92,12 @@ extern "C" int firmware_main() {
         }),
         measure([&] { motion.omega_fb = logMap(terms.flange.orientation); }),
         measure([&] {
-          computeImpedanceTerms(params.impedance, params.tank.port, in, state.force_integral, impedance, flows);
+          computeImpedanceTerms(params.impedance, params.tank.port, in, state.force_integral, impedance,
+                                flows);
         }),
         measure([&] {
-          const Twist d = referenceTwist(params.reference, reference, terms.flange, 0.0, Vec3::Ones(), Vec3::Ones());
+          const Twist d =
+              referenceTwist(params.reference, reference, terms.flange, 0.0, Vec3::Ones(), Vec3::Ones());
           updateAcceleration(params.reference, params.dt, d, reference);
         }),
         measure([&] { e = poseError(terms.flange, reference.pose); }),

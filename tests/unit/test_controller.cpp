@@ -386,7 +386,8 @@ TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
     ++limited_ticks;
     CHECK(state.limiter_wrench.norm() > 0.0);
     const double power = state.impedance.e_dot.dot(state.limiter_wrench);
-    DOUBLES_EQUAL(std::min(params.tank.psi_high, state.impedance.psi_next - params.dt * power), state.psi, 1e-12);
+    DOUBLES_EQUAL(std::min(params.tank.psi_high, state.impedance.psi_next - params.dt * power), state.psi,
+                  1e-12);
     DOUBLES_EQUAL(-power, state.tank_flows.limiter, 0.0);
     CHECK(state.psi != state.impedance.psi_next);
     DOUBLES_EQUAL(0.0, state.unpaid_work, 0.0);  // this tank can pay

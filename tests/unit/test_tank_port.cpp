@@ -84,11 +84,12 @@ TEST(TankPort, ThePhysicalTankPaysExactlyWhatTheCommandDelivers) {
       // The reference's velocity this tick: the twist the tick used, or in low impedance the pull.
       const Twist v_ref = s.low_impedance ? s.reference.twist : s.reference_twist;
       const double h = 1e-6;
-      const double du_dt = (springEnergy(p.impedance.k_bar, moved(t.flange, xi_dot.head<3>(), xi_dot.tail<3>(), h),
-                                         moved(reference_before, v_ref.linear, v_ref.angular, h)) -
-                            springEnergy(p.impedance.k_bar, moved(t.flange, xi_dot.head<3>(), xi_dot.tail<3>(), -h),
-                                         moved(reference_before, v_ref.linear, v_ref.angular, -h))) /
-                           (2.0 * h);
+      const double du_dt =
+          (springEnergy(p.impedance.k_bar, moved(t.flange, xi_dot.head<3>(), xi_dot.tail<3>(), h),
+                        moved(reference_before, v_ref.linear, v_ref.angular, h)) -
+           springEnergy(p.impedance.k_bar, moved(t.flange, xi_dot.head<3>(), xi_dot.tail<3>(), -h),
+                        moved(reference_before, v_ref.linear, v_ref.angular, -h))) /
+          (2.0 * h);
       const double delivered = m.qdot.dot(JointVector<7>(cmd.tau - t.gravity)) + du_dt;
       const double expected = psi_before - p.dt * delivered;
       const double error = std::abs(s.psi - expected);
@@ -99,9 +100,10 @@ TEST(TankPort, ThePhysicalTankPaysExactlyWhatTheCommandDelivers) {
       ++checked;
     }
   }
-  std::printf("\nphysical port: %ld ticks checked (%ld in low impedance, %ld limited), %ld skipped, "
-              "worst relative error %.2e\n",
-              checked, low, limited, skipped, worst);
+  std::printf(
+      "\nphysical port: %ld ticks checked (%ld in low impedance, %ld limited), %ld skipped, "
+      "worst relative error %.2e\n",
+      checked, low, limited, skipped, worst);
   CHECK(checked > 6000);
   CHECK(low > 100);     // the oracle saw the low-impedance mode
   CHECK(limited > 10);  // and the limits' difference

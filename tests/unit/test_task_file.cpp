@@ -87,7 +87,8 @@ TEST(TaskFile, ReadsAValidTask) {
 
 TEST(TaskFile, ReadsTheTanksPortAndResumeLevel) {
   Files f;
-  std::ofstream(f.task) << kOpen << "tank: {psi_low: 5, psi_high: 30, psi_initial: 20, psi_resume: 12, port: error}\n";
+  std::ofstream(f.task) << kOpen
+                        << "tank: {psi_low: 5, psi_high: 30, psi_initial: 20, psi_resume: 12, port: error}\n";
   std::ofstream(f.demo) << demonstrationCsv(20, false);
   const codegen::TaskModel t = codegen::readTaskFile(f.task);
   CHECK(t.params.tank.port == TankPort::kError);

@@ -14,7 +14,7 @@ namespace tandem::verification {
 
 namespace {
 constexpr int kStates = 19;  // q (6), qdot (6); error port: supplied, |environment|, |controller|;
-                              // physical port: the same three; the work of gravity, int qdot^T g
+                             // physical port: the same three; the work of gravity, int qdot^T g
 }
 
 struct CvodePlant::Impl {

@@ -32,10 +32,10 @@ struct HeldInput {
 };
 
 struct PlantEnergy {
-  double supplied = 0.0;              // int e_dot^T w_env dt             (the error port)
-  double environment_absolute = 0.0;  // int |e_dot^T w_env| dt
-  double controller_absolute = 0.0;   // int |e_dot^T w_task| dt
-  double physical_supplied = 0.0;     // int qdot^T J^T w_env dt          (the physical port)
+  double supplied = 0.0;                       // int e_dot^T w_env dt             (the error port)
+  double environment_absolute = 0.0;           // int |e_dot^T w_env| dt
+  double controller_absolute = 0.0;            // int |e_dot^T w_task| dt
+  double physical_supplied = 0.0;              // int qdot^T J^T w_env dt          (the physical port)
   double physical_environment_absolute = 0.0;  // int |qdot^T J^T w_env| dt
   double physical_controller_absolute = 0.0;   // int |qdot^T (tau - g(q))| dt
   double gravity_work = 0.0;                   // int qdot^T g(q) dt = P(q) - P(q_0)

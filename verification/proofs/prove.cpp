@@ -74,7 +74,8 @@ std::vector<Obligation> latchHolds(z3::context& c) {
   return {
       {low && (psi < psi_resume || m.nan(psi)), lowAtStart(low, psi, psi_resume)},
       {!low, !lowAtStart(low, psi, psi_resume)},
-      {admittedTank(m, t) && nonNegativeOrNan(m, t.power_in) && t.power_u <= m.val(0.0), after_low_tick >= t.psi},
+      {admittedTank(m, t) && nonNegativeOrNan(m, t.power_in) && t.power_u <= m.val(0.0),
+       after_low_tick >= t.psi},
   };
 }
 

@@ -71,8 +71,8 @@ void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const Impeda
   const Vec6 k_i = p.k_i.cwiseProduct(force_integral);
   out.bracket = spring + damper + w_ref + k_w + k_i;
 
-  flows.dissipation = e_dot.dot(damper_bar);           // eq (25), first bracket
-  flows.phi = -(out.phi * v.dot(in.w_ref));            // >= 0
+  flows.dissipation = e_dot.dot(damper_bar);  // eq (25), first bracket
+  flows.phi = -(out.phi * v.dot(in.w_ref));   // >= 0
   flows.reference = physical ? xi_dot_ref.dot(out.spring_bar + damper_bar) : 0.0;
   flows.spring = -v.dot(spring);
   flows.damper = -v.dot(damper);

@@ -31,7 +31,8 @@ Vec6 springWrench(const Vec6& stiffness, const Pose& pose, const Pose& reference
   return w;
 }
 
-void springWrenches(const Vec6& k_a, const Vec6& k_b, const Pose& pose, const Pose& reference, Vec6& a, Vec6& b) {
+void springWrenches(const Vec6& k_a, const Vec6& k_b, const Pose& pose, const Pose& reference, Vec6& a,
+                    Vec6& b) {
   const Vec3 dx = pose.position - reference.position;
   const Quat q = relativeOrientation(pose, reference);
   const Vec3 eps = q.vec();

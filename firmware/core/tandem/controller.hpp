@@ -70,7 +70,7 @@ struct ControllerState {
   Vec6 task_wrench = Vec6::Zero();
   TankFlows tank_flows;                // the tank's account of this tick, by term (tank_flows.hpp)
   Vec6 limiter_wrench = Vec6::Zero();  // error port: Jbar^T (tau applied - tau computed), the limits' share
-  double unpaid_work = 0.0;            // J: work over the next period the tank could not pay (limits, safe ramp)
+  double unpaid_work = 0.0;  // J: work over the next period the tank could not pay (limits, safe ramp)
 };
 
 // Validates parameters and tables and resets the state. Returns the first failed check.
@@ -130,7 +130,8 @@ std::uint32_t checkMeasurement(const ControllerParams<N>& p, const RobotLimits<N
 // torque has already gone out, so the energy is made. Work taken away flows in, up to
 // psi_high. Both are tank steps of eqs (25)-(27), so psi_low <= psi <= psi_high holds.
 // `flow` and `cap` are the tank_flows.hpp terms it books into.
-inline double payWork(const TankParams& tank, double dt, double power, double& psi, double& flow, double& cap) {
+inline double payWork(const TankParams& tank, double dt, double power, double& psi, double& flow,
+                      double& cap) {
   if (power > 0.0) {
     const TankStep t = stepTank(tank, psi, dt, 0.0, power);
     if (t.zeta == 0.0) return dt * power;
@@ -165,8 +166,9 @@ JointVector<N> limitTorque(const RobotLimits<N>& limits, double dt, const JointV
 // (without one, m = nullptr as on a watchdog's heartbeat, or a non-finite one, it cannot be
 // known, and kStatusSafeRampUnpaid says so).
 template <class Robot>
-void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p, ControllerState<Robot::kJoints>& s,
-                 const Measurement<Robot::kJoints>* m, std::uint32_t status, Command<Robot::kJoints>& cmd) {
+void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
+                 ControllerState<Robot::kJoints>& s, const Measurement<Robot::kJoints>* m,
+                 std::uint32_t status, Command<Robot::kJoints>& cmd) {
   constexpr int N = Robot::kJoints;
   JointVector<N> target = JointVector<N>::Zero();
   if (p.gravity_in_command && s.have_valid_q) {
@@ -345,7 +347,8 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     status |= kStatusTankDepleted;
   }
   flows.cap = -step.discarded / p.dt;
-  JointVector<N> tau = terms.jacobian.transpose() * (wrench - jbar_t_null) + tau_null;  // J^T w + N^T tau_null
+  JointVector<N> tau =
+      terms.jacobian.transpose() * (wrench - jbar_t_null) + tau_null;  // J^T w + N^T tau_null
   if (p.gravity_in_command) tau += terms.gravity;
 
   if (!tau.allFinite() || !std::isfinite(step.psi_next)) {  // nothing of this tick is committed

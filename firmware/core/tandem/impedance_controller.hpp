@@ -49,12 +49,12 @@ struct ImpedanceInput {
 // The parts of eqs (21)-(22) at one tick, before the tank decides zeta. Filled by the
 // functions below (left uninitialized here: the tick builds one every tick on the board).
 struct ImpedanceTerms {
-  Vec6 e_dot;       // xi_dot - xi_dot_ref
-  Vec6 spring_bar;  // the Kbar spring's wrench s_bar (the command applies -s_bar)
-  Vec6 passive;     // -s_bar - Dbar e_dot                 (computeImpedanceTerms only)
-  Vec6 bracket;     // eq (22) inside zeta                 (computeImpedanceTerms only)
-  Vec6 e_w;         // w_ref - w_s                         (computeImpedanceTerms only)
-  double phi = 0.0; // eq (28), decided on the port's velocity
+  Vec6 e_dot;        // xi_dot - xi_dot_ref
+  Vec6 spring_bar;   // the Kbar spring's wrench s_bar (the command applies -s_bar)
+  Vec6 passive;      // -s_bar - Dbar e_dot                 (computeImpedanceTerms only)
+  Vec6 bracket;      // eq (22) inside zeta                 (computeImpedanceTerms only)
+  Vec6 e_w;          // w_ref - w_s                         (computeImpedanceTerms only)
+  double phi = 0.0;  // eq (28), decided on the port's velocity
 };
 
 // The parts, and the tank's flows of Dbar, phi w_ref, the moving reference (physical port)

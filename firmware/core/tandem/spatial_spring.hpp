@@ -20,7 +20,8 @@ Vec6 springWrench(const Vec6& stiffness, const Pose& pose, const Pose& reference
 
 // Two springs on the same pose error at once (the geometry computed once): a = springWrench(k_a, ...),
 // b = springWrench(k_b, ...).
-void springWrenches(const Vec6& k_a, const Vec6& k_b, const Pose& pose, const Pose& reference, Vec6& a, Vec6& b);
+void springWrenches(const Vec6& k_a, const Vec6& k_b, const Pose& pose, const Pose& reference, Vec6& a,
+                    Vec6& b);
 
 // Its potential energy U_t + U_r (J).
 double springEnergy(const Vec6& stiffness, const Pose& pose, const Pose& reference);

@@ -16,8 +16,9 @@
 namespace tandem {
 
 struct TankFlows {
-  double dissipation = 0.0;   // e_dot^T Dbar e_dot (>= 0); in low impedance xi_dot^T Dbar xi_dot + null-space damping
-  double phi = 0.0;           // -phi v^T w_ref (>= 0: phi = 1 only where v^T w_ref < 0, eq 28)
+  double dissipation =
+      0.0;           // e_dot^T Dbar e_dot (>= 0); in low impedance xi_dot^T Dbar xi_dot + null-space damping
+  double phi = 0.0;  // -phi v^T w_ref (>= 0: phi = 1 only where v^T w_ref < 0, eq 28)
   double feed_forward = 0.0;  // -xi_dot^T (Lambda xi_ddot_ref + C_x terms)                    physical
   double reference = 0.0;     // xi_dot_ref^T (s_bar + Dbar e_dot): Kbar, Dbar on the moving ref physical
   double spring = 0.0;        // the bracket of eq (22), term by term, -zeta v^T (.): -K(t) e
@@ -32,7 +33,9 @@ struct TankFlows {
 
   // What the tank takes in (>= 0) and what the normal mode's parts draw from it.
   double inflow() const { return dissipation + phi; }
-  double drawn() const { return -(feed_forward + reference + spring + damper + w_ref + k_w + k_i + null_space); }
+  double drawn() const {
+    return -(feed_forward + reference + spring + damper + w_ref + k_w + k_i + null_space);
+  }
   double sum() const {
     return dissipation + phi + feed_forward + reference + spring + damper + w_ref + k_w + k_i + null_space +
            limiter + safe_ramp + cap;

@@ -46,7 +46,8 @@ enum Status : std::uint32_t {
   kStatusRecovering = 1u << 9,        // valid input again, waiting to leave the safe state
   kStatusNotInitialized = 1u << 10,   // parameters were never validated
   kStatusLimiterUnpaid = 1u << 11,    // the tank could not pay the torque limiter's work
-  kStatusSafeRampUnpaid = 1u << 12,   // physical port: the tank could not pay (or know) the safe command's ramp
+  kStatusSafeRampUnpaid =
+      1u << 12,  // physical port: the tank could not pay (or know) the safe command's ramp
 };
 
 }  // namespace tandem
