@@ -139,6 +139,9 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   Command<7> cmd;
   double supplied = 0.0, throughput = 0.0;
   double physical_supplied = 0.0, physical_throughput = 0.0, friction = 0.0;
+  // The trapezoidal rule's error on a sub-step is at most h/2 |P_j+1 - P_j| for a power that
+  // is monotone between the sub-steps, a step (a hand's push that starts) included.
+  double supply_error_bound = 0.0;
   for (long k = 0; k < ticks; ++k) {
     const double now = arm.time();
     m.counter = static_cast<std::uint32_t>(k + 1);
@@ -166,6 +169,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       sample.qdot = m.qdot;
       sample.gravity = arm.gravityTorque();
       sample.gravity_potential = arm.gravityEnergy();
+      sample.integration_bound = supply_error_bound;
     } else {
       sample.supplied = supplied;
       sample.throughput = throughput;
@@ -203,6 +207,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       const double sub_controller = std::abs(arm.qdot().dot(cmd.tau));
       const double sub_friction = arm.frictionTorque().dot(arm.qdot());
       physical_supplied += 0.5 * h * (physical_power + sub_physical);
+      supply_error_bound += 0.5 * h * std::abs(sub_physical - physical_power);
       physical_throughput +=
           0.5 * h * (std::abs(physical_power) + std::abs(sub_physical) + controller_power + sub_controller);
       friction += 0.5 * h * (friction_power + sub_friction);

@@ -27,6 +27,7 @@ struct PlantSample {
   JointVector<N> qdot = JointVector<N>::Zero();     // and velocity
   JointVector<N> gravity = JointVector<N>::Zero();  // the plant's g(q)
   double gravity_potential = 0.0;  // the plant's P(q) (g = dP/dq), or the integral of qdot^T g
+  double integration_bound = 0.0;  // cumulative bound of the error of the plant's supply integral (J)
 };
 
 // The physical port's sampling error over one interval, exactly: the tank charges each
@@ -139,6 +140,8 @@ class StorageAccount {
       now.spring = springWrench(p.impedance.k_bar, terms.flange, reference);
       now.spring_velocity = twist - v_ref;
     }
+    sample.integration = std::max(0.0, plant.integration_bound - integration_bound_);
+    integration_bound_ = plant.integration_bound;
     if (have_previous_) {
       const PhysicalSample<N>& k = previous_;
       const JointVector<N> dq = now.q - k.q;
@@ -169,6 +172,7 @@ class StorageAccount {
   WrenchParts parts_previous_;
   PhysicalSample<N> previous_;
   double sampling_error_ = 0.0;
+  double integration_bound_ = 0.0;
   StorageSample last_;
 };
 

@@ -46,6 +46,7 @@ struct StorageSample {
   double throughput = 0.0;  // cumulative integral of |e_dot^T w_env| + |e_dot^T w_task|
   double hold = 0.0;        // the rectangle rule's error bound for the interval ending here
   double unpaid = 0.0;      // the torque limits' work over that interval the core reported unpaid (J, >= 0)
+  double integration = 0.0; // the plant's bound on its supply integral's error over that interval (J, >= 0)
   double storage() const { return kinetic + potential + psi; }
 };
 
@@ -116,9 +117,9 @@ class StorageCheck {
     }
     r.excess = (s.storage() - previous_.storage()) - (s.supplied - previous_.supplied);
     const double throughput = s.throughput - previous_.throughput + std::abs(s.psi - previous_.psi);
-    r.allowance = tol_.absolute + tol_.relative * throughput + s.hold + s.unpaid;
+    r.allowance = tol_.absolute + tol_.relative * throughput + s.hold + s.unpaid + s.integration;
     path_throughput_ += throughput;
-    path_hold_ += s.hold;
+    path_hold_ += s.hold + s.integration;
     path_unpaid_ += s.unpaid;
     if (s.unpaid != 0.0) {
       ++summary_.unpaid_intervals;
