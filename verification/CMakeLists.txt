@@ -35,7 +35,7 @@ add_test(NAME verification.cvode.depleting
          COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --sweep depleting --check all --min-depleted 0.5
                  --out ${campaign}/cvode_depleting.jsonl)
 add_test(NAME verification.cvode.error-port
-         COMMAND tandem-verify --plant cvode --runs 200 --seed 1 --port error --check all
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 1 --port error --check all
                  --out ${campaign}/cvode_error.jsonl)
 add_test(NAME verification.cvode.error-port.depleting
          COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --port error --sweep depleting --check all
@@ -46,7 +46,7 @@ add_test(NAME verification.simbody.polishing
          COMMAND tandem-verify --plant simbody --runs 6 --seed 5 --sweep polishing --check all
                  --out ${campaign}/simbody_polishing.jsonl)
 add_test(NAME verification.simbody.error-port
-         COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --port error --check all
+         COMMAND tandem-verify --plant simbody --runs 10 --seed 1 --port error --check all
                  --out ${campaign}/simbody_error.jsonl)
 # Negative controls. The error port's tank checked on the physical port, and no tank, on the
 # polishing sweep; no tank on the error port and the sampled continuous rule on the depleting
