@@ -65,6 +65,11 @@ nlohmann::json tankAccount(double psi_low, const RunResult& run) {
       run.ticks.back().psi - (run.ticks.front().psi - dt * run.ticks.front().tank_flows.sum());
   j["account_residual_J"] = j["psi_change_J"].get<double>() - sum;
   j["account_residual_abs_J"] = std::abs(j["account_residual_J"].get<double>());
+  // An oracle from outside the core: with no hand on the arm, the physical port's tank pays
+  // what the Simbody arm loses to friction and contacts (to the change of its kinetic and
+  // spring energy, which is small between rests).
+  j["spent_minus_losses_abs_J"] =
+      std::abs(run.ticks.front().psi - run.ticks.back().psi - (c.friction + c.contacts));
   j["lost_to_joint_friction_J"] = c.friction;
   j["lost_to_tool_contacts_J"] = c.contacts;
   j["psi_min_J"] = psi_min;

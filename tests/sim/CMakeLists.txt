@@ -53,6 +53,7 @@ add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
   --check tank.mode_changes == 1
   --check tank.account_residual_abs_J "<=" 1e-6
   --check tank.lost_to_joint_friction_J ">" 1.0
+  --check tank.spent_minus_losses_abs_J "<=" 0.5
   -- --scenario ${scenarios}/leaf_polishing.yaml)
 
 # The firmware image under QEMU closes the same loop to the same bits as the core.

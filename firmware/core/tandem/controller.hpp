@@ -347,8 +347,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     status |= kStatusTankDepleted;
   }
   flows.cap = -step.discarded / p.dt;
-  JointVector<N> tau =
-      terms.jacobian.transpose() * (wrench - jbar_t_null) + tau_null;  // J^T w + N^T tau_null
+  JointVector<N> tau = jointTorque(terms, wrench, tau_null, jbar_t_null);
   if (p.gravity_in_command) tau += terms.gravity;
 
   if (!tau.allFinite() || !std::isfinite(step.psi_next)) {  // nothing of this tick is committed

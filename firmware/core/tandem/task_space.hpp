@@ -103,10 +103,17 @@ Vec6 taskCoriolisFeedForward(const RobotTerms<N>& t, const TaskSpace<N>& ts, con
   return taskCoriolisOfJoint(t, ts, JointVector<N>(qdot - applyJbar(ts, e_dot)));
 }
 
+// tau = J^T w + N^T tau_null with Jbar^T tau_null given (the tick also needs it for the tank).
+template <int N>
+JointVector<N> jointTorque(const RobotTerms<N>& t, const Vec6& wrench, const JointVector<N>& tau_null,
+                           const Vec6& jbar_t_null) {
+  return t.jacobian.transpose() * (wrench - jbar_t_null) + tau_null;
+}
+
 template <int N>
 JointVector<N> jointTorque(const RobotTerms<N>& t, const TaskSpace<N>& ts, const Vec6& wrench,
                            const JointVector<N>& tau_null) {
-  return t.jacobian.transpose() * (wrench - applyJbarTransposed(ts, tau_null)) + tau_null;
+  return jointTorque(t, wrench, tau_null, applyJbarTransposed(ts, tau_null));
 }
 
 }  // namespace tandem
