@@ -175,14 +175,13 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
       sample.qdot = m.qdot;
       sample.gravity = terms.gravity;
       sample.gravity_potential = energy.gravity_work;
+      sample.integration_bound = energy.integration_residual;
     } else {
       sample.supplied = energy.supplied;
       sample.throughput = energy.environment_absolute + energy.controller_absolute;
     }
     const IntervalResult r = account.afterTick(params, terms, state, cmd, sample, result);
-    if ((cmd.status & kStatusSafeState) == 0) {
-      trace.row(t, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
-    }
+    trace.row(t, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
     HeldInput in;
     in.tau = cmd.tau;
     in.reference_twist = asVector(state.reference_twist);
@@ -193,6 +192,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   trace.finish();
   result.check = account.summary();
   result.sampling_error = account.samplingError();
+  result.integration_error = plant.energy().integration_residual;
   result.plant_evaluations = plant.rhsEvaluations();
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -50,6 +50,7 @@ struct RunResult {
   long plant_evaluations = 0;        // right-hand sides (CVODE) or RK stages (Simbody)
   double friction_dissipated = 0.0;  // J the plant's joint friction took (Simbody FR3)
   double sampling_error = 0.0;       // J the sampling made (physical port, storage_account.hpp)
+  double integration_error = 0.0;    // J the plant's integrator allowed (CVODE: its energy residual)
 };
 
 // The CVODE task-space plant (plants/cvode_plant.hpp).

@@ -175,9 +175,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       sample.throughput = throughput;
     }
     const IntervalResult r = account.afterTick(params, terms, state, cmd, sample, result);
-    if ((cmd.status & kStatusSafeState) == 0) {
-      trace.row(now, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
-    }
+    trace.row(now, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
     // The interval ahead, in sub-steps with the torque held: the supplied energy by the
     // trapezoidal rule on the sub-steps (xi_dot_ref moves with its held acceleration).
     const Vec6 reference_twist = asVector(state.reference_twist);

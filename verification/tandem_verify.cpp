@@ -78,6 +78,7 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["unpaid"] = s.unpaid;
   j["friction_dissipated"] = r.friction_dissipated;
   j["sampling_error"] = r.sampling_error;
+  j["integration_error"] = r.integration_error;
 
   j["sweep"] = sweep;
   j["alpha_max"] = r.alpha_max;
@@ -161,11 +162,11 @@ int main(int argc, char** argv) {
   options.check_port =
       (check_port.empty() ? port : check_port) == "error" ? TankPort::kError : TankPort::kPhysical;
   // The physical port's check computes the sampling error exactly (storage_account.hpp): what
-  // remains is the plants' integration error (CVODE at a relative tolerance of 1e-10, the
-  // Simbody FR3's Runge-Kutta at 32 steps a period). The error port's bound is to first order.
-  options.tolerance.relative = relative >= 0.0                             ? relative
-                               : options.check_port == TankPort::kPhysical ? 1e-6
-                                                                           : 0.02;
+  // remains is the plants' integration error. CVODE's is measured (its energy residual,
+  // cvode_plant.hpp), so no relative term; the Simbody FR3's Runge-Kutta at 32 steps a period
+  // is allowed 1e-6 of the throughput. The error port's bound is to first order.
+  const bool physical = options.check_port == TankPort::kPhysical;
+  options.tolerance.relative = relative >= 0.0 ? relative : !physical ? 0.02 : plant == "cvode" ? 0.0 : 1e-6;
   options.torque_limits = !no_limits;
   const Sweep sweep = sweep_name == "depleting"   ? Sweep::kDepleting
                       : sweep_name == "polishing" ? Sweep::kPolishing

@@ -30,6 +30,14 @@ struct CvodePlant::Impl {
   void* cvode = nullptr;
   double relative = 0.0;
   long rhs = 0;
+  double residual = 0.0;  // PlantEnergy::integration_residual
+
+  double kinetic() const {
+    const Eigen::Map<const JointVector<6>> q(N_VGetArrayPointer(y)), qdot(N_VGetArrayPointer(y) + 6);
+    RobotTerms<6> terms;
+    robot.computeTerms(q, qdot, terms);
+    return 0.5 * qdot.dot(terms.inertia * qdot);
+  }
 
   Impl(const InertialGantry& r, const Environment& e) : robot(r), environment(e) {}
 
@@ -118,6 +126,7 @@ CvodePlant::~CvodePlant() = default;
 void CvodePlant::reset(double t0, const JointVector<6>& q, const JointVector<6>& qdot) {
   double* s = N_VGetArrayPointer(impl_->y);
   for (int i = 0; i < kStates; ++i) s[i] = 0.0;
+  impl_->residual = 0.0;
   for (int i = 0; i < 6; ++i) {
     s[i] = q[i];
     s[6 + i] = qdot[i];
@@ -132,9 +141,13 @@ void CvodePlant::advance(double dt, const HeldInput& input) {
   const double t_end = t_ + dt;
   require(CVodeReInit(m.cvode, t_, m.y), "CVodeReInit");
   require(CVodeSetStopTime(m.cvode, t_end), "CVodeSetStopTime");
+  const double* s = N_VGetArrayPointer(m.y);
+  const JointVector<6> q0 = q();
+  const double kinetic0 = m.kinetic(), gravity0 = s[18], supplied0 = s[15];
   double t = t_;
   require(CVode(m.cvode, t_end, m.y, &t, CV_NORMAL), "CVode");
   t_ = t_end;
+  m.residual += std::fabs(m.kinetic() - kinetic0 - input.tau.dot(q() - q0) + (s[18] - gravity0) - (s[15] - supplied0));
 }
 
 JointVector<6> CvodePlant::q() const {
@@ -145,7 +158,7 @@ JointVector<6> CvodePlant::qdot() const {
 }
 PlantEnergy CvodePlant::energy() const {
   const double* s = N_VGetArrayPointer(impl_->y);
-  return {s[12], s[13], s[14], s[15], s[16], s[17], s[18]};
+  return {s[12], s[13], s[14], s[15], s[16], s[17], s[18], impl_->residual};
 }
 long CvodePlant::rhsEvaluations() const { return impl_->rhs; }
 

@@ -39,6 +39,11 @@ struct PlantEnergy {
   double physical_environment_absolute = 0.0;  // int |qdot^T J^T w_env| dt
   double physical_controller_absolute = 0.0;   // int |qdot^T (tau - g(q))| dt
   double gravity_work = 0.0;                   // int qdot^T g(q) dt = P(q) - P(q_0)
+  // The integrator's energy error, summed over the intervals: each interval's residual of
+  // the arm's energy balance d/dt 1/2 qdot^T M qdot = qdot^T (tau + J^T w_env - g), i.e.
+  // |dT - tau^T dq + dP - dS_physical| with tau held (0 for an exact integrator, whatever
+  // the controller does; a posteriori, so the check's allowance need not guess it).
+  double integration_residual = 0.0;
 };
 
 class CvodePlant {
