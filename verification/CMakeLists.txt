@@ -39,7 +39,7 @@ add_test(NAME verification.cvode.error-port
                  --out ${campaign}/cvode_error.jsonl)
 add_test(NAME verification.cvode.error-port.depleting
          COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --port error --sweep depleting --check all
-                 --min-depleted 0.15 --out ${campaign}/cvode_error_depleting.jsonl)
+                 --min-depleted 0.5 --out ${campaign}/cvode_error_depleting.jsonl)
 add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check all
                                            --out ${campaign}/simbody.jsonl)
 add_test(NAME verification.simbody.polishing
@@ -56,11 +56,11 @@ add_test(NAME verification.negative-control.error-port-on-physical
                  --check all --expect violations --min-violating 0.5
                  --out ${campaign}/negative_error_port_on_physical.jsonl)
 add_test(NAME verification.negative-control.disabled
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep polishing --tank disabled --check all
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep polishing --tank disabled --check storage
                  --expect violations --min-violating 0.5 --out ${campaign}/negative_disabled.jsonl)
 add_test(NAME verification.negative-control.disabled.error-port
          COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep depleting --port error --tank disabled
-                 --check all --expect violations --min-violating 0.15
+                 --check storage --expect violations --min-violating 0.5
                  --out ${campaign}/negative_disabled_error_port.jsonl)
 add_test(NAME verification.negative-control.sampled-continuous
          COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep depleting --tank sampled-continuous

@@ -61,6 +61,8 @@ def summarize(runs):
             # Physical port: the energy the sampling made (+) or took (-) against the continuous plant.
             "sampling_error_J": sum(r.get("sampling_error", 0.0) for r in rs),
             "largest_run_sampling_error_J": max((r.get("sampling_error", 0.0) for r in rs), default=0.0),
+            # CVODE: the integrator's energy residual, allowed interval by interval (cvode_plant.hpp).
+            "integration_error_J": sum(r.get("integration_error", 0.0) for r in rs),
             "tank_violations": sum(r["tank_violations"] for r in rs),
             "runs_with_tank_violations": sum(r["tank_violations"] > 0 for r in rs),
             "interval_violations": sum(r["interval_violations"] for r in rs),
@@ -154,7 +156,8 @@ def main():
                      f"{s['unpaid_intervals']}, {fmt(s['unpaid_J'])} | {fmt(s['runs_per_second'])} |")
     lines += ["", "Sampling error on the physical port (J, sum over the runs; the largest run's):"]
     lines += [f"- {s['plant']} {s['tank_rule']} {s['port']}/{s['check_port']} {s['sweep']}: "
-              f"{s['sampling_error_J']:.4g} ({s['largest_run_sampling_error_J']:.4g}); joint friction "
+              f"{s['sampling_error_J']:.4g} ({s['largest_run_sampling_error_J']:.4g}); integration error "
+              f"{s['integration_error_J']:.3g}; joint friction "
               f"{s['friction_dissipated_J']:.4g} J" for s in summary if s["check_port"] == "physical"]
     lines += ["", "Margin: 1 - excess / allowance (1 lossless, < 0 a violation); see verification/README.md.", "",
               "## Worst runs (by cumulative margin), with the command that reproduces each", ""]

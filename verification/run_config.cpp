@@ -179,30 +179,57 @@ void drawTask(Draw& d, RunConfig& c, const std::vector<std::string>& lasa_shapes
   }
 }
 
-// After the standard draw, so that a standard run's draws do not depend on this. The
-// reference anchors on the measured pose, so the offset only moves where the arm starts.
-// No pull of the reference onto the arm: the push stretches the springs.
+// After the standard draw, so that a standard run's draws do not depend on this. A run in
+// which the tank matters on either port: the tank starts just above psi_low; a hand pushes
+// the arm a few centimetres off its reference and takes the authority (K(t) falls to about 0,
+// only Kbar resists), then lets go and gives the authority back within a few ticks, so that
+// K(t) rises to K_max on the stretched spring before the arm returns. The energy
+// 1/2 e^T (K_max - K) e is what the tank must pay (on the error port through the bracket of
+// eq (22)), well above its head room; lightly damped, so that the dampers (which refill the
+// error port's tank) cannot pay it back in time.
 void drawDepletion(Draw& d, RunConfig& c) {
   TankParams& t = c.params.tank;
-  t.psi_initial = std::min(t.psi_high, t.psi_low + d.logUniform(1e-4, 1e-1));
-  const Vec3 direction = d.vec3(1.0).normalized();
-  c.initial_offset = d.uniform(0.02, 0.06) * direction;
-  // Most of the stiffness variable (outside Kbar, paid by the tank), a push that takes
-  // authority and displaces the arm, and time after it for the stiffness to pull it back.
+  // A small psi_low, so that energy the tank does not have would take psi below 0 (the
+  // storage check sees it, not only the tank-bound check).
+  t.psi_low = d.logUniform(0.01, 0.2);
+  t.psi_high = t.psi_low + d.logUniform(0.5, 100.0);
+  t.psi_resume = t.psi_low + 0.5 * (t.psi_high - t.psi_low);
+  t.psi_initial = t.psi_low + d.logUniform(1e-4, 1e-1);
   ImpedanceParams& i = c.params.impedance;
   for (int k = 0; k < 6; ++k) {
-    i.k_bar[k] = std::min(i.k_bar[k], d.uniform(0.02, 0.2) * i.k_max[k]);
-    i.d_bar[k] = d.uniform(0.3, 2.0) * 2.0 * std::sqrt(i.k_bar[k]);
+    i.k_bar[k] = d.uniform(0.05, 0.2) * i.k_max[k];  // most of the stiffness variable
+    i.d_bar[k] = d.uniform(0.1, 0.5) * 2.0 * std::sqrt(i.k_bar[k]);
   }
+  i.damping_ratio = d.uniform(0.1, 0.5);
   c.duration = std::max(c.duration, 2.5);
+  c.initial_twist.setZero();  // its energy would refill the error port's tank through Dbar
   WrenchEvent push;
-  push.start = d.uniform(0.1, 0.8);
-  push.duration = d.uniform(0.3, 1.0);
+  push.start = d.uniform(0.05, 0.3);
+  push.duration = d.uniform(0.3, 0.8);
   push.rise = d.uniform(0.02, 0.1);
-  push.wrench = d.vec6(d.uniform(10.0, 25.0), d.uniform(0.05, 0.5));
-  c.environment.human_events.push_back(push);
-  // The reference stays where the push leaves it (no re-anchoring under authority), so that
-  // when the hand lets go K(t) rises on a stretched spring: the energy a tank must refuse.
+  // Sized on Kbar (the stiffness left under the hand's authority): a displacement of 2-6 cm
+  // and 0.05-0.2 rad, not out of the workspace.
+  const Vec3 linear = d.vec3(1.0).normalized() * d.uniform(0.02, 0.06);
+  const Vec3 angular = d.vec3(1.0).normalized() * d.uniform(0.05, 0.2);
+  for (int k = 0; k < 3; ++k) {
+    push.wrench[k] = i.k_bar[k] * linear[k];
+    push.wrench[3 + k] = i.k_bar[3 + k] * angular[k];
+  }
+  c.environment.human_events.assign(1, push);  // this push alone
+  c.environment.human_noise = WrenchNoise{};
+  // The arbitrator sees the push (c1 |w_s - w_est| of eq 17) well above its dead band, and
+  // nothing else: no tool-force term, the sensors' bias and noise far below the threshold.
+  const double hand = push.wrench.norm();
+  ArbitratorParams& a = c.params.arbitrator;
+  a.c1 = 1.0;
+  a.c2 = 0.0;
+  a.a = d.uniform(0.05, 0.15) * hand;
+  a.b = d.uniform(0.0, 0.2) * hand;
+  a.g_plus = d.uniform(0.01, 0.2);
+  a.g_minus = d.uniform(0.05, 0.5);
+  c.sensor_bias *= 0.01 * hand;
+  c.sensor_noise *= 0.01 * hand;
+  // The reference stays where the push leaves it (no re-anchoring under authority).
   c.params.reference.pull_gain = 0.0;
   c.params.reference.anchor_gain = 0.0;
 }

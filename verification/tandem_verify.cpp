@@ -128,8 +128,8 @@ int main(int argc, char** argv) {
   app.add_option("--check", counted, "what the exit status counts: tank (bounds), storage (eq 23), all")
       ->check(CLI::IsMember({"tank", "storage", "all"}));
   app.add_option("--relative-tolerance", relative,
-                 "of each interval's energy throughput (default: 1e-6, the plants' integration error, on the "
-                 "physical port; 0.02 on the error port)");
+                 "of each interval's energy throughput (default on the physical port: 0 on CVODE, whose "
+                 "integration error is measured, 1e-6 on Simbody; 0.02 on the error port)");
   std::string sweep_name = "standard";
   app.add_option(
          "--sweep", sweep_name,
