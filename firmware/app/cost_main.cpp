@@ -22,6 +22,7 @@ namespace task = tasks::TANDEM_TASK_NAME;
 const robots::Fr3 robot;
 ControllerParams<7> params;
 ControllerState<7> state;
+ControllerState<7> emptied;  // a copy of `state` with an empty tank (below)
 Measurement<7> m;
 Command<7> cmd;
 
@@ -107,6 +108,27 @@ extern "C" int firmware_main() {
     (void)sink;
     for (int i = 0; i < 11; ++i) worst[i] = c[i] - empty > worst[i] ? c[i] - empty : worst[i];
   }
+  // The tick that enters low impedance (the normal mode computed, then refused by the tank:
+  // the most work one tick does) and the next, latched in it: from the state above with the
+  // tank at psi_low, the arm moving at 0.5 rad/s in one joint either way (14 motions; those
+  // on which the normal mode would draw enter), the worst of those that entered.
+  std::uint32_t entry = 0, latched = 0, entered = 0;
+  for (int k = 0; k < 14; ++k) {
+    emptied = state;
+    emptied.psi = params.tank.psi_low;
+    m.qdot.setZero();
+    m.qdot[k / 2] = k % 2 == 0 ? 0.5 : -0.5;
+    m.counter = iterations + 1 + 2 * k;
+    const std::uint32_t c0 =
+        measure([] { tick(robot, params, task::demonstration, emptied, m, cmd); }) - empty;
+    if (!emptied.low_impedance) continue;
+    ++entered;
+    m.counter += 1;
+    const std::uint32_t c1 =
+        measure([] { tick(robot, params, task::demonstration, emptied, m, cmd); }) - empty;
+    entry = c0 > entry ? c0 : entry;
+    latched = c1 > latched ? c1 : latched;
+  }
   print("computeTerms: ", worst[0]);
   print("computeTaskSpace: ", worst[1]);
   print("evaluateMotion (no warm start, leaf budget): ", worst[2]);
@@ -118,5 +140,8 @@ extern "C" int firmware_main() {
   print("computeImpedanceTerms: ", worst[8]);
   print("referenceTwist + updateAcceleration: ", worst[9]);
   print("poseError: ", worst[10]);
+  print("tick entering low impedance: ", entry);
+  print("tick in low impedance (latched): ", latched);
+  board::semihostingWriteNumber("motions of 14 that entered low impedance: ", entered);
   return 0;
 }

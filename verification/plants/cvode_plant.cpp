@@ -147,7 +147,8 @@ void CvodePlant::advance(double dt, const HeldInput& input) {
   double t = t_;
   require(CVode(m.cvode, t_end, m.y, &t, CV_NORMAL), "CVode");
   t_ = t_end;
-  m.residual += std::fabs(m.kinetic() - kinetic0 - input.tau.dot(q() - q0) + (s[18] - gravity0) - (s[15] - supplied0));
+  m.residual +=
+      std::fabs(m.kinetic() - kinetic0 - input.tau.dot(q() - q0) + (s[18] - gravity0) - (s[15] - supplied0));
 }
 
 JointVector<6> CvodePlant::q() const {
