@@ -142,6 +142,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   // The trapezoidal rule's error on a sub-step is at most h/2 |P_j+1 - P_j| for a power that
   // is monotone between the sub-steps, a step (a hand's push that starts) included.
   double supply_error_bound = 0.0;
+  double residual = 0.0;  // RunResult::integration_error
   for (long k = 0; k < ticks; ++k) {
     const double now = arm.time();
     m.counter = static_cast<std::uint32_t>(k + 1);
@@ -169,7 +170,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       sample.qdot = m.qdot;
       sample.gravity = arm.gravityTorque();
       sample.gravity_potential = arm.gravityEnergy();
-      sample.integration_bound = supply_error_bound;
+      sample.integration_bound = supply_error_bound + residual;
     } else {
       sample.supplied = supplied;
       sample.throughput = throughput;
@@ -188,6 +189,9 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
     double physical_power = twist.head<3>().dot(w_env.head<3>());
     double controller_power = std::abs(m.qdot.dot(cmd.tau));
     double friction_power = arm.frictionTorque().dot(m.qdot);
+    const double energy0 = arm.kineticEnergy() + arm.gravityEnergy(), supplied0 = physical_supplied,
+                 friction0 = friction;
+    const Eigen::VectorXd q0 = arm.q();
     const double h = dt / kSupplySubsteps;
     for (int j = 1; j <= kSupplySubsteps; ++j) {
       arm.step(h, tau);
@@ -213,10 +217,16 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       controller_power = sub_controller;
       friction_power = sub_friction;
     }
+    // The interval's residual of the arm's energy balance, d(T + P)/dt = qdot^T tau + the
+    // loads' power - the friction's: Simbody's integration error and the trapezoidal rule's
+    // (on the supply and the friction) together; 0 for exact integration.
+    residual += std::abs(arm.kineticEnergy() + arm.gravityEnergy() - energy0 - tau.dot(arm.q() - q0) -
+                         (physical_supplied - supplied0) + (friction - friction0));
   }
   trace.finish();
   result.check = account.summary();
   result.friction_dissipated = friction;
+  result.integration_error = residual;
   result.sampling_error = account.samplingError();
   result.plant_evaluations = ticks * 4 * kSupplySubsteps;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -128,8 +128,8 @@ int main(int argc, char** argv) {
   app.add_option("--check", counted, "what the exit status counts: tank (bounds), storage (eq 23), all")
       ->check(CLI::IsMember({"tank", "storage", "all"}));
   app.add_option("--relative-tolerance", relative,
-                 "of each interval's energy throughput (default on the physical port: 0 on CVODE, whose "
-                 "integration error is measured, 1e-6 on Simbody; 0.02 on the error port)");
+                 "of each interval's energy throughput (default: 0 on the physical port, where the plants' "
+                 "integration error is measured; 0.02 on the error port)");
   std::string sweep_name = "standard";
   app.add_option(
          "--sweep", sweep_name,
@@ -161,12 +161,13 @@ int main(int argc, char** argv) {
   options.port = port == "error" ? TankPort::kError : TankPort::kPhysical;
   options.check_port =
       (check_port.empty() ? port : check_port) == "error" ? TankPort::kError : TankPort::kPhysical;
-  // The physical port's check computes the sampling error exactly (storage_account.hpp): what
-  // remains is the plants' integration error. CVODE's is measured (its energy residual,
-  // cvode_plant.hpp), so no relative term; the Simbody FR3's Runge-Kutta at 32 steps a period
-  // is allowed 1e-6 of the throughput. The error port's bound is to first order.
-  const bool physical = options.check_port == TankPort::kPhysical;
-  options.tolerance.relative = relative >= 0.0 ? relative : !physical ? 0.02 : plant == "cvode" ? 0.0 : 1e-6;
+  // The physical port's check computes the sampling error exactly (storage_account.hpp); what
+  // remains is the plants' integration error, which both plants measure (the residual of the
+  // arm's energy balance each interval): no relative term. The error port's bound is to first
+  // order, with 2 % of the throughput.
+  options.tolerance.relative = relative >= 0.0                             ? relative
+                               : options.check_port == TankPort::kPhysical ? 0.0
+                                                                           : 0.02;
   options.torque_limits = !no_limits;
   const Sweep sweep = sweep_name == "depleting"   ? Sweep::kDepleting
                       : sweep_name == "polishing" ? Sweep::kPolishing
