@@ -73,3 +73,10 @@ TEST(AuthorityArbitrator, ValidationNamesTheField) {
   STRCMP_EQUAL("arbitrator.g_plus", validate(bad).field);
   CHECK(validate(bad).reason != nullptr);
 }
+
+TEST(AuthorityArbitrator, ANaNGivesTheHumanTheAuthority) {
+  // The clamp std::min(1, std::max(0, NaN)) gave 0: the robot's full authority.
+  DOUBLES_EQUAL(1.0, updateAuthority(p, 0.3, NAN), 0.0);
+  DOUBLES_EQUAL(1.0, updateAuthority(p, NAN, 0.5), 0.0);
+  DOUBLES_EQUAL(1.0, updateAuthority(p, 0.0, authorityTarget(p, NAN)), 0.0);
+}

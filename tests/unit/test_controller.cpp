@@ -332,6 +332,40 @@ TEST(Controller, NumericalFaultGivesTheSafeState) {
   CHECK(cmd.tau.allFinite());
 }
 
+TEST(Controller, AFaultedTickCommitsNothing) {
+  // A tick that faults leaves the generator's output, the placement, alpha_h, psi and the
+  // force integral as the last good tick left them (they were committed before the check).
+  FaultyRobot faulty;
+  const Demonstration& demo = line->demonstration();
+  m.counter = ++counter;
+  tick(faulty, params, demo, state, m, cmd);
+  LONGS_EQUAL(0, cmd.status & kStatusSafeState);
+  const ControllerState<N> before = state;
+  m.q[0] += 0.2;      // elsewhere: a committed evaluation would differ
+  m.w_est[0] = 30.0;  // a hand: a committed authority would rise
+  m.has_start_goal = true;
+  m.x_start = Vec3(0.1, 0.0, 0.0);
+  m.x_goal = Vec3(0.1, 0.8, 0.0);  // a new placement, rotated
+  faulty.fault = true;
+  m.counter = ++counter;
+  tick(faulty, params, demo, state, m, cmd);
+  CHECK(cmd.status & kStatusNumericalFault);
+  LONGS_EQUAL(before.motion.i_min, state.motion.i_min);
+  for (int k = 0; k < 3; ++k) {
+    DOUBLES_EQUAL(before.motion.xdot_ref[k], state.motion.xdot_ref[k], 0.0);
+    DOUBLES_EQUAL(before.placement.world_origin[k], state.placement.world_origin[k], 0.0);
+  }
+  CHECK((before.placement.rotation - state.placement.rotation).norm() == 0.0);
+  DOUBLES_EQUAL(before.alpha_h, state.alpha_h, 0.0);
+  DOUBLES_EQUAL(before.psi, state.psi, 0.0);
+  DOUBLES_EQUAL(before.impedance.wrench.norm(), state.impedance.wrench.norm(), 0.0);
+  // The same measurement without the fault does change them: the test can fail.
+  faulty.fault = false;
+  m.counter = ++counter;
+  tick(faulty, params, demo, state, m, cmd);
+  CHECK(cmd.status & kStatusSafeState);  // recovering first
+}
+
 TEST(Controller, WithoutGravityInTheCommand) {
   params.gravity_in_command = false;
   CHECK(
@@ -356,9 +390,12 @@ TEST(Controller, TheTankPaysTheLimitersWork) {
   DOUBLES_EQUAL(3.0 - 0.001 * 200.0, pay(3.0, 200.0).first, 1e-15);
   DOUBLES_EQUAL(-200.0, flow, 0.0);
   DOUBLES_EQUAL(0.0, pay(3.0, 200.0).second, 0.0);
-  // ... unless that would take it below psi_low: then psi is kept and the work is returned.
-  DOUBLES_EQUAL(1.1, pay(1.1, 200.0).first, 0.0);
-  DOUBLES_EQUAL(0.2, pay(1.1, 200.0).second, 1e-15);
+  // ... as far as it holds it above psi_low: 0.2 J asked of a tank that holds 0.1 J pays
+  // 0.1 J (psi ends at psi_low, 100 W booked) and returns the other 0.1 J, to be flagged.
+  DOUBLES_EQUAL(1.0, pay(1.1, 200.0).first, 0.0);
+  DOUBLES_EQUAL(0.1, pay(1.1, 200.0).second, 1e-15);
+  DOUBLES_EQUAL(-100.0, flow, 1e-12);
+  DOUBLES_EQUAL(0.2, pay(1.0, 200.0).second, 1e-15);  // an empty tank pays nothing
   DOUBLES_EQUAL(0.0, flow, 0.0);
   // Work it takes away flows in, up to psi_high (the cap books the rest); none leaves psi.
   DOUBLES_EQUAL(3.2, pay(3.0, -200.0).first, 1e-15);
@@ -405,7 +442,11 @@ TEST(Controller, TheLimitersWorkATankAtPsiLowCannotPayIsReported) {
     if ((cmd.status & kStatusLimiterUnpaid) != 0) {
       ++unpaid_ticks;
       CHECK(work > 0.0);
-      DOUBLES_EQUAL(work, state.unpaid_work, 0.0);
+      // The tank pays what it held after the tick's step (the dampers' inflow), down to
+      // psi_low; the rest is reported.
+      const double held = state.impedance.psi_next - params.tank.psi_low;
+      DOUBLES_EQUAL(work - held, state.unpaid_work, 1e-15);
+      DOUBLES_EQUAL(params.tank.psi_low, state.psi, 0.0);
     } else {
       DOUBLES_EQUAL(0.0, state.unpaid_work, 0.0);
     }

@@ -89,3 +89,17 @@ TEST(EnergyTank, NegativeControlRulesAreRejectedAndBehaveAsNamed) {
   DOUBLES_EQUAL(1.0, s.zeta, 0.0);
   DOUBLES_EQUAL(-0.4, s.psi_next, 1e-12);
 }
+
+TEST(EnergyTank, ANaNNeverFillsTheTank) {
+  // std::min(psi_high, NaN) is psi_high: a NaN psi or inflow would have become a full tank.
+  const TankStep nan_psi = stepTank(p, NAN, 0.001, 100.0, 10.0);
+  DOUBLES_EQUAL(0.0, nan_psi.zeta, 0.0);
+  CHECK(std::isnan(nan_psi.psi_next));
+  const TankStep nan_in = stepTank(p, 50.0, 0.001, NAN, 10.0);
+  DOUBLES_EQUAL(0.0, nan_in.zeta, 0.0);
+  CHECK(std::isnan(nan_in.psi_next));
+  // A NaN draw is refused (zeta = 0) and the inflow still books: 50 + 0.1.
+  const TankStep nan_u = stepTank(p, 50.0, 0.001, 100.0, NAN);
+  DOUBLES_EQUAL(0.0, nan_u.zeta, 0.0);
+  DOUBLES_EQUAL(50.1, nan_u.psi_next, 1e-12);
+}

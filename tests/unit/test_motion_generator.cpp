@@ -171,3 +171,35 @@ TEST(MotionGenerator, ClosedLoopFeedForwardWraps) {
   // differentiator's window (relative error about angle^2 / 6).
   DOUBLES_EQUAL(2.0 * M_PI * 0.1 / 4.0, out.v_ff.norm(), 3e-4);
 }
+
+TEST(MotionGenerator, BadInputsAreFlaggedAndNeverReadOutOfBounds) {
+  const Demonstration& demo = line->demonstration();
+  // No nearest sample (a NaN query): the search gives -1, which indexed position[-1].
+  Pose nowhere = at(NAN, 0.0, 0.0);
+  LONGS_EQUAL(kStatusNumericalFault,
+              evaluateMotion(params, demo, test::identityPlacement(demo), nowhere, 0.0, nullptr, 0, out));
+  LONGS_EQUAL(-1, out.i_min);
+  DOUBLES_EQUAL(0.0, out.xdot_ref.norm() + out.omega_ref.norm() + out.w_ref.norm() + out.beta, 0.0);
+  // alpha_h outside [0, 1] is clamped and flagged: at 4 the authority factor (1 - 4)^2 = 9 gave
+  // beta = 9 and a reference nine times too fast; a NaN is taken as 1 (no robot authority).
+  LONGS_EQUAL(kStatusInputOutOfRange, evaluateMotion(params, demo, test::identityPlacement(demo),
+                                                     at(0.52, 0.1, 0.0), 4.0, nullptr, 0, out));
+  checkVec(Vec3::Zero(), out.xdot_ref);
+  LONGS_EQUAL(kStatusInputOutOfRange, evaluateMotion(params, demo, test::identityPlacement(demo),
+                                                     at(0.52, 0.1, 0.0), NAN, nullptr, 0, out));
+  checkVec(Vec3::Zero(), out.xdot_ref);
+  LONGS_EQUAL(kStatusInputOutOfRange, evaluateMotion(params, demo, test::identityPlacement(demo),
+                                                     at(0.52, 0.1, 0.0), -0.5, nullptr, 0, out));
+  checkVec(Vec3(0.06, -0.2, 0), out.xdot_ref);  // as at alpha_h = 0 (FeedbackAndFeedForwardByHand)
+  // An obstacle with a NaN centre is ignored and flagged (max(0, NaN) hid it).
+  Obstacle bad;
+  bad.active = true;
+  bad.radius = 0.05;
+  bad.center = Vec3(NAN, 0.0, 0.0);
+  LONGS_EQUAL(kStatusInputOutOfRange, evaluateMotion(params, demo, test::identityPlacement(demo),
+                                                     at(0.52, 0.1, 0.0), 0.0, &bad, 1, out));
+  checkVec(Vec3::Zero(), out.v_obs);
+  checkVec(Vec3(0.06, -0.2, 0), out.xdot_ref);
+  LONGS_EQUAL(0, evaluateMotion(params, demo, test::identityPlacement(demo), at(0.52, 0.1, 0.0), 0.0, nullptr,
+                                0, out));
+}

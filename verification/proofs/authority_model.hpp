@@ -18,9 +18,11 @@ inline z3::expr unclampedAuthority(const AuthorityTerms& t, const z3::expr& one)
   return t.alpha_previous + g * (t.alpha_target - t.alpha_previous);                              // eq (18)
 }
 
-// updateAuthority: the step, then std::min(1, std::max(0, alpha)).
+// updateAuthority: the step, 1 if it is NaN, else std::min(1, std::max(0, alpha)).
 inline z3::expr authorityNext(const FpModel& m, const AuthorityTerms& t) {
-  return FpModel::stdMin(m.val(1.0), FpModel::stdMax(m.val(0.0), unclampedAuthority(t, m.val(1.0))));
+  const z3::expr alpha = unclampedAuthority(t, m.val(1.0));
+  return FpModel::select(m.nan(alpha), m.val(1.0),
+                         FpModel::stdMin(m.val(1.0), FpModel::stdMax(m.val(0.0), alpha)));
 }
 
 // The gains validation admits: g_plus in (0, 1], g_minus in (0, 0.5].

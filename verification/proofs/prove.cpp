@@ -48,12 +48,23 @@ std::vector<Obligation> tankBounds(z3::context& c, bool discrete) {
   const FpModel m(c);
   const TankTerms t = tankTerms(m);
   const z3::expr next = discrete ? discreteTankNext(m, t) : continuousRuleTankNext(m, t);
-  return {{admittedTank(m, t) && nonNegativeOrNan(m, t.power_in), next >= t.psi_low && next <= t.psi_high}};
+  const z3::expr bounded = next >= t.psi_low && next <= t.psi_high;
+  if (!discrete) return {{admittedTank(m, t) && t.power_in >= m.val(0.0), bounded}};
+  // A NaN never becomes a full tank: a NaN psi or inflow gives a NaN psi_next (the tick's
+  // finiteness check makes it a fault).
+  TankTerms nan_psi = t;
+  nan_psi.psi = m.var("psi_nan");
+  return {
+      {admittedTank(m, t) && t.power_in >= m.val(0.0), bounded},
+      {admittedTank(m, t) && m.nan(t.power_in), m.nan(next)},
+      {admittedTank(m, t) && m.nan(nan_psi.psi), m.nan(discreteTankNext(m, nan_psi))},
+  };
 }
 
 // The tick's tank is one stepTank (the normal mode's, or low impedance's: tank-bounds, with
-// inflows >= 0 or NaN: tank-inflow-sign) and then payWork on the result: payWork keeps the
-// bounds for any power (NaN and infinities included).
+// inflows >= 0 or NaN: tank-inflow-sign; a NaN makes psi NaN and the tick a fault) and then
+// payWork on the result: payWork keeps the bounds for any power (NaN and infinities
+// included).
 std::vector<Obligation> tickTankBounds(z3::context& c) {
   const FpModel m(c);
   const TankTerms t = tankTerms(m);
@@ -74,8 +85,7 @@ std::vector<Obligation> latchHolds(z3::context& c) {
   return {
       {low && (psi < psi_resume || m.nan(psi)), lowAtStart(low, psi, psi_resume)},
       {!low, !lowAtStart(low, psi, psi_resume)},
-      {admittedTank(m, t) && nonNegativeOrNan(m, t.power_in) && t.power_u <= m.val(0.0),
-       after_low_tick >= t.psi},
+      {admittedTank(m, t) && t.power_in >= m.val(0.0) && t.power_u <= m.val(0.0), after_low_tick >= t.psi},
   };
 }
 
@@ -101,8 +111,11 @@ std::vector<Obligation> authorityBounds(z3::context& c) {
   const FpModel m(c);
   const AuthorityTerms t = authorityTerms(m);
   const z3::expr next = authorityNext(m, t);
-  // Any alpha_previous and alpha_target, NaN and infinities included.
-  return {{admittedGains(t, m.val(0.0), m.val(1.0), m.val(0.5)), next >= m.val(0.0) && next <= m.val(1.0)}};
+  // Any alpha_previous and alpha_target, NaN and infinities included; a NaN gives 1 (the
+  // human's authority), never the robot's.
+  const z3::expr gains = admittedGains(t, m.val(0.0), m.val(1.0), m.val(0.5));
+  return {{gains, next >= m.val(0.0) && next <= m.val(1.0)},
+          {gains && (m.nan(t.alpha_previous) || m.nan(t.alpha_target)), next == m.val(1.0)}};
 }
 
 // Over the reals the filter is a convex step: the clamp never acts for inputs in [0, 1].
@@ -120,14 +133,15 @@ const std::vector<Proof>& proofs() {
   static const std::vector<Proof> all = {
       {"tank-bounds",
        "stepTank keeps psi_low <= psi <= psi_high for every binary64 input that validation admits, "
-       "any power_u (NaN, inf included) and power_in >= 0 or NaN",
+       "any power_u (NaN, inf included) and power_in >= 0; a NaN power_in or psi gives a NaN psi "
+       "(a fault), never a full tank",
        false, [](z3::context& c) { return tankBounds(c, true); }},
       {"tank-inflow-sign",
        "edot^T Dbar edot - phi edot^T w_ref is >= 0 or NaN in binary64 (Dbar > 0), term by term, in any "
        "summation order",
        false, tankInflowSign},
       {"tank-tick-bounds",
-       "the limits' and the safe ramp's work (payWork: paid, unpaid or credited) after the tick's tank "
+       "the limits' and the safe ramp's work (payWork: paid, paid in part or credited) after the tick's tank "
        "step keeps psi_low <= psi <= psi_high for any binary64 power; with tank-bounds and "
        "tank-inflow-sign, the whole tick's tank does",
        false, tickTankBounds},
@@ -135,7 +149,8 @@ const std::vector<Proof>& proofs() {
        "low impedance cannot end below psi_resume (or at a NaN psi), and a low-impedance tick never "
        "lowers psi",
        false, latchHolds},
-      {"authority-bounds", "updateAuthority returns alpha_h in [0, 1] for every binary64 input", false,
+      {"authority-bounds",
+       "updateAuthority returns alpha_h in [0, 1] for every binary64 input, and 1 for a NaN input", false,
        authorityBounds},
       {"authority-filter-real",
        "over the reals, eqs (18)-(19) map alpha_h, alpha_target in [0, 1] into [0, 1] without the clamp",
@@ -214,14 +229,15 @@ int crossCheck(int n) {
     p.psi_high = p.psi_low + 100.0 * unit(rng) + 1e-9;
     const double psi = p.psi_low + (p.psi_high - p.psi_low) * unit(rng);
     const double dt = 1e-4 + 0.01 * unit(rng);
-    const double power_in = i % 7 == 0 ? 0.0 : std::abs(wide());
+    const double power_in = i % 7 == 0 ? 0.0 : i % 11 == 0 ? std::nan("") : std::abs(wide());
     const double power_u = i % 5 == 0 ? (psi - p.psi_low) / dt + wide() * 1e-9 : wide();
     const TankTerms t{m.val(p.psi_low), m.val(p.psi_high), m.val(psi),
                       m.val(dt),        m.val(power_in),   m.val(power_u)};
     const double psi_next = stepTank(p, psi, dt, power_in, power_u).psi_next;
     if (!sameDouble(c, discreteTankNext(m, t), psi_next)) ++mismatches;
     // The comparison itself can fail: the next double up must not match.
-    if (sameDouble(c, discreteTankNext(m, t), std::nextafter(psi_next, 1e300))) ++mismatches;
+    if (!std::isnan(psi_next) && sameDouble(c, discreteTankNext(m, t), std::nextafter(psi_next, 1e300)))
+      ++mismatches;
 
     // payWork after the step, on the same tank.
     const double power = i % 4 == 0 ? -std::abs(wide()) : wide();
@@ -238,7 +254,9 @@ int crossCheck(int n) {
     ArbitratorParams a;
     a.g_plus = std::max(1e-6, unit(rng));
     a.g_minus = std::max(1e-6, 0.5 * unit(rng));
-    const double previous = unit(rng), target = i % 3 == 0 ? previous : unit(rng);
+    const double previous = unit(rng), target = i % 3 == 0    ? previous
+                                                : i % 13 == 0 ? std::nan("")
+                                                              : unit(rng);
     const AuthorityTerms at{m.val(a.g_plus), m.val(a.g_minus), m.val(previous), m.val(target)};
     const double alpha = updateAuthority(a, previous, target);
     if (!sameDouble(c, authorityNext(m, at), alpha)) ++mismatches;

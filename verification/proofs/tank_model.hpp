@@ -10,7 +10,12 @@ struct TankTerms {
   z3::expr psi_low, psi_high, psi, dt, power_in, power_u;
 };
 
-// psi_k+1 of stepTank: gamma, the candidate, zeta decided on the candidate, the min().
+// psi_k+1 of stepTank: gamma, the candidate, zeta decided on the candidate, the cap at
+// psi_high (a comparison that keeps a NaN, not std::min).
+inline z3::expr capAtHigh(const TankTerms& t, const z3::expr& next) {
+  return FpModel::select(next > t.psi_high, t.psi_high, next);
+}
+
 inline z3::expr discreteTankNext(const FpModel& m, const TankTerms& t) {
   const z3::expr one = m.val(1.0), zero = m.val(0.0);
   const z3::expr gamma = FpModel::select(t.psi <= t.psi_high, one, zero);  // eq (26)
@@ -18,12 +23,13 @@ inline z3::expr discreteTankNext(const FpModel& m, const TankTerms& t) {
   const z3::expr candidate = t.psi + (inflow - t.dt * t.power_u);
   const z3::expr zeta = candidate >= t.psi_low;  // eq (27), decided on the candidate
   const z3::expr next = FpModel::select(zeta, candidate, t.psi + inflow);
-  return FpModel::stdMin(t.psi_high, next);
+  return capAtHigh(t, next);
 }
 
 // payWork (controller.hpp): after the normal mode's or low impedance's tank step, the work
 // of the torque limits (or the safe ramp) at `power`: drawn if the tank holds it above
-// psi_low, else unpaid (psi kept); credited if negative; nothing if zero or NaN.
+// psi_low, else what it holds (psi ends at psi_low); credited if negative; nothing if zero
+// or NaN.
 inline z3::expr payWorkNext(const FpModel& m, const TankTerms& t, const z3::expr& power) {
   const z3::expr zero = m.val(0.0);
   auto step = [&](const z3::expr& in, const z3::expr& u) {
@@ -34,7 +40,7 @@ inline z3::expr payWorkNext(const FpModel& m, const TankTerms& t, const z3::expr
   };
   const z3::expr gamma = FpModel::select(t.psi <= t.psi_high, m.val(1.0), zero);
   const z3::expr affordable = t.psi + (t.dt * (gamma * zero) - t.dt * power) >= t.psi_low;
-  const z3::expr drawn = FpModel::select(affordable, step(zero, power), t.psi);
+  const z3::expr drawn = FpModel::select(affordable, step(zero, power), t.psi_low);
   return FpModel::select(power > zero, drawn, FpModel::select(power < zero, step(-power, zero), t.psi));
 }
 
@@ -49,7 +55,7 @@ inline z3::expr continuousRuleTankNext(const FpModel& m, const TankTerms& t) {
   const z3::expr gamma = FpModel::select(t.psi <= t.psi_high, one, zero);
   const z3::expr zeta = FpModel::select(t.psi >= t.psi_low, one, zero);
   const z3::expr next = t.psi + t.dt * (gamma * t.power_in - zeta * t.power_u);
-  return FpModel::stdMin(t.psi_high, next);
+  return capAtHigh(t, next);
 }
 
 // What parameter validation admits (energy_tank.cpp, controller_params.cpp) and the

@@ -32,6 +32,7 @@ double updateAuthority(const ArbitratorParams& p, double alpha_previous, double 
   const double rest = 1.0 - alpha_previous;
   const double g = alpha_target > alpha_previous ? p.g_plus : p.g_minus + p.g_minus * rest * rest;  // eq (19)
   const double alpha = alpha_previous + g * (alpha_target - alpha_previous);                        // eq (18)
+  if (std::isnan(alpha)) return 1.0;  // a NaN never hands the authority to the robot
   return std::min(1.0, std::max(0.0, alpha));
 }
 

@@ -36,7 +36,9 @@ TankStep stepTank(const TankParams& p, double psi, double dt, double power_in, d
   if (p.rule == TankRule::kSampledContinuous) step.zeta = psi >= p.psi_low ? 1.0 : 0.0;
   if (p.rule == TankRule::kDisabled) step.zeta = 1.0;
   const double next = step.zeta == 1.0 ? candidate : psi + inflow;
-  step.psi_next = std::min(p.psi_high, next);
+  // Not std::min, which turns a NaN into psi_high (a full tank): a NaN psi or inflow stays
+  // NaN with zeta = 0, and the tick's finiteness check makes it a fault.
+  step.psi_next = next > p.psi_high ? p.psi_high : next;
   step.discarded = (next - step.psi_next) + (dt * power_in - inflow);
   return step;
 }

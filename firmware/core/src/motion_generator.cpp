@@ -39,10 +39,15 @@ std::int32_t feedForwardIndex(const Demonstration& demo, std::int32_t i_min) {
   return (demo.closed && i_min == demo.count - 1) ? 0 : i_min;
 }
 
-void evaluateMotion(const MotionParams& p, const Demonstration& demo, const Placement& placement,
-                    const Pose& pose, double alpha_h, const Obstacle* obstacles, int obstacle_count,
-                    MotionOutput& out) {
+std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, const Placement& placement,
+                             const Pose& pose, double alpha_h, const Obstacle* obstacles, int obstacle_count,
+                             MotionOutput& out) {
+  std::uint32_t status = 0;
   const Vec3& x = pose.position;
+  if (!(alpha_h >= 0.0 && alpha_h <= 1.0)) {
+    status |= kStatusInputOutOfRange;
+    alpha_h = alpha_h < 0.0 ? 0.0 : 1.0;  // NaN: 1
+  }
 
   // eq (4), searched in the demonstration's frame.
   const Vec3 query = placement.toDemo(x);
@@ -57,6 +62,12 @@ void evaluateMotion(const MotionParams& p, const Demonstration& demo, const Plac
   const std::int32_t i = nearest.index;
   out.i_min = i;
   out.nearest_exact = nearest.exact;
+  if (i < 0 || i >= demo.count) {  // nothing to follow: at rest
+    out = MotionOutput{};          // i_min = -1
+    out.x_nearest = x;
+    out.orientation_nearest = pose.orientation;
+    return status | kStatusNumericalFault;
+  }
 
   const double* pd = demo.position[i];
   const double* od = demo.orientation[i];
@@ -78,7 +89,13 @@ void evaluateMotion(const MotionParams& p, const Demonstration& demo, const Plac
   // eqs (7)-(12), summed over the detected obstacles.
   out.v_obs.setZero();
   for (int k = 0; k < obstacle_count; ++k) {
-    if (obstacles[k].active) out.v_obs += obstacleVelocity(p, obstacles[k], x, out.v_ff);
+    const Obstacle& o = obstacles[k];
+    if (!o.active) continue;
+    if (!o.center.allFinite() || !(o.radius >= 0.0 && o.radius <= 1e300)) {
+      status |= kStatusInputOutOfRange;
+      continue;
+    }
+    out.v_obs += obstacleVelocity(p, o, x, out.v_ff);
   }
 
   // eqs (13)-(14) and the angular reference.
@@ -91,6 +108,7 @@ void evaluateMotion(const MotionParams& p, const Demonstration& demo, const Plac
   out.beta = pose_error <= p.w_th ? authority : 0.0;
   const double* wr = demo.wrench[i];
   for (int k = 0; k < 6; ++k) out.w_ref[k] = out.beta * wr[k];
+  return status;
 }
 
 }  // namespace tandem

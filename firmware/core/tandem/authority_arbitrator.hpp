@@ -23,7 +23,9 @@ double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& 
 // alpha_hat of eq (17).
 double authorityTarget(const ArbitratorParams& p, double w_diff);
 
-// One step of the recursive filter, eqs (18)-(19); returns alpha_h,i in [0, 1].
+// One step of the recursive filter, eqs (18)-(19); returns alpha_h,i in [0, 1]. A NaN
+// (in alpha_previous or alpha_target) gives 1: the human's full authority, never the
+// robot's; the tick flags it as a numerical fault.
 double updateAuthority(const ArbitratorParams& p, double alpha_previous, double alpha_target);
 
 }  // namespace tandem

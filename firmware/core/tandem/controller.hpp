@@ -125,16 +125,21 @@ std::uint32_t checkMeasurement(const ControllerParams<N>& p, const RobotLimits<N
 
 // Work that goes out after the tank decided (the torque limits' difference, the safe
 // command's ramp): `power` (W) into the robot over the coming period, by the rectangle rule
-// as the tank accounts the rest. Work put in is drawn from the tank if it holds it above
-// psi_low; otherwise it is not paid and its amount (J) is returned, to be flagged: the
-// torque has already gone out, so the energy is made. Work taken away flows in, up to
-// psi_high. Both are tank steps of eqs (25)-(27), so psi_low <= psi <= psi_high holds.
+// as the tank accounts the rest. Work put in is drawn from the tank as far as it holds it
+// above psi_low: all of it, or what it holds (psi ends at psi_low) and the rest (J) is
+// returned, to be flagged: the torque has already gone out, so that energy is made. Work
+// taken away flows in, up to psi_high. psi_low <= psi <= psi_high holds (tank-tick-bounds).
 // `flow` and `cap` are the tank_flows.hpp terms it books into.
 inline double payWork(const TankParams& tank, double dt, double power, double& psi, double& flow,
                       double& cap) {
   if (power > 0.0) {
     const TankStep t = stepTank(tank, psi, dt, 0.0, power);
-    if (t.zeta == 0.0) return dt * power;
+    if (t.zeta == 0.0) {  // pay what the tank holds, flag the rest
+      const double held = psi - tank.psi_low;
+      psi = tank.psi_low;
+      flow -= held / dt;
+      return std::max(0.0, dt * power - held);
+    }
     psi = t.psi_next;
     flow -= power;
   } else if (power < 0.0) {
@@ -255,22 +260,27 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   }
 
   // Time-varying start and goal, eqs (2)-(3); a rejected update keeps the last placement.
+  Placement placement = s.placement;
   if (m.has_start_goal) {
     const std::int32_t last = demo.count - 1;
     const Vec3 first(demo.position[0][0], demo.position[0][1], demo.position[0][2]);
     const Vec3 end(demo.position[last][0], demo.position[last][1], demo.position[last][2]);
     if (demo.closed ||
-        placementFromStartGoal(first, end, m.x_start, m.x_goal, s.placement) != PlacementError::kNone) {
+        placementFromStartGoal(first, end, m.x_start, m.x_goal, placement) != PlacementError::kNone) {
       status |= kStatusPlacementInvalid;
     }
   }
 
-  // Motion generator, eqs (4)-(16), with alpha_h of the previous tick.
-  evaluateMotion(p.motion, demo, s.placement, pose, s.alpha_h, m.obstacles, m.obstacle_count, s.motion);
+  // Motion generator, eqs (4)-(16), with alpha_h of the previous tick (its last nearest
+  // sample the search's warm start).
+  MotionOutput motion = s.motion;
+  const std::uint32_t motion_status =
+      evaluateMotion(p.motion, demo, placement, pose, s.alpha_h, m.obstacles, m.obstacle_count, motion);
 
-  // Authority, eqs (17)-(19).
-  const double w_diff = wrenchDifference(p.arbitrator, m.w_s, m.w_est, s.motion.w_ref);
-  const double alpha_h = updateAuthority(p.arbitrator, s.alpha_h, authorityTarget(p.arbitrator, w_diff));
+  // Authority, eqs (17)-(19); a NaN target is a fault (updateAuthority would give 1).
+  const double w_diff = wrenchDifference(p.arbitrator, m.w_s, m.w_est, motion.w_ref);
+  const double alpha_target = authorityTarget(p.arbitrator, w_diff);
+  const double alpha_h = updateAuthority(p.arbitrator, s.alpha_h, alpha_target);
 
   TaskSpace<N> ts;
   computeTaskSpace(terms, p.task_regularization, ts);
@@ -281,15 +291,15 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   in.pose = pose;
   in.twist = twist;
   in.reference = reference.pose;
-  in.w_ref = s.motion.w_ref;
+  in.w_ref = motion.w_ref;
   in.w_s = m.w_s;
   in.alpha_h = alpha_h;
-  in.beta = s.motion.beta;
+  in.beta = motion.beta;
   ImpedanceTerms it;
   TankFlows& flows = s.tank_flows;  // this tick's account (the safe command clears it on a fault)
   flows = TankFlows{};
   TankStep step;
-  Vec6 wrench;
+  Vec6 wrench, impedance_wrench;
   JointVector<N> tau_null;
   Vec6 jbar_t_null;  // Jbar^T tau_null
   Vec6 integral = s.force_integral;
@@ -299,7 +309,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   if (!lowImpedanceAtStart(p.tank, s.low_impedance, s.psi)) {
     // The normal mode: the reference follows the generator; eqs (21)-(22) with zeta = 1 if
     // the tank can pay all it draws this tick.
-    const Twist desired = referenceTwist(p.reference, e, s.alpha_h, s.motion.xdot_ref, s.motion.omega_ref);
+    const Twist desired = referenceTwist(p.reference, e, s.alpha_h, motion.xdot_ref, motion.omega_ref);
     updateAcceleration(p.reference, p.dt, desired, reference);
     in.reference_twist = reference.twist;  // xi_dot_ref now; it moves towards the desired twist
     computeImpedanceTerms(p.impedance, p.tank.port, in, integral, it, flows);
@@ -316,8 +326,8 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), flows.drawn());  // eqs (25)-(27)
     if (step.zeta == 1.0) {
       normal = true;
-      s.impedance.wrench = it.passive + it.bracket + it.phi * in.w_ref;  // eqs (21)-(22)
-      wrench = feed_forward + s.impedance.wrench;
+      impedance_wrench = it.passive + it.bracket + it.phi * in.w_ref;  // eqs (21)-(22)
+      wrench = feed_forward + impedance_wrench;
       if (in.beta > 0.0) integrateForce(p.impedance, p.dt, it.e_w, integral);
     }
   }
@@ -329,7 +339,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     Twist pull = referenceTwist(p.reference, e, s.alpha_h, Vec3::Zero(), Vec3::Zero());
     in.reference_twist = Twist{};
     wrench = lowImpedanceWrench(p.impedance, in, it, flows);
-    s.impedance.wrench = wrench;
+    impedance_wrench = wrench;
     const JointVector<N> v_n = m.qdot - applyJbar(ts, xi_dot);
     tau_null = -ns.damping.cwiseProduct(v_n);
     jbar_t_null = applyJbarTransposed(ts, tau_null);
@@ -350,12 +360,18 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   JointVector<N> tau = jointTorque(terms, wrench, tau_null, jbar_t_null);
   if (p.gravity_in_command) tau += terms.gravity;
 
-  if (!tau.allFinite() || !std::isfinite(step.psi_next)) {  // nothing of this tick is committed
-    safeCommand(robot, p, s, &m, status | kStatusNumericalFault, cmd);
+  // Nothing of a faulted tick is committed but the reference, which the safe state re-anchors
+  // when it ends.
+  if (!tau.allFinite() || !std::isfinite(step.psi_next) || !std::isfinite(alpha_target) ||
+      motion_status != 0) {
+    safeCommand(robot, p, s, &m, status | motion_status | kStatusNumericalFault, cmd);
     return;
   }
 
   // Commit the tick.
+  s.placement = placement;
+  s.motion = motion;
+  s.impedance.wrench = impedance_wrench;
   s.alpha_h = alpha_h;
   s.low_impedance = !normal;
   s.psi = step.psi_next;

@@ -22,9 +22,9 @@ struct MotionParams {
   double k_obs = 1.0;                         // repulsion gain of eq (9) (m^2/s), >= 0
   double rho = 1e300;                         // influence distance of eq (9) (m), > 0; huge = paper's form
   double clearance_min = 1e-3;                // d - r is clamped to at least this (m), > 0
-  Vec3 v_dir = Vec3::Zero();                  // guidance direction of eq (11) (m/s)
-  double v_ff_min = 1e-6;                     // |v_ff| below this has no direction, eq (11) guard (m/s)
-  int search_leaf_budget = 0;                 // kd-tree leaves per search at most; 0: exact, >= 0
+  Vec3 v_dir = Vec3::Zero();   // guidance direction of eq (11) (dimensionless: added to a unit vector)
+  double v_ff_min = 1e-6;      // |v_ff| below this has no direction, eq (11) guard (m/s)
+  int search_leaf_budget = 0;  // kd-tree leaves per search at most; 0: exact, >= 0
 };
 
 struct MotionOutput {
@@ -59,8 +59,13 @@ std::int32_t feedForwardIndex(const Demonstration& demo, std::int32_t i_min);
 // Eqs (4)-(16) at the measured pose. `out.i_min` on entry, if a valid index, is the last
 // tick's nearest sample: the nearest-point search starts from it (with a leaf budget the
 // result is then never farther than it; without one the result does not depend on it).
-void evaluateMotion(const MotionParams& p, const Demonstration& demo, const Placement& placement,
-                    const Pose& pose, double alpha_h, const Obstacle* obstacles, int obstacle_count,
-                    MotionOutput& out);
+// Returns status flags (types.hpp), 0 when all is well: kStatusInputOutOfRange if alpha_h
+// was outside [0, 1] (clamped; a NaN is taken as 1, the human's authority) or an active
+// obstacle was not finite or had a negative radius (that obstacle ignored);
+// kStatusNumericalFault if no nearest sample was found (a non-finite query, an empty table):
+// then `out` is a motion at rest (no velocity, no wrench, i_min = -1).
+std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, const Placement& placement,
+                             const Pose& pose, double alpha_h, const Obstacle* obstacles, int obstacle_count,
+                             MotionOutput& out);
 
 }  // namespace tandem
