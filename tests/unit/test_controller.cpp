@@ -333,8 +333,9 @@ TEST(Controller, NumericalFaultGivesTheSafeState) {
 }
 
 TEST(Controller, AFaultedTickCommitsNothing) {
-  // A tick that faults leaves the generator's output, the placement, alpha_h, psi and the
-  // force integral as the last good tick left them (they were committed before the check).
+  // A tick that faults leaves the placement, alpha_h, psi and the impedance wrench as the
+  // last good tick left them and clears the generator's output (the safe state's: at rest);
+  // the placement and the output were committed before the check.
   FaultyRobot faulty;
   const Demonstration& demo = line->demonstration();
   m.counter = ++counter;
@@ -350,11 +351,11 @@ TEST(Controller, AFaultedTickCommitsNothing) {
   m.counter = ++counter;
   tick(faulty, params, demo, state, m, cmd);
   CHECK(cmd.status & kStatusNumericalFault);
-  LONGS_EQUAL(before.motion.i_min, state.motion.i_min);
-  for (int k = 0; k < 3; ++k) {
-    DOUBLES_EQUAL(before.motion.xdot_ref[k], state.motion.xdot_ref[k], 0.0);
+  CHECK(before.motion.i_min >= 0 && before.motion.xdot_ref.norm() > 0.0);
+  LONGS_EQUAL(-1, state.motion.i_min);
+  DOUBLES_EQUAL(0.0, state.motion.xdot_ref.norm() + state.motion.w_ref.norm(), 0.0);
+  for (int k = 0; k < 3; ++k)
     DOUBLES_EQUAL(before.placement.world_origin[k], state.placement.world_origin[k], 0.0);
-  }
   CHECK((before.placement.rotation - state.placement.rotation).norm() == 0.0);
   DOUBLES_EQUAL(before.alpha_h, state.alpha_h, 0.0);
   DOUBLES_EQUAL(before.psi, state.psi, 0.0);

@@ -259,23 +259,25 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     if (p.gravity_in_command && first_valid) s.tau_previous = terms.gravity;
   }
 
-  // Time-varying start and goal, eqs (2)-(3); a rejected update keeps the last placement.
-  Placement placement = s.placement;
+  // Time-varying start and goal, eqs (2)-(3); a rejected update keeps the last placement
+  // (as does a tick that faults: the copy below).
+  Placement placement_before;
   if (m.has_start_goal) {
+    placement_before = s.placement;
     const std::int32_t last = demo.count - 1;
     const Vec3 first(demo.position[0][0], demo.position[0][1], demo.position[0][2]);
     const Vec3 end(demo.position[last][0], demo.position[last][1], demo.position[last][2]);
     if (demo.closed ||
-        placementFromStartGoal(first, end, m.x_start, m.x_goal, placement) != PlacementError::kNone) {
+        placementFromStartGoal(first, end, m.x_start, m.x_goal, s.placement) != PlacementError::kNone) {
       status |= kStatusPlacementInvalid;
     }
   }
 
   // Motion generator, eqs (4)-(16), with alpha_h of the previous tick (its last nearest
-  // sample the search's warm start).
-  MotionOutput motion = s.motion;
+  // sample the search's warm start); a tick that faults clears it (the safe state's motion).
+  MotionOutput& motion = s.motion;
   const std::uint32_t motion_status =
-      evaluateMotion(p.motion, demo, placement, pose, s.alpha_h, m.obstacles, m.obstacle_count, motion);
+      evaluateMotion(p.motion, demo, s.placement, pose, s.alpha_h, m.obstacles, m.obstacle_count, motion);
 
   // Authority, eqs (17)-(19); a NaN target is a fault (updateAuthority would give 1).
   const double w_diff = wrenchDifference(p.arbitrator, m.w_s, m.w_est, motion.w_ref);
@@ -360,17 +362,18 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   JointVector<N> tau = jointTorque(terms, wrench, tau_null, jbar_t_null);
   if (p.gravity_in_command) tau += terms.gravity;
 
-  // Nothing of a faulted tick is committed but the reference, which the safe state re-anchors
-  // when it ends.
+  // A tick that faults commits nothing: the placement is restored, the generator's output
+  // cleared (at rest), the reference re-anchored when the safe state ends; the rest is
+  // committed below.
   if (!tau.allFinite() || !std::isfinite(step.psi_next) || !std::isfinite(alpha_target) ||
       motion_status != 0) {
+    if (m.has_start_goal) s.placement = placement_before;
+    s.motion = MotionOutput{};
     safeCommand(robot, p, s, &m, status | motion_status | kStatusNumericalFault, cmd);
     return;
   }
 
   // Commit the tick.
-  s.placement = placement;
-  s.motion = motion;
   s.impedance.wrench = impedance_wrench;
   s.alpha_h = alpha_h;
   s.low_impedance = !normal;
