@@ -55,9 +55,39 @@ TEST(Placement, AlignRotationOnRandomAndNearlyAntiParallelPairs) {
     if (i % 4 == 0) b = (-a + 1e-7 * b).normalized();  // nearly anti-parallel
     if (i % 4 == 1) b = (a + 1e-9 * b).normalized();   // nearly parallel
     const Mat3 r = alignRotation(a, b);
-    CHECK((r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-8);
-    CHECK((r * a - b).norm() < 1e-8);
+    CHECK((r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((r * a - b).norm() < 1e-12);
   }
+}
+
+TEST(Placement, AlignRotationIsContinuousThroughTheAntiParallelCone) {
+  // A goal direction swept towards anti-parallel along a great circle, 1+cos from 1 down to
+  // 1e-16: the minimal rotation moves at most as fast as the direction (|dR|_F <= 2 |dphi|
+  // for a rotation about a fixed axis by an angle that changes by dphi), plus the axis's
+  // conditioning. The branch at 1 + cos = 1e-6 that the formula 1 / (1 + cos) needed jumped
+  // by up to 2.8 there.
+  const Vec3 a = Vec3(0.3, -0.5, 0.8).normalized();
+  const Vec3 n = a.cross(Vec3(0.2, 0.9, 0.1)).normalized();  // the great circle's normal
+  Mat3 previous = Mat3::Zero();
+  double previous_phi = 0.0, worst = 0.0;
+  for (int k = 0; k <= 4000; ++k) {
+    const double phi = M_PI - std::pow(10.0, -8.0 * k / 4000.0);  // the angle from a to b
+    const Vec3 b = Eigen::AngleAxisd(phi, n) * a;
+    const Mat3 r = alignRotation(a, b);
+    CHECK((r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((r * a - b).norm() < 1e-12);
+    // The independent oracle: that rotation is about n by phi, to the conditioning of the
+    // axis (b carries rounding, which moves a x b / |a x b| by up to eps / sin phi).
+    const double axis_conditioning = 1e-15 / std::sin(phi);
+    CHECK((r - Eigen::AngleAxisd(phi, n).toRotationMatrix()).cwiseAbs().maxCoeff() <
+          1e-12 + axis_conditioning);
+    // No jump beyond the direction's change and the axis's conditioning (~1e-7 at the end).
+    if (k > 0)
+      worst = std::max(worst, (r - previous).norm() / (2.0 * (phi - previous_phi) + 2.0 * axis_conditioning));
+    previous = r;
+    previous_phi = phi;
+  }
+  CHECK(worst <= 1.0);
 }
 
 TEST(Placement, DegenerateCasesAreRejectedAndLeaveThePlacement) {

@@ -18,28 +18,29 @@ Vec3 Placement::velocityToWorld(const Vec3& demo_velocity) const {
   return scale * (rotation * demo_velocity);
 }
 
-namespace {
-
-// Rodrigues' formula for unit vectors that are not anti-parallel: |k| = sin, c = cos.
-Mat3 rodrigues(const Vec3& from, const Vec3& to) {
-  const Mat3 kx = skew(from.cross(to));
-  return Mat3::Identity() + kx + kx * kx / (1.0 + from.dot(to));
-}
-
-}  // namespace
-
+// Rodrigues' formula in axis-angle form, R = I + sin K + (1 - cos) K^2 with K = [v / |v|]x,
+// v = from x to, sin = |v|, cos = from . to: continuous up to exact anti-parallel and exact
+// to rounding in the whole range (the form I + [v]x + [v]x^2 / (1 + cos) loses accuracy
+// where 1 + cos cancels, which forced a branch at 1 + cos = 1e-6 and a jump across it).
 Mat3 alignRotation(const Vec3& from, const Vec3& to) {
-  if (1.0 + from.dot(to) < kNearlyAntiParallel) {
-    // Rodrigues is ill-conditioned here: turn `from` by pi about u (orthogonal to it, from
-    // the coordinate axis least aligned with it), R_pi = 2 u u^T - I, then align the
-    // nearly parallel pair (-from, to).
-    Eigen::Index axis = 0;
-    from.cwiseAbs().minCoeff(&axis);
-    const Vec3 u = from.cross(Vec3::Unit(axis)).normalized();
-    const Mat3 half_turn = 2.0 * u * u.transpose() - Mat3::Identity();
-    return rodrigues(-from, to) * half_turn;
+  const Vec3 v = from.cross(to);
+  const double sine = v.norm(), cosine = from.dot(to);
+  if (sine > 1e-300) {  // (also where v underflows: as parallel or anti-parallel below)
+    // The axis, made orthogonal to `from` again: near anti-parallel v carries the rounding
+    // of its inputs as a direction error eps / |v|, which would otherwise tilt R from onto
+    // a point up to 2 eps / |v| from `to`.
+    Vec3 n = v / sine;
+    n = (n - n.dot(from) * from).normalized();
+    const Mat3 k = skew(n);
+    return Mat3::Identity() + sine * k + (1.0 - cosine) * (k * k);
   }
-  return rodrigues(from, to);
+  if (cosine > 0.0) return Mat3::Identity();
+  // Exactly anti-parallel: pi about u, orthogonal to `from`, from the coordinate axis least
+  // aligned with it (deterministic): R = 2 u u^T - I.
+  Eigen::Index axis = 0;
+  from.cwiseAbs().minCoeff(&axis);
+  const Vec3 u = from.cross(Vec3::Unit(axis)).normalized();
+  return 2.0 * u * u.transpose() - Mat3::Identity();
 }
 
 PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_last, const Vec3& x_start,

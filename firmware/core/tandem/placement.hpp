@@ -33,13 +33,10 @@ enum class PlacementError {
 // Smallest |x_goal - x_start| (and demonstration extent) accepted, in m.
 constexpr double kMinPlacementExtent = 1e-6;
 
-// 1 + cos(angle) below which two directions count as anti-parallel.
-constexpr double kNearlyAntiParallel = 1e-6;
-
-// Rodrigues' rotation taking the unit vector `from` onto the unit vector `to`. For
-// (nearly) anti-parallel vectors: a rotation of pi about the axis orthogonal to `from`
-// built from the coordinate axis least aligned with it (deterministic), followed by the
-// small rotation that takes -from onto `to`.
+// Rodrigues' rotation taking the unit vector `from` onto the unit vector `to` (the
+// minimal one, continuous in both but at exact anti-parallel). For exactly anti-parallel
+// vectors: a rotation of pi about the axis orthogonal to `from` built from the coordinate
+// axis least aligned with it (deterministic).
 Mat3 alignRotation(const Vec3& from, const Vec3& to);
 
 // Eqs (2)-(3): scale and rotation from a start and goal. Fails (and leaves `out` as it
