@@ -367,6 +367,32 @@ TEST(Controller, AFaultedTickCommitsNothing) {
   CHECK(cmd.status & kStatusSafeState);  // recovering first
 }
 
+TEST(Controller, TheBoundedSearchIsInTheStatus) {
+  // With a leaf budget of 1 the search is exact near the last nearest sample and may not be
+  // after a jump; the command says which (kStatusNearestInexact), so that a host sees it.
+  params.motion.search_leaf_budget = 1;
+  const std::unique_ptr<codegen::TaskTables> circle = test::circleDemonstration(2001, 0.1);
+  const Demonstration& demo = circle->demonstration();
+  CHECK(initialize(params, demo, test::identityPlacement(demo), state).ok());
+  int inexact = 0, exact = 0;
+  for (int k = 0; k < 40; ++k) {
+    // Jumps between points on the loop (exact: one leaf holds the nearest) and points near
+    // its centre (nearly equidistant from every sample: one leaf cannot prove it).
+    const double angle = 0.9 * k;
+    const double radius = k % 2 == 0 ? 0.1 : 0.002;
+    m.q[0] = radius * std::cos(angle);
+    m.q[1] = radius * std::sin(angle);
+    m.counter = ++counter;
+    tick(robot, params, demo, state, m, cmd);
+    const bool flagged = (cmd.status & kStatusNearestInexact) != 0;
+    CHECK(flagged == !state.motion.nearest_exact);
+    (flagged ? inexact : exact) += 1;
+    state.safe = false;  // keep ticking in normal mode whatever the jumps do
+  }
+  CHECK(inexact > 0);
+  CHECK(exact > 0);
+}
+
 TEST(Controller, WithoutGravityInTheCommand) {
   params.gravity_in_command = false;
   CHECK(

@@ -278,6 +278,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   MotionOutput& motion = s.motion;
   const std::uint32_t motion_status =
       evaluateMotion(p.motion, demo, s.placement, pose, s.alpha_h, m.obstacles, m.obstacle_count, motion);
+  if (!motion.nearest_exact) status |= kStatusNearestInexact;  // a host sees the bounded search
 
   // Authority, eqs (17)-(19); a NaN target is a fault (updateAuthority would give 1).
   const double w_diff = wrenchDifference(p.arbitrator, m.w_s, m.w_est, motion.w_ref);

@@ -48,6 +48,7 @@ enum Status : std::uint32_t {
   kStatusLimiterUnpaid = 1u << 11,    // the tank could not pay the torque limiter's work
   kStatusSafeRampUnpaid =
       1u << 12,  // physical port: the tank could not pay (or know) the safe command's ramp
+  kStatusNearestInexact = 1u << 13,  // the kd search's leaf budget ran out (MotionOutput::nearest_exact)
 };
 
 }  // namespace tandem
