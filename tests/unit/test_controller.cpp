@@ -360,11 +360,13 @@ TEST(Controller, AFaultedTickCommitsNothing) {
   DOUBLES_EQUAL(before.alpha_h, state.alpha_h, 0.0);
   DOUBLES_EQUAL(before.psi, state.psi, 0.0);
   DOUBLES_EQUAL(before.impedance.wrench.norm(), state.impedance.wrench.norm(), 0.0);
-  // The same measurement without the fault does change them: the test can fail.
-  faulty.fault = false;
-  m.counter = ++counter;
-  tick(faulty, params, demo, state, m, cmd);
-  CHECK(cmd.status & kStatusSafeState);  // recovering first
+  // The restore is not vacuous: that start and goal give another placement (computed apart).
+  Placement moved;
+  const Vec3 first(demo.position[0][0], demo.position[0][1], demo.position[0][2]);
+  const Vec3 last(demo.position[demo.count - 1][0], demo.position[demo.count - 1][1],
+                  demo.position[demo.count - 1][2]);
+  CHECK(placementFromStartGoal(first, last, m.x_start, m.x_goal, moved) == PlacementError::kNone);
+  CHECK((moved.rotation - before.placement.rotation).norm() > 0.1);
 }
 
 TEST(Controller, TheBoundedSearchIsInTheStatus) {
@@ -387,7 +389,7 @@ TEST(Controller, TheBoundedSearchIsInTheStatus) {
     const bool flagged = (cmd.status & kStatusNearestInexact) != 0;
     CHECK(flagged == !state.motion.nearest_exact);
     (flagged ? inexact : exact) += 1;
-    state.safe = false;  // keep ticking in normal mode whatever the jumps do
+    LONGS_EQUAL(0, cmd.status & kStatusSafeState);
   }
   CHECK(inexact > 0);
   CHECK(exact > 0);

@@ -61,9 +61,9 @@ TEST(Placement, AlignRotationOnRandomAndNearlyAntiParallelPairs) {
 }
 
 TEST(Placement, AlignRotationIsContinuousThroughTheAntiParallelCone) {
-  // A goal direction swept towards anti-parallel along a great circle, 1+cos from 1 down to
-  // 1e-16: the minimal rotation moves at most as fast as the direction (|dR|_F <= 2 |dphi|
-  // for a rotation about a fixed axis by an angle that changes by dphi), plus the axis's
+  // A goal direction swept towards anti-parallel along a great circle, pi - phi from 1 down
+  // to 1e-8 (1 + cos from 0.46 to 5e-17): the minimal rotation moves at most as fast as the direction (|dR|_F
+  // <= 2 |dphi| for a rotation about a fixed axis by an angle that changes by dphi), plus the axis's
   // conditioning. The branch at 1 + cos = 1e-6 that the formula 1 / (1 + cos) needed jumped
   // by up to 2.8 there.
   const Vec3 a = Vec3(0.3, -0.5, 0.8).normalized();
