@@ -2,7 +2,9 @@
 # The test command: set-up; coverage build; the firmware images (heap-free link, stack
 # budget, self-check under QEMU equal to the host); all tests, the host's and those that run
 # the image under QEMU (the core's unit tests on the target, the link, the replay of a
-# recorded run); the coverage report and its gate; the instructions per tick on the
+# recorded run) in the coverage build, but for the passivity campaigns and the simulation
+# scenarios (CTest label `release`), which run in a release build of their programs; the
+# coverage report and its gate; the instructions per tick on the
 # emulated M7 over a 10 s recorded run; the libFuzzer targets for 30 s each.
 # Fails if firmware/core line coverage is below 95 % or branch coverage below 85 %, if the
 # image links a heap, exceeds its stack budget or disagrees with the host, or if fuzzing
@@ -20,7 +22,12 @@ cmake --build --preset host-coverage -j "$jobs"
 toolchain/firmware.sh build/host-coverage
 
 find build/host-coverage -name '*.gcda' -delete
-ctest --preset host-coverage -j "$jobs"
+ctest --preset host-coverage -j "$jobs" --label-exclude release
+
+# The passivity campaigns and the scenarios, optimized: only their programs are built.
+cmake --preset host-release > /dev/null
+cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-sim tandem-codegen
+ctest --preset host-release -j "$jobs" --label-regex release
 
 out=build/host-coverage/coverage
 mkdir -p "$out"

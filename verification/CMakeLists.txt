@@ -83,3 +83,8 @@ add_test(NAME verification.report
 set_tests_properties(verification.report PROPERTIES DEPENDS "${campaign_tests}")
 add_test(NAME verification.shards-merge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_shards.sh $<TARGET_FILE:tandem-verify> ${campaign}/shards)
+
+# The campaigns run in the release build (label `release`; toolchain/test.sh): the core they
+# link is optimized there, and they add nothing to the core's coverage, which the unit tests
+# measure.
+set_tests_properties(${campaign_tests} verification.report verification.shards-merge PROPERTIES LABELS release)

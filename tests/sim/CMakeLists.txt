@@ -84,3 +84,8 @@ file(MAKE_DIRECTORY ${out}/kinesthetic/generated)
 add_test(NAME sim.TaughtDemonstrationGenerates COMMAND tandem-codegen --task ${out}/kinesthetic/task.yaml
   --name taught --out ${out}/kinesthetic/generated)
 set_tests_properties(sim.TaughtDemonstrationGenerates PROPERTIES FIXTURES_REQUIRED taught)
+
+# The scenarios run in the release build (label `release`; toolchain/test.sh): 50 times
+# faster than under coverage instrumentation, and the unit tests alone give the core's coverage.
+get_property(sim_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${sim_tests} PROPERTIES LABELS release)
