@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TANDEM_COVERAGE "Instrument for coverage (gcov)" OFF)
 option(TANDEM_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TANDEM_SANITIZE "Instrument with AddressSanitizer and UndefinedBehaviorSanitizer (the unit tests)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # Same floating-point results on host and target (no fused multiply-add contraction).
@@ -16,6 +17,10 @@ add_compile_options(-ffp-contract=${TANDEM_FP_CONTRACT})
 if(TANDEM_COVERAGE)
   add_compile_options(--coverage -O0 -fno-inline)
   add_link_options(--coverage)
+endif()
+if(TANDEM_SANITIZE)  # any report fails the test that made it
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)

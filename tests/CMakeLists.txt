@@ -136,3 +136,17 @@ add_test(NAME lasa.Benchmark
          COMMAND ${CMAKE_COMMAND} -E env python3 ${CMAKE_CURRENT_SOURCE_DIR}/lasa/check_benchmark.py
                  $<TARGET_FILE:tandem-lasa> ${CMAKE_CURRENT_BINARY_DIR}/lasa-benchmark)
 set_tests_properties(lasa.Benchmark PROPERTIES TIMEOUT 900)
+
+# In the sanitizer build, the unit tests run under ASan and UBSan; these planted defects
+# show that the sanitizers are on and that a report fails the program.
+if(TANDEM_SANITIZE)
+  add_executable(tandem_sanitizer_probe sanitize/probe.cpp)
+  # UBSan's own bounds checks off here, so that the read past the end reaches ASan.
+  target_compile_options(tandem_sanitizer_probe PRIVATE -fno-sanitize=bounds,object-size)
+  add_test(NAME sanitize.OutOfBoundsReported COMMAND tandem_sanitizer_probe bounds)
+  set_tests_properties(sanitize.OutOfBoundsReported PROPERTIES
+                       PASS_REGULAR_EXPRESSION "AddressSanitizer: heap-buffer-overflow")
+  add_test(NAME sanitize.OverflowReported COMMAND tandem_sanitizer_probe overflow)
+  set_tests_properties(sanitize.OverflowReported PROPERTIES
+                       PASS_REGULAR_EXPRESSION "runtime error: signed integer overflow")
+endif()

@@ -4,11 +4,11 @@
 # the image under QEMU (the core's unit tests on the target, the link, the replay of a
 # recorded run) in the coverage build, but for the passivity campaigns and the simulation
 # scenarios (CTest label `release`), which run in a release build of their programs; the
-# coverage report and its gate; the instructions per tick on the
+# unit tests again under ASan and UBSan (build/host-sanitize); the coverage report and its gate; the instructions per tick on the
 # emulated M7 over a 10 s recorded run; the libFuzzer targets for 30 s each.
 # Fails if firmware/core line coverage is below 95 % or branch coverage below 85 %, if the
 # image links a heap, exceeds its stack budget or disagrees with the host, or if fuzzing
-# finds a failing input.
+# finds a failing input, or if a sanitizer reports.
 # Usage: toolchain/test.sh    (report: build/host-coverage/coverage/index.html)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,6 +28,12 @@ ctest --preset host-coverage -j "$jobs" --label-exclude release
 cmake --preset host-release > /dev/null
 cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-sim tandem-codegen
 ctest --preset host-release -j "$jobs" --label-regex release
+
+# The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer: any report fails the
+# test that made it (and two planted defects must be reported).
+cmake --preset host-sanitize > /dev/null
+cmake --build --preset host-sanitize -j "$jobs" --target tandem_unit_tests tandem_sanitizer_probe
+ctest --preset host-sanitize -j "$jobs"
 
 out=build/host-coverage/coverage
 mkdir -p "$out"
