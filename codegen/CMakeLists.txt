@@ -5,6 +5,7 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 add_library(tandem_codegen STATIC
   src/demonstration_csv.cpp
+  src/demonstration_limits.cpp
   src/emit_robot.cpp
   src/emit_task.cpp
   src/lasa.cpp

@@ -9,7 +9,7 @@ namespace tandem::sim {
 TaskSetup loadTask(const std::string& task_file) {
   TaskSetup t;
   t.model = codegen::readTaskFile(task_file);
-  t.tables = std::make_unique<codegen::TaskTables>(t.model.recording, t.model.closed);
+  t.tables = std::make_unique<codegen::TaskTables>(t.model.recording, t.model.closed, t.model.limits);
   codegen::applyTaskParams(t.model.params, t.params);
   firmware::configureForFr3(t.params);
   t.placement = codegen::taskPlacement(t.model);

@@ -150,3 +150,9 @@ if(TANDEM_SANITIZE)
   set_tests_properties(sanitize.OverflowReported PROPERTIES
                        PASS_REGULAR_EXPRESSION "runtime error: signed integer overflow")
 endif()
+
+# tandem-codegen on a demonstration with one cell at 1e308 m: the error names the file, the
+# line and the column, and the output folder stays empty.
+add_test(NAME codegen.AbsurdDemonstrationWritesNothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/codegen/rejects_absurd.sh $<TARGET_FILE:tandem-codegen>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/codegen/absurd_task.yaml ${CMAKE_CURRENT_BINARY_DIR}/codegen_absurd)

@@ -39,13 +39,17 @@ std::vector<std::string> splitCells(const std::string& line) {
 
 }  // namespace
 
-DemonstrationRecording readDemonstrationCsv(const std::string& path) {
+DemonstrationRecording readDemonstrationCsv(const std::string& path, const DemonstrationLimits& limits) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the demonstration file");
-  return readDemonstrationCsv(in, path);
+  return readDemonstrationCsv(in, path, limits);
 }
 
-DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string& path) {
+DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string& path,
+                                            const DemonstrationLimits& limits) {
+  if (const std::string key = invalidLimit(limits); !key.empty()) {
+    throw std::runtime_error(path + ": limits." + key + ": allowed: finite and > 0");
+  }
   DemonstrationRecording demo;
   std::map<std::string, size_t> column;
   std::string line;
@@ -112,6 +116,10 @@ DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string&
       error(path, line_no, "column 't': time must increase strictly (found " + cells[column.at("t")] + ")");
     }
     demo.time.push_back(t);
+    for (const char* name : {"x", "y", "z"}) {
+      const std::string e = positionViolation(value(name), limits);
+      if (!e.empty()) error(path, line_no, std::string("column '") + name + "': " + e);
+    }
     demo.position.push_back({value("x"), value("y"), value("z")});
     std::array<double, 4> q{};
     if (euler) {  // R = Rz(yaw) Ry(pitch) Rx(roll)
@@ -130,9 +138,21 @@ DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string&
     for (double& c : q) c /= norm;
     demo.orientation.push_back(q);
     demo.wrench.push_back({value("fx"), value("fy"), value("fz"), value("tx"), value("ty"), value("tz")});
+    if (const std::string e = forceViolation(demo.wrench.back(), limits); !e.empty()) {
+      error(path, line_no, "columns 'fx fy fz': " + e);
+    }
+    if (const std::string e = torqueViolation(demo.wrench.back(), limits); !e.empty()) {
+      error(path, line_no, "columns 'tx ty tz': " + e);
+    }
     if (demo.has_velocities) {
       demo.velocity.push_back({value("vx"), value("vy"), value("vz")});
       demo.angular_velocity.push_back({value("wx"), value("wy"), value("wz")});
+      if (const std::string e = speedViolation(demo.velocity.back(), limits); !e.empty()) {
+        error(path, line_no, "columns 'vx vy vz': " + e);
+      }
+      if (const std::string e = angularSpeedViolation(demo.angular_velocity.back(), limits); !e.empty()) {
+        error(path, line_no, "columns 'wx wy wz': " + e);
+      }
     }
   }
   if (column.empty()) throw std::runtime_error(path + ": no header line");

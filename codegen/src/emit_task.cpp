@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -70,7 +71,13 @@ std::string sha256OfFiles(const std::string& first, const std::string& second) {
 
 EmittedTask emitTask(const TaskModel& task, const std::string& name) {
   if (!isIdentifier(name)) throw std::invalid_argument("task name '" + name + "' is not a C++ identifier");
-  const TaskTables tables(task.recording, task.closed);
+  std::unique_ptr<TaskTables> made;
+  try {  // the limits again, on the velocities differentiated here and on LASA's samples
+    made = std::make_unique<TaskTables>(task.recording, task.closed, task.limits);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(task.demonstration_path + ": " + e.what());
+  }
+  const TaskTables& tables = *made;
   const Demonstration& d = tables.demonstration();
   const auto n = static_cast<size_t>(d.count);
   const auto nodes = static_cast<size_t>(d.tree.node_count);

@@ -127,6 +127,16 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   task.closure_tolerance = top.number("closure_tolerance", task.closure_tolerance);
   if (!(task.closure_tolerance > 0.0)) top.failKey("closure_tolerance", "allowed: > 0 (m)");
 
+  Section limits = top.child("limits");
+  DemonstrationLimits& l = task.limits;
+  l.position_m = limits.number("position_m", l.position_m);
+  l.speed_m_s = limits.number("speed_m_s", l.speed_m_s);
+  l.angular_speed_rad_s = limits.number("angular_speed_rad_s", l.angular_speed_rad_s);
+  l.force_N = limits.number("force_N", l.force_N);
+  l.torque_Nm = limits.number("torque_Nm", l.torque_Nm);
+  limits.finish();
+  if (const std::string key = invalidLimit(l); !key.empty()) limits.failKey(key.c_str(), "allowed: > 0");
+
   TaskParams& p = task.params;
   p.dt = top.number("dt", p.dt);
   top.check(validateCommon(p.dt, 0.0), "");
@@ -247,7 +257,7 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
         readLasa(task.demonstration_path), lasa_demos, lasa_scale, lasa_origin, r,
         {lasa_wrench[0], lasa_wrench[1], lasa_wrench[2], lasa_wrench[3], lasa_wrench[4], lasa_wrench[5]});
   } else {
-    rec = readDemonstrationCsv(task.demonstration_path);
+    rec = readDemonstrationCsv(task.demonstration_path, task.limits);
   }
   if (rec.time.size() > static_cast<size_t>(task.capacity)) {
     if (!task.resample) {

@@ -11,9 +11,21 @@ static_assert(sizeof(std::array<double, 6>) == 6 * sizeof(double), "tables are c
 
 namespace tandem::codegen {
 
-TaskTables::TaskTables(DemonstrationRecording recording, bool closed) : recording_(std::move(recording)) {
+TaskTables::TaskTables(DemonstrationRecording recording, bool closed, const DemonstrationLimits& limits)
+    : recording_(std::move(recording)) {
   const size_t n = recording_.time.size();
   if (n < 2) throw std::invalid_argument("a demonstration needs at least 2 samples");
+  if (n > static_cast<size_t>(kKdMaxPoints)) {
+    throw std::invalid_argument("a demonstration of " + std::to_string(n) +
+                                " samples is more than the kd-tree's " + std::to_string(kKdMaxPoints));
+  }
+  const bool velocities_match = !recording_.has_velocities ||
+                                (recording_.velocity.size() == n && recording_.angular_velocity.size() == n);
+  if (recording_.position.size() != n || recording_.orientation.size() != n ||
+      recording_.wrench.size() != n || !velocities_match) {
+    throw std::invalid_argument("the recording's columns differ in length from its " + std::to_string(n) +
+                                " times");
+  }
   if (closed) {
     const auto& a = recording_.position.front();
     const auto& b = recording_.position.back();
@@ -23,7 +35,11 @@ TaskTables::TaskTables(DemonstrationRecording recording, bool closed) : recordin
                                   std::to_string(gap) + " m from the first");
     }
   }
+  if (const std::string key = invalidLimit(limits); !key.empty()) {
+    throw std::invalid_argument("limits." + key + ": allowed: finite and > 0");
+  }
   if (!recording_.has_velocities) differentiate(recording_, closed);
+  checkLimits(recording_, limits);
 
   tree_point_ = recording_.position;
   const std::int32_t count = static_cast<std::int32_t>(n);

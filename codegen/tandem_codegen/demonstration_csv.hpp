@@ -11,6 +11,8 @@
 // from a smoothing differentiator: the central difference over +-half_width samples (the
 // slope of the chord from i - k to i + k; one-sided near the ends of an open demonstration,
 // wrapping around a closed one).
+// Every sample must keep the limits given (positions, the velocity columns, wrenches; by
+// default the FR3's, see demonstration_limits.hpp).
 // Errors throw std::runtime_error naming the file, line and field.
 #pragma once
 
@@ -18,6 +20,8 @@
 #include <istream>
 #include <string>
 #include <vector>
+
+#include "tandem_codegen/demonstration_limits.hpp"
 
 namespace tandem::codegen {
 
@@ -31,10 +35,11 @@ struct DemonstrationRecording {
   bool has_velocities = false;  // as read from the file
 };
 
-DemonstrationRecording readDemonstrationCsv(const std::string& path);
+DemonstrationRecording readDemonstrationCsv(const std::string& path, const DemonstrationLimits& limits = {});
 
 // The same from a stream; `name` is the file named in error messages.
-DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string& name);
+DemonstrationRecording readDemonstrationCsv(std::istream& in, const std::string& name,
+                                            const DemonstrationLimits& limits = {});
 
 // Fills velocity and angular_velocity by the smoothing differentiator above (closed: the
 // last sample repeats the first and the window wraps around).

@@ -48,6 +48,7 @@ struct TaskModel {
   int capacity = 4096;              // most samples the tables may hold
   bool resample = false;            // resample to `capacity` samples when there are more
   double closure_tolerance = 1e-3;  // closed tasks: the largest |last - first| accepted (m)
+  DemonstrationLimits limits;       // what every sample must keep (`limits:`)
   TaskPlacement placement;
   TaskParams params;
   std::vector<Obstacle> obstacles;

@@ -14,8 +14,9 @@ namespace tandem::codegen {
 class TaskTables {
  public:
   // Builds the tables (velocities by differentiation when the recording has none).
-  // Throws std::invalid_argument if a closed demonstration does not close.
-  TaskTables(DemonstrationRecording recording, bool closed);
+  // Throws std::invalid_argument if a closed demonstration does not close, or if a sample
+  // (its differentiated velocities included) is outside the limits, naming it.
+  TaskTables(DemonstrationRecording recording, bool closed, const DemonstrationLimits& limits = {});
 
   // A view for the core; valid while this object lives (not copyable for that reason).
   const Demonstration& demonstration() const { return view_; }

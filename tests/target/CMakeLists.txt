@@ -7,7 +7,8 @@ set(target_test_sources
   ../unit/test_controller.cpp ../unit/test_controller_properties.cpp
   ../unit/test_protocol.cpp ../unit/test_link_server.cpp ../unit/test_elementary.cpp)
 add_executable(tandem-target-tests harness.cpp ${target_test_sources} ${PROJECT_SOURCE_DIR}/codegen/src/task_tables.cpp
-               ${PROJECT_SOURCE_DIR}/codegen/src/demonstration_csv.cpp)
+               ${PROJECT_SOURCE_DIR}/codegen/src/demonstration_csv.cpp
+               ${PROJECT_SOURCE_DIR}/codegen/src/demonstration_limits.cpp)
 # The harness's header first, so that <CppUTest/TestHarness.h> is this one.
 target_include_directories(tandem-target-tests BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tandem-target-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/sim
@@ -19,7 +20,7 @@ target_link_libraries(tandem-target-tests PRIVATE tandem_board tandem_protocol t
 target_compile_options(tandem-target-tests PRIVATE -Wno-psabi)
 # The fixtures' table builder throws on bad input (host code): exceptions for that file.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/codegen/src/task_tables.cpp ${PROJECT_SOURCE_DIR}/codegen/src/demonstration_csv.cpp
-                            PROPERTIES COMPILE_OPTIONS -fexceptions)
+                            ${PROJECT_SOURCE_DIR}/codegen/src/demonstration_limits.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
 target_link_options(tandem-target-tests PRIVATE -T${PROJECT_SOURCE_DIR}/firmware/board/mps2_an500/mps2_an500.ld
                     -Wl,--defsym=TANDEM_TEST_HEAP=1 -u _printf_float)
 set_target_properties(tandem-target-tests PROPERTIES SUFFIX .elf)

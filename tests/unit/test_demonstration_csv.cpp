@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -50,7 +52,9 @@ TEST(DemonstrationCsv, ReadsAndDifferentiates) {
                                      "2,4,0,0,1,0,0,0,0,0,-2,0,0,0\n"
                                      "3,9,0,0,1,0,0,0,0,0,-2,0,0,0\n"
                                      "4,16,0,0,1,0,0,0,0,0,-2,0,0,0\n");
-  codegen::DemonstrationRecording r = codegen::readDemonstrationCsv(path);
+  codegen::DemonstrationLimits wide;  // x reaches 16 m
+  wide.position_m = 20.0;
+  codegen::DemonstrationRecording r = codegen::readDemonstrationCsv(path, wide);
   std::remove(path.c_str());
   LONGS_EQUAL(5, r.time.size());
   CHECK_FALSE(r.has_velocities);
@@ -119,6 +123,85 @@ TEST(DemonstrationCsv, ErrorsNameTheFileLineAndField) {
   }
 }
 
+// Issue 16, item 6: finite but absurd samples (a cell at 1e308 m, speeds and wrenches the
+// arm cannot have) are errors naming the line and the columns, against the limits given.
+TEST(DemonstrationCsv, RejectsSamplesBeyondTheLimits) {
+  const std::string row = "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n";
+  CHECK(contains(errorOf(kHeader + row + "1,1e308,0,0,1,0,0,0,0,0,0,0,0,0\n"),
+                 ":3: column 'x': outside the workspace: |coordinate| 1e+308 m, allowed: at most 2 m "
+                 "(limits.position_m)"));
+  CHECK(contains(errorOf(kHeader + row + "1,0,0,-2.5,1,0,0,0,0,0,0,0,0,0\n"), ":3: column 'z': outside"));
+  CHECK(errorOf(kHeader + row + "1,2,-2,2,1,0,0,0,0,0,0,0,0,0\n").empty());     // on the bound: accepted
+  CHECK(errorOf(kHeader + row + "1,0,0,0,1,0,0,0,120,0,-90,0,0,0\n").empty());  // |f| = 150: on the bound
+  CHECK(contains(errorOf(kHeader + row + "1,0,0,0,1,0,0,0,120,0,-91,0,0,0\n"),
+                 ":3: columns 'fx fy fz': force 150.602 N, allowed: at most 150 N (limits.force_N)"));
+  CHECK(contains(errorOf(kHeader + row + "1,0,0,0,1,0,0,0,0,0,0,30,0,41\n"),
+                 ":3: columns 'tx ty tz': torque 50.8035 Nm, allowed: at most 40 Nm (limits.torque_Nm)"));
+  const std::string header = "t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,vx,vy,vz,wx,wy,wz\n";
+  const std::string still = "0,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  CHECK(contains(errorOf(header + still + "1,0,0,0,1,0,0,0,0,0,0,0,0,0,0,3,4,0,0,0\n"),
+                 ":3: columns 'vx vy vz': speed 5 m/s, allowed: at most 3 m/s (limits.speed_m_s)"));
+  CHECK(contains(errorOf(header + still + "1,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,-2.6\n"),
+                 ":3: columns 'wx wy wz': angular speed 2.6 rad/s, allowed: at most 2.5 rad/s"));
+  // A task's own limits.
+  codegen::DemonstrationLimits tight;
+  tight.position_m = 0.1;
+  std::istringstream near(kHeader + row + "1,0.2,0,0,1,0,0,0,0,0,0,0,0,0\n");
+  try {
+    codegen::readDemonstrationCsv(near, "near.csv", tight);
+    FAIL("expected an error");
+  } catch (const std::runtime_error& e) {
+    CHECK(contains(
+        e.what(),
+        "near.csv:3: column 'x': outside the workspace: |coordinate| 0.2 m, allowed: at most 0.1 m"));
+  }
+  tight.position_m = NAN;
+  std::istringstream any(kHeader + row + row);
+  try {
+    codegen::readDemonstrationCsv(any, "any.csv", tight);
+    FAIL("expected an error");
+  } catch (const std::runtime_error& e) {
+    CHECK(contains(e.what(), "any.csv: limits.position_m: allowed: finite and > 0"));
+  }
+}
+
+// The tables built at run time keep the same limits, on differentiated velocities too: two
+// samples 1 m apart 0.1 s apart move at 10 m/s (the chord's slope).
+TEST(DemonstrationCsv, TablesRejectSamplesBeyondTheLimits) {
+  codegen::DemonstrationRecording r;
+  r.time = {0, 0.1};
+  r.position = {{0, 0, 0}, {1, 0, 0}};
+  r.orientation = {{1, 0, 0, 0}, {1, 0, 0, 0}};
+  r.wrench = {{0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}};
+  auto errorOfTables = [](const codegen::DemonstrationRecording& rec, const codegen::DemonstrationLimits& l) {
+    try {
+      const codegen::TaskTables tables(rec, false, l);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(contains(errorOfTables(r, {}),
+                 "sample 0 (t = 0 s): velocity: speed 10 m/s, allowed: at most 3 m/s (limits.speed_m_s)"));
+  codegen::DemonstrationLimits fast;
+  fast.speed_m_s = 10.0;
+  CHECK(errorOfTables(r, fast).empty());
+  r.has_velocities = true;  // given, not differentiated
+  r.velocity = {{0, 0, 0}, {0, 0, 0}};
+  r.angular_velocity = {{0, 0, 0}, {0, 0, 2.6}};
+  CHECK(contains(errorOfTables(r, fast), "sample 1 (t = 0.1 s): angular velocity: angular speed 2.6 rad/s"));
+  r.angular_velocity[1] = {0, 0, 0};
+  r.position[1] = {0.1, 0, 1e308};
+  CHECK(contains(errorOfTables(r, fast), "sample 1 (t = 0.1 s): position z: outside the workspace"));
+  r.position[1] = {0.1, 0, 0};
+  r.wrench[0] = {0, 0, 0, 0, NAN, 0};
+  CHECK(contains(errorOfTables(r, fast), "sample 0 (t = 0 s): wrench: torque nan Nm"));
+  r.wrench[0] = {0, 0, 0, 0, 0, 0};
+  CHECK(errorOfTables(r, fast).empty());
+  r.wrench.pop_back();
+  CHECK(contains(errorOfTables(r, fast), "the recording's columns differ in length from its 2 times"));
+}
+
 TEST(DemonstrationCsv, ClosedDemonstrationsMustClose) {
   codegen::DemonstrationRecording r;
   r.time = {0, 1, 2};
@@ -139,22 +222,38 @@ TEST(DemonstrationCsv, TablesAreValidatedByTheCore) {
   auto line = test::lineDemonstration();
   Demonstration d = line->demonstration();
   CHECK(isValid(d));
+  CHECK(demonstrationError(d) == nullptr);
   Demonstration missing = d;
   missing.wrench = nullptr;
+  STRCMP_EQUAL("a table is missing", demonstrationError(missing));
   CHECK_FALSE(isValid(missing));
   std::vector<std::array<double, 4>> q(d.count, {2.0, 0, 0, 0});  // not unit
   Demonstration not_unit = d;
   not_unit.orientation = reinterpret_cast<const double(*)[4]>(q.data());
-  CHECK_FALSE(isValid(not_unit));
+  STRCMP_EQUAL("an orientation is not a unit quaternion", demonstrationError(not_unit));
   std::vector<std::array<double, 3>> p(d.count, {NAN, 0, 0});
   Demonstration nan = d;
   nan.velocity = reinterpret_cast<const double(*)[3]>(p.data());
-  CHECK_FALSE(isValid(nan));
+  STRCMP_EQUAL("a table entry is not finite", demonstrationError(nan));
+  Demonstration empty = d;
+  empty.count = 0;
+  STRCMP_EQUAL("no samples", demonstrationError(empty));
+  Demonstration miscounted = d;
+  miscounted.tree.count = d.count - 1;
+  STRCMP_EQUAL("the kd-tree's point count is not the sample count", demonstrationError(miscounted));
   std::vector<std::int32_t> index(d.count, d.count);  // out of range
   Demonstration bad_tree = d;
   bad_tree.tree.index = index.data();
-  CHECK_FALSE(isValid(bad_tree));
-  std::vector<std::int32_t> wrong(d.count, 0);  // points do not match the positions
-  bad_tree.tree.index = wrong.data();
-  CHECK_FALSE(isValid(bad_tree));
+  STRCMP_EQUAL("kd-tree: an index is out of range", demonstrationError(bad_tree));
+  std::vector<std::int32_t> shifted(d.tree.index,
+                                    d.tree.index + d.count);  // a permutation, but not the tree's
+  std::rotate(shifted.begin(), shifted.begin() + 1, shifted.end());
+  bad_tree.tree.index = shifted.data();
+  STRCMP_EQUAL("kd-tree: a point is not its sample's position", demonstrationError(bad_tree));
+  // The controller's initialization names it.
+  ControllerParams<7> params;
+  ControllerState<7> state;
+  const Check c = initialize(params, bad_tree, Placement{}, state);
+  STRCMP_EQUAL("demonstration", c.field);
+  STRCMP_EQUAL("kd-tree: a point is not its sample's position", c.reason);
 }

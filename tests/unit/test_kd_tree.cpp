@@ -1,6 +1,9 @@
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "tandem/kd_tree.hpp"
@@ -129,4 +132,175 @@ TEST(KdTree, RejectsSizesOutsideItsCapacityAndAnswersEmptyViews) {
   const double q[3] = {2.6, 0, 0};
   LONGS_EQUAL(3, kdNearest(tree.view(), q).index);
   LONGS_EQUAL(-1, kdNearest(KdTreeView{}, q).index);
+}
+
+namespace {
+
+// The depth of a built tree, by walking it (nodes on the longest root-to-leaf path).
+int depthOf(const KdTreeView& t, std::int32_t k = 0) {
+  const KdNode& n = t.node[k];
+  if (n.right == 0) return 1;
+  return 1 + std::max(depthOf(t, k + 1), depthOf(t, n.right));
+}
+
+// A mutable copy of a tree's tables, to corrupt one entry at a time.
+struct TreeCopy {
+  std::vector<std::array<double, 3>> point;
+  std::vector<std::int32_t> index;
+  std::vector<KdNode> node;
+  std::array<double, 6> bounds{};
+  std::int32_t count = 0, node_count = 0;
+  explicit TreeCopy(const KdTreeView& t)
+      : point(reinterpret_cast<const std::array<double, 3>*>(t.point),
+              reinterpret_cast<const std::array<double, 3>*>(t.point) + t.count),
+        index(t.index, t.index + t.count),
+        node(t.node, t.node + kdNodeCount(t.count)),
+        count(t.count),
+        node_count(t.node_count) {
+    for (int c = 0; c < 6; ++c) bounds[c] = t.bounds[c];
+  }
+  KdTreeView view() const {
+    return KdTreeView{reinterpret_cast<const double(*)[3]>(point.data()),
+                      index.data(),
+                      node.data(),
+                      bounds.data(),
+                      count,
+                      node_count};
+  }
+};
+
+std::string checkOf(const TreeCopy& t) {
+  const char* e = kdCheck(t.view());
+  return e ? e : "";
+}
+
+}  // namespace
+
+// Issue 16, item 7: the depth bound, from the split rule by hand: a split keeps at least
+// max(8, n / 4) points on each side. 100 points: 100 -> 75 -> 57 -> 43 -> 33 -> 25 -> 17 -> 9,
+// eight levels; 2^31 - 1 points need 66 levels, more than the 64 the old comment promised.
+TEST(KdTree, DepthBoundFollowsTheSplitRule) {
+  LONGS_EQUAL(1, kdMaxDepth(16));
+  LONGS_EQUAL(2, kdMaxDepth(17));
+  LONGS_EQUAL(3, kdMaxDepth(32));
+  LONGS_EQUAL(8, kdMaxDepth(100));
+  CHECK(kdMaxDepth(2147483647) > kKdStackSize);
+  CHECK(kdMaxDepth(kKdMaxPoints) <= kKdStackSize);
+  CHECK(kdMaxDepth(kKdMaxPoints + 1) > kKdStackSize);  // the largest that fits
+  // Built trees stay within the bound; points spaced geometrically along x (each split's
+  // middle leaves almost all on one side, so the quarter rule decides) reach it.
+  static KdTree<kCapacity> tree;
+  std::mt19937 rng(3);
+  for (int n : {17, 100, 333, kCapacity}) {
+    std::vector<std::array<double, 3>> geometric(n);
+    for (int i = 0; i < n; ++i) geometric[i] = {std::pow(1.5, 0.1 * i), 0.0, 0.0};
+    CHECK(tree.build(reinterpret_cast<const double(*)[3]>(geometric.data()), n));
+    const int deepest = depthOf(tree.view());
+    CHECK(deepest <= kdMaxDepth(n));
+    CHECK(deepest >= kdMaxDepth(n) - 1);
+    const auto cloud = makeCloud(Cloud::kUniform, n, rng);
+    CHECK(tree.build(reinterpret_cast<const double(*)[3]>(cloud.data()), n));
+    CHECK(depthOf(tree.view()) <= kdMaxDepth(n));
+  }
+}
+
+// kdCheck accepts every built tree and names each corruption of its tables.
+TEST(KdTree, CheckNamesWhatIsWrongWithTheTables) {
+  static KdTree<kCapacity> tree;
+  std::mt19937 rng(8);
+  for (int n : {1, 16, 17, 200, kCapacity}) {
+    for (Cloud kind : {Cloud::kUniform, Cloud::kDuplicates, Cloud::kCollinear}) {
+      const auto cloud = makeCloud(kind, n, rng);
+      CHECK(tree.build(reinterpret_cast<const double(*)[3]>(cloud.data()), n));
+      CHECK(kdCheck(tree.view()) == nullptr);
+    }
+  }
+  const auto cloud = makeCloud(Cloud::kUniform, 200, rng);
+  CHECK(tree.build(reinterpret_cast<const double(*)[3]>(cloud.data()), 200));
+  const TreeCopy good(tree.view());
+  STRCMP_EQUAL("", checkOf(good).c_str());
+  const KdNode root = good.node[0];
+  std::int32_t leaf = 0;  // the first leaf in pre-order (left children follow their parent)
+  while (good.node[leaf].right != 0) ++leaf;
+  CHECK(good.node_count < kdNodeCount(200));
+  auto corrupt = [&](auto change) {
+    TreeCopy t = good;
+    change(t);
+    return checkOf(t);
+  };
+  STRCMP_EQUAL("kd-tree: point count out of [1, kKdMaxPoints]",
+               corrupt([](TreeCopy& t) { t.count = 0; }).c_str());
+  STRCMP_EQUAL("kd-tree: node count out of range", corrupt([](TreeCopy& t) { t.node_count = 0; }).c_str());
+  STRCMP_EQUAL("kd-tree: node count out of range",
+               corrupt([](TreeCopy& t) { t.node_count = kdNodeCount(t.count) + 1; }).c_str());
+  STRCMP_EQUAL("kd-tree: an index is out of range", corrupt([](TreeCopy& t) { t.index[5] = 200; }).c_str());
+  STRCMP_EQUAL("kd-tree: an index is out of range", corrupt([](TreeCopy& t) { t.index[5] = -1; }).c_str());
+  STRCMP_EQUAL("kd-tree: an index appears twice",
+               corrupt([](TreeCopy& t) { t.index[150] = t.index[7]; }).c_str());
+  STRCMP_EQUAL("kd-tree: a leaf holds more than kKdLeafSize points",
+               corrupt([](TreeCopy& t) { t.node[0].right = 0; }).c_str());
+  STRCMP_EQUAL("kd-tree: a right child is out of range",
+               corrupt([](TreeCopy& t) { t.node[0].right = t.node_count; }).c_str());
+  STRCMP_EQUAL("kd-tree: a right child is not where pre-order puts it",
+               corrupt([&](TreeCopy& t) { t.node[0].right = root.right - 1; }).c_str());
+  STRCMP_EQUAL("kd-tree: a split axis is out of [0, 2]",
+               corrupt([](TreeCopy& t) { t.node[0].axis = 3; }).c_str());
+  STRCMP_EQUAL("kd-tree: a node's points are not its parent's part",
+               corrupt([](TreeCopy& t) { t.node[1].lo += 1; }).c_str());
+  STRCMP_EQUAL("kd-tree: a split leaves a side empty", corrupt([&](TreeCopy& t) {
+                                                         t.node[1].hi = root.lo;  // the left child empty
+                                                       }).c_str());
+  STRCMP_EQUAL("kd-tree: a point lies outside its node's box",
+               corrupt([&](TreeCopy& t) { t.node[leaf].box[3] -= 1e-9; }).c_str());  // max x of a leaf
+  STRCMP_EQUAL("kd-tree: the bounds are not the root's box",
+               corrupt([](TreeCopy& t) { t.bounds[2] -= 1.0; }).c_str());
+  STRCMP_EQUAL("kd-tree: a split's low exceeds its high",
+               corrupt([&](TreeCopy& t) { t.node[0].low = root.high + 1.0; }).c_str());
+  STRCMP_EQUAL("kd-tree: a point is on the wrong side of its split",
+               corrupt([&](TreeCopy& t) { t.node[0].low = root.low - 1e-9; }).c_str());
+  KdTreeView no_index = good.view();
+  no_index.index = nullptr;
+  STRCMP_EQUAL("kd-tree: a table is missing", kdCheck(no_index));
+  STRCMP_EQUAL("kd-tree: node_count is not the number of nodes",
+               corrupt([](TreeCopy& t) { t.node_count = kdNodeCount(t.count); }).c_str());
+}
+
+// A chain of `levels` levels (each inner node splits off one leaf of 8 points), within the
+// node table's size: 64 levels fit the search's stack, 65 do not.
+TEST(KdTree, CheckRefusesATreeDeeperThanTheStack) {
+  auto chain = [](int levels) {
+    const int n = 8 * levels;
+    std::vector<std::array<double, 3>> point(n);
+    std::vector<std::int32_t> index(n);
+    for (int i = 0; i < n; ++i) {
+      point[i] = {static_cast<double>(i), 0.0, 0.0};
+      index[i] = i;
+    }
+    std::vector<KdNode> node;
+    for (int j = 0; j < levels; ++j) {
+      const int lo = 8 * j;
+      const bool last = j + 1 == levels;  // the last: a leaf of the final 8 points
+      node.push_back(KdNode{lo,
+                            n,
+                            last ? 0 : static_cast<std::int32_t>(node.size() + 2),
+                            0,
+                            lo + 7.0,
+                            lo + 8.0,
+                            {static_cast<double>(lo), 0, 0, n - 1.0, 0, 0}});
+      if (!last)
+        node.push_back(KdNode{lo, lo + 8, 0, 0, 0.0, 0.0, {static_cast<double>(lo), 0, 0, lo + 7.0, 0, 0}});
+    }
+    CHECK(static_cast<std::int32_t>(node.size()) <= kdNodeCount(n));
+    const std::array<double, 6> bounds{0, 0, 0, n - 1.0, 0, 0};
+    const KdTreeView t{reinterpret_cast<const double(*)[3]>(point.data()),
+                       index.data(),
+                       node.data(),
+                       bounds.data(),
+                       n,
+                       static_cast<std::int32_t>(node.size())};
+    const char* e = kdCheck(t);
+    return std::string(e ? e : "");
+  };
+  STRCMP_EQUAL("", chain(kKdStackSize).c_str());
+  STRCMP_EQUAL("kd-tree: deeper than the search's stack", chain(kKdStackSize + 1).c_str());
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "support/fixtures.hpp"
+#include "tandem_codegen/emit_task.hpp"
 #include "tandem_codegen/task_file.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -104,6 +105,34 @@ TEST(TaskFile, AnAbsoluteDemonstrationPathIsTakenAsIs) {
   std::ofstream(f.demo) << demonstrationCsv(20, false);
   LONGS_EQUAL(20, codegen::readTaskFile(f.task).recording.time.size());
   CHECK(contains(errorOf("demonstration: /nonexistent/demo.csv\n"), "/nonexistent/demo.csv"));
+}
+
+// Issue 16, item 6: a task's `limits:` bound its demonstration's samples; the generator
+// checks the velocities it differentiates (the straight line moves 0.5 m in 1 s).
+TEST(TaskFile, LimitsBoundTheDemonstration) {
+  CHECK(contains(errorOf(kOpen + "limits: {position_m: 0}\n"), ":2: limits.position_m: allowed: > 0"));
+  CHECK(contains(errorOf(kOpen + "limits: {reach: 1}\n"), ":2: limits.reach: unknown key"));
+  // x = 0.5 i / 19 first exceeds 0.4 m at i = 16 (0.421053 m as written), line 18.
+  CHECK(
+      contains(errorOf(kOpen + "limits: {position_m: 0.4}\n"),
+               "task_file_test.csv:18: column 'x': outside the workspace: |coordinate| 0.421053 m, allowed: "
+               "at most 0.4 m"));
+  CHECK(contains(errorOf(kOpen + "limits: {force_N: 0.5}\n"),
+                 "task_file_test.csv:2: columns 'fx fy fz': force 1 N, allowed: at most 0.5 N"));
+  Files f;
+  std::ofstream(f.task) << kOpen + "limits: {speed_m_s: 0.4}\n";
+  std::ofstream(f.demo) << demonstrationCsv(20, false);
+  const codegen::TaskModel task = codegen::readTaskFile(f.task);
+  DOUBLES_EQUAL(0.4, task.limits.speed_m_s, 0.0);
+  try {
+    codegen::emitTask(task, "limited");
+    FAIL("expected an error");
+  } catch (const std::runtime_error& e) {
+    // (x2 - x0) / (t2 - t0) with the cells as written: 0.052632 / 0.105263
+    CHECK(contains(e.what(),
+                   "task_file_test.csv: sample 0 (t = 0 s): velocity: speed 0.500005 m/s, allowed: at "
+                   "most 0.4 m/s (limits.speed_m_s)"));
+  }
 }
 
 TEST(TaskFile, ResamplesWhenAsked) {

@@ -44,8 +44,9 @@ void select(double (*point)[3], std::int32_t* index, std::int32_t lo, std::int32
 KdTreeView kdBuild(const KdTreeStorage& t, std::int32_t n) {
   for (std::int32_t i = 0; i < n; ++i) t.index[i] = i;
   for (int c = 0; c < 6; ++c) t.bounds[c] = 0.0;
-  KdTreeView view{t.point, t.index, t.node, t.bounds, n < 1 ? 0 : n, 0};
-  if (n < 1) return view;
+  const bool fits = n >= 1 && n <= kKdMaxPoints;
+  KdTreeView view{t.point, t.index, t.node, t.bounds, fits ? n : 0, 0};
+  if (!fits) return view;
 
   struct Pending {
     std::int32_t lo;
@@ -103,6 +104,72 @@ KdTreeView kdBuild(const KdTreeStorage& t, std::int32_t n) {
   }
   view.node_count = next;
   return view;
+}
+
+const char* kdCheck(const KdTreeView& t) {
+  if (t.count < 1 || t.count > kKdMaxPoints) return "kd-tree: point count out of [1, kKdMaxPoints]";
+  if (!t.point || !t.index || !t.node || !t.bounds) return "kd-tree: a table is missing";
+  if (t.node_count < 1 || t.node_count > kdNodeCount(t.count)) return "kd-tree: node count out of range";
+  // The indices: in range and none twice (then a permutation), 64 values per scan.
+  for (std::int32_t base = 0; base < t.count; base += 64) {
+    std::uint64_t seen = 0;
+    for (std::int32_t i = 0; i < t.count; ++i) {
+      const std::int32_t j = t.index[i];
+      if (j < 0 || j >= t.count) return "kd-tree: an index is out of range";
+      if (j < base || j >= base + 64) continue;
+      const std::uint64_t bit = std::uint64_t{1} << (j - base);
+      if (seen & bit) return "kd-tree: an index appears twice";
+      seen |= bit;
+    }
+  }
+  // The nodes, walked in pre-order with the range each must cover.
+  struct Expected {
+    std::int32_t node;
+    std::int32_t lo;
+    std::int32_t hi;
+    int depth;
+  };
+  Expected stack[kKdStackSize];
+  int top = 0;
+  stack[top++] = Expected{0, 0, t.count, 1};
+  std::int32_t k = 0;  // the node pre-order visits next
+  for (; top > 0; ++k) {
+    const Expected e = stack[--top];
+    if (e.node != k) return "kd-tree: a right child is not where pre-order puts it";
+    const KdNode& n = t.node[k];
+    if (n.lo != e.lo || n.hi != e.hi) return "kd-tree: a node's points are not its parent's part";
+    for (std::int32_t i = n.lo; i < n.hi; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        if (!(t.point[i][c] >= n.box[c] && t.point[i][c] <= n.box[c + 3])) {
+          return "kd-tree: a point lies outside its node's box";
+        }
+      }
+    }
+    if (k == 0) {
+      for (int c = 0; c < 6; ++c) {
+        if (!(t.bounds[c] == n.box[c])) return "kd-tree: the bounds are not the root's box";
+      }
+    }
+    if (n.right == 0) {  // a leaf: the search scans it, and its cost counts on the bound
+      if (n.hi - n.lo > kKdLeafSize) return "kd-tree: a leaf holds more than kKdLeafSize points";
+      continue;
+    }
+    if (n.axis < 0 || n.axis > 2) return "kd-tree: a split axis is out of [0, 2]";
+    if (n.right <= k + 1 || n.right >= t.node_count) return "kd-tree: a right child is out of range";
+    const std::int32_t m = t.node[k + 1].hi;  // the left child's end: the split
+    if (m <= n.lo || m >= n.hi) return "kd-tree: a split leaves a side empty";
+    if (!(n.low <= n.high)) return "kd-tree: a split's low exceeds its high";
+    for (std::int32_t i = n.lo; i < n.hi; ++i) {
+      const double x = t.point[i][n.axis];
+      if (i < m ? !(x <= n.low) : !(x >= n.high)) return "kd-tree: a point is on the wrong side of its split";
+    }
+    if (e.depth + 1 > kKdStackSize || top + 2 > kKdStackSize)
+      return "kd-tree: deeper than the search's stack";
+    stack[top++] = Expected{n.right, m, n.hi, e.depth + 1};
+    stack[top++] = Expected{k + 1, n.lo, m, e.depth + 1};
+  }
+  if (k != t.node_count) return "kd-tree: node_count is not the number of nodes";
+  return nullptr;
 }
 
 KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdNearest start, int max_leaves) {

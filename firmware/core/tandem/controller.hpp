@@ -80,7 +80,7 @@ Check initialize(const ControllerParams<N>& params, const Demonstration& demo, c
   state = ControllerState<N>{};
   const Check c = validate(params);
   if (!c.ok()) return c;
-  if (!isValid(demo)) return fail("demonstration", "tables missing, non-finite or inconsistent");
+  if (const char* wrong = demonstrationError(demo)) return fail("demonstration", wrong);
   if (!std::isfinite(placement.scale) || !(placement.scale > 0.0) || !placement.rotation.allFinite() ||
       !placement.world_origin.allFinite() || !placement.demo_origin.allFinite()) {
     return fail("placement", "scale must be > 0 and all entries finite");

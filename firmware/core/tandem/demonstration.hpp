@@ -23,7 +23,11 @@ struct Demonstration {
   KdTreeView tree;  // built over `position`
 };
 
-// True if the tables are present, finite, and consistent with the tree.
+// nullptr if the tables are present, finite, their orientations unit quaternions, and the
+// kd-tree valid (kdCheck) and built over `position`; else what is wrong.
+const char* demonstrationError(const Demonstration& demo);
+
+// demonstrationError(demo) == nullptr.
 bool isValid(const Demonstration& demo);
 
 }  // namespace tandem

@@ -19,7 +19,36 @@
 namespace tandem {
 
 constexpr int kKdLeafSize = 16;
-constexpr int kKdStackSize = 64;  // > the depth of any tree of up to 2^31 points
+
+// The most nodes on a root-to-leaf path of a tree of n points: a split leaves at most
+// n - max(kKdLeafSize / 2, n / 4) points on its larger side, so the depth is about
+// log_{4/3}(n / kKdLeafSize) + 1 (not log_2 n).
+constexpr int kdMaxDepth(std::int32_t n) {
+  int depth = 1;
+  while (n > kKdLeafSize) {
+    n -= n / 4 > kKdLeafSize / 2 ? n / 4 : kKdLeafSize / 2;
+    ++depth;
+  }
+  return depth;
+}
+
+// The build and the search keep at most kdMaxDepth(n) pending nodes on their stacks.
+constexpr int kKdStackSize = 64;
+
+// The most points a tree may hold: the largest n whose depth fits the stack (kdBuild
+// returns an empty tree beyond it). kdMaxDepth is non-decreasing in n: bisection.
+constexpr std::int32_t kdMaxPoints() {
+  std::int32_t fits = 1, too_deep = 2147483647;
+  if (kdMaxDepth(too_deep) <= kKdStackSize) return too_deep;
+  while (too_deep - fits > 1) {
+    const std::int32_t mid = fits + (too_deep - fits) / 2;
+    (kdMaxDepth(mid) <= kKdStackSize ? fits : too_deep) = mid;
+  }
+  return fits;
+}
+constexpr std::int32_t kKdMaxPoints = kdMaxPoints();
+static_assert(kdMaxDepth(kKdMaxPoints) <= kKdStackSize, "the stack holds the deepest tree");
+static_assert(kKdMaxPoints >= 65536, "the task file's largest capacity (65536 samples) fits the stack");
 
 struct KdNode {
   std::int32_t lo;     // first point (tree order)
@@ -69,14 +98,25 @@ struct KdTreeStorage {
   double* bounds;
 };
 
-// Orders the points into a tree and fills the node table. Iterative; no heap.
+// Orders the points into a tree and fills the node table. Iterative; no heap. More than
+// kKdMaxPoints points give an empty tree (count 0).
 KdTreeView kdBuild(const KdTreeStorage& storage, std::int32_t n);
+
+// Checks a tree's tables before a search trusts them (at initialization: the tables may be
+// flashed, or built by another tool): the original indices a permutation of [0, count);
+// node 0 the root over all points and the nodes in pre-order, each inner node's children
+// splitting its points at `low` <= `high` along `axis` in [0, 2]; every point inside its
+// nodes' boxes, the root's box the bounds; the depth within the stack; node_count within
+// the table kdNodeCount(count) sizes. Returns nullptr if valid, else what is wrong.
+// O(count^2 / 64 + count depth); no heap.
+const char* kdCheck(const KdTreeView& tree);
 
 // A tree with compile-time capacity whose storage is this object (static on the board).
 template <int Capacity>
 class KdTree {
  public:
   static_assert(Capacity > 0, "capacity must be positive");
+  static_assert(Capacity <= kKdMaxPoints, "the tree's depth must fit the search's stack");
   static constexpr std::int32_t kNodes = kdNodeCount(Capacity);
 
   // Builds from n points (x, y, z). Returns false if n is out of [1, Capacity].
