@@ -6,7 +6,7 @@ target_compile_definitions(tandem_test_support INTERFACE TANDEM_SOURCE_DIR="${PR
 target_link_libraries(tandem_test_support INTERFACE tandem_core tandem_codegen tandem_sim_plants)
 
 set(unit_groups
-  Placement KdTree MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
+  Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
   RobotDescription Protocol LinkServer Elementary)
@@ -18,6 +18,7 @@ add_executable(tandem_unit_tests
   unit/main.cpp
   unit/test_placement.cpp
   unit/test_kd_tree.cpp
+  unit/test_bounded_search.cpp
   unit/test_motion_generator.cpp
   unit/test_authority_arbitrator.cpp
   unit/test_energy_tank.cpp

@@ -45,6 +45,11 @@ add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 
 add_test(NAME verification.simbody.polishing
          COMMAND tandem-verify --plant simbody --runs 6 --seed 5 --sweep polishing --check all
                  --out ${campaign}/simbody_polishing.jsonl)
+# The flashed configuration: the FR3 set up as the board sets it up (fr3_setup.hpp), with the
+# kd search's leaf budget of 4 (the other campaigns search exactly).
+add_test(NAME verification.simbody.flashed
+         COMMAND tandem-verify --plant simbody --runs 10 --seed 21 --leaf-budget 4 --check all
+                 --out ${campaign}/simbody_flashed.jsonl)
 add_test(NAME verification.simbody.error-port
          COMMAND tandem-verify --plant simbody --runs 10 --seed 1 --port error --check all
                  --out ${campaign}/simbody_error.jsonl)
@@ -68,12 +73,12 @@ add_test(NAME verification.negative-control.sampled-continuous
                  --out ${campaign}/negative_sampled-continuous.jsonl)
 set(campaign_tests verification.cvode.shard0 verification.cvode.shard1 verification.cvode.polishing
     verification.cvode.depleting verification.cvode.error-port verification.cvode.error-port.depleting
-    verification.simbody verification.simbody.polishing verification.simbody.error-port
+    verification.simbody verification.simbody.polishing verification.simbody.flashed verification.simbody.error-port
     verification.negative-control.error-port-on-physical verification.negative-control.disabled
     verification.negative-control.disabled.error-port verification.negative-control.sampled-continuous)
 set(campaign_files "")
 foreach(t IN ITEMS cvode_0 cvode_1 cvode_polishing cvode_depleting cvode_error cvode_error_depleting simbody
-        simbody_polishing simbody_error negative_error_port_on_physical negative_disabled
+        simbody_polishing simbody_flashed simbody_error negative_error_port_on_physical negative_disabled
         negative_disabled_error_port negative_sampled-continuous)
   list(APPEND campaign_files ${campaign}/${t}.jsonl)
 endforeach()

@@ -117,6 +117,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   ControllerParams<6> params = c.params;  // validated; the negative controls change the rule after it
   params.tank.rule = options.rule;
   params.tank.port = options.port;
+  params.motion.search_leaf_budget = options.search_leaf_budget;
 
   CvodePlant plant(robot, setup.environment, CvodeTolerances{});
   JointVector<6> qdot0;

@@ -36,6 +36,9 @@ struct RunOptions {
   CheckTolerance tolerance;
   std::string trace_file;     // per-tick CSV of the storage account, if not empty
   bool torque_limits = true;  // Simbody FR3: its torque and torque-rate limits in the loop
+  // The kd search's leaf budget (motion.search_leaf_budget): 0 searches exactly; 4 is the
+  // flashed configuration (firmware/app/fr3_setup.hpp).
+  int search_leaf_budget = 0;
 };
 
 struct RunResult {
@@ -45,6 +48,7 @@ struct RunResult {
   std::uint32_t first_safe_status = 0;  // the status that took it there first
   long depleted_ticks = 0;              // zeta = 0
   long limited_ticks = 0;               // a joint torque or its rate clipped (the FR3 has real limits)
+  long inexact_ticks = 0;               // the leaf budget ran out before the search was exact
   double alpha_max = 0.0;
   double wall_seconds = 0.0;
   long plant_evaluations = 0;        // right-hand sides (CVODE) or RK stages (Simbody)

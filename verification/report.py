@@ -17,6 +17,8 @@ import sys
 KEYS = ("plant", "campaign_seed", "run", "tank_rule", "port", "check_port", "sweep")
 # Records written before the physical port had neither port field: they were the error port's.
 DEFAULTS = {"port": "error", "check_port": "error", "sweep": "standard"}
+# Records written before the leaf-budget option searched exactly.
+DEFAULTS_LATER = {"search_leaf_budget": 0, "inexact_ticks": 0}
 
 
 def load(paths):
@@ -30,7 +32,7 @@ def load(paths):
                     r = json.loads(line)
                 except json.JSONDecodeError as e:
                     sys.exit(f"{path}:{number}: not JSON: {e}")
-                for k, v in DEFAULTS.items():
+                for k, v in {**DEFAULTS, **DEFAULTS_LATER}.items():
                     r.setdefault(k, v)
                 key = tuple(r.get(k) for k in KEYS)
                 if None in key:
@@ -48,13 +50,16 @@ def finite(values):
 def summarize(runs):
     groups = {}
     for r in runs:
-        groups.setdefault((r["plant"], r["tank_rule"], r["port"], r["check_port"], r["sweep"]), []).append(r)
+        groups.setdefault((r["plant"], r["tank_rule"], r["port"], r["check_port"], r["sweep"],
+                           r["search_leaf_budget"]), []).append(r)
     out = []
-    for (plant, rule, port, check_port, sweep), rs in sorted(groups.items()):
+    for (plant, rule, port, check_port, sweep, budget), rs in sorted(groups.items()):
         wall = sum(r["wall_seconds"] for r in rs)
         out.append({
             "plant": plant, "tank_rule": rule, "port": port, "check_port": check_port, "sweep": sweep,
-            "runs": len(rs),
+            "search_leaf_budget": budget, "runs": len(rs),
+            # The kd search's budget ran out (status kStatusNearestInexact): share of the ticks.
+            "inexact_tick_fraction": sum(r["inexact_ticks"] for r in rs) / max(1, sum(r["ticks"] for r in rs)),
             # A negative control's detection rate: the share of its runs with any violation.
             "violating_fraction": sum(r["violations"] > 0 for r in rs) / len(rs),
             "friction_dissipated_J": sum(r.get("friction_dissipated", 0.0) for r in rs),
@@ -139,7 +144,7 @@ def main():
         f.write(",".join(columns) + "\n")
         for r in runs:
             f.write(",".join("" if r.get(c) is None else str(r.get(c)) for c in columns) + "\n")
-    lines = ["# Passivity campaign", "", "| plant | tank rule | port, checked on | sweep | runs | runs violating "
+    lines = ["# Passivity campaign", "", "| plant | tank rule | port, checked on | sweep (leaf budget) | runs | runs violating "
              "(detection rate) | tank-bound violations (runs) | storage "
              "violations: interval / cumulative (runs) | worst margin: interval / cumulative | smallest psi (J) | "
              "smallest psi / psi_low | runs reaching zeta = 0 | runs with a safe state | limits' unpaid work: "
@@ -147,7 +152,9 @@ def main():
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     fmt = lambda v: "n/a" if v is None else f"{v:.4g}"
     for s in summary:
-        lines.append(f"| {s['plant']} | {s['tank_rule']} | {s['port']}, {s['check_port']} | {s['sweep']} | {s['runs']} "
+        budget = f" ({s['search_leaf_budget']}: {100 * s['inexact_tick_fraction']:.1f} % of ticks inexact)" \
+            if s["search_leaf_budget"] else ""
+        lines.append(f"| {s['plant']} | {s['tank_rule']} | {s['port']}, {s['check_port']} | {s['sweep']}{budget} | {s['runs']} "
                      f"| {100 * s['violating_fraction']:.1f} % | {s['tank_violations']} "
                      f"({s['runs_with_tank_violations']}) | {s['interval_violations']} / {s['cumulative_violations']} "
                      f"({s['runs_with_storage_violations']}) | {fmt(s['worst_interval_margin'])} / "

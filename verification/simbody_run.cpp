@@ -41,8 +41,7 @@ ControllerParams<7> fr3Params(const ControllerParams<6>& p) {
   q.reference = p.reference;
   q.input = p.input;
   q.input.velocity_factor = 1.5;
-  firmware::configureForFr3(q);
-  q.motion.search_leaf_budget = 0;
+  firmware::configureForFr3(q);  // its leaf budget: the run's option (runOnSimbody)
   return q;
 }
 
@@ -94,6 +93,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   sim::SimbodyArm arm(description, arm_options);
   const Fr3Model robot(options.torque_limits);
   ControllerParams<7> params = fr3Params(c.params);
+  params.motion.search_leaf_budget = options.search_leaf_budget;
   Eigen::VectorXd q0 = params.null_space.posture;
   arm.setState(q0, Eigen::VectorXd::Zero(7));
   const Vec3 flange0 = arm.flangePosition();

@@ -73,6 +73,7 @@ class StorageAccount {
     const bool safe = (cmd.status & kStatusSafeState) != 0;
     if (safe && result.safe_ticks++ == 0) result.first_safe_status = cmd.status;
     if (!safe && s.impedance.zeta == 0.0) ++result.depleted_ticks;
+    if ((cmd.status & kStatusNearestInexact) != 0) ++result.inexact_ticks;
     // The first tick (or the first after a safe state) anchors xi_ref on the measured pose.
     const Pose& reference = primed_ ? reference_ : terms.flange;
     StorageSample sample;

@@ -60,6 +60,8 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["first_safe_status"] = r.first_safe_status;
   j["depleted_ticks"] = r.depleted_ticks;
   j["limited_ticks"] = r.limited_ticks;
+  j["search_leaf_budget"] = options.search_leaf_budget;
+  j["inexact_ticks"] = r.inexact_ticks;
   j["intervals"] = s.intervals;
   j["interval_violations"] = s.interval_violations;
   j["cumulative_violations"] = s.cumulative_violations;
@@ -90,7 +92,10 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
                    std::to_string(campaign) + " --run " + std::to_string(index) + " --tank " +
                    ruleName(rule) + " --port " + portName(options.port) + " --check-port " +
                    portName(options.check_port) +
-                   (sweep == "standard" ? std::string() : " --sweep " + sweep) + " --trace run" +
+                   (sweep == "standard" ? std::string() : " --sweep " + sweep) +
+                   (options.search_leaf_budget > 0 ? " --leaf-budget " + std::to_string(options.search_leaf_budget)
+                                                   : std::string()) +
+                   " --trace run" +
                    std::to_string(index) + ".csv";
   return j;
 }
@@ -106,6 +111,7 @@ int main(int argc, char** argv) {
   std::string source = TANDEM_SOURCE_DIR;
   std::string port = "physical", check_port;
   double min_violating = 0.0;
+  int leaf_budget = 0;
   app.add_option("--port", port, "the controller's tank port: physical (default) or error")
       ->check(CLI::IsMember({"physical", "error"}));
   app.add_option("--check-port", check_port, "the port the storage is checked on (default: --port)")
@@ -140,6 +146,9 @@ int main(int argc, char** argv) {
                  "fail unless at least this fraction of runs reaches zeta = 0 (the sweep exercises the tank)")
       ->check(CLI::Range(0.0, 1.0));
   bool no_limits = false;
+  app.add_option("--leaf-budget", leaf_budget,
+                 "kd search leaves per tick (0: exact, the default; 4: the flashed configuration)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-torque-limits", no_limits, "Simbody FR3: without its torque and torque-rate limits");
   app.add_option("--source", source, "the repository (model/tasks and ../shared/data/lasa)");
   CLI11_PARSE(app, argc, argv);
@@ -169,6 +178,7 @@ int main(int argc, char** argv) {
                                : options.check_port == TankPort::kPhysical ? 0.0
                                                                            : 0.02;
   options.torque_limits = !no_limits;
+  options.search_leaf_budget = leaf_budget;
   const Sweep sweep = sweep_name == "depleting"   ? Sweep::kDepleting
                       : sweep_name == "polishing" ? Sweep::kPolishing
                                                   : Sweep::kStandard;
@@ -189,7 +199,7 @@ int main(int argc, char** argv) {
   long depleted_runs = 0;
   long done = 0, violating = 0, violations = 0, planned = 0, tank_violations = 0, storage_violations = 0;
   double worst_margin = 1e300, psi_min = 1e300, unpaid = 0.0, friction = 0.0;
-  long unpaid_intervals = 0;
+  long unpaid_intervals = 0, ticks = 0, inexact_ticks = 0;
   std::vector<long> indices;
   if (only >= 0) {
     indices.push_back(only);
@@ -227,6 +237,8 @@ int main(int argc, char** argv) {
     unpaid += r.check.unpaid;
     friction += r.friction_dissipated;
     unpaid_intervals += r.check.unpaid_intervals;
+    ticks += r.ticks;
+    inexact_ticks += r.inexact_ticks;
     if (r.depleted_ticks > 0) ++depleted_runs;
     if (only >= 0) std::printf("%s\n", j.dump().c_str());
     if (counted_here > 0 && only < 0) {
@@ -251,6 +263,10 @@ int main(int argc, char** argv) {
       counted.c_str(), 100.0 * violating / done, tank_violations, storage_violations, worst_margin, psi_min,
       done / elapsed);
   if (friction > 0.0) std::printf("joint friction dissipated %.4g J over the campaign\n", friction);
+  if (leaf_budget > 0) {
+    std::printf("kd search with a budget of %d leaves: inexact in %ld of %ld ticks (%.3g %%)\n", leaf_budget,
+                inexact_ticks, ticks, 100.0 * static_cast<double>(inexact_ticks) / static_cast<double>(ticks));
+  }
   std::printf("runs reaching zeta = 0: %ld of %ld (%.1f %%)\n", depleted_runs, done,
               100.0 * depleted_runs / done);
   std::printf("torque limits' work the tank could not pay (allowed as reported): %ld intervals, %.4g J\n",

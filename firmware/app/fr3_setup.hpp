@@ -1,9 +1,10 @@
 // How the image configures the controller for a Franka Research 3, shared with the host
 // reference that must compute the same commands: the robot's interface adds gravity
 // compensation itself, and the null space holds the FR3's "ready" posture. The nearest-point
-// search is bounded to 4 kd-tree leaves a tick (a bounded worst case; near the path the
-// search ends exactly well within it, far from it the result is never worse than the last
-// tick's nearest point).
+// search is bounded to 4 kd-tree leaves a tick (a bounded worst case). On the path it is
+// exact; within 2 cm of it, moving along it at up to 3 m/s, at most 0.6 % of the ticks
+// return a sample at most 0.13 % farther than the nearest; far from it the result is never
+// worse than the last tick's nearest point (unit.BoundedSearch; firmware/core/README.md).
 #pragma once
 
 #include "tandem/controller.hpp"
