@@ -13,27 +13,35 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+stage() { echo "== test.sh at $((SECONDS / 60)) min $((SECONDS % 60)) s: $*"; }
+
 toolchain/setup.sh
 jobs=$(nproc)
+stage "coverage build (the programs of the tests CTest runs there)"
 cmake --preset host-coverage > /dev/null
-cmake --build --preset host-coverage -j "$jobs"
+cmake --build --preset host-coverage -j "$jobs" --target tandem_unit_tests tandem_tick_allocations \
+  tandem_host_self_check tandem_firmware_tests tandem-record tandem-replay tandem_lasa_tests tandem-lasa \
+  tandem-prove tandem-codegen
 
-# The firmware images (the QEMU tests in CTest run them).
+stage "firmware images (the QEMU tests in CTest run them)"
 toolchain/firmware.sh build/host-coverage
 
+stage "CTest in the coverage build"
 find build/host-coverage -name '*.gcda' -delete
 ctest --preset host-coverage -j "$jobs" --label-exclude release
 
-# The passivity campaigns and the scenarios, optimized: only their programs are built.
+stage "the passivity campaigns and the scenarios, optimized (label release)"
 cmake --preset host-release > /dev/null
 cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-sim tandem-codegen
 ctest --preset host-release -j "$jobs" --label-regex release
 
-# The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer: any report fails the
-# test that made it (and two planted defects must be reported).
+# Any sanitizer report fails the test that made it (and two planted defects must be reported).
+stage "the unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
 cmake --preset host-sanitize > /dev/null
 cmake --build --preset host-sanitize -j "$jobs" --target tandem_unit_tests tandem_sanitizer_probe
 ctest --preset host-sanitize -j "$jobs"
+
+stage "coverage report"
 
 out=build/host-coverage/coverage
 mkdir -p "$out"
@@ -47,8 +55,9 @@ gcovr --root . --filter 'firmware/core/' \
   build/host-coverage/tests build/host-coverage/firmware/core
 echo "coverage report: $out/index.html"
 
-# Instructions per tick on the emulated Cortex-M7 (figures in build/firmware/figures).
+stage "instructions per tick on the emulated Cortex-M7 (figures in build/firmware/figures)"
 toolchain/firmware.sh build/host-coverage --cost
 
-# The parsers and the link under libFuzzer, briefly.
+stage "the parsers and the link under libFuzzer, briefly"
 toolchain/fuzz.sh 30
+stage "done"

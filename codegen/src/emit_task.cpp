@@ -130,6 +130,7 @@ EmittedTask emitTask(const TaskModel& task, const std::string& name) {
     << "  p.motion.clearance_min = " << num(p.motion.clearance_min) << ";\n"
     << "  p.motion.v_dir << " << vec<3>(p.motion.v_dir) << ";\n"
     << "  p.motion.v_ff_min = " << num(p.motion.v_ff_min) << ";\n"
+    << "  p.motion.rotate_wrench = " << (p.motion.rotate_wrench ? "true" : "false") << ";\n"
     << "  p.arbitrator.a = " << num(p.arbitrator.a) << ";\n"
     << "  p.arbitrator.b = " << num(p.arbitrator.b) << ";\n"
     << "  p.arbitrator.c1 = " << num(p.arbitrator.c1) << ";\n"

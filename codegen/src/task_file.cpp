@@ -246,6 +246,7 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
     pl.start = place.vector<3>("start", Vec3::Zero());
     pl.goal = place.vector<3>("goal", Vec3::Zero());
   }
+  p.motion.rotate_wrench = place.flag("rotate_wrench", false);
   place.finish();
   top.finish();
 

@@ -77,8 +77,8 @@ Tally alongThePath(const Demonstration& d, double offset, double speed, std::mt1
       travelled += speed;
       const double u = s / length;
       const double turn = 40.0 * travelled;  // the offset's direction turns once per 16 cm
-      const double dir[3] = {std::cos(turn + a) * std::sin(b + 0.5 * turn), std::sin(turn + a) * std::sin(b + 0.5 * turn),
-                             std::cos(b + 0.5 * turn)};
+      const double dir[3] = {std::cos(turn + a) * std::sin(b + 0.5 * turn),
+                             std::sin(turn + a) * std::sin(b + 0.5 * turn), std::cos(b + 0.5 * turn)};
       double q[3];
       for (int c = 0; c < 3; ++c) q[c] = p0[c] + u * (p1[c] - p0[c]) + offset * dir[c];
       searchTick(d, q, last, t);
@@ -118,8 +118,9 @@ Tally elsewhere(const Demonstration& d, double margin, long ticks, std::mt19937&
 }
 
 void report(const char* what, const Tally& t) {
-  std::printf("\n%s: %ld ticks, budget ran out in %.2f %%, farther than the nearest in %.3f %% (worst %.4f x)", what,
-              t.ticks, 100.0 * t.flagged_inexact / t.ticks, 100.0 * t.wrong / t.ticks, t.worst_ratio);
+  std::printf(
+      "\n%s: %ld ticks, budget ran out in %.2f %%, farther than the nearest in %.3f %% (worst %.4f x)", what,
+      t.ticks, 100.0 * t.flagged_inexact / t.ticks, 100.0 * t.wrong / t.ticks, t.worst_ratio);
 }
 
 }  // namespace
@@ -138,7 +139,8 @@ TEST(BoundedSearch, ExactOnThePathNearlySoNearIt) {
         const Tally t = alongThePath(*d, offset, speed, rng);
         char what[96];
         std::snprintf(what, sizeof what, "%s, offset %.3f m, %.4f m/tick",
-                      d == &tasks::button_press::demonstration ? "button_press" : "leaf_polish", offset, speed);
+                      d == &tasks::button_press::demonstration ? "button_press" : "leaf_polish", offset,
+                      speed);
         report(what, t);
         CHECK(t.ticks > 100);
         const bool physical = speed <= 0.003;

@@ -107,6 +107,36 @@ TEST(MotionGenerator, WrenchGate) {
   DOUBLES_EQUAL(-5.0, out.w_ref[2], 0.0);
 }
 
+// Issue 16, item 13: placement.rotate_wrench. The line along +x placed from (0, 0, 0) to
+// (0, 0, -1): R = Ry(90 deg) takes x to -z, so the demonstrated press (fz = -5) and a torque
+// (tx = 0.1) become R f = (-5, 0, 0) and R tau = (0, 0, -0.1) (by hand); without the option
+// the wrench is as demonstrated.
+TEST(MotionGenerator, RotateWrenchTurnsTheReferenceWrenchWithThePlacement) {
+  codegen::DemonstrationRecording r;
+  for (int i = 0; i < 11; ++i) {
+    r.time.push_back(i);
+    r.position.push_back({0.1 * i, 0.0, 0.0});
+    r.orientation.push_back({1, 0, 0, 0});
+    r.wrench.push_back({0, 0, -5.0, 0.1, 0, 0});
+  }
+  const codegen::TaskTables tables(r, false);
+  const Demonstration& demo = tables.demonstration();
+  Placement p;
+  CHECK(placementFromStartGoal(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, -1), p) ==
+        PlacementError::kNone);
+  evaluateMotion(params, demo, p, at(0.0, 0.0, -1.0), 0.0, nullptr, 0, out);
+  LONGS_EQUAL(10, out.i_min);
+  DOUBLES_EQUAL(1.0, out.beta, 0.0);
+  checkVec(Vec3(0, 0, -5), out.w_ref.head<3>());
+  checkVec(Vec3(0.1, 0, 0), out.w_ref.tail<3>());
+  params.rotate_wrench = true;
+  evaluateMotion(params, demo, p, at(0.0, 0.0, -1.0), 0.0, nullptr, 0, out);
+  checkVec(Vec3(-5, 0, 0), out.w_ref.head<3>());
+  checkVec(Vec3(0, 0, -0.1), out.w_ref.tail<3>());
+  evaluateMotion(params, demo, p, at(0.0, 0.0, -1.0), 0.5, nullptr, 0, out);  // beta = 0.25 scales it
+  checkVec(Vec3(-1.25, 0, 0), out.w_ref.head<3>());
+}
+
 TEST(MotionGenerator, RepulsionGainByHand) {
   DOUBLES_EQUAL(1.0 / 0.3, repulsionGain(params, 0.5, 0.2), 1e-12);  // eq (9), rho = inf
   params.rho = 0.5;

@@ -1,3 +1,4 @@
+#include <Eigen/SVD>
 #include <cmath>
 
 #include "tandem/reference_integrator.hpp"
@@ -127,4 +128,54 @@ TEST(ReferenceIntegrator, ValidationNamesTheField) {
     bad.*c.field = c.value;
     STRCMP_EQUAL(c.name, validate(bad).field);
   }
+}
+
+// Issue 16, item 10: the rotation update R <- exp(dt w + dt^2/2 alpha) R over one tick
+// against an independent integration of R' = [w(t)]x R, w(t) = w + t alpha (RK4 on the
+// rotation matrix, 10^4 substeps, re-orthonormalized): exact to rounding when w and alpha are
+// parallel, otherwise off by the Magnus series' commutator term dt^3/12 |alpha x w|.
+TEST(ReferenceIntegrator, RotationUpdateIsExactOnlyForParallelAcceleration) {
+  auto fine = [](const Vec3& w, const Vec3& alpha, double dt) {
+    Mat3 r = Mat3::Identity();
+    const int steps = 10000;
+    const double h = dt / steps;
+    auto f = [&](double t, const Mat3& m) { return Mat3(skew(w + t * alpha) * m); };
+    for (int k = 0; k < steps; ++k) {
+      const double t = k * h;
+      const Mat3 k1 = f(t, r), k2 = f(t + h / 2, r + h / 2 * k1), k3 = f(t + h / 2, r + h / 2 * k2),
+                 k4 = f(t + h, r + h * k3);
+      r += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    return Mat3(Eigen::JacobiSVD<Mat3>(r, Eigen::ComputeFullU | Eigen::ComputeFullV).matrixU() *
+                Eigen::JacobiSVD<Mat3>(r, Eigen::ComputeFullU | Eigen::ComputeFullV).matrixV().transpose());
+  };
+  auto stepped = [](const Vec3& w, const Vec3& alpha, double dt) {
+    ReferenceState st;
+    anchorReference(Pose{}, st);
+    st.twist.angular = w;
+    st.acceleration.tail<3>() = alpha;
+    advanceReference(dt, st);
+    return Mat3(st.pose.orientation.toRotationMatrix());
+  };
+  const double dt = 0.01;  // a long tick, so that the commutator term stands out of rounding
+  const Vec3 w(0.0, 0.0, 2.0);
+  const Vec3 parallel(0.0, 0.0, 50.0), across(50.0, 0.0, 0.0);
+  CHECK((stepped(w, parallel, dt) - fine(w, parallel, dt)).norm() < 1e-13);
+  const double error = logMap(Quat(stepped(w, across, dt).transpose() * fine(w, across, dt))).norm();
+  const double magnus = dt * dt * dt / 12.0 * across.cross(w).norm();  // 8.3e-6 rad
+  DOUBLES_EQUAL(magnus, error, 0.05 * magnus);
+}
+
+// Eq (14) bounds the generator's output, not the reference twist: the pulls add kappa e on
+// top (by hand: v_th = 0.25 along e, |e_t| = 0.1, pull 20 at alpha_h = 1 and the soft limit
+// 50 (0.1 - 0.05) give 0.25 + 2 + 2.5 = 4.75 m/s desired). Why: under human authority xi_ref
+// must keep up with a hand that moves the arm faster than v_th, or it would lag and snap back;
+// the soft limit bounds e itself, the acceleration limits bound how fast the twist changes.
+TEST(ReferenceIntegrator, TheReferenceTwistExceedsEq14ByThePulls) {
+  measured.position = Vec3(0.1, 0, 0);
+  const Twist t = referenceTwist(p, s, measured, 1.0, Vec3(0.25, 0, 0), Vec3::Zero());
+  DOUBLES_EQUAL(0.25 + 20.0 * 0.1 + 50.0 * (0.1 - 0.05), t.linear.norm(), 1e-12);
+  // and it reaches the reference only as fast as the acceleration limit lets it.
+  updateAcceleration(p, 0.001, t, s);
+  DOUBLES_EQUAL(p.linear_acceleration_limit, s.acceleration.head<3>().norm(), 1e-9);
 }

@@ -135,6 +135,21 @@ TEST(TaskFile, LimitsBoundTheDemonstration) {
   }
 }
 
+// placement.rotate_wrench is read (open and closed tasks), defaults to false, and reaches the
+// generated parameters.
+TEST(TaskFile, RotateWrenchIsATaskOption) {
+  Files f;
+  std::ofstream(f.demo) << demonstrationCsv(20, false);
+  std::ofstream(f.task) << kOpen;
+  CHECK_FALSE(codegen::readTaskFile(f.task).params.motion.rotate_wrench);
+  std::ofstream(f.task) << kOpen + "placement: {start: [0, 0, 0], goal: [0, 0.5, 0], rotate_wrench: true}\n";
+  const codegen::TaskModel task = codegen::readTaskFile(f.task);
+  CHECK(task.params.motion.rotate_wrench);
+  CHECK(contains(codegen::emitTask(task, "rotated").header, "p.motion.rotate_wrench = true;"));
+  CHECK(contains(errorOf(kOpen + "placement: {rotate_wrench: 2}\n"),
+                 ":2: placement.rotate_wrench: found '2', allowed: true or false"));
+}
+
 TEST(TaskFile, ResamplesWhenAsked) {
   Files f;
   std::ofstream(f.task) << kOpen << "capacity: 10\nresample: true\n";

@@ -108,6 +108,10 @@ std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, c
   out.beta = pose_error <= p.w_th ? authority : 0.0;
   const double* wr = demo.wrench[i];
   for (int k = 0; k < 6; ++k) out.w_ref[k] = out.beta * wr[k];
+  if (p.rotate_wrench) {
+    out.w_ref.head<3>() = placement.rotation * out.w_ref.head<3>().eval();
+    out.w_ref.tail<3>() = placement.rotation * out.w_ref.tail<3>().eval();
+  }
   return status;
 }
 

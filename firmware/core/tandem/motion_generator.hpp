@@ -25,6 +25,10 @@ struct MotionParams {
   Vec3 v_dir = Vec3::Zero();   // guidance direction of eq (11) (dimensionless: added to a unit vector)
   double v_ff_min = 1e-6;      // |v_ff| below this has no direction, eq (11) guard (m/s)
   int search_leaf_budget = 0;  // kd-tree leaves per search at most; 0: exact, >= 0
+  // eq (15)'s W_d in the placed frame, (R f_d, R tau_d) (task key placement.rotate_wrench).
+  // The paper names orientations and angular velocities as untransformed and leaves wrenches
+  // unstated: false (the default) keeps them as demonstrated.
+  bool rotate_wrench = false;
 };
 
 struct MotionOutput {

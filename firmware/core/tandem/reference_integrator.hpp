@@ -2,7 +2,11 @@
 //
 // xi_dot_ref = (motion generator output at the measured pose, eq 1) + kappa (xi - xi_ref),
 // kappa = anchor_gain + pull_gain * alpha_h + limit_gain * max(0, |e| - error_limit) / |e|,
-// separately for translation and rotation. The first term draws xi_ref slowly onto the
+// separately for translation and rotation. Eq (14) bounds the generator's output only: the
+// pulls add kappa e on top and are not limited to v_th, omega_th, since under human authority
+// xi_ref must keep up with a hand that moves the arm faster than v_th (a limited reference
+// would lag and snap back on release); the soft limit bounds e, the acceleration limits the
+// twist's rate of change. The first term draws xi_ref slowly onto the
 // robot at all times: the generator's velocity is evaluated at the measured pose, so where
 // it vanishes (at the goal) a reference that force feed-forward or a contact left behind
 // would otherwise stay there, its spring fighting the force loop. The second re-anchors
@@ -12,7 +16,11 @@
 // That velocity is the *desired* twist. The reference itself is a double integrator that
 // follows it with a first-order lag: xi_ddot_ref = (desired - xi_dot_ref) / (tau + dt),
 // norm-limited (a start or a re-anchoring would otherwise ask for the desired twist in one
-// tick), held over the tick, and xi_ref, xi_dot_ref are integrated exactly with it. So xi_dot_ref is
+// tick), held over the tick, and xi_ref, xi_dot_ref are integrated with it: the translation
+// exactly; the rotation, exp(dt w + dt^2/2 alpha) R, exactly only when w and alpha are
+// parallel, otherwise off by about dt^3/12 |alpha x w| per tick (the Magnus series'
+// commutator term: 8e-9 rad at 1 kHz with |w| = 2 rad/s and |alpha| = 50 rad/s^2, test
+// ReferenceIntegrator.RotationUpdateIsExactOnlyForParallelAcceleration). So xi_dot_ref is
 // continuous in time, and the feed-forward M_x xi_ddot_ref of eq (21) is the reference's
 // true acceleration. The error dynamics of eq (21) then hold between samples up to the
 // zero-order hold, with no jump of e_dot at the samples (the passivity suite checks this;
