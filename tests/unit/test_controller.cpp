@@ -25,9 +25,21 @@ struct FaultyRobot {
 
 }  // namespace
 
+// The gantry with its torque and torque-rate limits off (the twin of a limited tick).
+struct UnlimitedRobot : Robot {
+  RobotLimits<N> off = [] {
+    RobotLimits<N> l = Robot().limits();
+    l.tau_max.setConstant(1e300);
+    l.dtau_max.setConstant(1e300);
+    return l;
+  }();
+  const RobotLimits<N>& limits() const { return off; }
+};
+
 TEST_GROUP(Controller) {
   std::unique_ptr<codegen::TaskTables> line = test::lineDemonstration();
   Robot robot;
+  UnlimitedRobot unlimited;
   ControllerParams<N> params;
   ControllerState<N> state;
   Measurement<N> m;
@@ -437,28 +449,54 @@ TEST(Controller, TheTankPaysTheLimitersWork) {
   DOUBLES_EQUAL(0.0, flow, 0.0);
 }
 
+// The limits' work against a twin: the same tick on a copy of the state with a robot whose
+// limits are off gives the torque before the limits, and the tank it would have left; the
+// limited tick must then have drawn the difference's power over the period: on the error
+// port e_dot^T Jbar^T (tau applied - tau), Jbar = M^-1 J^T Lambda by dense algebra; on the
+// physical port qdot^T (tau applied - tau).
 TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
-  params.tank.port = TankPort::kError;  // the error port pays e_dot^T Jbar^T (tau applied - tau)
-  startClippedPull(params.tank.psi_initial);
-  int limited_ticks = 0;
-  for (int i = 0; i < 20; ++i) {
-    clippedPullTick(i, Vec3(0.2, -0.1, 0.1));
-    const bool limited = (cmd.status & (kStatusRateLimited | kStatusTorqueLimited)) != 0;
-    if (!limited) {
-      DOUBLES_EQUAL(0.0, state.limiter_wrench.norm(), 0.0);
-      DOUBLES_EQUAL(state.impedance.psi_next, state.psi, 0.0);
-      continue;
+  for (TankPort port : {TankPort::kError, TankPort::kPhysical}) {
+    params.tank.port = port;
+    startClippedPull(params.tank.psi_initial);
+    int limited_ticks = 0;
+    for (int i = 0; i < 20; ++i) {
+      ControllerState<N> twin = state;
+      Measurement<N> twin_m = m;
+      Command<N> twin_cmd;
+      clippedPullTick(i, Vec3(0.2, -0.1, 0.1));
+      twin.reference.pose.position =
+          m.q.head<3>() + (i < 10 ? 1.0 : 0.0) * Vec3(0.5, -0.5, 0.5);  // as it set it
+      twin_m.qdot = m.qdot;
+      twin_m.counter = m.counter;
+      tick(unlimited, params, line->demonstration(), twin, twin_m, twin_cmd);
+      const bool limited = (cmd.status & (kStatusRateLimited | kStatusTorqueLimited)) != 0;
+      LONGS_EQUAL(0, twin_cmd.status & (kStatusRateLimited | kStatusTorqueLimited));
+      if (!limited) {
+        CHECK(twin_cmd.tau == cmd.tau);
+        DOUBLES_EQUAL(twin.psi, state.psi, 0.0);
+        continue;
+      }
+      ++limited_ticks;
+      const JointVector<N> difference = cmd.tau - twin_cmd.tau;
+      CHECK(difference.norm() > 0.0);
+      double power = m.qdot.dot(difference);
+      if (port == TankPort::kError) {
+        RobotTerms<N> t;
+        robot.computeTerms(m.q, m.qdot, t);
+        const JointMatrix<N> m_inv = t.inertia.inverse();
+        const Mat6 lambda =
+            (t.jacobian * m_inv * t.jacobian.transpose() + params.task_regularization * Mat6::Identity())
+                .inverse();
+        const Eigen::Matrix<double, N, 6> jbar = m_inv * t.jacobian.transpose() * lambda;
+        power = twin.impedance.e_dot.dot(jbar.transpose() * difference);
+      }
+      DOUBLES_EQUAL(std::min(params.tank.psi_high, twin.psi - params.dt * power), state.psi, 1e-9);
+      DOUBLES_EQUAL(-power, state.tank_flows.limiter, 1e-6 * (1.0 + std::fabs(power)));
+      CHECK(state.psi != twin.psi);
+      DOUBLES_EQUAL(0.0, state.unpaid_work, 0.0);  // this tank can pay
     }
-    ++limited_ticks;
-    CHECK(state.limiter_wrench.norm() > 0.0);
-    const double power = state.impedance.e_dot.dot(state.limiter_wrench);
-    DOUBLES_EQUAL(std::min(params.tank.psi_high, state.impedance.psi_next - params.dt * power), state.psi,
-                  1e-12);
-    DOUBLES_EQUAL(-power, state.tank_flows.limiter, 0.0);
-    CHECK(state.psi != state.impedance.psi_next);
-    DOUBLES_EQUAL(0.0, state.unpaid_work, 0.0);  // this tank can pay
+    CHECK(limited_ticks > 0);
   }
-  CHECK(limited_ticks > 0);
 }
 
 TEST(Controller, TheLimitersWorkATankAtPsiLowCannotPayIsReported) {

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "Fr3_dynamics.hpp"
-#include "support/chain_matrices.hpp"
+#include "support/finite_difference_terms.hpp"
 #include "tandem/task_space.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -27,16 +27,17 @@ TEST_GROUP(NullSpaceCoupling) {
     return v;
   }
   // M_x (xi_ddot - xi_ddot_ref) + C_x e_dot of the arm driven by `wrench` (no gravity, no
-  // null-space torque): zero when the wrench cancels the model terms of eq (20) exactly.
-  Vec6 errorDynamicsResidual(const RobotTerms<7>& t, const TaskSpace<7>& ts, const JointVector<7>& qdot,
-                             const Vec6& xi_ddot_ref, const Vec6& e_dot, const Vec6& wrench) {
+  // null-space torque): zero when the wrench cancels the model terms of eq (20) exactly. The
+  // arm's own acceleration comes from oracles independent of the core's chain products: its
+  // Coriolis vector C qdot from Christoffel symbols of finite differences of M, and
+  // xi_ddot = J qddot + Jdot qdot with Jdot from finite differences of J.
+  Vec6 errorDynamicsResidual(const RobotTerms<7>& t, const TaskSpace<7>& ts, const JointVector<7>& q,
+                             const JointVector<7>& qdot, const Vec6& xi_ddot_ref, const Vec6& e_dot,
+                             const Vec6& wrench) {
     const JointVector<7> tau = jointTorque(t, ts, wrench, JointVector<7>(JointVector<7>::Zero()));
-    const JointVector<7> qddot =
-        t.inertia.llt().solve(JointVector<7>(tau - test::coriolisTimesQdot(t, qdot)));
-    JointVector<7> unused;
-    Vec6 jdot_qdot;
-    chainProducts(t.chain, qdot, unused, jdot_qdot);
-    const Vec6 xi_ddot = t.jacobian * qddot + jdot_qdot;
+    const JointVector<7> coriolis_qdot = test::christoffelCoriolis(fr3, q, qdot) * qdot;
+    const JointVector<7> qddot = t.inertia.llt().solve(JointVector<7>(tau - coriolis_qdot));
+    const Vec6 xi_ddot = t.jacobian * qddot + test::jacobianRate(fr3, q, qdot) * qdot;
     return lambdaMatrix(ts) * (xi_ddot - xi_ddot_ref) + taskCoriolis(t, ts, e_dot);
   }
 };
@@ -57,14 +58,14 @@ TEST(NullSpaceCoupling, TheFeedForwardLeavesThePapersErrorDynamics) {
     const Vec6 xi_dot_ref = randomVector(0.3), xi_ddot_ref = randomVector(1.0);
     const Vec6 e_dot = t.jacobian * qdot - xi_dot_ref;
     const Vec6 feed_forward = lambdaMatrix(ts) * xi_ddot_ref + taskCoriolisFeedForward(t, ts, qdot, e_dot);
-    const Vec6 r = errorDynamicsResidual(t, ts, qdot, xi_ddot_ref, e_dot, feed_forward);
+    const Vec6 r = errorDynamicsResidual(t, ts, q, qdot, xi_ddot_ref, e_dot, feed_forward);
     worst_with = std::max(worst_with, r.norm() / (1.0 + feed_forward.norm()));
     // C_x xi_dot_ref alone (the coupling to v_n left out) does not cancel them.
     const Vec6 without = lambdaMatrix(ts) * xi_ddot_ref + taskCoriolis(t, ts, xi_dot_ref);
     smallest_without =
-        std::min(smallest_without, errorDynamicsResidual(t, ts, qdot, xi_ddot_ref, e_dot, without).norm());
+        std::min(smallest_without, errorDynamicsResidual(t, ts, q, qdot, xi_ddot_ref, e_dot, without).norm());
   }
-  CHECK(worst_with < 1e-9);
+  CHECK(worst_with < 1e-6);  // the finite differences' error
   CHECK(smallest_without > 1e-4);
 }
 

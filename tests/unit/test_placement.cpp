@@ -101,11 +101,13 @@ TEST(Placement, DegenerateCasesAreRejectedAndLeaveThePlacement) {
         PlacementError::kNonFinite);
   DOUBLES_EQUAL(3.0, p.scale, 0.0);
   STRCMP_EQUAL("start equals goal", toString(PlacementError::kStartEqualsGoal));
-  CHECK(toString(PlacementError::kDegenerateDemonstration) != nullptr);
+  STRCMP_EQUAL("the demonstration's first and last points coincide (closed loop: use an explicit placement)",
+               toString(PlacementError::kDegenerateDemonstration));
   STRCMP_EQUAL("ok", toString(PlacementError::kNone));
-  CHECK(toString(PlacementError::kNonFinite) != nullptr);
-  CHECK(toString(PlacementError::kBadExplicitPlacement) != nullptr);
-  CHECK(toString(static_cast<PlacementError>(99)) != nullptr);
+  STRCMP_EQUAL("non-finite start, goal or placement", toString(PlacementError::kNonFinite));
+  STRCMP_EQUAL("scale must be > 0 and rotation orthonormal with det +1",
+               toString(PlacementError::kBadExplicitPlacement));
+  STRCMP_EQUAL("unknown", toString(static_cast<PlacementError>(99)));
 }
 
 TEST(Placement, ExplicitPlacementForClosedLoops) {
