@@ -15,7 +15,7 @@ target_include_directories(tandem-target-tests PRIVATE ${PROJECT_SOURCE_DIR}/tes
                            ${PROJECT_SOURCE_DIR}/codegen ${PROJECT_SOURCE_DIR}/firmware/app)
 # _DEFAULT_SOURCE: newlib's M_PI, as glibc gives it on the host.
 target_compile_definitions(tandem-target-tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" _DEFAULT_SOURCE)
-target_link_libraries(tandem-target-tests PRIVATE tandem_board tandem_protocol tandem_core)
+target_link_libraries(tandem-target-tests PRIVATE tandem_board tandem_protocol tandem_core tandem_robot_Fr3)
 # (-Wno-psabi: GCC's notes that std::vector's argument passing changed in GCC 7.1.)
 target_compile_options(tandem-target-tests PRIVATE -Wno-psabi)
 # The fixtures' table builder throws on bad input (host code): exceptions for that file.

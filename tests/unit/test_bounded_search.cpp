@@ -43,10 +43,11 @@ struct Tally {
 
 // One tick's search as evaluateMotion does it: the last nearest index as the start.
 void searchTick(const Demonstration& d, const double q[3], KdNearest& last, Tally& t) {
-  KdNearest start;
+  KdStart start;
+  double start_d2 = 0.0;
   if (last.index >= 0) {
-    start.index = last.index;
-    start.squared_distance = squaredDistance(d.position[last.index], q);
+    start = KdStart{last.index, d.position[last.index]};
+    start_d2 = squaredDistance(d.position[last.index], q);
   }
   const KdNearest found = kdNearest(d.tree, q, start, kBoardBudget);
   const double exact = bruteForce(d, q);
@@ -58,7 +59,7 @@ void searchTick(const Demonstration& d, const double q[3], KdNearest& last, Tall
   }
   CHECK(found.exact ? found.squared_distance == exact : true);  // flagged exact: it is
   DOUBLES_EQUAL(squaredDistance(d.position[found.index], q), found.squared_distance, 0.0);
-  if (start.index >= 0 && found.squared_distance > start.squared_distance) t.never_farther_than_start = false;
+  if (start.index >= 0 && found.squared_distance > start_d2) t.never_farther_than_start = false;
   last = found;
 }
 

@@ -1,6 +1,12 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <fstream>
 #include <iterator>
+#include <random>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "button_press_task.hpp"
 #include "lasa_leaf_2_task.hpp"
@@ -52,6 +58,83 @@ void equalDemonstrations(const Demonstration& generated, const Demonstration& me
   CHECK(isValid(generated));
 }
 
+// Independent oracles for generated tables. The CSV (fixed columns t,x,y,z,qw,qx,qy,qz,
+// fx..tz, no velocities) parsed here by hand: positions, orientations and wrenches as
+// written; velocities in the interior the chord over +-2 samples, angular velocities its
+// rotation (Eigen's AngleAxis) over the same chord; and the kd-tree against a brute-force
+// scan of the generated positions.
+void checkAgainstTheCsv(const std::string& csv, const Demonstration& d) {
+  std::ifstream in(csv);
+  std::string line;
+  std::vector<std::array<double, 14>> rows;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      STRCMP_EQUAL("t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz", line.c_str());
+      header = true;
+      continue;
+    }
+    std::array<double, 14> r{};
+    std::stringstream cells(line);
+    std::string cell;
+    for (double& v : r) {
+      std::getline(cells, cell, ',');
+      v = std::stod(cell);
+    }
+    rows.push_back(r);
+  }
+  LONGS_EQUAL(static_cast<long>(rows.size()), d.count);
+  double worst_p = 0.0, worst_q = 0.0, worst_w = 0.0, worst_v = 0.0, worst_omega = 0.0;
+  auto quat = [&](int i) {
+    const auto& r = rows[i];
+    return Quat(r[4], r[5], r[6], r[7]).normalized();
+  };
+  for (int i = 0; i < d.count; ++i) {
+    const auto& r = rows[i];
+    for (int c = 0; c < 3; ++c) worst_p = std::max(worst_p, std::fabs(d.position[i][c] - r[1 + c]));
+    const Quat q = quat(i);
+    const double same = std::fabs(q.w() * d.orientation[i][0] + q.x() * d.orientation[i][1] +
+                                  q.y() * d.orientation[i][2] + q.z() * d.orientation[i][3]);
+    worst_q = std::max(worst_q, 1.0 - same);
+    for (int c = 0; c < 6; ++c) worst_w = std::max(worst_w, std::fabs(d.wrench[i][c] - r[8 + c]));
+    if (i >= 2 && i + 2 < d.count) {
+      const double dt = rows[i + 2][0] - rows[i - 2][0];
+      for (int c = 0; c < 3; ++c) {
+        worst_v =
+            std::max(worst_v, std::fabs(d.velocity[i][c] - (rows[i + 2][1 + c] - rows[i - 2][1 + c]) / dt));
+      }
+      const Eigen::AngleAxisd turn(quat(i + 2) * quat(i - 2).conjugate());  // angle in [0, pi]
+      const Vec3 got(d.angular_velocity[i][0], d.angular_velocity[i][1], d.angular_velocity[i][2]);
+      worst_omega = std::max(worst_omega, (got - turn.angle() / dt * turn.axis()).norm());
+    }
+  }
+  CHECK(worst_p == 0.0);  // the digits as written
+  CHECK(worst_q < 1e-15);
+  CHECK(worst_w == 0.0);
+  CHECK(worst_v < 1e-12);
+  CHECK(worst_omega < 1e-9);
+  CHECK(kdCheck(d.tree) == nullptr);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  for (int k = 0; k < 1000; ++k) {
+    const int near = static_cast<int>(rng() % static_cast<unsigned>(d.count));
+    const double q[3] = {d.position[near][0] + u(rng), d.position[near][1] + u(rng),
+                         d.position[near][2] + u(rng)};
+    double best = 1e300;
+    int best_index = -1;
+    for (int i = 0; i < d.count; ++i) {
+      const double dx = d.position[i][0] - q[0], dy = d.position[i][1] - q[1], dz = d.position[i][2] - q[2];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 < best) {
+        best = d2;
+        best_index = i;
+      }
+    }
+    LONGS_EQUAL(best_index, kdNearest(d.tree, q).index);
+  }
+}
+
 void checkTask(const std::string& name, const Demonstration& generated, const Placement& placement) {
   const codegen::TaskModel task =
       codegen::readTaskFile(test::sourcePath("model/tasks/" + name + "/task.yaml"));
@@ -78,11 +161,25 @@ TEST_GROUP(GeneratedTask){};
 
 TEST(GeneratedTask, ButtonPressTablesEqualTheInMemoryOnes) {
   checkTask("button_press", tasks::button_press::demonstration, tasks::button_press::placement());
+  checkAgainstTheCsv(test::sourcePath("model/tasks/button_press/demonstration.csv"),
+                     tasks::button_press::demonstration);
+  // The placement puts the first sample on the task's start and the last on its goal (by
+  // hand from task.yaml: scale 1, the demonstration's own start and goal).
+  const Placement p = tasks::button_press::placement();
+  const Demonstration& d = tasks::button_press::demonstration;
+  CHECK((p.toWorld(Vec3(d.position[0][0], d.position[0][1], d.position[0][2])) - Vec3(0.40, -0.20, 0.32))
+            .norm() < 1e-12);
+  const int last = d.count - 1;
+  CHECK((p.toWorld(Vec3(d.position[last][0], d.position[last][1], d.position[last][2])) -
+         Vec3(0.60, 0.20, 0.10))
+            .norm() < 1e-12);
   LONGS_EQUAL(0, tasks::button_press::kObstacles);
 }
 
 TEST(GeneratedTask, LeafPolishTablesEqualTheInMemoryOnes) {
   checkTask("leaf_polish", tasks::leaf_polish::demonstration, tasks::leaf_polish::placement());
+  checkAgainstTheCsv(test::sourcePath("model/tasks/leaf_polish/demonstration.csv"),
+                     tasks::leaf_polish::demonstration);
   Obstacle o[tasks::leaf_polish::kObstacles];
   tasks::leaf_polish::obstacles(o);
   DOUBLES_EQUAL(0.03, o[0].radius, 0.0);
@@ -110,8 +207,25 @@ TEST(GeneratedTask, ParametersAreTheTaskFilesAndValid) {
   CHECK(q.impedance.k_max == p.impedance.k_max);
   CHECK(q.reference.limit_gain == p.reference.limit_gain);
   CHECK(q.arbitrator.g_minus == p.arbitrator.g_minus);
-  // The generated task drives the controller.
+  // The generated task drives the controller: the gantry held on the placed first sample,
+  // 200 ticks; the nearest sample is the first, the feed-forward its placed velocity
+  // (eq 6 by hand: s R v_d), the commands finite and free of faults.
   const sim::GantryRobot<7> robot;
   ControllerState<7> s;
-  CHECK(initialize(p, tasks::leaf_polish::demonstration, tasks::leaf_polish::placement(), s).ok());
+  const Placement placement = tasks::leaf_polish::placement();
+  const Demonstration& d = tasks::leaf_polish::demonstration;
+  CHECK(initialize(p, d, placement, s).ok());
+  Measurement<7> m;
+  m.q.head<3>() = placement.toWorld(Vec3(d.position[0][0], d.position[0][1], d.position[0][2]));
+  Command<7> cmd;
+  for (std::uint32_t k = 1; k <= 200; ++k) {
+    m.counter = k;
+    tick(robot, p, d, s, m, cmd);
+    CHECK(cmd.tau.allFinite());
+    LONGS_EQUAL(0, cmd.status & (kStatusNumericalFault | kStatusSafeState | kStatusInputOutOfRange));
+  }
+  LONGS_EQUAL(0, s.motion.i_min);
+  const Vec3 v_d(d.velocity[0][0], d.velocity[0][1], d.velocity[0][2]);
+  CHECK((s.motion.v_ff - placement.scale * placement.rotation * v_d).norm() < 1e-12);
+  CHECK(v_d.norm() > 1e-3);
 }

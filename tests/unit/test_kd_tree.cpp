@@ -77,17 +77,20 @@ int compare(KdTree<kCapacity>& tree, const std::vector<std::array<double, 3>>& p
     LONGS_EQUAL(b.index, a.index);
     DOUBLES_EQUAL(b.squared_distance, a.squared_distance, 0.0);
     CHECK(a.exact);
-    // Started from any candidate, the exact search gives the same point.
-    KdNearest start;
-    start.index = static_cast<std::int32_t>(rng() % pts.size());
-    const auto& s = pts[static_cast<size_t>(start.index)];
-    start.squared_distance =
-        (s[0] - q[0]) * (s[0] - q[0]) + (s[1] - q[1]) * (s[1] - q[1]) + (s[2] - q[2]) * (s[2] - q[2]);
+    // Started from any candidate, the exact search gives the same point, ties included (the
+    // search computes the start's distance itself: one the caller summed in another order,
+    // as this test did before, was a bit off and lost ties to the start's larger index).
+    const auto start_index = static_cast<std::int32_t>(rng() % pts.size());
+    const KdStart start{start_index, pts[static_cast<size_t>(start_index)].data()};
     const KdNearest c = kdNearest(tree.view(), q, start);
     LONGS_EQUAL(b.index, c.index);
-    // With a budget of one leaf: never farther than the start; exact if it says so.
+    // With a budget of one leaf: never farther than the start (its distance in any order,
+    // within an ulp); exact if it says so.
+    const auto& s = pts[static_cast<size_t>(start_index)];
+    const double start_d2 =
+        (q[2] - s[2]) * (q[2] - s[2]) + (q[1] - s[1]) * (q[1] - s[1]) + (q[0] - s[0]) * (q[0] - s[0]);
     const KdNearest d = kdNearest(tree.view(), q, start, 1);
-    CHECK(d.squared_distance <= start.squared_distance);
+    CHECK(d.squared_distance <= start_d2 * (1.0 + 4e-16));
     if (d.exact) LONGS_EQUAL(b.index, d.index);
     budget_ran_out += d.exact ? 0 : 1;
     ++checked;

@@ -172,13 +172,13 @@ const char* kdCheck(const KdTreeView& t) {
   return nullptr;
 }
 
-KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdNearest start, int max_leaves) {
+KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start, int max_leaves) {
   KdNearest best;
   if (tree.count <= 0) return best;
   best.squared_distance = std::numeric_limits<double>::infinity();
-  if (start.index >= 0) {
+  if (start.index >= 0 && start.point != nullptr) {
     best.index = start.index;
-    best.squared_distance = start.squared_distance;
+    best.squared_distance = kdSquaredDistance(start.point, query);
   }
   int leaves = 0;
   // Pending far sides, with the squared distance to their side of the split (a cheap
@@ -212,10 +212,7 @@ KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdNearest sta
           return best;
         }
         for (std::int32_t i = n.lo; i < n.hi; ++i) {
-          const double dx = tree.point[i][0] - query[0];
-          const double dy = tree.point[i][1] - query[1];
-          const double dz = tree.point[i][2] - query[2];
-          const double d2 = dx * dx + dy * dy + dz * dz;
+          const double d2 = kdSquaredDistance(tree.point[i], query);
           if (d2 < best.squared_distance || (d2 == best.squared_distance && tree.index[i] < best.index)) {
             best.squared_distance = d2;
             best.index = tree.index[i];

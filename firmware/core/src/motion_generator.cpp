@@ -52,12 +52,8 @@ std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, c
   // eq (4), searched in the demonstration's frame.
   const Vec3 query = placement.toDemo(x);
   const double q[3] = {query.x(), query.y(), query.z()};
-  KdNearest start;
-  if (out.i_min >= 0 && out.i_min < demo.count) {
-    const double* pp = demo.position[out.i_min];
-    start.index = out.i_min;
-    start.squared_distance = (Vec3(pp[0], pp[1], pp[2]) - query).squaredNorm();
-  }
+  KdStart start;
+  if (out.i_min >= 0 && out.i_min < demo.count) start = KdStart{out.i_min, demo.position[out.i_min]};
   const KdNearest nearest = kdNearest(demo.tree, q, start, p.search_leaf_budget);
   const std::int32_t i = nearest.index;
   out.i_min = i;

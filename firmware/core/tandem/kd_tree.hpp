@@ -81,12 +81,28 @@ struct KdNearest {
   bool exact = true;  // false: the leaf budget ran out first
 };
 
+// A known candidate to start from (the last tick's nearest point): a sample's original index
+// and its coordinates (the demonstration's position row, equal to the tree's copy). The
+// search computes its distance with the leaf scan's own arithmetic: a distance the caller
+// summed in another order could differ in its last bit and break the tie rule.
+struct KdStart {
+  std::int32_t index = -1;
+  const double* point = nullptr;
+};
+
+// The squared distance as the search computes it: dx^2 + dy^2 + dz^2 with d = point - query.
+inline double kdSquaredDistance(const double point[3], const double query[3]) {
+  const double dx = point[0] - query[0];
+  const double dy = point[1] - query[1];
+  const double dz = point[2] - query[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
 // The nearest point to `query` (ties to the smallest index). `start`, if its index is >= 0,
-// is a known candidate with its squared distance to this query (the last tick's nearest
-// point): the search then prunes from the first node on. `max_leaves` > 0 bounds the work:
-// after that many leaves the best point so far is returned (never farther than `start`),
-// with exact = false; 0 searches exactly.
-KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdNearest start = KdNearest{},
+// is a known candidate: the search then prunes from the first node on. `max_leaves` > 0
+// bounds the work: after that many leaves the best point so far is returned (never farther
+// than `start`), with exact = false; 0 searches exactly.
+KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start = KdStart{},
                     int max_leaves = 0);
 
 // Storage of a tree of n points: `point` and `index` of length n (`point` holds the
