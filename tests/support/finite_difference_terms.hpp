@@ -35,22 +35,28 @@ JointMatrix<N> christoffelCoriolis(const Robot& robot, const JointVector<N>& q, 
   return c;
 }
 
-template <class Robot, int N = Robot::kJoints>
-JointMatrix<N> inertiaRate(const Robot& robot, const JointVector<N>& q, const JointVector<N>& qdot,
-                           double h = 1e-6) {
+// d/dt of a term along qdot: (term at q + h qdot - term at q - h qdot) / 2h.
+template <class Robot, class Term, int N = Robot::kJoints>
+auto rateAlongQdot(const Robot& robot, const JointVector<N>& q, const JointVector<N>& qdot, Term term,
+                   double h) {
   RobotTerms<N> plus, minus;
   robot.computeTerms(JointVector<N>(q + h * qdot), qdot, plus);
   robot.computeTerms(JointVector<N>(q - h * qdot), qdot, minus);
-  return (plus.inertia - minus.inertia) / (2.0 * h);
+  return ((term(plus) - term(minus)) / (2.0 * h)).eval();
+}
+
+template <class Robot, int N = Robot::kJoints>
+JointMatrix<N> inertiaRate(const Robot& robot, const JointVector<N>& q, const JointVector<N>& qdot,
+                           double h = 1e-6) {
+  return rateAlongQdot(
+      robot, q, qdot, [](const RobotTerms<N>& t) { return t.inertia; }, h);
 }
 
 template <class Robot, int N = Robot::kJoints>
 TaskJacobian<N> jacobianRate(const Robot& robot, const JointVector<N>& q, const JointVector<N>& qdot,
                              double h = 1e-6) {
-  RobotTerms<N> plus, minus;
-  robot.computeTerms(JointVector<N>(q + h * qdot), qdot, plus);
-  robot.computeTerms(JointVector<N>(q - h * qdot), qdot, minus);
-  return (plus.jacobian - minus.jacobian) / (2.0 * h);
+  return rateAlongQdot(
+      robot, q, qdot, [](const RobotTerms<N>& t) { return t.jacobian; }, h);
 }
 
 }  // namespace tandem::test
