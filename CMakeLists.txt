@@ -18,8 +18,9 @@ if(TANDEM_COVERAGE)
   add_compile_options(--coverage -O0 -fno-inline)
   add_link_options(--coverage)
 endif()
-if(TANDEM_SANITIZE)  # any report fails the test that made it; -g1: line tables for the reports, no
-  # variable tracking (which -g spends minutes on in the generated dynamics)
+if(TANDEM_SANITIZE)  # any report fails the test that made it; -g1 (after RelWithDebInfo's -g, so it
+  # wins): line tables for the reports, no variable tracking (which -g spends minutes on in the
+  # generated dynamics). At -O3 (Release) GCC 12 warns falsely inside Simbody's headers.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
