@@ -33,6 +33,7 @@ class GantryRobot {
   }
 
   const RobotLimits<N>& limits() const { return limits_; }
+  RobotLimits<N>& limits() { return limits_; }  // tests: a twin without torque limits
   double jointInertia(int i) const { return inertia_[i]; }
   static constexpr double kGravity = 9.81;
 

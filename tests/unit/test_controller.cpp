@@ -25,21 +25,19 @@ struct FaultyRobot {
 
 }  // namespace
 
-// The gantry with its torque and torque-rate limits off (the twin of a limited tick).
-struct UnlimitedRobot : Robot {
-  RobotLimits<N> off = [] {
-    RobotLimits<N> l = Robot().limits();
-    l.tau_max.setConstant(1e300);
-    l.dtau_max.setConstant(1e300);
-    return l;
-  }();
-  const RobotLimits<N>& limits() const { return off; }
-};
+// The gantry with its torque and torque-rate limits off (the twin of a limited tick; the same
+// type, so that the test adds no instantiation of the tick).
+Robot unlimitedRobot() {
+  Robot r;
+  r.limits().tau_max.setConstant(1e300);
+  r.limits().dtau_max.setConstant(1e300);
+  return r;
+}
 
 TEST_GROUP(Controller) {
   std::unique_ptr<codegen::TaskTables> line = test::lineDemonstration();
   Robot robot;
-  UnlimitedRobot unlimited;
+  Robot unlimited = unlimitedRobot();
   ControllerParams<N> params;
   ControllerState<N> state;
   Measurement<N> m;

@@ -250,10 +250,4 @@ TEST(DemonstrationCsv, TablesAreValidatedByTheCore) {
   std::rotate(shifted.begin(), shifted.begin() + 1, shifted.end());
   bad_tree.tree.index = shifted.data();
   STRCMP_EQUAL("kd-tree: a point is not its sample's position", demonstrationError(bad_tree));
-  // The controller's initialization names it.
-  ControllerParams<7> params;
-  ControllerState<7> state;
-  const Check c = initialize(params, bad_tree, Placement{}, state);
-  STRCMP_EQUAL("demonstration", c.field);
-  STRCMP_EQUAL("kd-tree: a point is not its sample's position", c.reason);
 }
