@@ -18,8 +18,8 @@ target_compile_definitions(tandem-verify PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SO
 
 # The campaign in CTest (the README has the full campaigns and their commands). On the
 # physical port (the default): 500 randomized CVODE runs (two shards in parallel), 200 of the
-# polishing sweep and 100 of the depleting sweep (most reach zeta = 0), 20 Simbody FR3 runs
-# and 6 of its polishing sweep must pass every check (storage per interval and cumulatively,
+# polishing sweep and 100 of the depleting sweep (most reach zeta = 0), 20 Simbody FR3 runs,
+# 6 of its polishing sweep and 10 in the flashed configuration (leaf budget 4) must pass every check (storage per interval and cumulatively,
 # tank bounds); a smaller error-port campaign likewise on its own port. The negative controls
 # must fail, each in at least the share of its runs given (its detection rate).
 set(campaign ${CMAKE_CURRENT_BINARY_DIR}/campaign)
