@@ -13,8 +13,24 @@ tandem_add_task(${TANDEM_FIRMWARE_TASK} ${PROJECT_SOURCE_DIR}/model/tasks/${TAND
 tandem_add_robot(Fr3 ${PROJECT_SOURCE_DIR}/model/robots/fr3.urdf ARMATURE 0.1)
 
 add_library(tandem_board STATIC board/mps2_an500/startup.cpp board/mps2_an500/semihosting.cpp
-            board/mps2_an500/uart.cpp board/mps2_an500/clock.cpp)
+            board/mps2_an500/lan9118.cpp board/mps2_an500/clock.cpp)
 target_include_directories(tandem_board PUBLIC board/mps2_an500)
+target_link_libraries(tandem_board PUBLIC tandem_net)
+
+# The board's network settings (the semihosting command line overrides ip, host_ip, port).
+set(TANDEM_BOARD_MAC "0x02,0x54,0x4E,0x44,0x4D,0x02" CACHE STRING "the board's MAC address (six bytes, C syntax)")
+set(TANDEM_BOARD_IP "10.0.0.2" CACHE STRING "the board's IPv4 address")
+set(TANDEM_HOST_IP "10.0.0.1" CACHE STRING "the only host the board takes measurements from (0.0.0.0: any)")
+set(TANDEM_BOARD_PORT 7700 CACHE STRING "the board's UDP port")
+function(tandem_ipv4_literal out text)
+  string(REGEX MATCH "^([0-9]+)\\.([0-9]+)\\.([0-9]+)\\.([0-9]+)$" match "${text}")
+  if(NOT match)
+    message(FATAL_ERROR "not an IPv4 address: '${text}'")
+  endif()
+  set(${out} "tandem::net::ipv4(${CMAKE_MATCH_1},${CMAKE_MATCH_2},${CMAKE_MATCH_3},${CMAKE_MATCH_4})" PARENT_SCOPE)
+endfunction()
+tandem_ipv4_literal(board_ip ${TANDEM_BOARD_IP})
+tandem_ipv4_literal(host_ip ${TANDEM_HOST_IP})
 
 set(heap_wraps malloc calloc realloc free _malloc_r _calloc_r _realloc_r _free_r)
 list(TRANSFORM heap_wraps PREPEND "-Wl,--wrap=")
@@ -24,7 +40,9 @@ set(board_link_options -T${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an500/mps2_an500
 add_executable(tandem-firmware app/main.cpp)
 target_include_directories(tandem-firmware PRIVATE app)
 target_compile_definitions(tandem-firmware PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
-                           TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp" TANDEM_WATCHDOG_MS=${TANDEM_WATCHDOG_MS})
+                           TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp" TANDEM_WATCHDOG_MS=${TANDEM_WATCHDOG_MS}
+                           "TANDEM_BOARD_MAC=${TANDEM_BOARD_MAC}" "TANDEM_BOARD_IP=${board_ip}"
+                           "TANDEM_HOST_IP=${host_ip}" TANDEM_BOARD_PORT=${TANDEM_BOARD_PORT})
 target_link_libraries(tandem-firmware PRIVATE tandem_board tandem_protocol tandem_task_${TANDEM_FIRMWARE_TASK}
                       tandem_robot_Fr3)
 target_link_options(tandem-firmware PRIVATE ${board_link_options} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/tandem-firmware.map)
@@ -62,9 +80,10 @@ add_custom_command(TARGET tandem-firmware POST_BUILD
           --objects ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/tandem_board.dir
           --objects ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/tandem_task_${TANDEM_FIRMWARE_TASK}.dir
           --objects ${PROJECT_BINARY_DIR}/firmware/core --objects ${PROJECT_BINARY_DIR}/firmware/protocol
+          --objects ${PROJECT_BINARY_DIR}/firmware/net
           --root "void tandem::tick<tandem::robots::Fr3>=${TANDEM_STACK_BUDGET_TICK}"
           --root "firmware_main+isr=${TANDEM_STACK_BUDGET_LOOP}"
-          --isr SysTick_Handler --isr Uart0Rx_Handler
+          --isr SysTick_Handler --isr Ethernet_Handler
           --report ${CMAKE_CURRENT_BINARY_DIR}/stack_usage.txt
   COMMENT "Static worst-case stack (budgets: tick ${TANDEM_STACK_BUDGET_TICK} B, main loop ${TANDEM_STACK_BUDGET_LOOP} B)"
   VERBATIM)

@@ -36,19 +36,55 @@ Command<7> GuidingController::exchange(const Measurement<7>& m) {
 }
 
 namespace {
-host::QemuOptions firmwareOptions(const std::string& image) {
+host::QemuOptions firmwareOptions(const std::string& image, std::uint32_t watchdog_ms) {
   host::QemuOptions o;
   o.image = image;
-  // QEMU's UART carries about 60 exchanges a second: the board's watchdog (in its own
-  // clock, which runs in real time) must not take the slow link for a lost host.
-  o.settings = {"watchdog_ms=2000"};
+  o.settings = {"watchdog_ms=" + std::to_string(watchdog_ms)};
   return o;
 }
+// How long the host waits for an answer that can come: QEMU answers in about 0.1-0.3 ms;
+// a loaded machine may take longer, a lost answer is then a held command.
+constexpr double kReplyTimeoutS = 0.05;
 }  // namespace
 
-FirmwareController::FirmwareController(const std::string& image)
-    : board_(firmwareOptions(image)), link_(board_) {}
+FirmwareController::FirmwareController(const std::string& image, const std::string& faults,
+                                       std::uint32_t watchdog_ms)
+    : board_(firmwareOptions(image, watchdog_ms)),
+      injector_(faults.empty() ? nullptr : std::make_unique<host::FaultInjector>(board_, host::parseFaultRates(faults))),
+      link_(injector_ ? static_cast<host::Transport&>(*injector_) : board_) {
+  held_.tau.setZero();
+}
 
-Command<7> FirmwareController::exchange(const Measurement<7>& m) { return link_.exchange(m).command; }
+Command<7> FirmwareController::exchange(const Measurement<7>& m) {
+  ++exchanges_;
+  const auto reply = link_.tryExchange(m, kReplyTimeoutS);
+  if (reply) {
+    held_ = reply->command;
+    return held_;
+  }
+  // No answer: the robot's interface holds what the board sent last (a heartbeat's safe
+  // torques if the board is in its safe state).
+  ++missed_;
+  if (const auto& last = link_.lastCommand()) {
+    if ((last->board_status & protocol::kBoardHeartbeat) != 0) {
+      ++heartbeats_;
+      held_ = last->command;
+    }
+  }
+  return held_;
+}
+
+LinkReport FirmwareController::report() const {
+  LinkReport r;
+  r.exchanges = exchanges_;
+  r.missed = missed_;
+  r.safe_heartbeats = heartbeats_;
+  if (injector_) r.faults = injector_->counts();
+  if (const auto& last = link_.lastCommand()) {
+    r.board = last->counters;
+    r.board_net = last->net;
+  }
+  return r;
+}
 
 }  // namespace tandem::sim

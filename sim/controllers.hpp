@@ -3,7 +3,8 @@
 //   core:     the core in-process, on tables built at run time from the task file (the
 //             code generator's library; the same tables the image links as const arrays);
 //   firmware: the real image under QEMU, through the host bridge (measurement frames out,
-//             command frames back over the emulated UART).
+//             command frames back, in UDP datagrams over the emulated Ethernet), optionally
+//             through a seeded fault injector.
 #pragma once
 
 #include <memory>
@@ -11,6 +12,7 @@
 
 #include "Fr3_dynamics.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/host/fault_injector.hpp"
 #include "tandem/host/firmware_link.hpp"
 #include "tandem/host/qemu_board.hpp"
 #include "tandem_codegen/task_file.hpp"
@@ -62,14 +64,30 @@ class GuidingController : public Controller {
   double damping_;
 };
 
+// What the firmware-in-the-loop link did over a run.
+struct LinkReport {
+  std::uint64_t exchanges = 0;         // measurements sent
+  std::uint64_t missed = 0;            // steps without an answer (the last command held)
+  std::uint64_t safe_heartbeats = 0;   // heartbeats seen while waiting (board in its safe state)
+  host::FaultCounts faults;            // what the injector did
+  protocol::LinkCounters board;        // the board's counters, from its last command frame
+  net::NetCounters board_net;
+};
+
 class FirmwareController : public Controller {
  public:
-  explicit FirmwareController(const std::string& image);
+  // `faults`: the injector's settings (parseFaultRates), empty for none; `watchdog_ms` the
+  // board's (its clock is the host's real time: see firmware/README.md).
+  FirmwareController(const std::string& image, const std::string& faults, std::uint32_t watchdog_ms);
   Command<7> exchange(const Measurement<7>& m) override;
+  LinkReport report() const;
 
  private:
   host::QemuBoard board_;
+  std::unique_ptr<host::FaultInjector> injector_;
   host::FirmwareLink<7> link_;
+  Command<7> held_;
+  std::uint64_t exchanges_ = 0, missed_ = 0, heartbeats_ = 0;
 };
 
 }  // namespace tandem::sim

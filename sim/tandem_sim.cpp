@@ -93,10 +93,47 @@ nlohmann::json metricsOf(const Scenario& sc, const TaskSetup& task, const RunRes
   return nlohmann::json::object();
 }
 
+nlohmann::json linkReportJson(const LinkReport& r) {
+  nlohmann::json board;
+  const char* names[] = {"frames",  "corrupted",       "truncated", "oversized",     "bad_version", "out_of_order",
+                         "replayed", "lost", "discarded_bytes", "malformed", "watchdog_trips"};
+  int i = 0;
+  for (const std::uint32_t* v : protocol::linkCounterFields(r.board)) board[names[i++]] = *v;
+  const net::EndpointCounters& e = r.board_net.endpoint;
+  const net::NicCounters& n = r.board_net.nic;
+  return {{"exchanges", r.exchanges},
+          {"missed", r.missed},
+          {"safe_heartbeats", r.safe_heartbeats},
+          {"injected",
+           {{"sent", r.faults.sent},
+            {"dropped", r.faults.dropped},
+            {"corrupted", r.faults.corrupted},
+            {"duplicated", r.faults.duplicated},
+            {"reordered", r.faults.reordered},
+            {"delayed", r.faults.delayed},
+            {"bursts", r.faults.bursts},
+            {"burst_dropped", r.faults.burst_dropped}}},
+          {"board", board},
+          {"board_network",
+           {{"received", e.received},
+            {"delivered", e.delivered},
+            {"dropped", e.frame_size + e.mac_address + e.ethertype + e.arp + e.ip_header + e.ip_checksum +
+                            e.ip_fragment + e.ip_address + e.ip_protocol + e.udp_header + e.udp_checksum +
+                            e.udp_port + e.icmp + e.source},
+            {"rx_frames", n.rx_frames},
+            {"rx_dropped", n.rx_dropped},
+            {"rx_errors", n.rx_errors},
+            {"tx_frames", n.tx_frames},
+            {"tx_dropped", n.tx_dropped},
+            {"link_up", n.link_up}}}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario_file, controller = "core", out, image = "build/firmware/firmware/tandem-firmware.elf";
+  std::string link_faults;
+  std::uint32_t watchdog_ms = 200;
   double seconds = -1.0;
   bool no_figures = false;
   CLI::App app{"Run a simulation scenario on the Simbody Franka Research 3"};
@@ -106,6 +143,11 @@ int main(int argc, char** argv) {
   app.add_option("--controller", controller, "core (in-process), firmware (the image under QEMU) or both")
       ->check(CLI::IsMember({"core", "firmware", "both"}));
   app.add_option("--image", image, "the firmware image (--controller firmware/both)");
+  app.add_option("--link-faults", link_faults,
+                 "faults on the firmware's link: drop=,corrupt=,duplicate=,reorder=,delay= (rates), delay_s=, "
+                 "burst_every=, burst_length=, burst_s=, seed=");
+  app.add_option("--watchdog-ms", watchdog_ms, "the image's watchdog (its clock is the host's real time)")
+      ->check(CLI::Range(1u, 100000u));
   app.add_option("--out", out, "output folder (created)")->required();
   app.add_option("--seconds", seconds, "simulated time instead of the scenario's (s)")
       ->check(CLI::Range(0.01, 3600.0));
@@ -139,12 +181,14 @@ int main(int argc, char** argv) {
       summary["core"] = {{"real_time_factor", core_run.realTimeFactor()}, {"wall_s", core_run.wall_seconds}};
     }
     if (controller == "firmware" || controller == "both") {
-      FirmwareController f(image);
+      FirmwareController f(image, link_faults, watchdog_ms);
       options.label = "tandem-sim firmware";
       firmware_run = runScenario(sc, task, f, options);
       summary["firmware"] = {{"real_time_factor", firmware_run.realTimeFactor()},
                              {"wall_s", firmware_run.wall_seconds},
-                             {"image", image}};
+                             {"image", image},
+                             {"watchdog_ms", watchdog_ms},
+                             {"link", linkReportJson(f.report())}};
     }
     const RunResult& run = controller == "firmware" ? firmware_run : core_run;
     RunResult free_run;

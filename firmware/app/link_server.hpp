@@ -1,12 +1,13 @@
-// The board's side of the link: bytes in, one controller tick per valid measurement frame,
-// one command frame out; and the watchdog.
+// The board's side of the link: datagrams in (UDP payloads, one frame each), one controller
+// tick per valid measurement frame, one command frame out; and the watchdog.
 //
 // - Every byte goes through the FrameParser; rejected frames are counted and never reach
 //   the controller. A valid frame that does not decode as a measurement (type, length,
 //   joint count, flags) is counted as malformed and answered with nothing.
 // - Each decoded measurement gives exactly one tick and one command frame whose
 //   measurement_sequence is the measurement's sequence number.
-// - A partly received frame followed by `byte_timeout_ms` of silence counts as truncated.
+// - A frame is never split across datagrams: one that a datagram leaves incomplete counts
+//   as truncated (the bytes after its sync are searched again for a frame).
 // - Watchdog: armed by the first valid measurement. When no valid measurement arrived for
 //   more than `watchdog_ms`, the controller enters its safe state (safeCommand) and the board
 //   sends a heartbeat command frame (kBoardWatchdog | kBoardHeartbeat, safe torques) every
@@ -15,8 +16,9 @@
 //   normally: the controller leaves its safe state after `recovery_ticks` valid
 //   measurements and re-anchors its reference on the measured pose (no snap back).
 //
-// `Board` provides static send(const uint8_t*, size_t), counts() (a free-running timer),
-// lock() / unlock(uint32_t) (interrupts around the tick).
+// `Board` provides static send(const uint8_t*, size_t) (one datagram to the host),
+// counts() (a free-running timer), lock() / unlock(uint32_t) (interrupts around the tick)
+// and netCounters() (its network interface's, reported in every command frame).
 #pragma once
 
 #include <cstdint>
@@ -29,7 +31,6 @@ namespace tandem::link {
 
 struct LinkConfig {
   std::uint32_t watchdog_ms = 20;
-  std::uint32_t byte_timeout_ms = 5;
 };
 
 template <class Robot, class Board>
@@ -43,18 +44,20 @@ class LinkServer {
 
   void configure(const LinkConfig& config) { config_ = config; }
 
-  void receive(std::uint8_t byte, std::uint32_t now_ms) {
-    last_byte_ms_ = now_ms;
-    bool ready = parser_.push(byte);
-    while (ready) {
-      handle(parser_.frame(), now_ms);
-      ready = parser_.poll();
+  // One datagram's payload.
+  void receive(const std::uint8_t* data, std::size_t size, std::uint32_t now_ms) {
+    for (std::size_t i = 0; i < size; ++i) {
+      bool ready = parser_.push(data[i]);
+      while (ready) {
+        handle(parser_.frame(), now_ms);
+        ready = parser_.poll();
+      }
     }
+    if (parser_.partial()) parser_.expire();
   }
 
-  // Call whenever no byte is waiting: inter-byte timeout and watchdog.
+  // Call whenever no datagram is waiting: the watchdog.
   void idle(std::uint32_t now_ms) {
-    if (parser_.partial() && now_ms - last_byte_ms_ > config_.byte_timeout_ms) parser_.expire();
     if (!armed_) return;
     if (!tripped_ && now_ms - last_valid_ms_ > config_.watchdog_ms) {
       tripped_ = true;
@@ -99,6 +102,7 @@ class LinkServer {
 
   void send() {
     message_.counters = counters();
+    message_.net = Board::netCounters();
     const std::size_t length = protocol::encodeCommand(message_, payload_);
     const std::size_t size = protocol::encodeFrame(protocol::FrameType::kCommand, ++sequence_, payload_,
                                                    length, out_, sizeof out_);
@@ -118,7 +122,6 @@ class LinkServer {
   std::uint32_t sequence_ = 0;
   std::uint32_t malformed_ = 0;
   std::uint32_t watchdog_trips_ = 0;
-  std::uint32_t last_byte_ms_ = 0;
   std::uint32_t last_valid_ms_ = 0;
   std::uint32_t next_heartbeat_ms_ = 0;
   bool armed_ = false;

@@ -1,8 +1,16 @@
-# The host's side of the firmware link: QEMU running the image, frames over its UART socket.
-add_library(tandem_firmware_host STATIC src/qemu_board.cpp src/recording.cpp)
+# The host's side of the link to a board: QEMU running the image with its Ethernet on a
+# datagram socket, a plain UDP socket for a board on a network, a fault injector.
+add_library(tandem_firmware_host STATIC src/qemu_board.cpp src/udp_socket.cpp src/fault_injector.cpp
+            src/recording.cpp)
 target_include_directories(tandem_firmware_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tandem_firmware_host PUBLIC tandem_protocol)
+target_link_libraries(tandem_firmware_host PUBLIC tandem_protocol tandem_net)
 
 add_executable(tandem-replay replay_main.cpp)
 target_include_directories(tandem-replay PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
 target_link_libraries(tandem-replay PRIVATE tandem_firmware_host tandem_codegen tandem_task_button_press tandem_robot_Fr3)
+
+# The board's link server on a host UDP socket (the loopback tests reach it as a real board).
+add_executable(tandem-link-server link_server_main.cpp)
+target_include_directories(tandem-link-server PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tandem-link-server PRIVATE tandem_firmware_host tandem_codegen tandem_task_button_press
+                      tandem_robot_Fr3)

@@ -20,6 +20,7 @@
 #include "fr3_setup.hpp"
 #include "tandem/host/command_difference.hpp"
 #include "tandem/host/firmware_link.hpp"
+#include "tandem/host/qemu_board.hpp"
 #include "tandem/host/recording.hpp"
 #include "tandem_codegen/output.hpp"
 
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
     options.settings = settings;
     options.count_instructions = count;
     host::QemuBoard board(options);
-    host::FirmwareLink<7> link(board);
+    host::FirmwareLink<7> link(board);  // UDP over QEMU's emulated Ethernet
 
     std::ostringstream rows;
     rows << "tick,status,board_status,alpha_h,tank_energy,difference,instructions";

@@ -2,7 +2,7 @@
 // FrameParser, the measurement decoder and the controller on a gantry robot). Checks that
 // every delivered frame is intact and newer than the last, and that every command the
 // board sends is finite and decodes (the controller never outputs NaN). Two bytes 0xFF in
-// a row advance the board's clock by 10 ms (the inter-byte timeout and watchdog paths).
+// a row end a datagram and advance the board's clock by 10 ms (the watchdog's paths).
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
@@ -34,6 +34,7 @@ struct CheckingBoard {
   static std::uint32_t counts() { return 0; }
   static std::uint32_t lock() { return 0; }
   static void unlock(std::uint32_t) {}
+  static net::NetCounters netCounters() { return {}; }
 };
 protocol::FrameParser* CheckingBoard::parser = nullptr;
 
@@ -67,13 +68,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   bool have = false;
   std::uint32_t last = 0;
   std::uint32_t now = 0;
+  std::size_t datagram = 0;  // start of the current datagram: "FF FF" separates them
   for (std::size_t i = 0; i < size; ++i) {
     if (i > 0 && data[i] == 0xFF && data[i - 1] == 0xFF) {
+      server.receive(data + datagram, i - datagram, now);
+      datagram = i;
       now += 10;
       parser.expire();
       server.idle(now);
     }
-    server.receive(data[i], now);
     bool ready = parser.push(data[i]);
     while (ready) {
       const protocol::Frame& f = parser.frame();
@@ -95,6 +98,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       ready = parser.poll();
     }
   }
+  server.receive(data + datagram, size - datagram, now);
   server.idle(now + 1000);
   return 0;
 }

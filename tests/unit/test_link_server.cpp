@@ -1,5 +1,5 @@
 // The board's link server with a recording fake board: one tick and one command frame
-// per valid measurement, nothing for rejected frames, the watchdog's safe state,
+// per valid measurement datagram, nothing for rejected frames, the watchdog's safe state,
 // heartbeats and recovery. Runs on the host and on the target.
 #include "link_server.hpp"
 #include "plants/gantry_robot.hpp"
@@ -28,6 +28,12 @@ struct FakeBoard {
   static std::uint32_t counts() { return counts_now += 1000; }
   static std::uint32_t lock() { return 7; }
   static void unlock(std::uint32_t mask) { LONGS_EQUAL(7, mask); }
+  static net::NetCounters netCounters() {
+    net::NetCounters n;
+    n.endpoint.delivered = 41;  // a value the command frame must carry
+    n.nic.link_up = 1;
+    return n;
+  }
 };
 FrameParser* FakeBoard::parser = nullptr;
 CommandMessage<N> FakeBoard::last;
@@ -44,9 +50,7 @@ struct Wire {
     size = encodeFrame(FrameType::kMeasurement, sequence, payload, encodeMeasurement(m, payload), data,
                        sizeof data);
   }
-  void send(Server& server, std::uint32_t now_ms) const {
-    for (std::size_t i = 0; i < size; ++i) server.receive(data[i], now_ms);
-  }
+  void send(Server& server, std::uint32_t now_ms) const { server.receive(data, size, now_ms); }
 };
 
 }  // namespace
@@ -97,18 +101,27 @@ TEST(LinkServer, EveryValidMeasurementGivesOneCommandAndNothingElseDoes) {
   LONGS_EQUAL(1, c.parser.replayed);
   LONGS_EQUAL(1, c.parser.corrupted);
   LONGS_EQUAL(1, c.malformed);
-  // A partial frame, then silence: truncated after the byte timeout.
+  // A datagram that ends inside its frame: truncated at once (a frame is never split
+  // across datagrams), not answered.
   w.measurement(m, 8);
-  for (std::size_t i = 0; i < w.size / 2; ++i) server.receive(w.data[i], 7);
-  server.idle(7 + config.byte_timeout_ms);
-  LONGS_EQUAL(0, server.counters().parser.truncated);
-  server.idle(8 + config.byte_timeout_ms);
+  server.receive(w.data, w.size / 2, 7);
   LONGS_EQUAL(1, server.counters().parser.truncated);
-  // The next frame reports the counters.
-  w.send(server, 14);
-  LONGS_EQUAL(6, FakeBoard::commands);
+  LONGS_EQUAL(5, FakeBoard::commands);
+  // Two frames in one datagram: both ticked, in order.
+  Wire second;
+  w.measurement(m, 9);
+  second.measurement(m, 10);
+  std::uint8_t both[2 * kMaxFrame];
+  for (std::size_t i = 0; i < w.size; ++i) both[i] = w.data[i];
+  for (std::size_t i = 0; i < second.size; ++i) both[w.size + i] = second.data[i];
+  server.receive(both, w.size + second.size, 14);
+  LONGS_EQUAL(7, FakeBoard::commands);
+  LONGS_EQUAL(10, FakeBoard::last.measurement_sequence);
   LONGS_EQUAL(1, FakeBoard::last.counters.parser.truncated);
   LONGS_EQUAL(1, FakeBoard::last.counters.malformed);
+  // The board's network counters travel in every command frame.
+  LONGS_EQUAL(41, FakeBoard::last.net.endpoint.delivered);
+  LONGS_EQUAL(1, FakeBoard::last.net.nic.link_up);
 }
 
 TEST(LinkServer, WatchdogEntersTheSafeStateSendsHeartbeatsAndRecovers) {

@@ -25,5 +25,8 @@ inline std::uint32_t disableInterrupts() {
 inline void restoreInterrupts(std::uint32_t primask) {
   __asm volatile("msr primask, %0" ::"r"(primask) : "memory");
 }
+// Sleeps until an interrupt is pending (also with interrupts masked: then it returns
+// without taking it, so a check before it cannot miss one).
+inline void waitForInterrupt() { __asm volatile("wfi" ::: "memory"); }
 
 }  // namespace tandem::board

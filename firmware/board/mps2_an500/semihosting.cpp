@@ -42,21 +42,50 @@ bool semihostingCommandLine(char* text, int capacity) {
   return call(0x15, &block) == 0;  // SYS_GET_CMDLINE
 }
 
-bool semihostingSetting(const char* key, std::uint32_t& value) {
-  char line[256];
-  if (!semihostingCommandLine(line, sizeof line)) return false;
-  for (const char* p = line; *p; ++p) {
+namespace {
+// The value of `key=` on the command line (NUL-terminated at the next space), or nullptr.
+const char* settingValue(const char* key, char* line, int capacity) {
+  if (!semihostingCommandLine(line, capacity)) return nullptr;
+  for (char* p = line; *p; ++p) {
     if (p != line && p[-1] != ' ') continue;  // keys start a word
     const char* k = key;
-    const char* q = p;
+    char* q = p;
     while (*k && *q == *k) ++k, ++q;
     if (*k || *q != '=') continue;
-    std::uint32_t v = 0;
-    for (++q; *q >= '0' && *q <= '9'; ++q) v = 10 * v + static_cast<std::uint32_t>(*q - '0');
-    value = v;
-    return true;
+    char* end = ++q;
+    while (*end && *end != ' ') ++end;
+    *end = '\0';
+    return q;
   }
-  return false;
+  return nullptr;
+}
+}  // namespace
+
+bool semihostingSetting(const char* key, std::uint32_t& value) {
+  char line[256];
+  const char* q = settingValue(key, line, sizeof line);
+  if (q == nullptr) return false;
+  std::uint32_t v = 0;
+  for (; *q >= '0' && *q <= '9'; ++q) v = 10 * v + static_cast<std::uint32_t>(*q - '0');
+  value = v;
+  return true;
+}
+
+bool semihostingIpv4(const char* key, std::uint32_t& ip) {
+  char line[256];
+  const char* q = settingValue(key, line, sizeof line);
+  if (q == nullptr) return false;
+  std::uint32_t v = 0;
+  for (int octet = 0; octet < 4; ++octet) {
+    std::uint32_t o = 0;
+    int digits = 0;
+    for (; *q >= '0' && *q <= '9' && digits < 4; ++q, ++digits) o = 10 * o + static_cast<std::uint32_t>(*q - '0');
+    if (digits == 0 || o > 255 || *q != (octet < 3 ? '.' : '\0')) return false;
+    if (octet < 3) ++q;
+    v = v << 8 | o;
+  }
+  ip = v;
+  return true;
 }
 
 void semihostingExit(int code) {

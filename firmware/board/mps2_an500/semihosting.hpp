@@ -15,5 +15,7 @@ bool semihostingCommandLine(char* text, int capacity);
 // Reads `key=<decimal>` from that command line into `value`; false (value unchanged) if
 // the key is absent.
 bool semihostingSetting(const char* key, std::uint32_t& value);
+// Reads `key=a.b.c.d` into `ip` (host order); false (ip unchanged) if absent or malformed.
+bool semihostingIpv4(const char* key, std::uint32_t& ip);
 
 }  // namespace tandem::board

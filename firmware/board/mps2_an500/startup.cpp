@@ -13,12 +13,12 @@ int firmware_main();  // the application's entry
 void Reset_Handler();
 void Default_Handler();
 void SysTick_Handler();  // clock.cpp
-void Uart0Rx_Handler();  // uart.cpp
+void Ethernet_Handler();  // lan9118.cpp
 }
 
 void Default_Handler() { tandem::board::semihostingExit(3); }
 
-// The 16 system exceptions, then the mps2-an500's interrupts (IRQ 0: UART0 receive).
+// The 16 system exceptions, then the mps2-an500's interrupts (IRQ 13: the Ethernet controller).
 __attribute__((section(".vectors"), used)) void (*const kVectors[16 + 32])() = {
     reinterpret_cast<void (*)()>(&__stack_top),
     Reset_Handler,
@@ -36,7 +36,6 @@ __attribute__((section(".vectors"), used)) void (*const kVectors[16 + 32])() = {
     nullptr,
     Default_Handler,
     SysTick_Handler,
-    Uart0Rx_Handler,
     Default_Handler,
     Default_Handler,
     Default_Handler,
@@ -50,6 +49,7 @@ __attribute__((section(".vectors"), used)) void (*const kVectors[16 + 32])() = {
     Default_Handler,
     Default_Handler,
     Default_Handler,
+    Ethernet_Handler,
     Default_Handler,
     Default_Handler,
     Default_Handler,

@@ -1,7 +1,6 @@
 #include "tandem/host/qemu_board.hpp"
 
 #include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
@@ -20,6 +19,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "wait_readable.hpp"
+
 extern char** environ;
 
 namespace tandem::host {
@@ -32,36 +33,60 @@ std::string readText(const std::string& path) {
   return s.str();
 }
 
+net::EndpointConfig hostEndpoint() {
+  net::EndpointConfig c;
+  c.local.mac = net::MacAddress{{0x02, 0x54, 0x4E, 0x44, 0x4D, 0x01}};
+  c.local.ip = kHostIp;
+  c.local.port = kHostPort;
+  c.peer_ip = kBoardIp;
+  c.peer_port = kBoardPort;
+  return c;
+}
+
+sockaddr_un unixAddress(const std::string& path) {
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  std::snprintf(a.sun_path, sizeof a.sun_path, "%s", path.c_str());
+  return a;
+}
+
+using Clock = std::chrono::steady_clock;
+double secondsLeft(Clock::time_point deadline) {
+  return std::chrono::duration<double>(deadline - Clock::now()).count();
+}
+Clock::time_point after(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
 }  // namespace
 
-QemuBoard::QemuBoard(const QemuOptions& options) {
+QemuBoard::QemuBoard(const QemuOptions& options) : endpoint_(hostEndpoint()) {
   if (access(options.image.c_str(), R_OK) != 0) {
     throw std::runtime_error("firmware image '" + options.image +
-                             "' not found (build the firmware preset first)");
+                             "' not found (build the firmware preset first: toolchain/firmware.sh)");
   }
   char pattern[] = "/tmp/tandem-qemu-XXXXXX";
   if (mkdtemp(pattern) == nullptr) throw std::runtime_error("cannot create a directory in /tmp");
   directory_ = pattern;
-  const std::string socket_path = directory_ + "/link.sock";
+  const std::string host_path = directory_ + "/host.sock", board_path = directory_ + "/board.sock";
+  socket_ = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  const sockaddr_un host_address = unixAddress(host_path);
+  if (socket_ < 0 || bind(socket_, reinterpret_cast<const sockaddr*>(&host_address), sizeof host_address) != 0)
+    throw std::runtime_error("cannot bind the host's end of QEMU's socket " + host_path + ": " +
+                             std::strerror(errno));
+
   std::string semihosting = "enable=on,target=native,chardev=semi,arg=tandem";
   for (const std::string& s : options.settings) semihosting += ",arg=" + s;
-  std::vector<std::string> args = {options.qemu,
-                                   "-M",
-                                   "mps2-an500",
-                                   "-display",
-                                   "none",
-                                   "-monitor",
-                                   "none",
-                                   "-chardev",
-                                   "file,id=semi,path=" + directory_ + "/console.log",
-                                   "-semihosting-config",
-                                   semihosting,
-                                   "-chardev",
-                                   "socket,id=link,path=" + socket_path + ",server=on,wait=on",
-                                   "-serial",
-                                   "chardev:link",
-                                   "-kernel",
-                                   options.image};
+  std::vector<std::string> args = {
+      options.qemu, "-M", "mps2-an500", "-display", "none", "-monitor", "none", "-serial", "none",
+      "-chardev", "file,id=semi,path=" + directory_ + "/console.log", "-semihosting-config", semihosting,
+      "-netdev",
+      "dgram,id=n0,local.type=unix,local.path=" + board_path + ",remote.type=unix,remote.path=" + host_path,
+      "-net", "nic,model=lan9118,netdev=n0", "-kernel", options.image};
+  if (!options.pcap.empty()) {
+    args.push_back("-object");
+    args.push_back("filter-dump,id=dump,netdev=n0,file=" + options.pcap);
+  }
   if (options.count_instructions) {
     args.push_back("-icount");
     args.push_back("shift=7,align=off,sleep=on");
@@ -79,57 +104,97 @@ QemuBoard::QemuBoard(const QemuOptions& options) {
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     pid_ = -1;
-    throw std::runtime_error("cannot start '" + options.qemu + "': " + std::strerror(rc));
+    throw std::runtime_error("cannot start '" + options.qemu + "' (install qemu-system-arm): " + std::strerror(rc));
   }
 
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(options.connect_timeout_s);
-  sockaddr_un address{};
-  address.sun_family = AF_UNIX;
-  std::snprintf(address.sun_path, sizeof address.sun_path, "%s", socket_path.c_str());
+  // The image prints "tandem: ready" once its controller and NIC are set up.
+  const auto deadline = after(options.start_timeout_s);
   for (;;) {
     int status = 0;
     if (waitpid(pid_, &status, WNOHANG) == pid_) {
       pid_ = -1;
-      throw std::runtime_error("QEMU exited before the link connected: " + readText(log));
+      throw std::runtime_error("QEMU exited before the image was ready: " + readText(log) + console());
     }
-    socket_ = socket(AF_UNIX, SOCK_STREAM, 0);
-    if (connect(socket_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0) break;
-    close(socket_);
-    socket_ = -1;
-    if (std::chrono::steady_clock::now() > deadline) {
+    if (console().find("tandem: ready") != std::string::npos) break;
+    if (secondsLeft(deadline) < 0) {
       stop();
-      throw std::runtime_error("QEMU's serial socket did not accept a connection within the timeout");
+      throw std::runtime_error("the image did not report ready within the timeout; console: " + console());
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  const sockaddr_un board_address = unixAddress(board_path);
+  if (connect(socket_, reinterpret_cast<const sockaddr*>(&board_address), sizeof board_address) != 0) {
+    stop();
+    throw std::runtime_error("QEMU's end of the network socket " + board_path + " is missing: " + std::strerror(errno));
+  }
+  resolve(secondsLeft(deadline));
+}
+
+void QemuBoard::resolve(double timeout_s) {
+  const auto deadline = after(timeout_s);
+  std::uint8_t frame[net::kMaxFrame];
+  while (secondsLeft(deadline) > 0) {
+    const std::size_t n = endpoint_.arpRequest(kBoardIp, frame, sizeof frame);
+    sendFrame(frame, n);
+    const auto retry = Clock::now() + std::chrono::milliseconds(100);
+    for (std::size_t got; (got = receiveFrame(frame, sizeof frame, secondsLeft(retry))) > 0;) {
+      if (endpoint_.receive(frame, got) == net::Received::kNeighbour && endpoint_.neighbour().ip == kBoardIp) {
+        net::Address board = endpoint_.neighbour();
+        board.port = kBoardPort;
+        endpoint_.setPeer(board);
+        return;
+      }
+    }
+  }
+  stop();
+  throw std::runtime_error("the board did not answer ARP for 10.0.0.2 (is the image built with its default address?); console: " +
+                           console());
 }
 
 QemuBoard::~QemuBoard() {
   stop();
-  for (const char* name : {"/link.sock", "/console.log", "/qemu.log"})
+  for (const char* name : {"/host.sock", "/board.sock", "/console.log", "/qemu.log"})
     std::remove((directory_ + name).c_str());
   rmdir(directory_.c_str());
 }
 
-void QemuBoard::write(const std::uint8_t* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = send(socket_, data, size, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0)
-      throw std::runtime_error("the link to QEMU is closed (" + std::string(std::strerror(errno)) + ")");
-    data += n;
-    size -= static_cast<std::size_t>(n);
+void QemuBoard::sendFrame(const std::uint8_t* frame, std::size_t size) {
+  for (;;) {
+    if (::send(socket_, frame, size, 0) == static_cast<ssize_t>(size)) return;
+    if (errno == EINTR) continue;
+    if (errno == ENOBUFS || errno == EAGAIN) {  // the socket's queue is full: QEMU is busy
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+      continue;
+    }
+    throw std::runtime_error("QEMU's network socket is gone (" + std::string(std::strerror(errno)) + "); " +
+                             diagnostics());
   }
 }
 
-std::size_t QemuBoard::read(std::uint8_t* data, std::size_t capacity, double timeout_s) {
-  pollfd p{socket_, POLLIN, 0};
-  const int ready = poll(&p, 1, static_cast<int>(timeout_s * 1000.0));
-  if (ready <= 0) return 0;
-  const ssize_t n = recv(socket_, data, capacity, 0);
-  if (n <= 0) throw std::runtime_error("the link to QEMU closed; console: " + console());
-  return static_cast<std::size_t>(n);
+std::size_t QemuBoard::receiveFrame(std::uint8_t* frame, std::size_t capacity, double timeout_s) {
+  if (!waitReadable(socket_, timeout_s)) return 0;
+  const ssize_t n = recv(socket_, frame, capacity, 0);
+  return n > 0 ? static_cast<std::size_t>(n) : 0;
+}
+
+void QemuBoard::send(const std::uint8_t* data, std::size_t size) {
+  std::uint8_t frame[net::kMaxFrame];
+  const std::size_t n = endpoint_.wrap(data, size, frame, sizeof frame);
+  if (n == 0) throw std::runtime_error("a datagram of " + std::to_string(size) + " bytes does not fit a frame");
+  sendFrame(frame, n);
+}
+
+std::size_t QemuBoard::receive(std::uint8_t* data, std::size_t capacity, double timeout_s) {
+  const auto deadline = after(timeout_s);
+  std::uint8_t frame[net::kMaxFrame];
+  for (;;) {
+    const std::size_t got = receiveFrame(frame, sizeof frame, secondsLeft(deadline));
+    if (got == 0) return 0;
+    if (endpoint_.receive(frame, got) != net::Received::kDatagram) continue;  // counted by the endpoint
+    const std::size_t n = endpoint_.payloadSize() < capacity ? endpoint_.payloadSize() : capacity;
+    std::memcpy(data, endpoint_.payload(), n);
+    return n;
+  }
 }
 
 std::string QemuBoard::console() const { return readText(directory_ + "/console.log"); }

@@ -1,11 +1,12 @@
-// The host's side of the link to a firmware image: measurement frames out, command
-// frames in, through the same FrameParser the board uses.
+// The host's side of the link to a board: measurement frames out, command frames in, one
+// frame per datagram, through the same FrameParser the board uses.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
-#include "tandem/host/qemu_board.hpp"
+#include "tandem/host/transport.hpp"
 #include "tandem/protocol/frame_parser.hpp"
 #include "tandem/protocol/messages.hpp"
 
@@ -14,7 +15,7 @@ namespace tandem::host {
 template <int N>
 class FirmwareLink {
  public:
-  explicit FirmwareLink(QemuBoard& board) : board_(board) {}
+  explicit FirmwareLink(Transport& transport) : transport_(transport) {}
 
   // Sends `m` as the next measurement frame; returns its sequence number.
   std::uint32_t send(const Measurement<N>& m) {
@@ -23,48 +24,65 @@ class FirmwareLink {
     std::uint8_t frame[protocol::kMaxFrame];
     const std::size_t size = protocol::encodeFrame(protocol::FrameType::kMeasurement, ++sequence_, payload,
                                                    length, frame, sizeof frame);
-    board_.write(frame, size);
+    transport_.send(frame, size);
     return sequence_;
   }
-  void sendRaw(const std::uint8_t* data, std::size_t size) { board_.write(data, size); }
+  void sendRaw(const std::uint8_t* data, std::size_t size) { transport_.send(data, size); }
   std::uint32_t nextSequence() { return ++sequence_; }
 
   // The next command frame within `timeout_s`; false on timeout.
   bool receive(protocol::CommandMessage<N>& out, double timeout_s) {
     for (;;) {
-      while (pending_ < filled_) {
-        if (parser_.push(buffer_[pending_++])) {
-          if (protocol::decodeCommand(parser_.frame(), out) == protocol::DecodeError::kNone) return true;
-          ++malformed_;
+      const std::size_t n = transport_.receive(buffer_, sizeof buffer_, timeout_s);
+      if (n == 0) return false;
+      bool found = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        bool ready = parser_.push(buffer_[i]);
+        while (ready) {
+          if (protocol::decodeCommand(parser_.frame(), out) == protocol::DecodeError::kNone)
+            found = true;
+          else
+            ++malformed_;
+          ready = parser_.poll();
         }
       }
-      pending_ = filled_ = 0;
-      filled_ = board_.read(buffer_, sizeof buffer_, timeout_s);
-      if (filled_ == 0) return false;
+      if (parser_.partial()) parser_.expire();
+      if (found) return true;
     }
   }
 
-  // One measurement out, its command back; throws if none arrives within `timeout_s`.
-  protocol::CommandMessage<N> exchange(const Measurement<N>& m, double timeout_s = 10.0) {
+  // One measurement out, its command back within `timeout_s`. Heartbeats and answers to
+  // earlier measurements on the way are skipped (the latest is kept: lastCommand()).
+  // Nothing if no answer came, or none can (the transport did not deliver the measurement).
+  std::optional<protocol::CommandMessage<N>> tryExchange(const Measurement<N>& m, double timeout_s) {
     const std::uint32_t sequence = send(m);
+    if (!transport_.lastSendDelivered()) return std::nullopt;
     protocol::CommandMessage<N> c;
     while (receive(c, timeout_s)) {
+      last_ = c;
       if (c.measurement_sequence == sequence) return c;
     }
-    throw std::runtime_error("no command frame for measurement " + std::to_string(sequence) +
-                             " from the firmware; console: " + board_.console());
+    return std::nullopt;
   }
 
+  // As tryExchange, but throws if no answer arrives within `timeout_s`.
+  protocol::CommandMessage<N> exchange(const Measurement<N>& m, double timeout_s = 10.0) {
+    if (auto c = tryExchange(m, timeout_s)) return *c;
+    throw std::runtime_error("no command frame for measurement " + std::to_string(sequence_) +
+                             " from the board; " + transport_.diagnostics());
+  }
+
+  const std::optional<protocol::CommandMessage<N>>& lastCommand() const { return last_; }
   const protocol::ParserCounters& counters() const { return parser_.counters(); }
   std::uint32_t malformed() const { return malformed_; }
 
  private:
-  QemuBoard& board_;
+  Transport& transport_;
   protocol::FrameParser parser_;
   std::uint32_t sequence_ = 0;
   std::uint32_t malformed_ = 0;
-  std::uint8_t buffer_[4096] = {};
-  std::size_t filled_ = 0, pending_ = 0;
+  std::uint8_t buffer_[2048] = {};
+  std::optional<protocol::CommandMessage<N>> last_;
 };
 
 }  // namespace tandem::host

@@ -1,6 +1,10 @@
-// Starts the firmware image under QEMU (machine mps2-an500) with its UART0 on a Unix
-// socket, and exchanges bytes with it. The image's semihosting output goes to a console
-// log. The process is stopped (and its files removed) by the destructor.
+// Starts the firmware image under QEMU (machine mps2-an500) with its LAN9118 on QEMU's
+// datagram socket (`-netdev dgram`, Unix sockets: one datagram is one Ethernet frame; no
+// root, no tap, no IP traffic on the machine) and is the host's end of that wire: it
+// builds and checks the Ethernet, IPv4 and UDP headers itself (net::UdpEndpoint, as
+// 10.0.0.1), finds the board's MAC by ARP, and passes protocol frames in UDP datagrams.
+// The image's semihosting output goes to a console log. The destructor stops QEMU and
+// removes its files.
 #pragma once
 
 #include <cstddef>
@@ -8,35 +12,53 @@
 #include <string>
 #include <vector>
 
+#include "tandem/host/transport.hpp"
+#include "tandem/net/udp_endpoint.hpp"
+
 namespace tandem::host {
 
 struct QemuOptions {
   std::string image;                  // the .elf to run
   std::vector<std::string> settings;  // `key=value` for the image (semihosting arguments)
   bool count_instructions = false;    // -icount shift=7: exact instruction counts in tick_cost
+  std::string pcap;                   // if set: every frame on the wire, as QEMU saw it (filter-dump)
   std::string qemu = "qemu-system-arm";
-  double connect_timeout_s = 30.0;
+  double start_timeout_s = 30.0;
 };
 
-class QemuBoard {
+// The addresses on QEMU's wire: the board's are the image's defaults (firmware/CMakeLists.txt).
+constexpr std::uint32_t kHostIp = net::ipv4(10, 0, 0, 1);
+constexpr std::uint32_t kBoardIp = net::ipv4(10, 0, 0, 2);
+constexpr std::uint16_t kHostPort = 7701;
+constexpr std::uint16_t kBoardPort = 7700;
+
+class QemuBoard : public Transport {
  public:
-  explicit QemuBoard(const QemuOptions& options);  // throws std::runtime_error
-  ~QemuBoard();
+  explicit QemuBoard(const QemuOptions& options);  // throws std::runtime_error naming what is missing
+  ~QemuBoard() override;
   QemuBoard(const QemuBoard&) = delete;
   QemuBoard& operator=(const QemuBoard&) = delete;
 
-  void write(const std::uint8_t* data, std::size_t size);  // throws if the link is gone
-  // Reads what is available within `timeout_s` (at least one byte unless it times out).
-  std::size_t read(std::uint8_t* data, std::size_t capacity, double timeout_s);
+  void send(const std::uint8_t* data, std::size_t size) override;
+  std::size_t receive(std::uint8_t* data, std::size_t capacity, double timeout_s) override;
+  std::string diagnostics() const override { return "console: " + console(); }
+
+  // One raw Ethernet frame out; the next frame in within `timeout_s` (0: none), whatever it is.
+  void sendFrame(const std::uint8_t* frame, std::size_t size);
+  std::size_t receiveFrame(std::uint8_t* frame, std::size_t capacity, double timeout_s);
   // The image's semihosting output so far.
   std::string console() const;
+  const net::UdpEndpoint& endpoint() const { return endpoint_; }
   // Stops QEMU; returns its exit status (-1 if it had to be killed).
   int stop();
 
  private:
+  void resolve(double timeout_s);  // ARP for the board's MAC
+
   std::string directory_;
   int pid_ = -1;
   int socket_ = -1;
+  net::UdpEndpoint endpoint_;
 };
 
 }  // namespace tandem::host

@@ -17,7 +17,7 @@ namespace tandem::protocol {
 
 constexpr std::uint8_t kSync0 = 0xA5;
 constexpr std::uint8_t kSync1 = 0x5A;
-constexpr std::uint8_t kVersion = 1;
+constexpr std::uint8_t kVersion = 2;  // 2: the command frame carries the network counters
 constexpr std::size_t kHeaderSize = 10;
 constexpr std::size_t kCrcSize = 4;
 constexpr std::size_t kMaxPayload = 512;

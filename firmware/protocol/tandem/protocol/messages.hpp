@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "tandem/controller.hpp"
+#include "tandem/net/net_counters.hpp"
 #include "tandem/protocol/frame.hpp"
 #include "tandem/protocol/frame_parser.hpp"
 
@@ -49,6 +50,7 @@ struct CommandMessage {
   std::uint32_t tick_cost = 0;  // timer counts of the last tick (board clock, 25 MHz)
   Command<N> command;
   LinkCounters counters;
+  net::NetCounters net;  // the board's network interface and UDP endpoint
 };
 
 enum class DecodeError { kNone, kType, kLength, kJointCount, kObstacleCount, kFlags };
@@ -90,10 +92,10 @@ constexpr std::size_t measurementPayloadSize(int obstacles = 0, bool start_goal 
 
 // Command payload: measurement sequence, board status, tick cost, controller status,
 // i_min, joint count (+3 reserved); tau (N), alpha_h, tank energy, x_ref (3), w_ref (6);
-// the link counters.
+// the link counters; the network counters.
 template <int N>
 constexpr std::size_t commandPayloadSize() {
-  return 24 + 8 * (N + 11) + 4 * kLinkCounterCount;
+  return 24 + 8 * (N + 11) + 4 * kLinkCounterCount + 4 * net::kNetCounterCount;
 }
 
 template <int N>
@@ -180,6 +182,10 @@ std::size_t encodeCommand(const CommandMessage<N>& c, std::uint8_t* out) {
     putU32(p, *v);
     p += 4;
   }
+  for (const std::uint32_t* v : net::netCounterFields(c.net)) {
+    putU32(p, *v);
+    p += 4;
+  }
   return static_cast<std::size_t>(p - out);
 }
 
@@ -201,6 +207,10 @@ DecodeError decodeCommand(const Frame& f, CommandMessage<N>& c) {
   detail::getVector(p, c.command.x_ref);
   detail::getVector(p, c.command.w_ref);
   for (std::uint32_t* v : linkCounterFields(c.counters)) {
+    *v = getU32(p);
+    p += 4;
+  }
+  for (std::uint32_t* v : net::netCounterFields(c.net)) {
     *v = getU32(p);
     p += 4;
   }

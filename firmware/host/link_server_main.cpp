@@ -1,0 +1,108 @@
+// The board's link server built for the host, on a UDP socket of the host's own network
+// stack: the same LinkServer, controller, task and FR3 dynamics as the image, reached as a
+// real board would be (tested on the loopback range). Answers the sender of the last
+// measurement datagram; stops after --seconds (0: never) or on SIGTERM.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <iostream>
+
+#include "Fr3_dynamics.hpp"
+#include "button_press_task.hpp"
+#include "fr3_setup.hpp"
+#include "link_server.hpp"
+#include "src/wait_readable.hpp"
+#include "tandem/host/udp_socket.hpp"
+
+using namespace tandem;
+
+namespace {
+
+int g_socket = -1;
+sockaddr_in g_peer{};
+bool g_have_peer = false;
+volatile std::sig_atomic_t g_stop = 0;
+const auto g_start = std::chrono::steady_clock::now();
+
+std::uint32_t milliseconds() {
+  return static_cast<std::uint32_t>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - g_start).count());
+}
+
+struct HostBoard {
+  static void send(const std::uint8_t* data, std::size_t size) {
+    if (g_have_peer)
+      sendto(g_socket, data, size, 0, reinterpret_cast<const sockaddr*>(&g_peer), sizeof g_peer);
+  }
+  static std::uint32_t counts() {
+    return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                          std::chrono::steady_clock::now() - g_start)
+                                          .count() /
+                                      40);  // a 25 MHz timer, as the board's
+  }
+  static std::uint32_t lock() { return 0; }
+  static void unlock(std::uint32_t) {}
+  static net::NetCounters netCounters() { return {}; }  // the host's stack counts for itself
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string bind_address = "127.0.0.2:7700";
+  link::LinkConfig config;
+  double seconds = 0;
+  CLI::App app{"The board's link server on a host UDP socket"};
+  app.add_option("--bind", bind_address, "address and port to listen on (a.b.c.d:port)");
+  app.add_option("--watchdog-ms", config.watchdog_ms, "watchdog time")->check(CLI::PositiveNumber);
+  app.add_option("--seconds", seconds, "stop after this long (0: run until SIGTERM)")->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const host::SocketAddress a = host::parseSocketAddress(bind_address, "--bind");
+    namespace task = tasks::button_press;
+    static const robots::Fr3 robot;
+    static ControllerParams<7> params;
+    static ControllerState<7> state;
+    const Check c = firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(),
+                                               params, state);
+    if (!c.ok()) throw std::runtime_error(std::string("controller: ") + c.field + ": " + c.reason);
+    static link::LinkServer<robots::Fr3, HostBoard> server(robot, params, task::demonstration, state);
+    server.configure(config);
+
+    g_socket = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_in here{};
+    here.sin_family = AF_INET;
+    here.sin_addr.s_addr = htonl(a.ip);
+    here.sin_port = htons(a.port);
+    if (g_socket < 0 || bind(g_socket, reinterpret_cast<const sockaddr*>(&here), sizeof here) != 0)
+      throw std::runtime_error("cannot listen on " + bind_address + ": " + std::strerror(errno));
+    std::signal(SIGTERM, [](int) { g_stop = 1; });
+    std::signal(SIGINT, [](int) { g_stop = 1; });
+    std::cout << "tandem-link-server: listening on " << bind_address << std::endl;
+    std::uint8_t datagram[2048];
+    while (g_stop == 0 && (seconds <= 0 || milliseconds() < seconds * 1000.0)) {
+      if (host::waitReadable(g_socket, 0.001)) {
+        sockaddr_in from{};
+        socklen_t length = sizeof from;
+        const ssize_t n =
+            recvfrom(g_socket, datagram, sizeof datagram, 0, reinterpret_cast<sockaddr*>(&from), &length);
+        if (n > 0) {
+          g_peer = from;
+          g_have_peer = true;
+          server.receive(datagram, static_cast<std::size_t>(n), milliseconds());
+        }
+      }
+      server.idle(milliseconds());
+    }
+    close(g_socket);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "tandem-link-server: " << e.what() << "\n";
+    return 2;
+  }
+}
