@@ -37,6 +37,7 @@ add_executable(tandem_unit_tests
   unit/test_lasa.cpp
   unit/test_protocol.cpp
   unit/test_link_server.cpp
+  unit/test_net.cpp
   unit/test_elementary.cpp
   support/fr3_terms.cpp
   unit/test_robot_dynamics.cpp

@@ -86,4 +86,15 @@ void countCheck();
     const char *e_ = (expected), *a_ = (actual);                                                        \
     if (!::harness::stringsEqual(e_, a_)) ::harness::failStrings(__FILE__, __LINE__, e_, a_);           \
   } while (0)
+#define MEMCMP_EQUAL(expected, actual, size)                                                            \
+  do {                                                                                                  \
+    ::harness::countCheck();                                                                            \
+    const unsigned char *e_ = reinterpret_cast<const unsigned char*>(expected),                          \
+                        *a_ = reinterpret_cast<const unsigned char*>(actual);                            \
+    for (std::size_t i_ = 0; i_ < static_cast<std::size_t>(size); ++i_)                                 \
+      if (e_[i_] != a_[i_]) {                                                                           \
+        ::harness::fail(__FILE__, __LINE__, "MEMCMP_EQUAL: the bytes differ");                          \
+        break;                                                                                          \
+      }                                                                                                 \
+  } while (0)
 #define FAIL(text) ::harness::fail(__FILE__, __LINE__, text)
