@@ -45,6 +45,8 @@ host::QemuOptions firmwareOptions(const std::string& image, std::uint32_t watchd
 // How long the host waits for an answer that can come: QEMU answers in about 0.1-0.3 ms;
 // a loaded machine may take longer, a lost answer is then a held command.
 constexpr double kReplyTimeoutS = 0.05;
+// Missed commands the interface bridges with the last one before it commands zero torque.
+constexpr std::uint64_t kHoldPeriods = 10;
 }  // namespace
 
 FirmwareController::FirmwareController(const std::string& image, const std::string& faults,
@@ -57,28 +59,39 @@ FirmwareController::FirmwareController(const std::string& image, const std::stri
 
 Command<7> FirmwareController::exchange(const Measurement<7>& m) {
   ++exchanges_;
+  last_measurement_ = m;
   const auto reply = link_.tryExchange(m, kReplyTimeoutS);
   if (reply) {
+    consecutive_missed_ = 0;
     held_ = reply->command;
+    recovering_ += (held_.status & kStatusRecovering) != 0 ? 1 : 0;
+    safe_ += (held_.status & kStatusSafeState) != 0 ? 1 : 0;
     return held_;
   }
-  // No answer: the robot's interface holds what the board sent last (a heartbeat's safe
-  // torques if the board is in its safe state).
+  // No answer: the robot's interface holds the last command for a few periods, then
+  // commands zero torque (it keeps compensating gravity), as the board's safe state does.
   ++missed_;
-  if (const auto& last = link_.lastCommand()) {
-    if ((last->board_status & protocol::kBoardHeartbeat) != 0) {
-      ++heartbeats_;
-      held_ = last->command;
-    }
-  }
+  if (++consecutive_missed_ > kHoldPeriods) held_.tau.setZero();
   return held_;
 }
 
-LinkReport FirmwareController::report() const {
+LinkReport FirmwareController::finish() {
   LinkReport r;
+  if (injector_ && exchanges_ > 0) {
+    injector_->setActive(false);
+    const std::uint64_t answers = link_.answers();
+    if (!link_.tryExchange(last_measurement_, 1.0))
+      throw std::runtime_error("the board did not answer the run's closing measurement; " + board_.diagnostics());
+    r.closing_answer = link_.answers() - answers;
+  }
   r.exchanges = exchanges_;
   r.missed = missed_;
-  r.safe_heartbeats = heartbeats_;
+  r.answers = link_.answers() - r.closing_answer;
+  r.stale_answers = link_.staleAnswers();
+  r.heartbeats = link_.heartbeats();
+  r.recovering = recovering_;
+  r.safe = safe_;
+  r.last_status = held_.status;
   if (injector_) r.faults = injector_->counts();
   if (const auto& last = link_.lastCommand()) {
     r.board = last->counters;

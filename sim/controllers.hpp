@@ -67,8 +67,14 @@ class GuidingController : public Controller {
 // What the firmware-in-the-loop link did over a run.
 struct LinkReport {
   std::uint64_t exchanges = 0;         // measurements sent
-  std::uint64_t missed = 0;            // steps without an answer (the last command held)
-  std::uint64_t safe_heartbeats = 0;   // heartbeats seen while waiting (board in its safe state)
+  std::uint64_t missed = 0;            // steps without an answer (the last command held, then zero)
+  std::uint64_t answers = 0;           // answers to the measurement just sent
+  std::uint64_t stale_answers = 0;     // answers to an earlier measurement (a stale frame that acted)
+  std::uint64_t heartbeats = 0;        // heartbeats received (board in its safe state)
+  std::uint64_t recovering = 0;        // answers with kStatusRecovering
+  std::uint64_t safe = 0;              // answers with kStatusSafeState
+  std::uint32_t last_status = 0;       // the last answer's controller status
+  std::uint64_t closing_answer = 0;    // 1 if the closing exchange (past the injector) ran
   host::FaultCounts faults;            // what the injector did
   protocol::LinkCounters board;        // the board's counters, from its last command frame
   net::NetCounters board_net;
@@ -80,14 +86,17 @@ class FirmwareController : public Controller {
   // board's (its clock is the host's real time: see firmware/README.md).
   FirmwareController(const std::string& image, const std::string& faults, std::uint32_t watchdog_ms);
   Command<7> exchange(const Measurement<7>& m) override;
-  LinkReport report() const;
+  // Ends the run: one more exchange of the last measurement past the fault injector (the
+  // board's counters then cover every faulted datagram), and what the link did.
+  LinkReport finish();
 
  private:
   host::QemuBoard board_;
   std::unique_ptr<host::FaultInjector> injector_;
   host::FirmwareLink<7> link_;
   Command<7> held_;
-  std::uint64_t exchanges_ = 0, missed_ = 0, heartbeats_ = 0;
+  Measurement<7> last_measurement_;
+  std::uint64_t exchanges_ = 0, missed_ = 0, consecutive_missed_ = 0, recovering_ = 0, safe_ = 0;
 };
 
 }  // namespace tandem::sim

@@ -103,7 +103,13 @@ nlohmann::json linkReportJson(const LinkReport& r) {
   const net::NicCounters& n = r.board_net.nic;
   return {{"exchanges", r.exchanges},
           {"missed", r.missed},
-          {"safe_heartbeats", r.safe_heartbeats},
+          {"answers", r.answers},
+          {"stale_answers", r.stale_answers},
+          {"heartbeats", r.heartbeats},
+          {"recovering_answers", r.recovering},
+          {"safe_answers", r.safe},
+          {"last_status", r.last_status},
+          {"closing_answer", r.closing_answer},
           {"injected",
            {{"sent", r.faults.sent},
             {"dropped", r.faults.dropped},
@@ -188,7 +194,7 @@ int main(int argc, char** argv) {
                              {"wall_s", firmware_run.wall_seconds},
                              {"image", image},
                              {"watchdog_ms", watchdog_ms},
-                             {"link", linkReportJson(f.report())}};
+                             {"link", linkReportJson(f.finish())}};
     }
     const RunResult& run = controller == "firmware" ? firmware_run : core_run;
     RunResult free_run;

@@ -3,8 +3,10 @@
 
 Usage: check_summary.py --sim TANDEM_SIM --out DIR [--check KEY OP VALUE]... -- SIM ARGS
 KEY is a dotted path into the summary (list items by index: take_overs.0.touch_s); OP is
-one of == <= >= < >; VALUE is a number, true, false or null. Every failed check is printed
-with the value found; the exit code is 1 if any fails.
+one of == <= >= < >; VALUE is a number, true, false or null. --sum A OP B compares two sums
+of keys (A and B: KEY+KEY+...; a plain integer is a term too, and a term may be scaled by an
+integer, 3*KEY). Every failed check is printed with the value found; the exit code is 1 if
+any fails.
 """
 import argparse
 import json
@@ -22,6 +24,15 @@ def lookup(summary, key):
     return node
 
 
+def total(summary, text):
+    result = 0
+    for term in text.split("+"):
+        factor, _, key = term.rpartition("*")
+        value = int(key) if key.isdigit() else lookup(summary, key)
+        result += (int(factor) if factor else 1) * value
+    return result
+
+
 def main():
     if "--" not in sys.argv:
         sys.exit("check_summary.py: missing '--' before tandem-sim's arguments")
@@ -30,6 +41,7 @@ def main():
     parser.add_argument("--sim", required=True)
     parser.add_argument("--out", required=True)
     parser.add_argument("--check", nargs=3, action="append", default=[], metavar=("KEY", "OP", "VALUE"))
+    parser.add_argument("--sum", nargs=3, action="append", default=[], metavar=("A", "OP", "B"))
     args = parser.parse_args(sys.argv[1:split])
     run = subprocess.run([args.sim, "--out", args.out, "--no-figures"] + sys.argv[split + 1:])
     if run.returncode != 0:
@@ -47,6 +59,16 @@ def main():
             continue
         ok = found is not None and OPS[op](found, expected) if expected is not None else found is None
         print("%s %s = %r (required %s %r)" % ("ok  " if ok else "FAIL", key, found, op, expected))
+        failed += 0 if ok else 1
+    for left, op, right in args.sum:
+        try:
+            a, b = total(summary, left), total(summary, right)
+        except (KeyError, IndexError, TypeError, ValueError):
+            print("FAIL %s %s %s: a key is missing in the summary" % (left, op, right))
+            failed += 1
+            continue
+        ok = OPS[op](a, b)
+        print("%s %s = %r %s %s = %r" % ("ok  " if ok else "FAIL", left, a, op, right, b))
         failed += 0 if ok else 1
     sys.exit(1 if failed else 0)
 

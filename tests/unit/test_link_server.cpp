@@ -161,4 +161,15 @@ TEST(LinkServer, WatchdogEntersTheSafeStateSendsHeartbeatsAndRecovers) {
   CHECK((FakeBoard::last.command.status & kStatusSafeState) == 0);
   CHECK_FALSE(state.safe);
   LONGS_EQUAL(1, server.counters().watchdog_trips);
+  // A second trip asks for the same run of valid measurements again.
+  server.idle(1080);
+  CHECK(server.tripped());
+  int recovering = 0;
+  for (std::uint32_t k = 1; k <= 4; ++k) {
+    w.measurement(m, 200 + k);
+    w.send(server, 1080 + k);
+    recovering += (FakeBoard::last.command.status & kStatusRecovering) != 0 ? 1 : 0;
+  }
+  LONGS_EQUAL(params.input.recovery_ticks - 1, recovering);
+  LONGS_EQUAL(2, server.counters().watchdog_trips);
 }

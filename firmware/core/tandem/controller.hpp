@@ -202,6 +202,7 @@ void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
     }
     if (!known || !std::isfinite(power) || s.unpaid_work > 0.0) status |= kStatusSafeRampUnpaid;
   }
+  if (!s.safe) s.valid_streak = 0;  // entering: a full run of valid measurements to leave it
   s.safe = true;
   cmd.alpha_h = s.alpha_h;
   cmd.tank_energy = s.psi;

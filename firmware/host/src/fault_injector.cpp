@@ -46,6 +46,11 @@ FaultInjector::FaultInjector(Transport& inner, const FaultRates& rates)
 
 void FaultInjector::send(const std::uint8_t* data, std::size_t size) {
   releaseDue();
+  if (!active_) {
+    inner_.send(data, size);
+    delivered_ = true;
+    return;
+  }
   ++counts_.sent;
   delivered_ = false;
   if (burst_left_ == 0 && rates_.burst_every > 0 && counts_.sent % rates_.burst_every == 0 &&

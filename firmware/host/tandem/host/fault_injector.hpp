@@ -44,6 +44,9 @@ class FaultInjector : public Transport {
   bool lastSendDelivered() const override { return delivered_; }
   std::string diagnostics() const override { return inner_.diagnostics(); }
   const FaultCounts& counts() const { return counts_; }
+  // Off: datagrams pass untouched and uncounted (a run's closing exchange, so that the
+  // board's counters in its answer include the faults of the run's last datagrams).
+  void setActive(bool active) { active_ = active; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -59,6 +62,7 @@ class FaultInjector : public Transport {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   FaultCounts counts_;
   bool delivered_ = true;
+  bool active_ = true;
   std::uint64_t burst_left_ = 0;
   std::vector<std::uint8_t> held_;  // reordered: goes out after the next datagram
   std::deque<Delayed> delayed_;

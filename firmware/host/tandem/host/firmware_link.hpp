@@ -60,7 +60,14 @@ class FirmwareLink {
     protocol::CommandMessage<N> c;
     while (receive(c, timeout_s)) {
       last_ = c;
-      if (c.measurement_sequence == sequence) return c;
+      if ((c.board_status & protocol::kBoardHeartbeat) != 0) {
+        ++heartbeats_;
+      } else if (c.measurement_sequence == sequence) {
+        ++answers_;
+        return c;
+      } else {
+        ++stale_answers_;  // an answer to an earlier measurement, come late
+      }
     }
     return std::nullopt;
   }
@@ -75,12 +82,16 @@ class FirmwareLink {
   const std::optional<protocol::CommandMessage<N>>& lastCommand() const { return last_; }
   const protocol::ParserCounters& counters() const { return parser_.counters(); }
   std::uint32_t malformed() const { return malformed_; }
+  std::uint64_t answers() const { return answers_; }              // answers to the awaited measurement
+  std::uint64_t staleAnswers() const { return stale_answers_; }  // answers to earlier ones
+  std::uint64_t heartbeats() const { return heartbeats_; }
 
  private:
   Transport& transport_;
   protocol::FrameParser parser_;
   std::uint32_t sequence_ = 0;
   std::uint32_t malformed_ = 0;
+  std::uint64_t answers_ = 0, stale_answers_ = 0, heartbeats_ = 0;
   std::uint8_t buffer_[2048] = {};
   std::optional<protocol::CommandMessage<N>> last_;
 };
