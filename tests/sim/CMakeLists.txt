@@ -64,6 +64,51 @@ add_test(NAME sim.CoreEqualsFirmware COMMAND ${check} --out ${out}/both
   -- --scenario ${scenarios}/button_press.yaml --controller both --seconds 1.5
      --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
 
+# The image in the loop through the seeded fault injector (10 s of the button task each):
+# every fault the injector made is in the board's counters (a corrupted frame is caught by
+# its CRC, a duplicate is a replay, a reordered one arrives out of order, every datagram not
+# ticked is a gap in the sequence), exactly one answer per measurement ticked and none to a
+# stale one. Bursts longer than the watchdog trip it once each, the board sends heartbeats in
+# its safe state and recovers after recovery_ticks (10) valid measurements each time.
+set(link_run --scenario ${scenarios}/button_press.yaml --controller firmware --seconds 10 --watchdog-ms 100
+    --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
+set(l firmware.link)
+set(link_identities
+  --sum ${l}.board.corrupted == ${l}.injected.corrupted
+  --sum ${l}.board.replayed == ${l}.injected.duplicated
+  --sum ${l}.board.out_of_order == ${l}.injected.reordered
+  --sum ${l}.board.frames == ${l}.answers+${l}.closing_answer
+  --sum ${l}.answers+${l}.missed == ${l}.exchanges
+  --sum ${l}.board.frames+${l}.injected.dropped+${l}.injected.corrupted+${l}.injected.reordered+${l}.injected.burst_dropped
+        == ${l}.injected.sent+1
+  --check ${l}.stale_answers == 0
+  --check ${l}.board.malformed == 0
+  --check ${l}.board_network.dropped == 0
+  --check ${l}.board_network.rx_dropped == 0)
+foreach(rates "1:0.01:0.001" "10:0.1:0.01")  # percent: drop rate, rate of the other faults
+  string(REPLACE ":" ";" rates ${rates})
+  list(GET rates 0 loss)
+  list(GET rates 1 drop)
+  list(GET rates 2 other)
+  add_test(NAME sim.FirmwareLinkLoss${loss} COMMAND ${check} --out ${out}/link_loss${loss}
+    ${link_identities}
+    --sum ${l}.board.lost == ${l}.injected.dropped+${l}.injected.corrupted+${l}.injected.reordered
+    --check ${l}.board.watchdog_trips == 0
+    --check ${l}.injected.dropped ">" 0
+    --check ${l}.injected.corrupted ">" 0
+    -- ${link_run} --link-faults drop=${drop},corrupt=${other},duplicate=${other},reorder=${other},delay=${other},seed=${loss})
+endforeach()
+add_test(NAME sim.FirmwareLinkBursts COMMAND ${check} --out ${out}/link_bursts
+  ${link_identities}
+  --sum ${l}.board.watchdog_trips == ${l}.injected.bursts
+  --check ${l}.injected.bursts == 3
+  --check ${l}.board.lost == 0
+  --sum ${l}.heartbeats ">=" 3*${l}.injected.bursts
+  --sum ${l}.recovering_answers == 9*${l}.injected.bursts
+  --check ${l}.last_status == 0
+  --check metrics.pressed == true
+  -- ${link_run} --link-faults burst_every=3000,burst_length=200,burst_s=0.4,seed=4)
+
 # A bad scenario file: the error names the file, the line and the key.
 add_test(NAME sim.ScenarioErrorNamesLine COMMAND tandem-sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml
   --out ${out}/bad)
