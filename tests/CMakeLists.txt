@@ -109,20 +109,31 @@ echo \"$out\"; [ $code -eq 2 ] && echo \"$out\" | grep -q 'Errors (2 failures, 3
 add_test(NAME firmware.SelfCheckEqualsHost
          COMMAND sh -c "target=$(${qemu_line} ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-self-check.elf | tr -d '\\r'); \
 host=$($<TARGET_FILE:tandem_host_self_check>); echo \"$target\"; [ -n \"$host\" ] && [ \"$target\" = \"$host\" ]")
-# Link, protocol and watchdog over QEMU's serial socket.
-add_executable(tandem_firmware_tests firmware/main.cpp firmware/test_firmware_link.cpp)
+# Link, protocol, network and watchdog over QEMU's emulated Ethernet; the link server on a
+# loopback UDP socket.
+add_executable(tandem_firmware_tests firmware/main.cpp firmware/test_firmware_link.cpp firmware/test_loopback_link.cpp)
 target_include_directories(tandem_firmware_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
-target_compile_definitions(tandem_firmware_tests PRIVATE TANDEM_FIRMWARE_IMAGE="${firmware_image}")
-target_link_libraries(tandem_firmware_tests PRIVATE tandem_firmware_host PkgConfig::CPPUTEST)
-add_test(NAME firmware.Link COMMAND tandem_firmware_tests)
-set_tests_properties(firmware.Link PROPERTIES TIMEOUT 300)
+target_compile_definitions(tandem_firmware_tests PRIVATE TANDEM_FIRMWARE_IMAGE="${firmware_image}"
+                           TANDEM_LINK_SERVER="$<TARGET_FILE:tandem-link-server>")
+target_link_libraries(tandem_firmware_tests PRIVATE tandem_firmware_host tandem_task_button_press tandem_robot_Fr3
+                      PkgConfig::CPPUTEST)
+add_dependencies(tandem_firmware_tests tandem-link-server)
+add_test(NAME firmware.Link COMMAND tandem_firmware_tests -sg FirmwareLink)
+add_test(NAME firmware.LoopbackLink COMMAND tandem_firmware_tests -sg LoopbackLink)
+set_tests_properties(firmware.Link firmware.LoopbackLink PROPERTIES TIMEOUT 300)
 # A recorded button_press run replayed to the image: commands equal the host core's.
 add_test(NAME firmware.Record COMMAND tandem-record --seconds 10 --out ${CMAKE_CURRENT_BINARY_DIR}/button_press_10s.tlog)
 set_tests_properties(firmware.Record PROPERTIES FIXTURES_SETUP recording)
 add_test(NAME firmware.ReplayEqualsHostCore
          COMMAND tandem-replay --image ${firmware_image} --recording ${CMAKE_CURRENT_BINARY_DIR}/button_press_10s.tlog
-                 --ticks 2000 --tolerance 1e-12)
-set_tests_properties(firmware.ReplayEqualsHostCore PROPERTIES FIXTURES_REQUIRED recording TIMEOUT 600)
+                 --ticks 2000 --tolerance 1e-12 --pcap ${CMAKE_CURRENT_BINARY_DIR}/replay.pcap)
+set_tests_properties(firmware.ReplayEqualsHostCore PROPERTIES FIXTURES_REQUIRED recording FIXTURES_SETUP pcap
+                     TIMEOUT 600)
+# Its frames on the wire, decoded by scapy (Debian's python3-scapy, hence Debian's python3):
+# checksums, lengths, addresses, the ARP exchange, one protocol frame per datagram.
+add_test(NAME firmware.PcapChecksByScapy
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_pcap.py ${CMAKE_CURRENT_BINARY_DIR}/replay.pcap 2000)
+set_tests_properties(firmware.PcapChecksByScapy PROPERTIES FIXTURES_REQUIRED pcap)
 
 # The simulation scenarios, shortened (sim/; the firmware comparison needs the cross build).
 add_subdirectory(sim)

@@ -22,6 +22,7 @@ packages=(
   libsimbody-dev            # the second reference, and the simulated plant
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib  # the firmware
   qemu-system-arm           # runs the firmware image (mps2-an500)
+  python3-scapy             # an independent decoder of the frames on the emulated Ethernet
   libsundials-dev           # CVODE: the passivity suite's task-space plant
   libz3-dev                 # SMT proofs of the tank and authority bounds
   libnlopt-cxx-dev libnlopt-dev  # SEDS and LPV-DS learning (LASA benchmark)

@@ -27,7 +27,7 @@
 using namespace tandem;
 
 int main(int argc, char** argv) {
-  std::string image, recording, csv, summary;
+  std::string image, recording, csv, summary, pcap;
   std::vector<std::string> settings = {"watchdog_ms=10000"};
   bool count = false;
   double tolerance = 1e-12;
@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--csv", csv, "per-tick output (CSV)");
   app.add_option("--summary", summary, "summary (JSON)");
+  app.add_option("--pcap", pcap, "every Ethernet frame on QEMU's wire (pcap, QEMU's filter-dump)");
   app.add_option("--setting", settings, "key=value for the image (default watchdog_ms=10000)");
   app.add_flag("--count", count, "count executed instructions per tick (-icount)");
   app.add_option("--tolerance", tolerance, "largest difference allowed to the host core")
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
     options.image = image;
     options.settings = settings;
     options.count_instructions = count;
+    options.pcap = pcap;
     host::QemuBoard board(options);
     host::FirmwareLink<7> link(board);  // UDP over QEMU's emulated Ethernet
 

@@ -1,0 +1,143 @@
+// A board reached through the host's own network stack, as a real one on a network: the
+// host build of the board's link server (tandem-link-server) on a loopback address, a plain
+// UDP socket (host::UdpSocket). Every command equals the in-process core's on the same
+// measurements, bit for bit; the fault injector works on this transport too.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <string>
+#include <thread>
+
+#include "Fr3_dynamics.hpp"
+#include "button_press_task.hpp"
+#include "fr3_setup.hpp"
+#include "tandem/host/command_difference.hpp"
+#include "tandem/host/fault_injector.hpp"
+#include "tandem/host/firmware_link.hpp"
+#include "tandem/host/udp_socket.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+extern char** environ;
+
+using namespace tandem;
+
+namespace {
+
+// Starts tandem-link-server on `address`; stops it when it goes out of scope.
+class LinkServerProcess {
+ public:
+  explicit LinkServerProcess(const std::string& address) {
+    std::string program = TANDEM_LINK_SERVER, bind = "--bind", watchdog = "--watchdog-ms", ms = "10000";
+    std::string where = address;
+    char* argv[] = {program.data(), bind.data(), where.data(), watchdog.data(), ms.data(), nullptr};
+    if (posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv, environ) != 0) FAIL("cannot start tandem-link-server");
+  }
+  ~LinkServerProcess() {
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+Measurement<7> measurement(int k) {
+  ControllerParams<7> p;
+  firmware::configureForFr3(p);
+  Measurement<7> m;
+  m.qdot.setConstant(0.05);
+  m.q = p.null_space.posture + 0.001 * k * m.qdot;
+  return m;
+}
+
+// The first answer, retried while the server starts up.
+protocol::CommandMessage<7> firstAnswer(host::FirmwareLink<7>& link, const Measurement<7>& m) {
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    if (auto c = link.tryExchange(m, 0.05)) return *c;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));  // not listening yet: refused at once
+  }
+  FAIL("tandem-link-server did not answer");
+  return {};
+}
+
+std::string loopbackAddress() {  // a port per process: parallel test runs do not collide
+  return "127.0.0.2:" + std::to_string(20000 + getpid() % 20000);
+}
+
+}  // namespace
+
+TEST_GROUP(LoopbackLink){};
+
+TEST(LoopbackLink, CommandsEqualTheCoresOverAPlainUdpSocket) {
+  const std::string address = loopbackAddress();
+  LinkServerProcess server(address);
+  host::UdpSocket socket(address, "127.0.0.1:0");
+  host::FirmwareLink<7> link(socket);
+
+  namespace task = tasks::button_press;
+  const robots::Fr3 robot;
+  ControllerParams<7> params;
+  ControllerState<7> state;
+  CHECK(firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(), params, state)
+            .ok());
+  double worst = 0;
+  for (int k = 0; k < 300; ++k) {
+    Measurement<7> m = measurement(k);
+    const protocol::CommandMessage<7> reply = k == 0 ? firstAnswer(link, m) : link.exchange(m, 2.0);
+    m.counter = reply.measurement_sequence;
+    Command<7> expected;
+    tick(robot, params, task::demonstration, state, m, expected);
+    worst = std::max(worst, host::commandDifference(reply.command, expected));
+  }
+  DOUBLES_EQUAL(0.0, worst, 0.0);
+  CHECK(link.answers() == 300);
+}
+
+TEST(LoopbackLink, FaultsAreCountedByTheServer) {
+  const std::string address = loopbackAddress();
+  LinkServerProcess server(address);
+  host::UdpSocket socket(address, "127.0.0.1:0");
+  host::FaultRates rates = host::parseFaultRates("drop=0.1,duplicate=0.05,corrupt=0.05,reorder=0.05,seed=7");
+  host::FaultInjector faults(socket, rates);
+  host::FirmwareLink<7> link(faults);
+  faults.setActive(false);
+  firstAnswer(link, measurement(0));
+  faults.setActive(true);
+  for (int k = 1; k <= 400; ++k) link.tryExchange(measurement(k), 2.0);
+  faults.setActive(false);
+  const protocol::CommandMessage<7> last = link.exchange(measurement(401), 2.0);
+  const host::FaultCounts& f = faults.counts();
+  CHECK(f.dropped > 0 && f.duplicated > 0 && f.corrupted > 0 && f.reordered > 0);
+  LONGS_EQUAL(f.corrupted, last.counters.parser.corrupted);
+  LONGS_EQUAL(f.duplicated, last.counters.parser.replayed);
+  LONGS_EQUAL(f.reordered, last.counters.parser.out_of_order);
+  LONGS_EQUAL(f.dropped + f.corrupted + f.reordered, last.counters.parser.lost);
+  LONGS_EQUAL(400 - f.dropped - f.corrupted - f.reordered + 2, last.counters.parser.frames);
+  CHECK(link.staleAnswers() == 0);
+}
+
+TEST(LoopbackLink, NamesABadAddress) {
+  try {
+    host::UdpSocket socket("127.0.0.2", "127.0.0.1:0");
+    FAIL("accepted an address without a port");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("'127.0.0.2'") != std::string::npos);
+  }
+  try {
+    host::parseFaultRates("drop=2");
+    FAIL("accepted a probability above 1");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("drop") != std::string::npos);
+  }
+  try {
+    host::parseFaultRates("lose=0.1");
+    FAIL("accepted an unknown key");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("'lose'") != std::string::npos);
+  }
+}
