@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the parsers' and the link's libFuzzer targets (clang, ASan, UBSan) and runs each for a while on
+# Builds the parsers', the link's and the network stack's libFuzzer targets (clang, ASan, UBSan) and runs each for a while on
 # the corpus in tests/fuzz/corpus. Fails if any input crashes or trips a sanitizer.
 # Usage: toolchain/fuzz.sh [seconds per target, default 30]
 set -euo pipefail
@@ -9,7 +9,7 @@ cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz -j "$(nproc)"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for target in fuzz_task_file:task fuzz_demonstration_csv:csv fuzz_link:link; do
+for target in fuzz_task_file:task fuzz_demonstration_csv:csv fuzz_link:link fuzz_net:net; do
   IFS=: read -r name seeds <<< "$target"
   mkdir -p "$work/$name"
   echo "== $name for ${seconds}s"
