@@ -18,7 +18,8 @@
 //
 // `Board` provides static send(const uint8_t*, size_t) (one datagram to the host),
 // counts() (a free-running timer), lock() / unlock(uint32_t) (interrupts around the tick)
-// and netCounters() (its network interface's, reported in every command frame).
+// netCounters() (its network interface's, reported in every command frame) and linkCost()
+// (timer counts it spent on the previous exchange outside the tick).
 #pragma once
 
 #include <cstdint>
@@ -76,6 +77,8 @@ class LinkServer {
   }
 
   bool tripped() const { return tripped_; }
+  std::uint32_t ticks() const { return ticks_; }                    // measurements ticked
+  std::uint32_t lastTickCost() const { return message_.tick_cost; }  // timer counts
   protocol::LinkCounters counters() const {
     return protocol::LinkCounters{parser_.counters(), malformed_, watchdog_trips_};
   }
@@ -97,12 +100,14 @@ class LinkServer {
     message_.measurement_sequence = frame.sequence;
     message_.board_status = protocol::kBoardOk;
     message_.tick_cost = stop - start;
+    ++ticks_;
     send();
   }
 
   void send() {
     message_.counters = counters();
     message_.net = Board::netCounters();
+    message_.link_cost = Board::linkCost();
     const std::size_t length = protocol::encodeCommand(message_, payload_);
     const std::size_t size = protocol::encodeFrame(protocol::FrameType::kCommand, ++sequence_, payload_,
                                                    length, out_, sizeof out_);
@@ -122,6 +127,7 @@ class LinkServer {
   std::uint32_t sequence_ = 0;
   std::uint32_t malformed_ = 0;
   std::uint32_t watchdog_trips_ = 0;
+  std::uint32_t ticks_ = 0;
   std::uint32_t last_valid_ms_ = 0;
   std::uint32_t next_heartbeat_ms_ = 0;
   bool armed_ = false;

@@ -36,6 +36,7 @@ net::EndpointConfig networkConfig() {
 
 net::UdpEndpoint endpoint(networkConfig());
 std::uint8_t tx_frame[net::kMaxFrame];
+std::uint32_t link_cost = 0;  // timer counts of the last exchange outside its tick
 
 struct Mps2Board {
   static void send(const std::uint8_t* data, std::size_t size) {
@@ -46,6 +47,7 @@ struct Mps2Board {
   static std::uint32_t lock() { return board::disableInterrupts(); }
   static void unlock(std::uint32_t mask) { board::restoreInterrupts(mask); }
   static net::NetCounters netCounters() { return {endpoint.counters(), board::ethernetCounters()}; }
+  static std::uint32_t linkCost() { return link_cost; }
 };
 
 const robots::Fr3 robot;
@@ -54,9 +56,13 @@ ControllerState<7> state;
 link::LinkServer<robots::Fr3, Mps2Board> server(robot, params, task::demonstration, state);
 
 // Every frame waiting in the receive buffers: ARP and echo answered, datagrams to the link.
+// An exchange's link cost: the receive interrupt, the endpoint, the parser, the command's
+// encoding and its transmission; everything but the tick (reported in the next command).
 void serviceNetwork() {
   std::size_t size = 0;
   while (const std::uint8_t* frame = board::ethernetPeek(size)) {
+    const std::uint32_t start = board::timerCounts();
+    const std::uint32_t ticks = server.ticks();
     switch (endpoint.receive(frame, size)) {
       case net::Received::kReply:
         board::ethernetSend(endpoint.reply(), endpoint.replySize());
@@ -69,6 +75,12 @@ void serviceNetwork() {
         break;
     }
     board::ethernetRelease();
+    if (server.ticks() != ticks) {
+      const std::uint32_t mask = board::disableInterrupts();
+      const std::uint32_t interrupt = board::ethernetTakeInterruptCounts();
+      board::restoreInterrupts(mask);
+      link_cost = board::timerCounts() - start - server.lastTickCost() + interrupt;
+    }
   }
 }
 

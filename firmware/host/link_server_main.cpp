@@ -49,6 +49,7 @@ struct HostBoard {
   static std::uint32_t lock() { return 0; }
   static void unlock(std::uint32_t) {}
   static net::NetCounters netCounters() { return {}; }  // the host's stack counts for itself
+  static std::uint32_t linkCost() { return 0; }
 };
 
 }  // namespace

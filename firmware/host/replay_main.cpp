@@ -69,16 +69,21 @@ int main(int argc, char** argv) {
     host::FirmwareLink<7> link(board);  // UDP over QEMU's emulated Ethernet
 
     std::ostringstream rows;
-    rows << "tick,status,board_status,alpha_h,tank_energy,difference,instructions";
+    rows << "tick,status,board_status,alpha_h,tank_energy,difference,instructions,link_instructions,round_trip_us";
     for (int j = 0; j < 7; ++j) rows << ",tau" << j;
     rows << "\n";
-    std::vector<double> instructions;
+    std::vector<double> instructions, link_instructions, round_trips;
+    double exchanging_s = 0;  // wall time inside the exchanges (the link, not the host's core)
     double worst = 0.0;
     int worst_tick = 0;
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t k = 0; k < measurements.size(); ++k) {
       Measurement<7> m = measurements[k];
+      const auto sent = std::chrono::steady_clock::now();
       const protocol::CommandMessage<7> reply = link.exchange(m);
+      const double round_trip = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+      exchanging_s += round_trip;
+      round_trips.push_back(round_trip * 1e6);
       m.counter = reply.measurement_sequence;  // the board ticked on the link's numbering
       Command<7> reference;
       tick(robot, params, task::demonstration, state, m, reference);
@@ -88,9 +93,13 @@ int main(int argc, char** argv) {
         worst_tick = static_cast<int>(k + 1);
       }
       const double n = count ? std::round(reply.tick_cost * 5.0 / 16.0) : NAN;
+      // The link's cost of the previous exchange (the first has none before it).
+      const double l = count && k > 0 ? std::round(reply.link_cost * 5.0 / 16.0) : NAN;
       if (count) instructions.push_back(n);
+      if (count && k > 0) link_instructions.push_back(l);
       rows << k + 1 << "," << reply.command.status << "," << reply.board_status << ","
-           << reply.command.alpha_h << "," << reply.command.tank_energy << "," << d << "," << n;
+           << reply.command.alpha_h << "," << reply.command.tank_energy << "," << d << "," << n << "," << l << ","
+           << round_trip * 1e6;
       for (int j = 0; j < 7; ++j) rows << "," << reply.command.tau[j];
       rows << "\n";
       if ((k + 1) % 1000 == 0 || k + 1 == measurements.size()) {
@@ -103,9 +112,18 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::ostringstream json;
+    std::vector<double> sorted_trips = round_trips;
+    std::sort(sorted_trips.begin(), sorted_trips.end());
+    const double rtt_median = sorted_trips[sorted_trips.size() / 2];
+    const double rtt_p99 = sorted_trips[std::min(sorted_trips.size() - 1, sorted_trips.size() * 99 / 100)];
     json << "{\"ticks\": " << measurements.size() << ", \"largest_difference\": " << worst
          << ", \"worst_tick\": " << worst_tick << ", \"tolerance\": " << tolerance
-         << ", \"ticks_per_second\": " << measurements.size() / seconds;
+         << ", \"ticks_per_second\": " << measurements.size() / seconds
+         << ", \"exchanges_per_second\": " << measurements.size() / exchanging_s
+         << ", \"round_trip_median_us\": " << rtt_median << ", \"round_trip_p99_us\": " << rtt_p99
+         << ", \"round_trip_max_us\": " << sorted_trips.back();
+    std::cout << "tandem-replay: " << measurements.size() / exchanging_s << " exchanges per second on the link; round trip median "
+              << rtt_median << " us, 99th percentile " << rtt_p99 << " us\n";
     if (count) {
       std::vector<double> sorted = instructions;
       std::sort(sorted.begin(), sorted.end());
@@ -114,6 +132,15 @@ int main(int argc, char** argv) {
            << ", \"instructions_min\": " << sorted.front();
       std::cout << "tandem-replay: instructions per tick: median " << median << ", max " << sorted.back()
                 << ", min " << sorted.front() << " (" << sorted.size() << " ticks)\n";
+      if (!link_instructions.empty()) {
+        std::sort(link_instructions.begin(), link_instructions.end());
+        const double link_median = link_instructions[link_instructions.size() / 2];
+        json << ", \"link_instructions_median\": " << link_median
+             << ", \"link_instructions_max\": " << link_instructions.back();
+        std::cout << "tandem-replay: instructions per exchange outside the tick (interrupt, UDP/IP, frame, "
+                     "transmit): median "
+                  << link_median << ", max " << link_instructions.back() << "\n";
+      }
     }
     json << "}\n";
     if (!csv.empty()) codegen::writeAtomically(csv, rows.str());

@@ -35,6 +35,7 @@ struct CheckingBoard {
   static std::uint32_t lock() { return 0; }
   static void unlock(std::uint32_t) {}
   static net::NetCounters netCounters() { return {}; }
+  static std::uint32_t linkCost() { return 0; }
 };
 protocol::FrameParser* CheckingBoard::parser = nullptr;
 

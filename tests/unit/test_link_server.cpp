@@ -34,6 +34,7 @@ struct FakeBoard {
     n.nic.link_up = 1;
     return n;
   }
+  static std::uint32_t linkCost() { return 1234; }
 };
 FrameParser* FakeBoard::parser = nullptr;
 CommandMessage<N> FakeBoard::last;
@@ -121,6 +122,7 @@ TEST(LinkServer, EveryValidMeasurementGivesOneCommandAndNothingElseDoes) {
   LONGS_EQUAL(1, FakeBoard::last.counters.malformed);
   // The board's network counters travel in every command frame.
   LONGS_EQUAL(41, FakeBoard::last.net.endpoint.delivered);
+  LONGS_EQUAL(1234, FakeBoard::last.link_cost);
   LONGS_EQUAL(1, FakeBoard::last.net.nic.link_up);
 }
 

@@ -242,6 +242,7 @@ TEST(Protocol, CommandRoundTrips) {
   c.net.endpoint.received = 9;
   c.net.endpoint.source = 4;
   c.net.nic.link_up = 1;
+  c.link_cost = 4321;
   std::uint8_t payload[commandPayloadSize<7>()];
   LONGS_EQUAL(commandPayloadSize<7>(), encodeCommand(c, payload));
   CommandMessage<7> d;
@@ -256,13 +257,15 @@ TEST(Protocol, CommandRoundTrips) {
   LONGS_EQUAL(-1, d.command.i_min);
   CHECK(d.command.x_ref == c.command.x_ref);
   CHECK(d.command.w_ref == c.command.w_ref);
-  LONGS_EQUAL(212 + 4 * 25, sizeof payload);  // the README's layout: 11 link and 25 network counters
+  LONGS_EQUAL(212 + 4 * 25 + 4, sizeof payload);  // the README's layout: 11 link, 25 network counters, link cost
   LONGS_EQUAL(3, d.counters.parser.corrupted);
   LONGS_EQUAL(2, d.counters.watchdog_trips);
   LONGS_EQUAL(9, d.net.endpoint.received);
   LONGS_EQUAL(4, d.net.endpoint.source);  // the last endpoint counter
   LONGS_EQUAL(1, d.net.nic.link_up);      // the last on the wire
   LONGS_EQUAL(1, getU32(payload + 212 + 4 * 24));
+  LONGS_EQUAL(4321, d.link_cost);
+  LONGS_EQUAL(4321, getU32(payload + 212 + 4 * 25));
   CHECK(decodeCommand(Frame{FrameType::kMeasurement, 1, payload, sizeof payload}, d) == DecodeError::kType);
   CHECK(decodeCommand(Frame{FrameType::kCommand, 1, payload, sizeof payload - 4}, d) == DecodeError::kLength);
   payload[20] = 6;

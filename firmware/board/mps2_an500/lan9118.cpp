@@ -1,5 +1,7 @@
 #include "lan9118.hpp"
 
+#include "clock.hpp"
+
 namespace tandem::board {
 namespace {
 
@@ -58,6 +60,7 @@ std::uint16_t g_sizes[kSlots];
 volatile std::uint32_t g_head = 0;  // written by the interrupt
 volatile std::uint32_t g_tail = 0;  // written by the main loop
 net::NicCounters g_counters;
+volatile std::uint32_t g_interrupt_counts = 0;
 
 bool macWait() {
   for (int i = 0; i < kWait; ++i)
@@ -140,16 +143,24 @@ bool ethernetSend(const std::uint8_t* frame, std::size_t size) {
   }
   chip().tx_data[0] = kTxFirst | kTxLast | static_cast<std::uint32_t>(size);                 // command A
   chip().tx_data[0] = (static_cast<std::uint32_t>(g_counters.tx_frames) << 16) | static_cast<std::uint32_t>(size);  // B
-  for (std::uint32_t w = 0; w < words; ++w) {
+  const std::uint32_t whole = static_cast<std::uint32_t>(size / 4);
+  for (std::uint32_t w = 0; w < whole; ++w) {
+    const std::uint8_t* b = frame + 4 * w;
+    chip().tx_data[0] = static_cast<std::uint32_t>(b[0] | b[1] << 8 | b[2] << 16 | b[3] << 24);
+  }
+  if (whole < words) {  // the last 1-3 bytes
     std::uint32_t v = 0;
-    for (std::uint32_t b = 0; b < 4; ++b) {
-      const std::size_t i = 4 * w + b;
-      if (i < size) v |= static_cast<std::uint32_t>(frame[i]) << (8 * b);
-    }
+    for (std::size_t i = 4 * whole; i < size; ++i) v |= static_cast<std::uint32_t>(frame[i]) << (8 * (i % 4));
     chip().tx_data[0] = v;
   }
   ++g_counters.tx_frames;
   return true;
+}
+
+std::uint32_t ethernetTakeInterruptCounts() {
+  const std::uint32_t counts = g_interrupt_counts;
+  g_interrupt_counts = 0;
+  return counts;
 }
 
 net::NicCounters ethernetCounters() {
@@ -165,7 +176,8 @@ net::NicCounters ethernetCounters() {
 // frame's length (its FCS included). A frame with an error or too long for a buffer is read
 // out and dropped. When every buffer is full the rest waits in the chip's FIFO (about 10 KB)
 // with the interrupt masked until ethernetRelease(); only a full chip FIFO loses frames.
-extern "C" void Ethernet_Handler() {
+namespace {
+void drainReceiveFifo() {
   using namespace tandem::board;
   chip().int_sts = kIntRxStatusLevel;  // first: a frame arriving while draining raises it again
   while (((chip().rx_fifo_inf >> 16) & 0xFFu) != 0) {
@@ -192,4 +204,12 @@ extern "C" void Ethernet_Handler() {
     __asm volatile("dmb" ::: "memory");
     g_head = head + 1;
   }
+}
+}  // namespace
+
+extern "C" void Ethernet_Handler() {
+  const std::uint32_t start = tandem::board::timerCounts();
+  drainReceiveFifo();
+  using tandem::board::g_interrupt_counts;
+  g_interrupt_counts = g_interrupt_counts + (tandem::board::timerCounts() - start);
 }

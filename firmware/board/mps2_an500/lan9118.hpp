@@ -24,5 +24,7 @@ void ethernetRelease();
 bool ethernetSend(const std::uint8_t* frame, std::size_t size);
 // The counters, with the PHY's link status read now.
 net::NicCounters ethernetCounters();
+// Timer counts spent in the receive interrupt since the last call (call with interrupts masked).
+std::uint32_t ethernetTakeInterruptCounts();
 
 }  // namespace tandem::board

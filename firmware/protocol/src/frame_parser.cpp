@@ -10,6 +10,7 @@ bool FrameParser::push(std::uint8_t byte) {
     delivered_ = false;
   }
   buffer_[size_++] = byte;  // size_ < kMaxFrame: evaluate() never keeps a full buffer
+  if (size_ < need_) return false;  // the candidate cannot be judged before it is complete
   return evaluate();
 }
 
@@ -38,6 +39,7 @@ void FrameParser::expire() {
 void FrameParser::dropBytes(std::size_t count) {
   for (std::size_t i = count; i < size_; ++i) buffer_[i - count] = buffer_[i];
   size_ -= count;
+  need_ = 0;
 }
 
 // Drops the candidate at buffer_[0] and moves to the next possible sync byte.
@@ -76,7 +78,10 @@ bool FrameParser::evaluate() {
       continue;
     }
     const std::size_t total = kHeaderSize + length + kCrcSize;
-    if (size_ < total) return false;
+    if (size_ < total) {
+      need_ = total;  // header checked: nothing to judge until the frame is complete
+      return false;
+    }
     const std::uint32_t crc = getU32(buffer_ + kHeaderSize + length);
     if (crc != crc32(buffer_ + 2, kHeaderSize - 2 + length)) {
       ++counters_.corrupted;

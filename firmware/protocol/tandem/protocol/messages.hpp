@@ -50,7 +50,8 @@ struct CommandMessage {
   std::uint32_t tick_cost = 0;  // timer counts of the last tick (board clock, 25 MHz)
   Command<N> command;
   LinkCounters counters;
-  net::NetCounters net;  // the board's network interface and UDP endpoint
+  net::NetCounters net;        // the board's network interface and UDP endpoint
+  std::uint32_t link_cost = 0;  // timer counts of the previous exchange outside its tick (board clock)
 };
 
 enum class DecodeError { kNone, kType, kLength, kJointCount, kObstacleCount, kFlags };
@@ -92,10 +93,10 @@ constexpr std::size_t measurementPayloadSize(int obstacles = 0, bool start_goal 
 
 // Command payload: measurement sequence, board status, tick cost, controller status,
 // i_min, joint count (+3 reserved); tau (N), alpha_h, tank energy, x_ref (3), w_ref (6);
-// the link counters; the network counters.
+// the link counters; the network counters; the link cost.
 template <int N>
 constexpr std::size_t commandPayloadSize() {
-  return 24 + 8 * (N + 11) + 4 * kLinkCounterCount + 4 * net::kNetCounterCount;
+  return 24 + 8 * (N + 11) + 4 * kLinkCounterCount + 4 * net::kNetCounterCount + 4;
 }
 
 template <int N>
@@ -186,6 +187,8 @@ std::size_t encodeCommand(const CommandMessage<N>& c, std::uint8_t* out) {
     putU32(p, *v);
     p += 4;
   }
+  putU32(p, c.link_cost);
+  p += 4;
   return static_cast<std::size_t>(p - out);
 }
 
@@ -214,6 +217,7 @@ DecodeError decodeCommand(const Frame& f, CommandMessage<N>& c) {
     *v = getU32(p);
     p += 4;
   }
+  c.link_cost = getU32(p);
   return DecodeError::kNone;
 }
 
