@@ -5,7 +5,8 @@
 # self-check under QEMU against the same check built for the host.
 # With --cost: also replays a recorded 10-second button_press run to the image under
 # `-icount` and writes the executed instructions per tick (median, maximum; CSV, JSON, PNG)
-# and the parts of a tick (tandem-cost.elf) to build/firmware/figures/.
+# and the parts of a tick (tandem-cost.elf) to build/firmware/figures/; and, without -icount,
+# the link's exchanges per second and round trips (a histogram).
 # Usage: toolchain/firmware.sh <host build dir> [--cost]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -49,9 +50,13 @@ if [ "$cost" = "--cost" ]; then
   "$host/firmware/host/tandem-replay" --image "$image" --recording "$out/button_press_10s.tlog" --count \
     --csv "$out/tick_cost.csv" --summary "$out/tick_cost.json"
   gnuplot -e "dir='$out'" toolchain/plot_tick_cost.gp
+  echo "== exchanges per second and round trips on the emulated Ethernet (no -icount; a benchmark, not a test):"
+  "$host/firmware/host/tandem-replay" --image "$image" --recording "$out/button_press_10s.tlog" \
+    --csv "$out/link_round_trip.csv" --summary "$out/link_round_trip.json"
+  gnuplot -e "dir='$out'" toolchain/plot_link_round_trip.gp
   echo "== the parts of a tick (worst of 200 ticks far from the path, instructions):"
   timeout 300 qemu-system-arm -M mps2-an500 -display none -monitor none -serial none \
     -chardev stdio,id=semi -semihosting-config enable=on,target=native,chardev=semi \
     -icount shift=7,align=off,sleep=on -kernel build/firmware/firmware/tandem-cost.elf | tr -d '\r' | tee "$out/tick_parts.txt"
-  echo "figures: $out/tick_cost.png, $out/tick_cost.csv, $out/tick_cost.json, $out/tick_parts.txt"
+  echo "figures: $out/tick_cost.{png,csv,json}, $out/link_round_trip.{png,csv,json}, $out/tick_parts.txt"
 fi
