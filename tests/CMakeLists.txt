@@ -115,8 +115,7 @@ add_executable(tandem_firmware_tests firmware/main.cpp firmware/test_firmware_li
 target_include_directories(tandem_firmware_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
 target_compile_definitions(tandem_firmware_tests PRIVATE TANDEM_FIRMWARE_IMAGE="${firmware_image}"
                            TANDEM_LINK_SERVER="$<TARGET_FILE:tandem-link-server>")
-target_link_libraries(tandem_firmware_tests PRIVATE tandem_firmware_host tandem_task_button_press tandem_robot_Fr3
-                      PkgConfig::CPPUTEST)
+target_link_libraries(tandem_firmware_tests PRIVATE tandem_firmware_host PkgConfig::CPPUTEST)
 add_dependencies(tandem_firmware_tests tandem-link-server)
 add_test(NAME firmware.Link COMMAND tandem_firmware_tests -sg FirmwareLink)
 add_test(NAME firmware.LoopbackLink COMMAND tandem_firmware_tests -sg LoopbackLink)

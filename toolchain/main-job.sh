@@ -3,8 +3,8 @@
 # and the paper's button-press experiment (Figs. 6-7) on the Simbody Franka Research 3 with
 # the firmware image in the loop under QEMU; then its figures and summary. Also the core's
 # closed loop against the gantry plant on the sample demonstrations (build/demo).
-# Usage: toolchain/main-job.sh [seconds]   (default: the scenario's 60 s; QEMU's UART
-#        carries about 60 ticks a second, so the full run takes about 18 minutes)
+# Usage: toolchain/main-job.sh [seconds]   (default: the scenario's 60 s; the image in the
+#        loop over QEMU's emulated Ethernet runs it in about 30 s, real-time factor about 2)
 # Results: build/sim/button_press_firmware/{trajectory.csv,summary.json,path.png,timeseries.png}
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,7 +23,7 @@ echo "== the firmware image"
 toolchain/firmware.sh build/host-release
 
 out=build/sim/button_press_firmware
-echo "== button press with take-overs, firmware image in the loop under QEMU -> $out"
+echo "== button press with take-overs, firmware image in the loop under QEMU (UDP over its Ethernet) -> $out"
 args=(--scenario sim/scenarios/button_press.yaml --controller firmware
       --image build/firmware/firmware/tandem-firmware.elf --out "$out")
 if [ -n "$seconds" ]; then args+=(--seconds "$seconds"); fi

@@ -1,7 +1,8 @@
 // A board reached through the host's own network stack, as a real one on a network: the
 // host build of the board's link server (tandem-link-server) on a loopback address, a plain
-// UDP socket (host::UdpSocket). Every command equals the in-process core's on the same
-// measurements, bit for bit; the fault injector works on this transport too.
+// UDP socket (host::UdpSocket). Every command equals the image's under QEMU on the same
+// measurements, bit for bit (x86-64 and Cortex-M7 builds of the same code; no core template
+// is instantiated here); the fault injector works on this transport too.
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -11,12 +12,11 @@
 #include <string>
 #include <thread>
 
-#include "Fr3_dynamics.hpp"
-#include "button_press_task.hpp"
 #include "fr3_setup.hpp"
 #include "tandem/host/command_difference.hpp"
 #include "tandem/host/fault_injector.hpp"
 #include "tandem/host/firmware_link.hpp"
+#include "tandem/host/qemu_board.hpp"
 #include "tandem/host/udp_socket.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -73,26 +73,23 @@ std::string loopbackAddress() {  // a port per process: parallel test runs do no
 
 TEST_GROUP(LoopbackLink){};
 
-TEST(LoopbackLink, CommandsEqualTheCoresOverAPlainUdpSocket) {
+TEST(LoopbackLink, CommandsEqualTheImagesOverAPlainUdpSocket) {
   const std::string address = loopbackAddress();
   LinkServerProcess server(address);
   host::UdpSocket socket(address, "127.0.0.1:0");
   host::FirmwareLink<7> link(socket);
-
-  namespace task = tasks::button_press;
-  const robots::Fr3 robot;
-  ControllerParams<7> params;
-  ControllerState<7> state;
-  CHECK(firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(), params, state)
-            .ok());
+  host::QemuOptions o;
+  o.image = TANDEM_FIRMWARE_IMAGE;
+  o.settings = {"watchdog_ms=10000"};
+  host::QemuBoard board(o);
+  host::FirmwareLink<7> image(board);
   double worst = 0;
   for (int k = 0; k < 300; ++k) {
-    Measurement<7> m = measurement(k);
+    const Measurement<7> m = measurement(k);
     const protocol::CommandMessage<7> reply = k == 0 ? firstAnswer(link, m) : link.exchange(m, 2.0);
-    m.counter = reply.measurement_sequence;
-    Command<7> expected;
-    tick(robot, params, task::demonstration, state, m, expected);
-    worst = std::max(worst, host::commandDifference(reply.command, expected));
+    const protocol::CommandMessage<7> expected = image.exchange(m, 10.0);
+    LONGS_EQUAL(expected.measurement_sequence, reply.measurement_sequence);
+    worst = std::max(worst, host::commandDifference(reply.command, expected.command));
   }
   DOUBLES_EQUAL(0.0, worst, 0.0);
   CHECK(link.answers() == 300);
