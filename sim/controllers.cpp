@@ -52,7 +52,9 @@ constexpr std::uint64_t kHoldPeriods = 10;
 FirmwareController::FirmwareController(const std::string& image, const std::string& faults,
                                        std::uint32_t watchdog_ms)
     : board_(firmwareOptions(image, watchdog_ms)),
-      injector_(faults.empty() ? nullptr : std::make_unique<host::FaultInjector>(board_, host::parseFaultRates(faults))),
+      injector_(faults.empty()
+                    ? nullptr
+                    : std::make_unique<host::FaultInjector>(board_, host::parseFaultRates(faults))),
       link_(injector_ ? static_cast<host::Transport&>(*injector_) : board_) {
   held_.tau.setZero();
 }
@@ -81,7 +83,8 @@ LinkReport FirmwareController::finish() {
     injector_->setActive(false);
     const std::uint64_t answers = link_.answers();
     if (!link_.tryExchange(last_measurement_, 1.0))
-      throw std::runtime_error("the board did not answer the run's closing measurement; " + board_.diagnostics());
+      throw std::runtime_error("the board did not answer the run's closing measurement; " +
+                               board_.diagnostics());
     r.closing_answer = link_.answers() - answers;
   }
   r.exchanges = exchanges_;

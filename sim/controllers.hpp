@@ -66,17 +66,17 @@ class GuidingController : public Controller {
 
 // What the firmware-in-the-loop link did over a run.
 struct LinkReport {
-  std::uint64_t exchanges = 0;         // measurements sent
-  std::uint64_t missed = 0;            // steps without an answer (the last command held, then zero)
-  std::uint64_t answers = 0;           // answers to the measurement just sent
-  std::uint64_t stale_answers = 0;     // answers to an earlier measurement (a stale frame that acted)
-  std::uint64_t heartbeats = 0;        // heartbeats received (board in its safe state)
-  std::uint64_t recovering = 0;        // answers with kStatusRecovering
-  std::uint64_t safe = 0;              // answers with kStatusSafeState
-  std::uint32_t last_status = 0;       // the last answer's controller status
-  std::uint64_t closing_answer = 0;    // 1 if the closing exchange (past the injector) ran
-  host::FaultCounts faults;            // what the injector did
-  protocol::LinkCounters board;        // the board's counters, from its last command frame
+  std::uint64_t exchanges = 0;       // measurements sent
+  std::uint64_t missed = 0;          // steps without an answer (the last command held, then zero)
+  std::uint64_t answers = 0;         // answers to the measurement just sent
+  std::uint64_t stale_answers = 0;   // answers to an earlier measurement (a stale frame that acted)
+  std::uint64_t heartbeats = 0;      // heartbeats received (board in its safe state)
+  std::uint64_t recovering = 0;      // answers with kStatusRecovering
+  std::uint64_t safe = 0;            // answers with kStatusSafeState
+  std::uint32_t last_status = 0;     // the last answer's controller status
+  std::uint64_t closing_answer = 0;  // 1 if the closing exchange (past the injector) ran
+  host::FaultCounts faults;          // what the injector did
+  protocol::LinkCounters board;      // the board's counters, from its last command frame
   net::NetCounters board_net;
 };
 

@@ -95,8 +95,9 @@ nlohmann::json metricsOf(const Scenario& sc, const TaskSetup& task, const RunRes
 
 nlohmann::json linkReportJson(const LinkReport& r) {
   nlohmann::json board;
-  const char* names[] = {"frames",  "corrupted",       "truncated", "oversized",     "bad_version", "out_of_order",
-                         "replayed", "lost", "discarded_bytes", "malformed", "watchdog_trips"};
+  const char* names[] = {"frames",          "corrupted",    "truncated",     "oversized",
+                         "bad_version",     "out_of_order", "replayed",      "lost",
+                         "discarded_bytes", "malformed",    "watchdog_trips"};
   int i = 0;
   for (const std::uint32_t* v : protocol::linkCounterFields(r.board)) board[names[i++]] = *v;
   const net::EndpointCounters& e = r.board_net.endpoint;
@@ -149,9 +150,10 @@ int main(int argc, char** argv) {
   app.add_option("--controller", controller, "core (in-process), firmware (the image under QEMU) or both")
       ->check(CLI::IsMember({"core", "firmware", "both"}));
   app.add_option("--image", image, "the firmware image (--controller firmware/both)");
-  app.add_option("--link-faults", link_faults,
-                 "faults on the firmware's link: drop=,corrupt=,duplicate=,reorder=,delay= (rates), delay_s=, "
-                 "burst_every=, burst_length=, burst_s=, seed=");
+  app.add_option(
+      "--link-faults", link_faults,
+      "faults on the firmware's link: drop=,corrupt=,duplicate=,reorder=,delay= (rates), delay_s=, "
+      "burst_every=, burst_length=, burst_s=, seed=");
   app.add_option("--watchdog-ms", watchdog_ms, "the image's watchdog (its clock is the host's real time)")
       ->check(CLI::Range(1u, 100000u));
   app.add_option("--out", out, "output folder (created)")->required();

@@ -77,7 +77,7 @@ class LinkServer {
   }
 
   bool tripped() const { return tripped_; }
-  std::uint32_t ticks() const { return ticks_; }                    // measurements ticked
+  std::uint32_t ticks() const { return ticks_; }                     // measurements ticked
   std::uint32_t lastTickCost() const { return message_.tick_cost; }  // timer counts
   protocol::LinkCounters counters() const {
     return protocol::LinkCounters{parser_.counters(), malformed_, watchdog_trips_};

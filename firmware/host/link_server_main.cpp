@@ -32,7 +32,8 @@ const auto g_start = std::chrono::steady_clock::now();
 
 std::uint32_t milliseconds() {
   return static_cast<std::uint32_t>(
-      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - g_start).count());
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - g_start)
+          .count());
 }
 
 struct HostBoard {
@@ -41,10 +42,10 @@ struct HostBoard {
       sendto(g_socket, data, size, 0, reinterpret_cast<const sockaddr*>(&g_peer), sizeof g_peer);
   }
   static std::uint32_t counts() {
-    return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                          std::chrono::steady_clock::now() - g_start)
-                                          .count() /
-                                      40);  // a 25 MHz timer, as the board's
+    return static_cast<std::uint32_t>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - g_start)
+            .count() /
+        40);  // a 25 MHz timer, as the board's
   }
   static std::uint32_t lock() { return 0; }
   static void unlock(std::uint32_t) {}
@@ -61,7 +62,8 @@ int main(int argc, char** argv) {
   CLI::App app{"The board's link server on a host UDP socket"};
   app.add_option("--bind", bind_address, "address and port to listen on (a.b.c.d:port)");
   app.add_option("--watchdog-ms", config.watchdog_ms, "watchdog time")->check(CLI::PositiveNumber);
-  app.add_option("--seconds", seconds, "stop after this long (0: run until SIGTERM)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seconds", seconds, "stop after this long (0: run until SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   try {
     const host::SocketAddress a = host::parseSocketAddress(bind_address, "--bind");

@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
     host::FirmwareLink<7> link(board);  // UDP over QEMU's emulated Ethernet
 
     std::ostringstream rows;
-    rows << "tick,status,board_status,alpha_h,tank_energy,difference,instructions,link_instructions,round_trip_us";
+    rows << "tick,status,board_status,alpha_h,tank_energy,difference,instructions,link_instructions,round_"
+            "trip_us";
     for (int j = 0; j < 7; ++j) rows << ",tau" << j;
     rows << "\n";
     std::vector<double> instructions, link_instructions, round_trips;
@@ -81,7 +82,8 @@ int main(int argc, char** argv) {
       Measurement<7> m = measurements[k];
       const auto sent = std::chrono::steady_clock::now();
       const protocol::CommandMessage<7> reply = link.exchange(m);
-      const double round_trip = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+      const double round_trip =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
       exchanging_s += round_trip;
       round_trips.push_back(round_trip * 1e6);
       m.counter = reply.measurement_sequence;  // the board ticked on the link's numbering
@@ -98,8 +100,8 @@ int main(int argc, char** argv) {
       if (count) instructions.push_back(n);
       if (count && k > 0) link_instructions.push_back(l);
       rows << k + 1 << "," << reply.command.status << "," << reply.board_status << ","
-           << reply.command.alpha_h << "," << reply.command.tank_energy << "," << d << "," << n << "," << l << ","
-           << round_trip * 1e6;
+           << reply.command.alpha_h << "," << reply.command.tank_energy << "," << d << "," << n << "," << l
+           << "," << round_trip * 1e6;
       for (int j = 0; j < 7; ++j) rows << "," << reply.command.tau[j];
       rows << "\n";
       if ((k + 1) % 1000 == 0 || k + 1 == measurements.size()) {
@@ -122,8 +124,9 @@ int main(int argc, char** argv) {
          << ", \"exchanges_per_second\": " << measurements.size() / exchanging_s
          << ", \"round_trip_median_us\": " << rtt_median << ", \"round_trip_p99_us\": " << rtt_p99
          << ", \"round_trip_max_us\": " << sorted_trips.back();
-    std::cout << "tandem-replay: " << measurements.size() / exchanging_s << " exchanges per second on the link; round trip median "
-              << rtt_median << " us, 99th percentile " << rtt_p99 << " us\n";
+    std::cout << "tandem-replay: " << measurements.size() / exchanging_s
+              << " exchanges per second on the link; round trip median " << rtt_median
+              << " us, 99th percentile " << rtt_p99 << " us\n";
     if (count) {
       std::vector<double> sorted = instructions;
       std::sort(sorted.begin(), sorted.end());

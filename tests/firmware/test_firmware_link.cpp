@@ -61,7 +61,8 @@ void fixUdpChecksum(std::uint8_t* frame) {
   std::uint8_t* ip = frame + net::kEthernetHeader;
   std::uint8_t* udp = ip + net::kIpv4Header;
   net::put16(udp + 6, 0);
-  const std::uint16_t sum = net::udpChecksum(net::get32(ip + 12), net::get32(ip + 16), udp, net::get16(udp + 4));
+  const std::uint16_t sum =
+      net::udpChecksum(net::get32(ip + 12), net::get32(ip + 16), udp, net::get16(udp + 4));
   net::put16(udp + 6, sum == 0 ? 0xFFFF : sum);
 }
 
@@ -160,7 +161,8 @@ TEST(FirmwareLink, ValidatesEveryHeaderAndCountsWhatItDrops) {
   fixUdpChecksum(e);
   board.sendFrame(e, n);
   n = fresh();
-  net::put16(udp + 4, static_cast<std::uint16_t>(net::get16(udp + 4) + 1));  // UDP length beyond the IP packet
+  net::put16(udp + 4,
+             static_cast<std::uint16_t>(net::get16(udp + 4) + 1));  // UDP length beyond the IP packet
   fixUdpChecksum(e);
   board.sendFrame(e, n);
   n = fresh();

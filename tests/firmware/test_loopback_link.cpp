@@ -34,7 +34,8 @@ class LinkServerProcess {
     std::string program = TANDEM_LINK_SERVER, bind = "--bind", watchdog = "--watchdog-ms", ms = "10000";
     std::string where = address;
     char* argv[] = {program.data(), bind.data(), where.data(), watchdog.data(), ms.data(), nullptr};
-    if (posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv, environ) != 0) FAIL("cannot start tandem-link-server");
+    if (posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv, environ) != 0)
+      FAIL("cannot start tandem-link-server");
   }
   ~LinkServerProcess() {
     kill(pid_, SIGTERM);

@@ -53,8 +53,8 @@ TEST(Net, UdpFrameHasTheRfcLayout) {
   const std::size_t n = writeUdpFrame(from, to, 0x1234, payload, sizeof payload, f, sizeof f);
   LONGS_EQUAL(kMinFrame, n);  // 47 bytes padded to 60
   const std::uint8_t expected_head[] = {
-      2, 0, 0, 0, 0, 2, 2, 0, 0, 0, 0, 1, 0x08, 0x00,                          // Ethernet
-      0x45, 0x00, 0x00, 33, 0x12, 0x34, 0x40, 0x00, 64, 17};                    // IPv4 up to the protocol
+      2,    0,    0,    0,  0,    2,    2,    0,    0,  0, 0, 1, 0x08, 0x00,  // Ethernet
+      0x45, 0x00, 0x00, 33, 0x12, 0x34, 0x40, 0x00, 64, 17};                  // IPv4 up to the protocol
   MEMCMP_EQUAL(expected_head, f, sizeof expected_head);
   const std::uint8_t addresses_and_udp[] = {10, 0, 0, 1, 10, 0, 0, 2, 0x1E, 0x15, 0x1E, 0x14, 0, 13};
   MEMCMP_EQUAL(addresses_and_udp, f + 26, sizeof addresses_and_udp);
@@ -129,10 +129,10 @@ TEST(Net, DeliversDatagramsAndDropsEveryBadHeader) {
       {[](std::uint8_t* e) { e[5] ^= 1; }, &EndpointCounters::mac_address},
       {[](std::uint8_t* e) { e[6] |= 1; }, &EndpointCounters::mac_address},  // multicast source
       {[](std::uint8_t* e) { put16(e + 12, 0x86DD); }, &EndpointCounters::ethertype},
-      {[](std::uint8_t* e) { e[14] = 0x65; }, &EndpointCounters::ip_header},  // version 6
-      {[](std::uint8_t* e) { e[14] = 0x44; }, &EndpointCounters::ip_header},  // 16-byte header
+      {[](std::uint8_t* e) { e[14] = 0x65; }, &EndpointCounters::ip_header},         // version 6
+      {[](std::uint8_t* e) { e[14] = 0x44; }, &EndpointCounters::ip_header},         // 16-byte header
       {[](std::uint8_t* e) { put16(e + 16, 2000); }, &EndpointCounters::ip_header},  // longer than the frame
-      {[](std::uint8_t* e) { e[22] ^= 1; }, &EndpointCounters::ip_checksum},  // TTL changed
+      {[](std::uint8_t* e) { e[22] ^= 1; }, &EndpointCounters::ip_checksum},         // TTL changed
   };
   for (const Case& c : cases) {
     n = fresh();

@@ -257,7 +257,8 @@ TEST(Protocol, CommandRoundTrips) {
   LONGS_EQUAL(-1, d.command.i_min);
   CHECK(d.command.x_ref == c.command.x_ref);
   CHECK(d.command.w_ref == c.command.w_ref);
-  LONGS_EQUAL(212 + 4 * 25 + 4, sizeof payload);  // the README's layout: 11 link, 25 network counters, link cost
+  LONGS_EQUAL(212 + 4 * 25 + 4,
+              sizeof payload);  // the README's layout: 11 link, 25 network counters, link cost
   LONGS_EQUAL(3, d.counters.parser.corrupted);
   LONGS_EQUAL(2, d.counters.watchdog_trips);
   LONGS_EQUAL(9, d.net.endpoint.received);

@@ -7,26 +7,26 @@ namespace {
 
 // System control and status registers (offsets from 0xA0000000; SMSC LAN9118 data sheet).
 struct Lan9118 {
-  volatile std::uint32_t rx_data[8];    // 0x00 receive data FIFO port
-  volatile std::uint32_t tx_data[8];    // 0x20 transmit data FIFO port
-  volatile std::uint32_t rx_status;     // 0x40 receive status FIFO (pop)
+  volatile std::uint32_t rx_data[8];  // 0x00 receive data FIFO port
+  volatile std::uint32_t tx_data[8];  // 0x20 transmit data FIFO port
+  volatile std::uint32_t rx_status;   // 0x40 receive status FIFO (pop)
   volatile std::uint32_t rx_status_peek;
-  volatile std::uint32_t tx_status;     // 0x48 transmit status FIFO (pop)
+  volatile std::uint32_t tx_status;  // 0x48 transmit status FIFO (pop)
   volatile std::uint32_t tx_status_peek;
-  volatile std::uint32_t id_rev;        // 0x50
-  volatile std::uint32_t irq_cfg;       // 0x54
-  volatile std::uint32_t int_sts;       // 0x58 write 1 to clear
-  volatile std::uint32_t int_en;        // 0x5C
+  volatile std::uint32_t id_rev;   // 0x50
+  volatile std::uint32_t irq_cfg;  // 0x54
+  volatile std::uint32_t int_sts;  // 0x58 write 1 to clear
+  volatile std::uint32_t int_en;   // 0x5C
   volatile std::uint32_t reserved0;
-  volatile std::uint32_t byte_test;     // 0x64 reads 0x87654321
-  volatile std::uint32_t fifo_int;      // 0x68
-  volatile std::uint32_t rx_cfg;        // 0x6C
-  volatile std::uint32_t tx_cfg;        // 0x70
-  volatile std::uint32_t hw_cfg;        // 0x74
-  volatile std::uint32_t rx_dp_ctrl;    // 0x78
-  volatile std::uint32_t rx_fifo_inf;   // 0x7C bits 23:16 status words used
-  volatile std::uint32_t tx_fifo_inf;   // 0x80 bits 15:0 data bytes free, 23:16 status used
-  volatile std::uint32_t pmt_ctrl;      // 0x84 bit 0 ready
+  volatile std::uint32_t byte_test;    // 0x64 reads 0x87654321
+  volatile std::uint32_t fifo_int;     // 0x68
+  volatile std::uint32_t rx_cfg;       // 0x6C
+  volatile std::uint32_t tx_cfg;       // 0x70
+  volatile std::uint32_t hw_cfg;       // 0x74
+  volatile std::uint32_t rx_dp_ctrl;   // 0x78
+  volatile std::uint32_t rx_fifo_inf;  // 0x7C bits 23:16 status words used
+  volatile std::uint32_t tx_fifo_inf;  // 0x80 bits 15:0 data bytes free, 23:16 status used
+  volatile std::uint32_t pmt_ctrl;     // 0x84 bit 0 ready
   volatile std::uint32_t gpio_cfg;
   volatile std::uint32_t gpt_cfg;
   volatile std::uint32_t gpt_cnt;
@@ -105,8 +105,8 @@ bool ethernetInit(const net::MacAddress& mac) {
       !macWrite(kMacCr, kMacTxEnable | kMacRxEnable | kMacFullDuplex))  // not promiscuous
     return false;
   chip().tx_cfg = kTxOn;
-  chip().rx_cfg = 0;                  // no offset, no end padding
-  chip().fifo_int = 0x48000000u;      // interrupt at one receive status
+  chip().rx_cfg = 0;              // no offset, no end padding
+  chip().fifo_int = 0x48000000u;  // interrupt at one receive status
   chip().int_sts = 0xFFFFFFFFu;
   chip().int_en = kIntRxStatusLevel;
   chip().irq_cfg = kIrqEnable | kIrqActiveHigh | kIrqPushPull;
@@ -137,12 +137,14 @@ bool ethernetSend(const std::uint8_t* frame, std::size_t size) {
     if ((chip().tx_status & kErrorSummary) != 0) ++g_counters.tx_dropped;
   }
   const std::uint32_t words = static_cast<std::uint32_t>((size + 3) / 4);
-  if (size < net::kEthernetHeader || size > net::kMaxFrame || (chip().tx_fifo_inf & 0xFFFFu) < 4 * words + 8) {
+  if (size < net::kEthernetHeader || size > net::kMaxFrame ||
+      (chip().tx_fifo_inf & 0xFFFFu) < 4 * words + 8) {
     ++g_counters.tx_dropped;
     return false;
   }
-  chip().tx_data[0] = kTxFirst | kTxLast | static_cast<std::uint32_t>(size);                 // command A
-  chip().tx_data[0] = (static_cast<std::uint32_t>(g_counters.tx_frames) << 16) | static_cast<std::uint32_t>(size);  // B
+  chip().tx_data[0] = kTxFirst | kTxLast | static_cast<std::uint32_t>(size);  // command A
+  chip().tx_data[0] =
+      (static_cast<std::uint32_t>(g_counters.tx_frames) << 16) | static_cast<std::uint32_t>(size);  // B
   const std::uint32_t whole = static_cast<std::uint32_t>(size / 4);
   for (std::uint32_t w = 0; w < whole; ++w) {
     const std::uint8_t* b = frame + 4 * w;

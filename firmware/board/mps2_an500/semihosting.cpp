@@ -79,7 +79,8 @@ bool semihostingIpv4(const char* key, std::uint32_t& ip) {
   for (int octet = 0; octet < 4; ++octet) {
     std::uint32_t o = 0;
     int digits = 0;
-    for (; *q >= '0' && *q <= '9' && digits < 4; ++q, ++digits) o = 10 * o + static_cast<std::uint32_t>(*q - '0');
+    for (; *q >= '0' && *q <= '9' && digits < 4; ++q, ++digits)
+      o = 10 * o + static_cast<std::uint32_t>(*q - '0');
     if (digits == 0 || o > 255 || *q != (octet < 3 ? '.' : '\0')) return false;
     if (octet < 3) ++q;
     v = v << 8 | o;

@@ -12,7 +12,7 @@ extern void (*__init_array_end[])();
 int firmware_main();  // the application's entry
 void Reset_Handler();
 void Default_Handler();
-void SysTick_Handler();  // clock.cpp
+void SysTick_Handler();   // clock.cpp
 void Ethernet_Handler();  // lan9118.cpp
 }
 

@@ -23,20 +23,31 @@ FaultRates parseFaultRates(const std::string& text) {
       if (v > 1) throw std::runtime_error("link faults: " + key + " is a probability (0 .. 1), got " + value);
       field = v;
     };
-    if (key == "drop") probability(r.drop);
-    else if (key == "corrupt") probability(r.corrupt);
-    else if (key == "duplicate") probability(r.duplicate);
-    else if (key == "reorder") probability(r.reorder);
-    else if (key == "delay") probability(r.delay);
-    else if (key == "delay_s") r.delay_s = v;
-    else if (key == "burst_every") r.burst_every = static_cast<std::uint64_t>(v);
-    else if (key == "burst_length") r.burst_length = static_cast<std::uint64_t>(v);
-    else if (key == "burst_s") r.burst_s = v;
-    else if (key == "seed") r.seed = static_cast<std::uint64_t>(v);
+    if (key == "drop")
+      probability(r.drop);
+    else if (key == "corrupt")
+      probability(r.corrupt);
+    else if (key == "duplicate")
+      probability(r.duplicate);
+    else if (key == "reorder")
+      probability(r.reorder);
+    else if (key == "delay")
+      probability(r.delay);
+    else if (key == "delay_s")
+      r.delay_s = v;
+    else if (key == "burst_every")
+      r.burst_every = static_cast<std::uint64_t>(v);
+    else if (key == "burst_length")
+      r.burst_length = static_cast<std::uint64_t>(v);
+    else if (key == "burst_s")
+      r.burst_s = v;
+    else if (key == "seed")
+      r.seed = static_cast<std::uint64_t>(v);
     else
-      throw std::runtime_error("link faults: unknown key '" + key +
-                               "' (drop, corrupt, duplicate, reorder, delay, delay_s, burst_every, burst_length, "
-                               "burst_s, seed)");
+      throw std::runtime_error(
+          "link faults: unknown key '" + key +
+          "' (drop, corrupt, duplicate, reorder, delay, delay_s, burst_every, burst_length, "
+          "burst_s, seed)");
   }
   return r;
 }
@@ -61,7 +72,8 @@ void FaultInjector::send(const std::uint8_t* data, std::size_t size) {
   if (burst_left_ > 0) {
     --burst_left_;
     ++counts_.burst_dropped;
-    std::this_thread::sleep_for(std::chrono::duration<double>(rates_.burst_s / static_cast<double>(rates_.burst_length)));
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(rates_.burst_s / static_cast<double>(rates_.burst_length)));
     return;
   }
   // One draw per fault, in a fixed order, so that a seed gives the same faults.
@@ -107,7 +119,8 @@ void FaultInjector::releaseDue() {
 }
 
 std::size_t FaultInjector::receive(std::uint8_t* data, std::size_t capacity, double timeout_s) {
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   for (;;) {
     releaseDue();
     auto until = deadline;

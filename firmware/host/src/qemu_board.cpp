@@ -71,18 +71,33 @@ QemuBoard::QemuBoard(const QemuOptions& options) : endpoint_(hostEndpoint()) {
   const std::string host_path = directory_ + "/host.sock", board_path = directory_ + "/board.sock";
   socket_ = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   const sockaddr_un host_address = unixAddress(host_path);
-  if (socket_ < 0 || bind(socket_, reinterpret_cast<const sockaddr*>(&host_address), sizeof host_address) != 0)
+  if (socket_ < 0 ||
+      bind(socket_, reinterpret_cast<const sockaddr*>(&host_address), sizeof host_address) != 0)
     throw std::runtime_error("cannot bind the host's end of QEMU's socket " + host_path + ": " +
                              std::strerror(errno));
 
   std::string semihosting = "enable=on,target=native,chardev=semi,arg=tandem";
   for (const std::string& s : options.settings) semihosting += ",arg=" + s;
   std::vector<std::string> args = {
-      options.qemu, "-M", "mps2-an500", "-display", "none", "-monitor", "none", "-serial", "none",
-      "-chardev", "file,id=semi,path=" + directory_ + "/console.log", "-semihosting-config", semihosting,
+      options.qemu,
+      "-M",
+      "mps2-an500",
+      "-display",
+      "none",
+      "-monitor",
+      "none",
+      "-serial",
+      "none",
+      "-chardev",
+      "file,id=semi,path=" + directory_ + "/console.log",
+      "-semihosting-config",
+      semihosting,
       "-netdev",
       "dgram,id=n0,local.type=unix,local.path=" + board_path + ",remote.type=unix,remote.path=" + host_path,
-      "-net", "nic,model=lan9118,netdev=n0", "-kernel", options.image};
+      "-net",
+      "nic,model=lan9118,netdev=n0",
+      "-kernel",
+      options.image};
   if (!options.pcap.empty()) {
     args.push_back("-object");
     args.push_back("filter-dump,id=dump,netdev=n0,file=" + options.pcap);
@@ -104,7 +119,8 @@ QemuBoard::QemuBoard(const QemuOptions& options) : endpoint_(hostEndpoint()) {
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     pid_ = -1;
-    throw std::runtime_error("cannot start '" + options.qemu + "' (install qemu-system-arm): " + std::strerror(rc));
+    throw std::runtime_error("cannot start '" + options.qemu +
+                             "' (install qemu-system-arm): " + std::strerror(rc));
   }
 
   // The image prints "tandem: ready" once its controller and NIC are set up.
@@ -125,7 +141,8 @@ QemuBoard::QemuBoard(const QemuOptions& options) : endpoint_(hostEndpoint()) {
   const sockaddr_un board_address = unixAddress(board_path);
   if (connect(socket_, reinterpret_cast<const sockaddr*>(&board_address), sizeof board_address) != 0) {
     stop();
-    throw std::runtime_error("QEMU's end of the network socket " + board_path + " is missing: " + std::strerror(errno));
+    throw std::runtime_error("QEMU's end of the network socket " + board_path +
+                             " is missing: " + std::strerror(errno));
   }
   resolve(secondsLeft(deadline));
 }
@@ -138,7 +155,8 @@ void QemuBoard::resolve(double timeout_s) {
     sendFrame(frame, n);
     const auto retry = Clock::now() + std::chrono::milliseconds(100);
     for (std::size_t got; (got = receiveFrame(frame, sizeof frame, secondsLeft(retry))) > 0;) {
-      if (endpoint_.receive(frame, got) == net::Received::kNeighbour && endpoint_.neighbour().ip == kBoardIp) {
+      if (endpoint_.receive(frame, got) == net::Received::kNeighbour &&
+          endpoint_.neighbour().ip == kBoardIp) {
         net::Address board = endpoint_.neighbour();
         board.port = kBoardPort;
         endpoint_.setPeer(board);
@@ -147,8 +165,9 @@ void QemuBoard::resolve(double timeout_s) {
     }
   }
   stop();
-  throw std::runtime_error("the board did not answer ARP for 10.0.0.2 (is the image built with its default address?); console: " +
-                           console());
+  throw std::runtime_error(
+      "the board did not answer ARP for 10.0.0.2 (is the image built with its default address?); console: " +
+      console());
 }
 
 QemuBoard::~QemuBoard() {
@@ -180,7 +199,8 @@ std::size_t QemuBoard::receiveFrame(std::uint8_t* frame, std::size_t capacity, d
 void QemuBoard::send(const std::uint8_t* data, std::size_t size) {
   std::uint8_t frame[net::kMaxFrame];
   const std::size_t n = endpoint_.wrap(data, size, frame, sizeof frame);
-  if (n == 0) throw std::runtime_error("a datagram of " + std::to_string(size) + " bytes does not fit a frame");
+  if (n == 0)
+    throw std::runtime_error("a datagram of " + std::to_string(size) + " bytes does not fit a frame");
   sendFrame(frame, n);
 }
 

@@ -15,8 +15,9 @@ std::uint16_t udpChecksum(std::uint32_t source, std::uint32_t destination, const
   return checksumFinish(checksumAdd(checksumAdd(0, pseudo, sizeof pseudo), udp, length));
 }
 
-std::size_t writeUdpFrame(const Address& from, const Address& to, std::uint16_t ip_id, const std::uint8_t* payload,
-                          std::size_t length, std::uint8_t* out, std::size_t capacity) {
+std::size_t writeUdpFrame(const Address& from, const Address& to, std::uint16_t ip_id,
+                          const std::uint8_t* payload, std::size_t length, std::uint8_t* out,
+                          std::size_t capacity) {
   const std::size_t size = kUdpOverhead + length;
   const std::size_t padded = size < kMinFrame ? kMinFrame : size;
   if (size > kMaxFrame || padded > capacity) return 0;
@@ -48,7 +49,8 @@ std::size_t writeUdpFrame(const Address& from, const Address& to, std::uint16_t 
 }
 
 std::size_t writeArp(std::uint16_t operation, const Address& sender, const MacAddress& target_mac,
-                     std::uint32_t target_ip, const MacAddress& eth_to, std::uint8_t* out, std::size_t capacity) {
+                     std::uint32_t target_ip, const MacAddress& eth_to, std::uint8_t* out,
+                     std::size_t capacity) {
   if (capacity < kMinFrame) return 0;
   putMac(out, eth_to);
   putMac(out + 6, sender.mac);

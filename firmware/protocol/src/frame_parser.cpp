@@ -9,7 +9,7 @@ bool FrameParser::push(std::uint8_t byte) {
     dropBytes(delivered_size_);
     delivered_ = false;
   }
-  buffer_[size_++] = byte;  // size_ < kMaxFrame: evaluate() never keeps a full buffer
+  buffer_[size_++] = byte;          // size_ < kMaxFrame: evaluate() never keeps a full buffer
   if (size_ < need_) return false;  // the candidate cannot be judged before it is complete
   return evaluate();
 }

@@ -82,7 +82,7 @@ class FirmwareLink {
   const std::optional<protocol::CommandMessage<N>>& lastCommand() const { return last_; }
   const protocol::ParserCounters& counters() const { return parser_.counters(); }
   std::uint32_t malformed() const { return malformed_; }
-  std::uint64_t answers() const { return answers_; }              // answers to the awaited measurement
+  std::uint64_t answers() const { return answers_; }             // answers to the awaited measurement
   std::uint64_t staleAnswers() const { return stale_answers_; }  // answers to earlier ones
   std::uint64_t heartbeats() const { return heartbeats_; }
 

@@ -77,12 +77,14 @@ std::uint16_t udpChecksum(std::uint32_t source, std::uint32_t destination, const
 
 // Writes Ethernet + IPv4 + UDP around `payload` from `from` to `to`, padded to kMinFrame;
 // returns the frame's size, or 0 if it does not fit in `capacity` or kMaxFrame.
-std::size_t writeUdpFrame(const Address& from, const Address& to, std::uint16_t ip_id, const std::uint8_t* payload,
-                          std::size_t length, std::uint8_t* out, std::size_t capacity);
+std::size_t writeUdpFrame(const Address& from, const Address& to, std::uint16_t ip_id,
+                          const std::uint8_t* payload, std::size_t length, std::uint8_t* out,
+                          std::size_t capacity);
 
 // Writes an ARP packet (request: operation 1, reply: 2) in an Ethernet frame to `eth_to`;
 // returns kMinFrame, or 0 if `capacity` is too small.
 std::size_t writeArp(std::uint16_t operation, const Address& sender, const MacAddress& target_mac,
-                     std::uint32_t target_ip, const MacAddress& eth_to, std::uint8_t* out, std::size_t capacity);
+                     std::uint32_t target_ip, const MacAddress& eth_to, std::uint8_t* out,
+                     std::size_t capacity);
 
 }  // namespace tandem::net

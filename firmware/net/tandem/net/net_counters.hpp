@@ -53,11 +53,11 @@ auto netCounterFields(Counters& k) {
   auto& e = k.endpoint;
   auto& n = k.nic;
   const std::array<Field, kNetCounterCount> fields = {
-      &e.received,    &e.delivered,    &e.arp_replies,  &e.echo_replies, &e.sent,        &e.frame_size,
-      &e.mac_address, &e.ethertype,    &e.arp,          &e.ip_header,    &e.ip_checksum, &e.ip_fragment,
-      &e.ip_address,  &e.ip_protocol,  &e.udp_header,   &e.udp_checksum, &e.udp_port,    &e.icmp,
-      &e.source,      &n.rx_frames,    &n.rx_dropped,   &n.rx_errors,    &n.tx_frames,   &n.tx_dropped,
-      &n.link_up};
+      &e.received,     &e.delivered,   &e.arp_replies, &e.echo_replies, &e.sent,
+      &e.frame_size,   &e.mac_address, &e.ethertype,   &e.arp,          &e.ip_header,
+      &e.ip_checksum,  &e.ip_fragment, &e.ip_address,  &e.ip_protocol,  &e.udp_header,
+      &e.udp_checksum, &e.udp_port,    &e.icmp,        &e.source,       &n.rx_frames,
+      &n.rx_dropped,   &n.rx_errors,   &n.tx_frames,   &n.tx_dropped,   &n.link_up};
   return fields;
 }
 

@@ -14,9 +14,9 @@
 namespace tandem::net {
 
 struct EndpointConfig {
-  Address local;                 // our MAC, IP and UDP port
-  std::uint32_t peer_ip = 0;     // accept datagrams only from this IP (0: any unicast)
-  std::uint16_t peer_port = 0;   // ... and this port (0: any)
+  Address local;                // our MAC, IP and UDP port
+  std::uint32_t peer_ip = 0;    // accept datagrams only from this IP (0: any unicast)
+  std::uint16_t peer_port = 0;  // ... and this port (0: any)
 };
 
 enum class Received {
@@ -55,7 +55,8 @@ class UdpEndpoint {
  private:
   Received receiveArp(const std::uint8_t* frame, std::size_t size);
   Received receiveIpv4(const std::uint8_t* frame, std::size_t size);
-  Received receiveIcmp(const std::uint8_t* frame, const std::uint8_t* ip, std::size_t header, std::size_t total);
+  Received receiveIcmp(const std::uint8_t* frame, const std::uint8_t* ip, std::size_t header,
+                       std::size_t total);
   Received drop(std::uint32_t& reason) {
     ++reason;
     return Received::kNothing;

@@ -49,7 +49,7 @@ class FrameParser {
 
   std::uint8_t buffer_[kMaxFrame] = {};
   std::size_t size_ = 0;
-  std::size_t need_ = 0;  // size_ the candidate at buffer_[0] must reach before evaluate() can judge it
+  std::size_t need_ = 0;    // size_ the candidate at buffer_[0] must reach before evaluate() can judge it
   bool delivered_ = false;  // buffer_ starts with the frame delivered last
   std::size_t delivered_size_ = 0;
   bool have_sequence_ = false;

@@ -29,7 +29,8 @@ struct LinkCounters {
   std::uint32_t watchdog_trips = 0;  // times the watchdog put the controller in its safe state
 };
 constexpr int kLinkCounterCount = 11;
-static_assert(sizeof(LinkCounters) == 4 * kLinkCounterCount, "every counter is on the wire (linkCounterFields)");
+static_assert(sizeof(LinkCounters) == 4 * kLinkCounterCount,
+              "every counter is on the wire (linkCounterFields)");
 
 // The counters in their order on the wire (const or not).
 template <class Counters>
@@ -50,7 +51,7 @@ struct CommandMessage {
   std::uint32_t tick_cost = 0;  // timer counts of the last tick (board clock, 25 MHz)
   Command<N> command;
   LinkCounters counters;
-  net::NetCounters net;        // the board's network interface and UDP endpoint
+  net::NetCounters net;         // the board's network interface and UDP endpoint
   std::uint32_t link_cost = 0;  // timer counts of the previous exchange outside its tick (board clock)
 };
 
