@@ -6,7 +6,7 @@
 #include <chrono>
 #include <thread>
 
-#include "fr3_setup.hpp"
+#include "ready_measurement.hpp"
 #include "tandem/host/firmware_link.hpp"
 #include "tandem/host/qemu_board.hpp"
 #include "tandem/net/internet_checksum.hpp"
@@ -18,15 +18,7 @@ using namespace tandem::protocol;
 
 namespace {
 
-// A valid measurement near the FR3's ready posture, moving slowly.
-Measurement<7> measurement(int k) {
-  ControllerParams<7> p;
-  firmware::configureForFr3(p);
-  Measurement<7> m;
-  m.qdot.setConstant(0.01);
-  m.q = p.null_space.posture + 0.001 * k * m.qdot;
-  return m;
-}
+Measurement<7> measurement(int k) { return test::readyMeasurement(k); }
 
 std::size_t frame(std::uint32_t sequence, const Measurement<7>& m, std::uint8_t* out) {
   std::uint8_t payload[measurementPayloadSize<7>(kMaxObstacles, true)];

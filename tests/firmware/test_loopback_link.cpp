@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "fr3_setup.hpp"
+#include "ready_measurement.hpp"
 #include "tandem/host/command_difference.hpp"
 #include "tandem/host/fault_injector.hpp"
 #include "tandem/host/firmware_link.hpp"
@@ -47,14 +47,7 @@ class LinkServerProcess {
   pid_t pid_ = -1;
 };
 
-Measurement<7> measurement(int k) {
-  ControllerParams<7> p;
-  firmware::configureForFr3(p);
-  Measurement<7> m;
-  m.qdot.setConstant(0.05);
-  m.q = p.null_space.posture + 0.001 * k * m.qdot;
-  return m;
-}
+Measurement<7> measurement(int k) { return test::readyMeasurement(k, 0.05); }
 
 // The first answer, retried while the server starts up.
 protocol::CommandMessage<7> firstAnswer(host::FirmwareLink<7>& link, const Measurement<7>& m) {
