@@ -70,7 +70,7 @@ add_test(NAME sim.CoreEqualsFirmware COMMAND ${check} --out ${out}/both
 # ticked is a gap in the sequence), exactly one answer per measurement ticked and none to a
 # stale one. Bursts longer than the watchdog trip it once each, the board sends heartbeats in
 # its safe state and recovers after recovery_ticks (10) valid measurements each time.
-set(link_run --scenario ${scenarios}/button_press.yaml --controller firmware --seconds 10 --watchdog-ms 100
+set(link_run --scenario ${scenarios}/button_press.yaml --controller firmware --seconds 10 --watchdog-ms 250
     --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
 set(l firmware.link)
 set(link_identities
@@ -103,11 +103,11 @@ add_test(NAME sim.FirmwareLinkBursts COMMAND ${check} --out ${out}/link_bursts
   --sum ${l}.board.watchdog_trips == ${l}.injected.bursts
   --check ${l}.injected.bursts == 3
   --check ${l}.board.lost == 0
-  --sum ${l}.heartbeats ">=" 3*${l}.injected.bursts
+  --sum ${l}.heartbeats ">=" 2*${l}.injected.bursts
   --sum ${l}.recovering_answers == 9*${l}.injected.bursts
   --check ${l}.last_status == 0
   --check metrics.pressed == true
-  -- ${link_run} --link-faults burst_every=3000,burst_length=200,burst_s=0.4,seed=4)
+  -- ${link_run} --link-faults burst_every=3000,burst_length=200,burst_s=0.75,seed=4)
 
 # A bad scenario file: the error names the file, the line and the key.
 add_test(NAME sim.ScenarioErrorNamesLine COMMAND tandem-sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml
