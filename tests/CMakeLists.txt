@@ -9,7 +9,7 @@ set(unit_groups
   Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
-  RobotDescription Protocol LinkServer Elementary)
+  RobotDescription Protocol LinkServer Net Elementary)
 
 find_package(orocos_kdl REQUIRED)
 find_package(Simbody REQUIRED)
@@ -63,6 +63,11 @@ set_source_files_properties(unit/test_robot_dynamics_simbody.cpp PROPERTIES COMP
 foreach(group IN LISTS unit_groups)
   add_test(NAME unit.${group} COMMAND tandem_unit_tests -sg ${group})
 endforeach()
+# ... and none is left out (CppUTest's -lg lists the groups the binary has).
+list(JOIN unit_groups " " unit_group_line)
+add_test(NAME unit.EveryGroupHasATest
+         COMMAND sh -c "for g in $($<TARGET_FILE:tandem_unit_tests> -lg); do case ' ${unit_group_line} ' in \
+*\" $g \"*) ;; *) echo \"test group $g has no CTest test (tests/CMakeLists.txt unit_groups)\"; exit 1;; esac; done")
 
 # Counts heap allocations during ticks through replaced operator new and malloc; no
 # CppUTest here, because CppUTest replaces operator new itself.
