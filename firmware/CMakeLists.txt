@@ -38,19 +38,18 @@ set(board_link_options -T${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an500/mps2_an500
 
 # The image: the link server and the controller on the generated task and FR3.
 add_executable(tandem-firmware app/main.cpp)
-target_include_directories(tandem-firmware PRIVATE app)
 target_compile_definitions(tandem-firmware PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
                            TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp" TANDEM_WATCHDOG_MS=${TANDEM_WATCHDOG_MS}
                            "TANDEM_BOARD_MAC=${TANDEM_BOARD_MAC}" "TANDEM_BOARD_IP=${board_ip}"
                            "TANDEM_HOST_IP=${host_ip}" TANDEM_BOARD_PORT=${TANDEM_BOARD_PORT})
-target_link_libraries(tandem-firmware PRIVATE tandem_board tandem_protocol tandem_task_${TANDEM_FIRMWARE_TASK}
+target_link_libraries(tandem-firmware PRIVATE tandem_board tandem_link_server tandem_board_setup tandem_protocol tandem_task_${TANDEM_FIRMWARE_TASK}
                       tandem_robot_Fr3)
 target_link_options(tandem-firmware PRIVATE ${board_link_options} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/tandem-firmware.map)
 set_target_properties(tandem-firmware PROPERTIES SUFFIX .elf)
 
 # The self-check image: the controller on a synthetic motion, compared with a host build.
 add_executable(tandem-self-check app/self_check_main.cpp)
-target_link_libraries(tandem-self-check PRIVATE tandem_board tandem_task_button_press tandem_robot_Fr3)
+target_link_libraries(tandem-self-check PRIVATE tandem_board tandem_self_check tandem_task_button_press tandem_robot_Fr3)
 target_link_options(tandem-self-check PRIVATE ${board_link_options})
 set_target_properties(tandem-self-check PROPERTIES SUFFIX .elf)
 
@@ -61,10 +60,9 @@ target_link_options(tandem-firmware-heap-probe PRIVATE ${board_link_options})
 
 # The cost breakdown (parts of a tick, instructions under -icount): toolchain/firmware.sh --cost.
 add_executable(tandem-cost app/cost_main.cpp)
-target_include_directories(tandem-cost PRIVATE app)
 target_compile_definitions(tandem-cost PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
                            TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp")
-target_link_libraries(tandem-cost PRIVATE tandem_board tandem_task_${TANDEM_FIRMWARE_TASK} tandem_robot_Fr3)
+target_link_libraries(tandem-cost PRIVATE tandem_board tandem_board_setup tandem_task_${TANDEM_FIRMWARE_TASK} tandem_robot_Fr3)
 target_link_options(tandem-cost PRIVATE ${board_link_options})
 set_target_properties(tandem-cost PROPERTIES SUFFIX .elf)
 

@@ -48,7 +48,7 @@ target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_
                                                 tandem_task_lasa_leaf_2 tandem_robot_Fr3 ${orocos_kdl_LIBRARIES}
                                                 SimTKsimbody yaml-cpp
                                                 PkgConfig::CPPUTEST)
-target_include_directories(tandem_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
+target_link_libraries(tandem_unit_tests PRIVATE tandem_link_server tandem_board_setup)
 target_link_libraries(tandem_unit_tests PRIVATE tandem_protocol)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${PROJECT_BINARY_DIR}/model/tandem_tasks")
 # The core is exception-free; its tests are too (only the file-format tests catch errors),
@@ -92,7 +92,7 @@ add_test(NAME install.FindPackage
 
 # The firmware's self-check on the host (toolchain/firmware.sh compares it with the image).
 add_executable(tandem_host_self_check firmware/host_self_check.cpp)
-target_include_directories(tandem_host_self_check PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
+target_link_libraries(tandem_host_self_check PRIVATE tandem_self_check)
 target_link_libraries(tandem_host_self_check PRIVATE tandem_task_button_press tandem_robot_Fr3)
 target_compile_options(tandem_host_self_check PRIVATE -fno-exceptions)
 
@@ -117,7 +117,7 @@ host=$($<TARGET_FILE:tandem_host_self_check>); echo \"$target\"; [ -n \"$host\" 
 # Link, protocol, network and watchdog over QEMU's emulated Ethernet; the link server on a
 # loopback UDP socket.
 add_executable(tandem_firmware_tests firmware/main.cpp firmware/test_firmware_link.cpp firmware/test_loopback_link.cpp)
-target_include_directories(tandem_firmware_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/app)
+target_link_libraries(tandem_firmware_tests PRIVATE tandem_board_setup)
 target_compile_definitions(tandem_firmware_tests PRIVATE TANDEM_FIRMWARE_IMAGE="${firmware_image}"
                            TANDEM_LINK_SERVER="$<TARGET_FILE:tandem-link-server>")
 target_link_libraries(tandem_firmware_tests PRIVATE tandem_firmware_host PkgConfig::CPPUTEST)

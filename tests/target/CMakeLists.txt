@@ -12,10 +12,11 @@ add_executable(tandem-target-tests harness.cpp ${target_test_sources} ${PROJECT_
 # The harness's header first, so that <CppUTest/TestHarness.h> is this one.
 target_include_directories(tandem-target-tests BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tandem-target-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/sim
-                           ${PROJECT_SOURCE_DIR}/codegen ${PROJECT_SOURCE_DIR}/firmware/app)
+                           ${PROJECT_SOURCE_DIR}/codegen)
 # _DEFAULT_SOURCE: newlib's M_PI, as glibc gives it on the host.
 target_compile_definitions(tandem-target-tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" _DEFAULT_SOURCE)
-target_link_libraries(tandem-target-tests PRIVATE tandem_board tandem_protocol tandem_core tandem_robot_Fr3)
+target_link_libraries(tandem-target-tests PRIVATE tandem_board tandem_link_server tandem_board_setup tandem_protocol
+                      tandem_core tandem_robot_Fr3)
 # (-Wno-psabi: GCC's notes that std::vector's argument passing changed in GCC 7.1.)
 target_compile_options(tandem-target-tests PRIVATE -Wno-psabi)
 # The fixtures' table builder throws on bad input (host code): exceptions for that file.
