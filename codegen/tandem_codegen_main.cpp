@@ -2,6 +2,7 @@
 // emits it as C++ (`--task`: <name>_task.{hpp,cpp}; `--robot`: <name>_dynamics.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "tandem_codegen/emit_robot.hpp"
@@ -39,11 +40,12 @@ int main(int argc, char** argv) {
       ->needs(robot_opt)
       ->check(CLI::Range(0.0, 100.0));
   app.add_option("--name", name, "name (a C++ identifier)")->required();
-  app.add_option("--out", out_dir, "output folder")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--out", out_dir, "output folder (created)")->required();
   app.add_flag("--quiet", quiet, "no summary");
   CLI11_PARSE(app, argc, argv);
   try {
     if (!isIdentifier(name)) throw std::invalid_argument("name '" + name + "' is not a C++ identifier");
+    std::filesystem::create_directories(out_dir);
     if (!robot_file.empty()) {
       ToolParameters tool;
       if (tool_mass >= 0.0) tool.mass = tool_mass;

@@ -1,26 +1,22 @@
-add_library(tandem_sim_plants INTERFACE)
-target_include_directories(tandem_sim_plants INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tandem_sim_plants INTERFACE tandem_core)
+add_subdirectory(plants)
 
 add_executable(tandem-demo closed_loop_demo.cpp)
-target_link_libraries(tandem-demo PRIVATE tandem_codegen tandem_sim_plants)
+target_link_libraries(tandem-demo PRIVATE tandem_codegen tandem_plants)
 
 add_executable(tandem-record record_run.cpp)
-target_link_libraries(tandem-record PRIVATE tandem_codegen tandem_sim_plants tandem_protocol tandem_board_setup
+target_link_libraries(tandem-record PRIVATE tandem_codegen tandem_plants tandem_protocol tandem_board_setup
                       tandem_task_button_press tandem_robot_Fr3)
 
 # The simulation of the paper's experiments on a Simbody Franka Research 3.
 find_package(Simbody REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
-add_library(tandem_sim STATIC plants/simbody_arm.cpp scenario.cpp controllers.cpp simulation.cpp metrics.cpp
+add_library(tandem_sim STATIC scenario.cpp controllers.cpp simulation.cpp metrics.cpp
             tank_account.cpp)
 target_include_directories(tandem_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tandem_sim PUBLIC tandem_codegen tandem_firmware_host tandem_board_setup tandem_robot_Fr3 nlohmann_json::nlohmann_json
-                      yaml-cpp PRIVATE SimTKsimbody)
+target_link_libraries(tandem_sim PUBLIC tandem_codegen tandem_firmware_host tandem_board_setup tandem_robot_Fr3 tandem_simbody_arm
+                      nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(tandem_sim PUBLIC TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Debian's Simbody is built without NDEBUG and its headers' inline code depends on it.
-set_source_files_properties(plants/simbody_arm.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 
 add_executable(tandem-sim tandem_sim.cpp)
 target_link_libraries(tandem-sim PRIVATE tandem_sim)

@@ -4,14 +4,15 @@
 // placed demonstration) and a JSON summary; toolchain/plot_closed_loop_demo.gp draws PNGs.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
-#include "plants/gantry_robot.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/plants/gantry_robot.hpp"
 #include "tandem_codegen/output.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
@@ -53,12 +54,13 @@ int main(int argc, char** argv) {
   Options opt;
   CLI::App app{"Closed loop of the Tandem core against a gantry plant"};
   app.add_option("--demo", opt.demo, "demonstration CSV")->check(CLI::ExistingFile);
-  app.add_option("--out", opt.out, "output folder (must exist)")->check(CLI::ExistingDirectory);
+  app.add_option("--out", opt.out, "output folder (created)");
   app.add_option("--duration", opt.duration, "simulated time (s)")->check(CLI::Range(0.1, 600.0));
   app.add_flag("--closed", opt.closed, "the demonstration is a closed loop");
   CLI11_PARSE(app, argc, argv);
 
   try {
+    std::filesystem::create_directories(opt.out);
     const codegen::TaskTables tables(codegen::readDemonstrationCsv(opt.demo), opt.closed);
     const Demonstration& demo = tables.demonstration();
     const auto& rec = tables.recording();
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
                             : placementFromStartGoal(first, last, x_start, x_goal, placement);
     if (pe != PlacementError::kNone) throw std::runtime_error(std::string("placement: ") + toString(pe));
 
-    sim::GantryRobot<N> robot;
+    plants::GantryRobot<N> robot;
     ControllerParams<N> params;
     params.motion.v_dir = Vec3(0.0, 0.0, 0.05);
     params.motion.k_obs = 0.002;
@@ -101,7 +103,7 @@ int main(int argc, char** argv) {
                                    ? placement.toWorld(first).z() - rec.wrench.front()[2] / surface_stiffness
                                    : goal_world.z() + 0.005;
 
-    sim::GantryPlant<N> plant;
+    plants::GantryPlant<N> plant;
     plant.q = inverseKinematics(placement.toWorld(first) + Vec3(0.03, 0.04, 0.05), 0.0);
     Measurement<N> m;
     Command<N> cmd;

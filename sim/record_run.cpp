@@ -11,8 +11,8 @@
 #include "Fr3_dynamics.hpp"
 #include "button_press_task.hpp"
 #include "fr3_setup.hpp"
-#include "plants/rigid_body_plant.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/plants/rigid_body_plant.hpp"
 #include "tandem/protocol/messages.hpp"
 #include "tandem_codegen/output.hpp"
 
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     std::cerr << "tandem-record: " << c.field << ": " << c.reason << "\n";
     return 1;
   }
-  sim::RigidBodyPlant<robots::Fr3> plant;
+  plants::RigidBodyPlant<robots::Fr3> plant;
   plant.q = params.null_space.posture;
 
   const Vec3 button(0.60, 0.20, 0.115);  // top of the button (m); the press ends 5 mm lower

@@ -118,7 +118,7 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   sc.plant.substeps = static_cast<int>(substeps);
   plant.finish();
   if (friction) {
-    const auto f = fr3Friction();
+    const auto f = plants::fr3Friction();
     sc.plant.friction.assign(f.begin(), f.end());
   }
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "plants/simbody_arm.hpp"
+#include "tandem/plants/simbody_arm.hpp"
 #include "world/button.hpp"
 #include "world/human.hpp"
 #include "world/sphere_obstacle.hpp"
@@ -40,7 +40,7 @@ struct Scenario {
   std::string task;           // task file (resolved against the scenario's folder)
   double duration = 10.0;     // s
   Eigen::VectorXd initial_q;  // default: the null-space posture
-  ArmOptions plant;
+  plants::ArmOptions plant;
   WristSensorSpec wrist;
   JointTorqueSpec joint_torque;
   unsigned seed = 1;

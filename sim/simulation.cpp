@@ -25,7 +25,7 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
   const double duration = o.duration > 0.0 ? o.duration : sc.duration;
   const codegen::RobotDescription robot_description =
       codegen::readRobotDescription(std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf", "fr3_flange");
-  SimbodyArm arm(robot_description, sc.plant);
+  plants::SimbodyArm arm(robot_description, sc.plant);
   const robots::Fr3 model;
   const Vec3 flange = robot_description.flange_position;  // in the last link's frame
   const int last = N - 1;

@@ -3,7 +3,7 @@ pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
 add_library(tandem_test_support INTERFACE)
 target_include_directories(tandem_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tandem_test_support INTERFACE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(tandem_test_support INTERFACE tandem_core tandem_codegen tandem_sim_plants)
+target_link_libraries(tandem_test_support INTERFACE tandem_core tandem_codegen tandem_plants)
 
 set(unit_groups
   Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
@@ -46,7 +46,7 @@ add_executable(tandem_unit_tests
 )
 target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_button_press tandem_task_leaf_polish
                                                 tandem_task_lasa_leaf_2 tandem_robot_Fr3 ${orocos_kdl_LIBRARIES}
-                                                SimTKsimbody yaml-cpp
+                                                tandem_simbody_arm yaml-cpp
                                                 PkgConfig::CPPUTEST)
 target_link_libraries(tandem_unit_tests PRIVATE tandem_link_server tandem_board_setup)
 target_link_libraries(tandem_unit_tests PRIVATE tandem_protocol)

@@ -8,9 +8,15 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 add_library(tandem_verification STATIC environment.cpp run_config.cpp passivity_run.cpp simbody_run.cpp
-                                       plants/cvode_plant.cpp)
+                                       cvode_plant.cpp)
 target_include_directories(tandem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tandem_verification PUBLIC tandem_codegen SUNDIALS::cvode tandem_sim)
+# The plants it shares with the simulation (not the simulation itself), the board's set-up.
+# SUNDIALS first: Simbody's SimTKmath exports CVODE symbols of its own (an older copy), and
+# the dynamic linker takes each symbol from the first library that has it (linked after
+# SimTKmath, SUNLinSol_Dense returned NULL).
+target_link_libraries(tandem_verification PUBLIC SUNDIALS::cvode tandem_codegen tandem_plants tandem_simbody_arm
+                                                 tandem_board_setup tandem_robot_Fr3)
+target_compile_definitions(tandem_verification PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(tandem-verify tandem_verify.cpp)
 target_link_libraries(tandem-verify PRIVATE tandem_verification nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -7,7 +7,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "plants/cvode_plant.hpp"
+#include "cvode_plant.hpp"
 #include "storage_account.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/spatial_spring.hpp"
@@ -46,12 +46,6 @@ codegen::DemonstrationRecording DemonstrationLibrary::recording(const Demonstrat
 }
 
 namespace {
-
-Vec6 asVector(const Twist& t) {
-  Vec6 v;
-  v << t.linear, t.angular;
-  return v;
-}
 
 Vec3 sample(const codegen::DemonstrationRecording& r, std::size_t i) {
   return Vec3(r.position[i][0], r.position[i][1], r.position[i][2]);
@@ -108,7 +102,7 @@ RunSetup setUp(const RunConfig& c, DemonstrationLibrary& library) {
 RunResult runOnCvode(const RunConfig& c, const RunOptions& options, DemonstrationLibrary& library) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunSetup setup = setUp(c, library);
-  const InertialGantry robot(c.inertias);
+  const plants::InertialGantry robot(c.inertias);
   const Demonstration& demo = setup.tables->demonstration();
 
   ControllerState<6> state;
@@ -123,7 +117,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   JointVector<6> qdot0;
   {
     RobotTerms<6> t;
-    const JointVector<6> q0 = InertialGantry::jointsFor(setup.initial);
+    const JointVector<6> q0 = plants::InertialGantry::jointsFor(setup.initial);
     robot.computeTerms(q0, JointVector<6>::Zero(), t);
     qdot0 = t.jacobian.partialPivLu().solve(c.initial_twist);
     plant.reset(0.0, q0, qdot0);

@@ -57,7 +57,7 @@ struct RunResult {
   double integration_error = 0.0;    // J the plant's integrator allowed (CVODE: its energy residual)
 };
 
-// The CVODE task-space plant (plants/cvode_plant.hpp).
+// The CVODE task-space plant (cvode_plant.hpp).
 RunResult runOnCvode(const RunConfig& config, const RunOptions& options, DemonstrationLibrary& library);
 
 }  // namespace tandem::verification

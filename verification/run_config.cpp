@@ -97,7 +97,7 @@ void drawController(Draw& d, RunConfig& c) {
 }
 
 void drawPlant(Draw& d, RunConfig& c) {
-  GantryInertias& g = c.inertias;
+  plants::GantryInertias& g = c.inertias;
   for (double& m : g.carriage_mass) m = d.uniform(1.0, 15.0);
   for (int k = 0; k < 2; ++k) {
     g.wrist_mass[k] = d.uniform(0.05, 1.0);

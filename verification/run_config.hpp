@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "environment.hpp"
-#include "plants/inertial_gantry.hpp"
 #include "tandem/controller_params.hpp"
 #include "tandem/obstacle.hpp"
+#include "tandem/plants/inertial_gantry.hpp"
 
 namespace tandem::verification {
 
@@ -34,7 +34,7 @@ struct RunConfig {
   double dt = 0.001;
   double duration = 2.0;
   ControllerParams<6> params;
-  GantryInertias inertias;
+  plants::GantryInertias inertias;
   Environment environment;
   DemonstrationSource demonstration;
   // Placement: open demonstrations go from x_start to x_goal (eqs 2-3); the goal may move.

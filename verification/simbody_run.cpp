@@ -6,9 +6,9 @@
 
 #include "Fr3_dynamics.hpp"
 #include "fr3_setup.hpp"
-#include "plants/simbody_arm.hpp"
 #include "storage_account.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/plants/simbody_arm.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/robot_description.hpp"
 #include "tandem_codegen/task_tables.hpp"
@@ -64,12 +64,6 @@ struct Fr3Model {
   }
 };
 
-Vec6 asVector(const Twist& t) {
-  Vec6 v;
-  v << t.linear, t.angular;
-  return v;
-}
-
 }  // namespace
 
 // The FR3 of the simulation (sim/plants/simbody_arm.hpp), with its rotor inertia; joint
@@ -83,14 +77,14 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   const auto wall_start = std::chrono::steady_clock::now();
   static const codegen::RobotDescription description =
       codegen::readRobotDescription(std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf", "fr3_flange");
-  sim::ArmOptions arm_options;
+  plants::ArmOptions arm_options;
   arm_options.substeps = 1;  // per sub-step of kSupplySubsteps
   const bool physical = options.check_port == TankPort::kPhysical;
   if (physical) {  // joint friction on: it only dissipates (reported)
-    const auto f = sim::fr3Friction();
+    const auto f = plants::fr3Friction();
     arm_options.friction.assign(f.begin(), f.end());
   }
-  sim::SimbodyArm arm(description, arm_options);
+  plants::SimbodyArm arm(description, arm_options);
   const Fr3Model robot(options.torque_limits);
   ControllerParams<7> params = fr3Params(c.params);
   params.motion.search_leaf_budget = options.search_leaf_budget;

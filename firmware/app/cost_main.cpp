@@ -68,9 +68,9 @@ extern "C" int firmware_main() {
     Vec6 coriolis;
     JointVector<7> tau;
     ImpedanceInput in;
-    in.pose = terms.flange;
-    in.reference = state.reference.pose;
-    in.reference_twist = state.reference.twist;
+    in.difference = poseDifference(terms.flange, state.reference.pose);
+    in.xi_dot = Vec6::Zero();
+    in.xi_dot_ref = asVector(state.reference.twist);
     in.w_ref = state.motion.w_ref;
     ImpedanceTerms impedance;
     TankFlows flows;

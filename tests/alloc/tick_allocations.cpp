@@ -47,7 +47,7 @@ using namespace tandem;
 
 int main() {
   constexpr int N = 7;
-  const sim::GantryRobot<N> robot;
+  const plants::GantryRobot<N> robot;
   auto demo_tables = test::lineDemonstration(1000, 0.5, 0.3);
   const Demonstration& demo = demo_tables->demonstration();
   ControllerParams<N> params;

@@ -10,7 +10,7 @@ using namespace tandem;
 constexpr int N = 7;
 
 void BM_Tick(benchmark::State& state) {
-  const sim::GantryRobot<N> robot;
+  const plants::GantryRobot<N> robot;
   auto tables = test::lineDemonstration(1000, 0.5, 0.3);
   const Demonstration& demo = tables->demonstration();
   ControllerParams<N> params;
@@ -33,7 +33,7 @@ void BM_Tick(benchmark::State& state) {
 }
 
 void BM_ModelTermsOnly(benchmark::State& state) {
-  const sim::GantryRobot<N> robot;
+  const plants::GantryRobot<N> robot;
   JointVector<N> q = JointVector<N>::Constant(0.1), qdot = JointVector<N>::Constant(0.1);
   for (auto _ : state) {
     RobotTerms<N> t;

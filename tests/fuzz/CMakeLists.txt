@@ -7,6 +7,5 @@ foreach(target fuzz_task_file fuzz_demonstration_csv fuzz_link fuzz_net)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
 target_compile_definitions(fuzz_task_file PRIVATE TANDEM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
-target_include_directories(fuzz_link PRIVATE ${PROJECT_SOURCE_DIR}/sim)  # plants/gantry_robot.hpp
-target_link_libraries(fuzz_link PRIVATE tandem_link_server)
+target_link_libraries(fuzz_link PRIVATE tandem_link_server tandem_plants)
 target_link_libraries(fuzz_net PRIVATE tandem_net)

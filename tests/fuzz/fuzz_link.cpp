@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "link_server.hpp"
-#include "plants/gantry_robot.hpp"
+#include "tandem/plants/gantry_robot.hpp"
 #include "tandem/protocol/crc32.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
@@ -54,14 +54,15 @@ std::unique_ptr<codegen::TaskTables> line() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::unique_ptr<codegen::TaskTables> tables = line();
-  static const sim::GantryRobot<N> robot;
+  static const plants::GantryRobot<N> robot;
   ControllerParams<N> params;
   ControllerState<N> state;
   Placement placement;
   if (!initialize(params, tables->demonstration(), placement, state).ok()) std::abort();
   protocol::FrameParser host_parser;
   CheckingBoard::parser = &host_parser;
-  link::LinkServer<sim::GantryRobot<N>, CheckingBoard> server(robot, params, tables->demonstration(), state);
+  link::LinkServer<plants::GantryRobot<N>, CheckingBoard> server(robot, params, tables->demonstration(),
+                                                                 state);
   server.configure(link::LinkConfig{});
 
   // The parser on its own: what it delivers is intact and in order.

@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "plants/gantry_robot.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/plants/gantry_robot.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
 namespace tandem::test {

@@ -1,12 +1,13 @@
-// A Simbody model of a serial robot built from a RobotDescription (pin mobilizers, rigid
-// bodies with the described inertia): the second, independent reference for the generated
-// dynamics.
+// A Simbody model of a serial robot built from a RobotDescription (the plants' Simbody chain:
+// pin mobilizers, rigid bodies with the described inertia), with M, C qdot, g and J from
+// Simbody's own algorithms: the second, independent reference for the generated dynamics.
 #pragma once
 
 #include <Simbody.h>
 
 #include <memory>
 
+#include "tandem/plants/simbody_chain.hpp"
 #include "tandem/robot_model.hpp"
 #include "tandem_codegen/robot_description.hpp"
 
@@ -15,27 +16,13 @@ namespace tandem::test {
 class SimbodyRobot {
  public:
   explicit SimbodyRobot(const codegen::RobotDescription& robot)
-      : matter_(system_),
-        flange_(
-            SimTK::Vec3(robot.flange_position.x(), robot.flange_position.y(), robot.flange_position.z())) {
-    SimTK::MobilizedBody parent = matter_.Ground();
-    for (const auto& j : robot.joints) {
-      const Mat3& r = j.origin_rotation;
-      const SimTK::Rotation rotation(
-          SimTK::Mat33(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
-          true);
-      const SimTK::Vec3 com(j.body.com.x(), j.body.com.y(), j.body.com.z());
-      const Mat3& i = j.body.inertia;
-      const SimTK::Inertia about_com(
-          SimTK::Mat33(i(0, 0), i(0, 1), i(0, 2), i(1, 0), i(1, 1), i(1, 2), i(2, 0), i(2, 1), i(2, 2)));
-      const SimTK::Body::Rigid body(
-          SimTK::MassProperties(j.body.mass, com, about_com.shiftFromMassCenter(com, j.body.mass)));
-      const SimTK::Vec3 origin(j.origin_position.x(), j.origin_position.y(), j.origin_position.z());
-      SimTK::MobilizedBody::Pin pin(parent, SimTK::Transform(rotation, origin), body, SimTK::Transform());
+      : matter_(system_), flange_(plants::toSimTK(robot.flange_position)) {
+    for (const SimTK::MobilizedBody& link : plants::addSerialChain(matter_, robot)) {
+      bodies_.push_back(link.getMobilizedBodyIndex());
+    }
+    for (const codegen::RobotJoint& j : robot.joints) {
       masses_.push_back(j.body.mass);
-      coms_.push_back(com);
-      bodies_.push_back(pin.getMobilizedBodyIndex());
-      parent = pin;
+      coms_.push_back(plants::toSimTK(j.body.com));
     }
     state_ = system_.realizeTopology();
   }

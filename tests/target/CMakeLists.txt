@@ -6,22 +6,16 @@ set(target_test_sources
   ../unit/test_impedance_controller.cpp ../unit/test_reference_integrator.cpp ../unit/test_task_space.cpp
   ../unit/test_controller.cpp ../unit/test_controller_properties.cpp
   ../unit/test_protocol.cpp ../unit/test_link_server.cpp ../unit/test_net.cpp ../unit/test_elementary.cpp)
-add_executable(tandem-target-tests harness.cpp ${target_test_sources} ${PROJECT_SOURCE_DIR}/codegen/src/task_tables.cpp
-               ${PROJECT_SOURCE_DIR}/codegen/src/demonstration_csv.cpp
-               ${PROJECT_SOURCE_DIR}/codegen/src/demonstration_limits.cpp)
+add_executable(tandem-target-tests harness.cpp ${target_test_sources})
 # The harness's header first, so that <CppUTest/TestHarness.h> is this one.
 target_include_directories(tandem-target-tests BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(tandem-target-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/sim
-                           ${PROJECT_SOURCE_DIR}/codegen)
+target_include_directories(tandem-target-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
 # _DEFAULT_SOURCE: newlib's M_PI, as glibc gives it on the host.
 target_compile_definitions(tandem-target-tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" _DEFAULT_SOURCE)
 target_link_libraries(tandem-target-tests PRIVATE tandem_board tandem_link_server tandem_board_setup tandem_protocol
-                      tandem_core tandem_robot_Fr3)
+                      tandem_core tandem_task_tables tandem_plants tandem_robot_Fr3)
 # (-Wno-psabi: GCC's notes that std::vector's argument passing changed in GCC 7.1.)
 target_compile_options(tandem-target-tests PRIVATE -Wno-psabi)
-# The fixtures' table builder throws on bad input (host code): exceptions for that file.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/codegen/src/task_tables.cpp ${PROJECT_SOURCE_DIR}/codegen/src/demonstration_csv.cpp
-                            ${PROJECT_SOURCE_DIR}/codegen/src/demonstration_limits.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
 target_link_options(tandem-target-tests PRIVATE -T${PROJECT_SOURCE_DIR}/firmware/board/mps2_an500/mps2_an500.ld
                     -Wl,--defsym=TANDEM_TEST_HEAP=1 -u _printf_float)
 set_target_properties(tandem-target-tests PROPERTIES SUFFIX .elf)

@@ -26,11 +26,11 @@ struct Metrics {
 // `surface_z`, so that the reference wrench has something to push on.
 Metrics runLoop(const Demonstration& demo, const Placement& placement, double seconds, double surface_z,
                 const Vec3& start_offset, double settle) {
-  const sim::GantryRobot<N> robot;
+  const plants::GantryRobot<N> robot;
   ControllerParams<N> params;
   ControllerState<N> state;
   CHECK(initialize(params, demo, placement, state).ok());
-  sim::GantryPlant<N> plant;
+  plants::GantryPlant<N> plant;
   plant.q.head<3>() =
       placement.toWorld(Vec3(demo.position[0][0], demo.position[0][1], demo.position[0][2])) + start_offset;
   Measurement<N> m;

@@ -9,7 +9,7 @@ using namespace tandem;
 namespace {
 
 constexpr int N = 7;
-using Robot = sim::GantryRobot<N>;
+using Robot = plants::GantryRobot<N>;
 
 // A robot model whose terms turn non-finite on request (to reach the numerical guard).
 struct FaultyRobot {

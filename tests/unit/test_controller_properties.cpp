@@ -57,7 +57,7 @@ TEST_GROUP(ControllerProperties){};
 
 TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
   std::mt19937 rng(2024);
-  const sim::GantryRobot<N> robot;
+  const plants::GantryRobot<N> robot;
   auto line = test::lineDemonstration(50, 0.4, 0.5);
   auto circle = test::circleDemonstration(120, 0.15);
   int ticks = 0, depleted = 0, human = 0;

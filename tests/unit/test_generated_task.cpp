@@ -210,7 +210,7 @@ TEST(GeneratedTask, ParametersAreTheTaskFilesAndValid) {
   // The generated task drives the controller: the gantry held on the placed first sample,
   // 200 ticks; the nearest sample is the first, the feed-forward its placed velocity
   // (eq 6 by hand: s R v_d), the commands finite and free of faults.
-  const sim::GantryRobot<7> robot;
+  const plants::GantryRobot<7> robot;
   ControllerState<7> s;
   const Placement placement = tasks::leaf_polish::placement();
   const Demonstration& d = tasks::leaf_polish::demonstration;

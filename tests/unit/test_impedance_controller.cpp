@@ -14,8 +14,16 @@ TEST_GROUP(ImpedanceController) {
   TankFlows flows;
   Vec6 integral = Vec6::Zero();
   const double dt = 0.001;
-  void setup() override { in.pose.position = Vec3(0.01, 0, 0); }
-  void compute(TankPort port) { computeImpedanceTerms(p, port, in, integral, out, flows); }
+  Pose pose, reference;  // xi and xi_ref
+  void setup() override {
+    pose.position = Vec3(0.01, 0, 0);
+    in.xi_dot.setZero();  // the tick fills them; they have no default
+    in.xi_dot_ref.setZero();
+  }
+  void compute(TankPort port) {
+    in.difference = poseDifference(pose, reference);
+    computeImpedanceTerms(p, port, in, integral, out, flows);
+  }
   Vec6 wrench() const { return out.passive + out.bracket + out.phi * in.w_ref; }
 };
 
@@ -33,7 +41,7 @@ TEST(ImpedanceController, StiffnessTermsByHand) {
 }
 
 TEST(ImpedanceController, DampingAndTankPowerByHand) {
-  in.twist.linear = Vec3(0.1, 0, 0);
+  in.xi_dot.head<3>() = Vec3(0.1, 0, 0);
   compute(TankPort::kError);
   const double d = 2.0 * std::sqrt(800.0);
   // Spring -8, damper -d 0.1 on the port velocity e_dot = 0.1.
@@ -48,7 +56,7 @@ TEST(ImpedanceController, ThePhysicalPortPaysTheMovingReference) {
   // The robot at rest, the reference moving at 0.1 m/s along x with e = 0.01 m: on the
   // error port e_dot = -0.1 and the bracket draws e_dot^T (.); on the physical port the
   // robot does not move, so only the reference's Kbar, Dbar terms count.
-  in.reference_twist.linear = Vec3(0.1, 0, 0);
+  in.xi_dot_ref.head<3>() = Vec3(0.1, 0, 0);
   compute(TankPort::kPhysical);
   DOUBLES_EQUAL(0.0, flows.spring + flows.damper + flows.w_ref + flows.k_w + flows.k_i, 0.0);
   DOUBLES_EQUAL(14.0 * 0.01, flows.dissipation, 1e-12);
@@ -62,11 +70,11 @@ TEST(ImpedanceController, ThePhysicalPortPaysTheMovingReference) {
 }
 
 TEST(ImpedanceController, ReferenceWrenchAndPhiByHand) {
-  in.pose.position.setZero();
+  pose.position.setZero();
   in.w_ref = (Vec6() << 0, 0, -10, 0, 0, 0).finished();
   in.w_s = (Vec6() << 0, 0, -8, 0, 0, 0).finished();
   in.beta = 1.0;
-  in.twist.linear = Vec3(0, 0, -0.01);  // v^T w_ref = 0.1 >= 0: phi = 0
+  in.xi_dot.head<3>() = Vec3(0, 0, -0.01);  // v^T w_ref = 0.1 >= 0: phi = 0
   compute(TankPort::kError);
   DOUBLES_EQUAL(0.0, out.phi, 0.0);
   const double d = 2.0 * std::sqrt(800.0);
@@ -77,7 +85,7 @@ TEST(ImpedanceController, ReferenceWrenchAndPhiByHand) {
   integrateForce(p, dt, out.e_w, integral);
   DOUBLES_EQUAL(-2.0 * dt, integral[2], 1e-15);
   // Moving against w_ref (v^T w_ref < 0): phi = 1, eq (28); w_ref leaves the bracket.
-  in.twist.linear = Vec3(0, 0, 0.01);
+  in.xi_dot.head<3>() = Vec3(0, 0, 0.01);
   compute(TankPort::kPhysical);
   DOUBLES_EQUAL(1.0, out.phi, 0.0);
   DOUBLES_EQUAL(0.1, flows.phi, 1e-12);  // -phi v^T w_ref
@@ -86,9 +94,10 @@ TEST(ImpedanceController, ReferenceWrenchAndPhiByHand) {
 }
 
 TEST(ImpedanceController, TheLowImpedanceWrenchDissipates) {
-  in.twist.linear = Vec3(0.2, 0, 0.05);
-  in.reference_twist.linear = Vec3(-0.3, 0, 0);  // ignored: the reference stands still
+  in.xi_dot.head<3>() = Vec3(0.2, 0, 0.05);
+  in.xi_dot_ref.head<3>() = Vec3(-0.3, 0, 0);  // ignored: the reference stands still
   in.w_ref = (Vec6() << 0, 0, -10, 0, 0, 0).finished();
+  in.difference = poseDifference(pose, reference);
   const Vec6 w = lowImpedanceWrench(p, in, out, flows);
   DOUBLES_EQUAL(-50.0 * 0.01 - 14.0 * 0.2, w[0], 1e-12);
   DOUBLES_EQUAL(-14.0 * 0.05 - 10.0, w[2], 1e-12);  // moving up against w_ref: phi = 1

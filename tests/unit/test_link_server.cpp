@@ -2,8 +2,8 @@
 // per valid measurement datagram, nothing for rejected frames, the watchdog's safe state,
 // heartbeats and recovery. Runs on the host and on the target.
 #include "link_server.hpp"
-#include "plants/gantry_robot.hpp"
 #include "support/fixtures.hpp"
+#include "tandem/plants/gantry_robot.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -41,7 +41,7 @@ CommandMessage<N> FakeBoard::last;
 int FakeBoard::commands = 0;
 std::uint32_t FakeBoard::counts_now = 0;
 
-using Server = link::LinkServer<sim::GantryRobot<N>, FakeBoard>;
+using Server = link::LinkServer<plants::GantryRobot<N>, FakeBoard>;
 
 struct Wire {
   std::uint8_t data[kMaxFrame];
@@ -57,7 +57,7 @@ struct Wire {
 }  // namespace
 
 TEST_GROUP(LinkServer) {
-  sim::GantryRobot<N> robot;
+  plants::GantryRobot<N> robot;
   std::unique_ptr<codegen::TaskTables> tables = test::lineDemonstration(101, 0.3);
   ControllerParams<N> params;
   ControllerState<N> state;

@@ -9,12 +9,6 @@ namespace {
 
 bool finiteAtLeast(const Vec6& v, double lower) { return v.allFinite() && (v.array() >= lower).all(); }
 
-Vec6 twistVector(const Twist& t) {
-  Vec6 v;
-  v << t.linear, t.angular;
-  return v;
-}
-
 }  // namespace
 
 Check validate(const ImpedanceParams& p) {
@@ -44,8 +38,8 @@ Vec6 variableDamping(const ImpedanceParams& p, const Vec6& stiffness) {
 
 void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const ImpedanceInput& in,
                            const Vec6& force_integral, ImpedanceTerms& out, TankFlows& flows) {
-  const Vec6 xi_dot = twistVector(in.twist);
-  const Vec6 xi_dot_ref = twistVector(in.reference_twist);
+  const Vec6& xi_dot = in.xi_dot;
+  const Vec6& xi_dot_ref = in.xi_dot_ref;
   out.e_dot = xi_dot - xi_dot_ref;
   const Vec6& e_dot = out.e_dot;
   const bool physical = port == TankPort::kPhysical;
@@ -58,7 +52,7 @@ void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const Impeda
   out.phi = v.dot(in.w_ref) < 0.0 ? 1.0 : 0.0;  // eq (28) on the port's velocity
 
   Vec6 spring_k;  // K(t)'s
-  springWrenches(p.k_bar, k, in.pose, in.reference, out.spring_bar, spring_k);
+  springWrenches(p.k_bar, k, in.difference, out.spring_bar, spring_k);
   const Vec6 damper_bar = p.d_bar.cwiseProduct(e_dot);
   out.passive = -out.spring_bar - damper_bar;
 
@@ -83,10 +77,10 @@ void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const Impeda
 
 Vec6 lowImpedanceWrench(const ImpedanceParams& p, const ImpedanceInput& in, ImpedanceTerms& out,
                         TankFlows& flows) {
-  out.e_dot = twistVector(in.twist);
+  out.e_dot = in.xi_dot;
   const Vec6& xi_dot = out.e_dot;
   out.phi = xi_dot.dot(in.w_ref) < 0.0 ? 1.0 : 0.0;  // eq (28)
-  out.spring_bar = springWrench(p.k_bar, in.pose, in.reference);
+  out.spring_bar = springWrench(p.k_bar, in.difference);
   const Vec6 damper_bar = p.d_bar.cwiseProduct(xi_dot);
   flows.dissipation = xi_dot.dot(damper_bar);
   flows.phi = -(out.phi * xi_dot.dot(in.w_ref));

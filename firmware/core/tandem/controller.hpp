@@ -163,6 +163,19 @@ JointVector<N> limitTorque(const RobotLimits<N>& limits, double dt, const JointV
   return limited;
 }
 
+// The command's reports (cmd.tau is set by its caller): the state after the tick, its status,
+// the nearest sample and the reference wrench (-1 and zero in the safe state).
+template <int N>
+void fillCommand(const ControllerState<N>& s, std::uint32_t status, std::int32_t i_min, const Vec6& w_ref,
+                 Command<N>& cmd) {
+  cmd.alpha_h = s.alpha_h;
+  cmd.tank_energy = s.psi;
+  cmd.status = status;
+  cmd.i_min = i_min;
+  cmd.x_ref = s.reference.pose.position;
+  cmd.w_ref = w_ref;
+}
+
 }  // namespace detail
 
 // The safe command: gravity compensation at the last valid configuration (if the command
@@ -204,12 +217,7 @@ void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
   }
   if (!s.safe) s.valid_streak = 0;  // entering: a full run of valid measurements to leave it
   s.safe = true;
-  cmd.alpha_h = s.alpha_h;
-  cmd.tank_energy = s.psi;
-  cmd.status = status;
-  cmd.i_min = -1;
-  cmd.x_ref = s.reference.pose.position;
-  cmd.w_ref = Vec6::Zero();
+  detail::fillCommand(s, status, -1, Vec6::Zero(), cmd);
 }
 
 template <class Robot>
@@ -237,10 +245,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   RobotTerms<N> terms;
   robot.computeTerms(m.q, m.qdot, terms);
   Pose pose = terms.flange;
-  Twist twist;
   const Vec6 xi_dot = terms.jacobian * m.qdot;
-  twist.linear = xi_dot.head<3>();
-  twist.angular = xi_dot.tail<3>();
 
   if (s.safe) {  // leave the safe state only after a run of valid measurements
     if (++s.valid_streak < p.input.recovery_ticks) {
@@ -291,10 +296,9 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   const bool physical = p.tank.port == TankPort::kPhysical;
   const auto& ns = p.null_space;
 
-  ImpedanceInput in;
-  in.pose = pose;
-  in.twist = twist;
-  in.reference = reference.pose;
+  ImpedanceInput in;  // the pose difference, e and xi_dot computed once for every user below
+  in.difference = poseDifference(pose, reference.pose);
+  in.xi_dot = xi_dot;
   in.w_ref = motion.w_ref;
   in.w_s = m.w_s;
   in.alpha_h = alpha_h;
@@ -309,13 +313,13 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   Vec6 integral = s.force_integral;
   bool normal = false;
 
-  const Vec6 e = poseError(pose, reference.pose);
+  const Vec6 e = poseError(in.difference);
   if (!lowImpedanceAtStart(p.tank, s.low_impedance, s.psi)) {
     // The normal mode: the reference follows the generator; eqs (21)-(22) with zeta = 1 if
     // the tank can pay all it draws this tick.
     const Twist desired = referenceTwist(p.reference, e, s.alpha_h, motion.xdot_ref, motion.omega_ref);
     updateAcceleration(p.reference, p.dt, desired, reference);
-    in.reference_twist = reference.twist;  // xi_dot_ref now; it moves towards the desired twist
+    in.xi_dot_ref = asVector(reference.twist);  // xi_dot_ref now; it moves towards the desired twist
     computeImpedanceTerms(p.impedance, p.tank.port, in, integral, it, flows);
     // Model terms of eq (21): M_x xi_ddot_ref + C_x xi_dot_ref with the null-space coupling
     // (taskCoriolisFeedForward); gravity is added in joint space.
@@ -341,7 +345,6 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     // null-space damping on v_n = (I - Jbar J) qdot act, and all of them dissipate.
     flows = TankFlows{};
     Twist pull = referenceTwist(p.reference, e, s.alpha_h, Vec3::Zero(), Vec3::Zero());
-    in.reference_twist = Twist{};
     wrench = lowImpedanceWrench(p.impedance, in, it, flows);
     impedance_wrench = wrench;
     const JointVector<N> v_n = m.qdot - applyJbar(ts, xi_dot);
@@ -382,7 +385,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   s.psi = step.psi_next;
   s.force_integral = integral;
   s.task_wrench = wrench;
-  s.reference_twist = in.reference_twist;
+  s.reference_twist = normal ? reference.twist : Twist{};  // the impedance's xi_dot_ref
   s.impedance.e = e;
   s.impedance.e_dot = it.e_dot;
   s.impedance.phi = it.phi;
@@ -406,12 +409,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
     if (s.unpaid_work > 0.0) status |= kStatusLimiterUnpaid;
   }
   advanceReference(p.dt, reference);
-  cmd.alpha_h = s.alpha_h;
-  cmd.tank_energy = s.psi;
-  cmd.status = status;
-  cmd.i_min = s.motion.i_min;
-  cmd.x_ref = s.reference.pose.position;
-  cmd.w_ref = s.motion.w_ref;
+  detail::fillCommand(s, status, s.motion.i_min, s.motion.w_ref, cmd);
 }
 
 }  // namespace tandem

@@ -31,6 +31,13 @@ struct Twist {
   Vec3 angular = Vec3::Zero();
 };
 
+// [linear; angular], the order of the Jacobian's rows and of every Vec6 twist and wrench.
+inline Vec6 asVector(const Twist& t) {
+  Vec6 v;
+  v << t.linear, t.angular;
+  return v;
+}
+
 // Status flags of a command (bitwise OR).
 enum Status : std::uint32_t {
   kStatusOk = 0,

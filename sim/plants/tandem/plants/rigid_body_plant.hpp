@@ -9,7 +9,7 @@
 
 #include "tandem/robot_model.hpp"
 
-namespace tandem::sim {
+namespace tandem::plants {
 
 template <class Robot>
 struct RigidBodyPlant {
@@ -34,4 +34,4 @@ struct RigidBodyPlant {
   }
 };
 
-}  // namespace tandem::sim
+}  // namespace tandem::plants

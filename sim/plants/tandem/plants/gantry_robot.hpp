@@ -9,7 +9,7 @@
 
 #include "tandem/robot_model.hpp"
 
-namespace tandem::sim {
+namespace tandem::plants {
 
 template <int N>
 class GantryRobot {
@@ -90,4 +90,4 @@ struct GantryPlant {
   }
 };
 
-}  // namespace tandem::sim
+}  // namespace tandem::plants

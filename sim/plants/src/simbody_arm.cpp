@@ -1,13 +1,13 @@
-#include "plants/simbody_arm.hpp"
+#include "tandem/plants/simbody_arm.hpp"
 
-#include <Simbody.h>
+#include "tandem/plants/simbody_chain.hpp"
 
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace tandem::sim {
+namespace tandem::plants {
 
 double JointFriction::torque(double qdot) const {
   return phi1 / (1.0 + std::exp(-phi2 * (qdot + phi3))) - phi1 / (1.0 + std::exp(-phi2 * phi3));
@@ -22,16 +22,6 @@ std::array<JointFriction, 7> fr3Friction() {
            {0.30301, 17.133, -0.021047},
            {0.56489, 10.336, 0.0035526}}};
 }
-
-namespace {
-
-SimTK::Vec3 toSimTK(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-Vec3 fromSimTK(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
-SimTK::Mat33 toSimTK(const Mat3& m) {
-  return SimTK::Mat33(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
-}
-
-}  // namespace
 
 struct SimbodyArm::Impl {
   SimTK::MultibodySystem system;
@@ -116,21 +106,7 @@ SimbodyArm::SimbodyArm(const codegen::RobotDescription& robot, const ArmOptions&
   }
   m.options = options;
   m.friction = options.friction;
-  SimTK::MobilizedBody parent = m.matter.Ground();
-  for (const codegen::RobotJoint& j : robot.joints) {
-    if ((j.axis - Vec3::UnitZ()).norm() > 1e-12) {
-      throw std::invalid_argument("SimbodyArm: joint " + j.name + " does not turn about its z axis");
-    }
-    const SimTK::Vec3 com = toSimTK(j.body.com);
-    const SimTK::Inertia about_com(toSimTK(j.body.inertia));
-    const SimTK::Body::Rigid body(
-        SimTK::MassProperties(j.body.mass, com, about_com.shiftFromMassCenter(com, j.body.mass)));
-    const SimTK::Transform frame(SimTK::Rotation(toSimTK(j.origin_rotation), true),
-                                 toSimTK(j.origin_position));
-    SimTK::MobilizedBody::Pin pin(parent, frame, body, SimTK::Transform());
-    m.links.push_back(pin);
-    parent = pin;
-  }
+  m.links = addSerialChain(m.matter, robot);
   m.flange_position = toSimTK(robot.flange_position);
   m.flange_rotation = SimTK::Rotation(toSimTK(robot.flange_rotation), true);
   m.state = m.system.realizeTopology();
@@ -264,4 +240,4 @@ void SimbodyArm::step(double dt, const Eigen::VectorXd& tau) {  // classical Run
   m.realize(m.t, m.q, m.qdot);
 }
 
-}  // namespace tandem::sim
+}  // namespace tandem::plants

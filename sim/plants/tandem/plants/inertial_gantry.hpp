@@ -10,7 +10,7 @@
 
 #include "tandem/robot_model.hpp"
 
-namespace tandem::verification {
+namespace tandem::plants {
 
 struct GantryInertias {
   double carriage_mass[3] = {8.0, 5.0, 3.0};  // kg, moved by x; by x, y; by x, y, z
@@ -121,4 +121,4 @@ class InertialGantry {
   RobotLimits<6> limits_;
 };
 
-}  // namespace tandem::verification
+}  // namespace tandem::plants

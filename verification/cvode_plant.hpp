@@ -11,8 +11,8 @@
 
 #include <memory>
 
-#include "../environment.hpp"
-#include "inertial_gantry.hpp"
+#include "environment.hpp"
+#include "tandem/plants/inertial_gantry.hpp"
 
 namespace tandem::verification {
 
@@ -48,7 +48,8 @@ struct PlantEnergy {
 
 class CvodePlant {
  public:
-  CvodePlant(const InertialGantry& robot, const Environment& environment, const CvodeTolerances& tolerances);
+  CvodePlant(const plants::InertialGantry& robot, const Environment& environment,
+             const CvodeTolerances& tolerances);
   ~CvodePlant();
   CvodePlant(const CvodePlant&) = delete;
   CvodePlant& operator=(const CvodePlant&) = delete;

@@ -24,7 +24,7 @@
 #include "tandem/types.hpp"
 #include "tandem_codegen/robot_description.hpp"
 
-namespace tandem::sim {
+namespace tandem::plants {
 
 // tau_f = phi1 / (1 + exp(-phi2 (qdot + phi3))) - phi1 / (1 + exp(-phi2 phi3)), opposing motion.
 struct JointFriction {
@@ -91,4 +91,4 @@ class SimbodyArm {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace tandem::sim
+}  // namespace tandem::plants
