@@ -5,7 +5,7 @@ find_package(NLopt CONFIG REQUIRED PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/
 add_library(tandem_lasa STATIC gmm.cpp mixture_ds.cpp seds.cpp lpv_ds.cpp)
 target_include_directories(tandem_lasa PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tandem_lasa PUBLIC Eigen3::Eigen NLopt::nlopt_cxx)
-target_sources(tandem_lasa PRIVATE protocol.cpp vpf_field.cpp evaluation.cpp streamlines.cpp benchmark.cpp)
+target_sources(tandem_lasa PRIVATE shape_split.cpp vpf_field.cpp evaluation.cpp streamlines.cpp benchmark.cpp)
 target_link_libraries(tandem_lasa PUBLIC tandem_codegen)
 
 find_package(CLI11 CONFIG REQUIRED)

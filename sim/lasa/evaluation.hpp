@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "mixture_ds.hpp"
-#include "protocol.hpp"
+#include "shape_split.hpp"
 
 namespace tandem::lasa {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "mixture_ds.hpp"
-#include "protocol.hpp"
+#include "shape_split.hpp"
 #include "tandem/motion_generator.hpp"
 #include "tandem/placement.hpp"
 #include "tandem_codegen/task_tables.hpp"

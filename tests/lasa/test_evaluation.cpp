@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "evaluation.hpp"
-#include "protocol.hpp"
+#include "shape_split.hpp"
 #include "vpf_field.hpp"
 
 #include <CppUTest/TestHarness.h>

@@ -1,4 +1,5 @@
-// The LPV-DS authors' evaluation protocol on one LASA shape: demonstrations 1-4 train,
+// The LPV-DS authors' split of one LASA shape (their evaluation protocol; "protocol" alone
+// names the link's wire format, firmware/protocol): demonstrations 1-4 train,
 // 5-7 test, every 2nd sample kept (Figueroa and Billard, CoRL 2018, and their public
 // evaluation code's conventions as summarized in ../shared/data/lasa/NOTES.md).
 #pragma once

@@ -1,4 +1,4 @@
-#include "protocol.hpp"
+#include "shape_split.hpp"
 
 #include <stdexcept>
 
