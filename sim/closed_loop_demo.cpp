@@ -4,8 +4,8 @@
 // placed demonstration) and a JSON summary; toolchain/plot_closed_loop_demo.gp draws PNGs.
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     params.null_space.posture.setZero();
     params.null_space.stiffness = JointVector<N>::Constant(2.0);
     ControllerState<N> state;
-    const Check c = initialize(params, demo, placement, state);
+    ControllerModel<plants::GantryRobot<N>> model;
+    const Check c = initialize(robot, params, demo, placement, model, state);
     if (!c.ok()) throw std::runtime_error(std::string(c.field) + ": " + c.reason);
 
     // The world: an obstacle half-way, a human push, and a stiff button under the goal.
@@ -140,7 +141,7 @@ int main(int argc, char** argv) {
       m.w_est = -w_env;    // joint torques see every contact
       m.obstacle_count = 1;
       m.obstacles[0] = obstacle;
-      tick(robot, params, demo, state, m, cmd);
+      tick(model, state, m, cmd);
       if (cmd.status & kStatusSafeState)
         throw std::runtime_error("controller entered the safe state at t = " + std::to_string(t) +
                                  " s, status " + std::to_string(cmd.status));

@@ -17,13 +17,14 @@ TaskSetup loadTask(const std::string& task_file) {
 }
 
 CoreController::CoreController(const TaskSetup& task) : task_(task) {
-  const Check c = initialize(task_.params, task_.tables->demonstration(), task_.placement, state_);
+  const Check c =
+      initialize(robot_, task_.params, task_.tables->demonstration(), task_.placement, model_, state_);
   if (!c.ok()) throw std::runtime_error(task_.model.path + ": " + c.field + ": " + c.reason);
 }
 
 Command<7> CoreController::exchange(const Measurement<7>& m) {
   Command<7> cmd;
-  tick(robot_, task_.params, task_.tables->demonstration(), state_, m, cmd);
+  tick(model_, state_, m, cmd);
   return cmd;
 }
 

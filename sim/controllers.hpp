@@ -50,6 +50,7 @@ class CoreController : public Controller {
  private:
   const TaskSetup& task_;
   robots::Fr3 robot_;
+  ControllerModel<robots::Fr3> model_;
   ControllerState<7> state_;
 };
 

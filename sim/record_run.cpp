@@ -30,8 +30,9 @@ int main(int argc, char** argv) {
   const robots::Fr3 robot;
   ControllerParams<7> params;
   ControllerState<7> state;
-  const Check c = firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(),
-                                             params, state);
+  ControllerModel<robots::Fr3> model;
+  const Check c = firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration,
+                                             task::placement(), params, model, state);
   if (!c.ok()) {
     std::cerr << "tandem-record: " << c.field << ": " << c.reason << "\n";
     return 1;
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
     m.qdot = plant.qdot;
     m.w_s = -w_button;  // exerted by the robot, measured by the wrist sensor
     m.w_est = -(w_button + w_human);
-    tick(robot, params, task::demonstration, state, m, cmd);
+    tick(model, state, m, cmd);
 
     std::uint8_t payload[protocol::measurementPayloadSize<7>(kMaxObstacles, true)];
     std::uint8_t frame[protocol::kMaxFrame];

@@ -10,6 +10,7 @@
 #include "cvode_plant.hpp"
 #include "storage_account.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/negative_controls.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
@@ -105,13 +106,15 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   const plants::InertialGantry robot(c.inertias);
   const Demonstration& demo = setup.tables->demonstration();
 
+  ControllerParams<6> drawn = c.params;
+  drawn.tank.port = options.port;
+  drawn.motion.search_leaf_budget = options.search_leaf_budget;
   ControllerState<6> state;
-  const Check init = initialize(c.params, demo, setup.placement, state);
+  ControllerModel<plants::InertialGantry> model;
+  const Check init = initialize(robot, drawn, demo, setup.placement, model, state);
   if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
-  ControllerParams<6> params = c.params;  // validated; the negative controls change the rule after it
-  params.tank.rule = options.rule;
-  params.tank.port = options.port;
-  params.motion.search_leaf_budget = options.search_leaf_budget;
+  NegativeControls::setTankRule(model, options.rule);  // the negative controls' rules (test seam)
+  const ControllerParams<6>& params = model.params();
 
   CvodePlant plant(robot, setup.environment, CvodeTolerances{});
   JointVector<6> qdot0;
@@ -159,7 +162,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     m.x_goal = setup.x_goal + std::sin(2.0 * M_PI * c.goal_frequency * t) * c.goal_motion;
 
     account.beforeTick(state);
-    tick(robot, params, demo, state, m, cmd);
+    tick(model, state, m, cmd);
     const PlantEnergy energy = plant.energy();
     PlantSample<6> sample;
     if (options.check_port == TankPort::kPhysical) {

@@ -8,6 +8,7 @@
 #include "fr3_setup.hpp"
 #include "storage_account.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/negative_controls.hpp"
 #include "tandem/plants/simbody_arm.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/robot_description.hpp"
@@ -104,11 +105,13 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
                          : placementFromStartGoal(first, last, flange0, x_goal, placement);
   if (e != PlacementError::kNone) throw std::runtime_error(std::string("placement: ") + toString(e));
 
-  ControllerState<7> state;
-  const Check init = initialize(params, tables.demonstration(), placement, state);
-  if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
-  params.tank.rule = options.rule;
   params.tank.port = options.port;
+  ControllerState<7> state;
+  ControllerModel<Fr3Model> model;
+  const Check init = initialize(robot, params, tables.demonstration(), placement, model, state);
+  if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
+  NegativeControls::setTankRule(model, options.rule);  // the negative controls' rules (test seam)
+  params = model.params();
 
   const Environment environment = [&] {
     Environment env = c.environment;
@@ -154,7 +157,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       m.w_est[i] = -w_env[i] + c.sensor_noise * noise(noise_rng);
     }
     account.beforeTick(state);
-    tick(robot, params, tables.demonstration(), state, m, cmd);
+    tick(model, state, m, cmd);
     PlantSample<7> sample;
     if (physical) {
       sample.supplied = physical_supplied;

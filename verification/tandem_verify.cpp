@@ -87,16 +87,15 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["wall_seconds"] = r.wall_seconds;
   j["plant_evaluations"] = r.plant_evaluations;
   const bool simbody = plant.rfind("simbody", 0) == 0;
-  j["reproduce"] = "tandem-verify --plant " + std::string(simbody ? "simbody" : "cvode") +
-                   (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
-                   std::to_string(campaign) + " --run " + std::to_string(index) + " --tank " +
-                   ruleName(rule) + " --port " + portName(options.port) + " --check-port " +
-                   portName(options.check_port) +
-                   (sweep == "standard" ? std::string() : " --sweep " + sweep) +
-                   (options.search_leaf_budget > 0 ? " --leaf-budget " + std::to_string(options.search_leaf_budget)
-                                                   : std::string()) +
-                   " --trace run" +
-                   std::to_string(index) + ".csv";
+  j["reproduce"] =
+      "tandem-verify --plant " + std::string(simbody ? "simbody" : "cvode") +
+      (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
+      std::to_string(campaign) + " --run " + std::to_string(index) + " --tank " + ruleName(rule) +
+      " --port " + portName(options.port) + " --check-port " + portName(options.check_port) +
+      (sweep == "standard" ? std::string() : " --sweep " + sweep) +
+      (options.search_leaf_budget > 0 ? " --leaf-budget " + std::to_string(options.search_leaf_budget)
+                                      : std::string()) +
+      " --trace run" + std::to_string(index) + ".csv";
   return j;
 }
 
@@ -265,7 +264,8 @@ int main(int argc, char** argv) {
   if (friction > 0.0) std::printf("joint friction dissipated %.4g J over the campaign\n", friction);
   if (leaf_budget > 0) {
     std::printf("kd search with a budget of %d leaves: inexact in %ld of %ld ticks (%.3g %%)\n", leaf_budget,
-                inexact_ticks, ticks, 100.0 * static_cast<double>(inexact_ticks) / static_cast<double>(ticks));
+                inexact_ticks, ticks,
+                100.0 * static_cast<double>(inexact_ticks) / static_cast<double>(ticks));
   }
   std::printf("runs reaching zeta = 0: %ld of %ld (%.1f %%)\n", depleted_runs, done,
               100.0 * depleted_runs / done);

@@ -22,6 +22,7 @@ namespace task = tasks::TANDEM_TASK_NAME;
 const robots::Fr3 robot;
 ControllerParams<7> params;
 ControllerState<7> state;
+ControllerModel<robots::Fr3> model;
 ControllerState<7> emptied;  // a copy of `state` with an empty tank (below)
 Measurement<7> m;
 Command<7> cmd;
@@ -47,7 +48,7 @@ extern "C" int firmware_main() {
   board::clockInit();
   task::applyParams(params);
   firmware::configureForFr3(params);
-  if (!initialize(params, task::demonstration, task::placement(), state).ok()) return 2;
+  if (!initialize(robot, params, task::demonstration, task::placement(), model, state).ok()) return 2;
   m.q = params.null_space.posture;
   std::uint32_t worst[11] = {};
   const std::uint32_t empty = measure([] {});
@@ -59,7 +60,7 @@ extern "C" int firmware_main() {
     m.qdot.setConstant(0.1);
     m.q += params.dt * m.qdot;
     if (only_tick != 0) {
-      tick(robot, params, task::demonstration, state, m, cmd);
+      tick(model, state, m, cmd);
       continue;
     }
     RobotTerms<7> terms;
@@ -70,6 +71,7 @@ extern "C" int firmware_main() {
     ImpedanceInput in;
     in.difference = poseDifference(terms.flange, state.reference.pose);
     in.xi_dot = Vec6::Zero();
+    in.w_s = Vec6::Zero();
     in.xi_dot_ref = asVector(state.reference.twist);
     in.w_ref = state.motion.w_ref;
     ImpedanceTerms impedance;
@@ -85,7 +87,7 @@ extern "C" int firmware_main() {
         }),
         measure([&] { coriolis = taskCoriolis(terms, ts, Vec6::Ones()); }),
         measure([&] { tau = jointTorque(terms, ts, Vec6::Ones(), m.qdot); }),
-        measure([&] { tick(robot, params, task::demonstration, state, m, cmd); }),
+        measure([&] { tick(model, state, m, cmd); }),
         measure([&] {
           const Vec3 x = state.placement.toDemo(terms.flange.position);
           const double q[3] = {x.x(), x.y(), x.z()};
@@ -119,13 +121,11 @@ extern "C" int firmware_main() {
     m.qdot.setZero();
     m.qdot[k / 2] = k % 2 == 0 ? 0.5 : -0.5;
     m.counter = iterations + 1 + 2 * k;
-    const std::uint32_t c0 =
-        measure([] { tick(robot, params, task::demonstration, emptied, m, cmd); }) - empty;
+    const std::uint32_t c0 = measure([] { tick(model, emptied, m, cmd); }) - empty;
     if (!emptied.low_impedance) continue;
     ++entered;
     m.counter += 1;
-    const std::uint32_t c1 =
-        measure([] { tick(robot, params, task::demonstration, emptied, m, cmd); }) - empty;
+    const std::uint32_t c1 = measure([] { tick(model, emptied, m, cmd); }) - empty;
     entry = c0 > entry ? c0 : entry;
     latched = c1 > latched ? c1 : latched;
   }

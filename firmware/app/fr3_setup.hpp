@@ -19,12 +19,14 @@ inline void configureForFr3(ControllerParams<7>& params) {
 
 // The board's controller on a generated task: the task's parameters (`apply_params`, the
 // generated applyParams), then the settings above, then initialize().
-inline Check initializeForFr3(void (*apply_params)(ControllerParams<7>&), const Demonstration& demo,
-                              const Placement& placement, ControllerParams<7>& params,
-                              ControllerState<7>& state) {
+// `params` is the caller's (the board's is static, not on the stack); the model keeps a copy.
+template <class Robot>
+Check initializeForFr3(void (*apply_params)(ControllerParams<7>&), const Robot& robot,
+                       const Demonstration& demo, const Placement& placement, ControllerParams<7>& params,
+                       ControllerModel<Robot>& model, ControllerState<7>& state) {
   apply_params(params);
   configureForFr3(params);
-  return initialize(params, demo, placement, state);
+  return initialize(robot, params, demo, placement, model, state);
 }
 
 }  // namespace tandem::firmware

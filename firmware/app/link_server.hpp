@@ -39,9 +39,8 @@ class LinkServer {
  public:
   static constexpr int N = Robot::kJoints;
 
-  LinkServer(const Robot& robot, const ControllerParams<N>& params, const Demonstration& demo,
-             ControllerState<N>& state)
-      : robot_(robot), params_(params), demo_(demo), state_(state) {}
+  // The model and state initialize() made (or will make before the first datagram).
+  LinkServer(const ControllerModel<Robot>& model, ControllerState<N>& state) : model_(model), state_(state) {}
 
   void configure(const LinkConfig& config) { config_ = config; }
 
@@ -71,7 +70,11 @@ class LinkServer {
       message_.measurement_sequence = 0;
       message_.board_status = protocol::kBoardWatchdog | protocol::kBoardHeartbeat;
       message_.tick_cost = 0;
-      safeCommand(robot_, params_, state_, nullptr, 0, message_.command);
+      if (model_.valid()) {
+        safeCommand(model_, state_, nullptr, 0, message_.command);
+      } else {
+        notInitializedCommand(message_.command);
+      }
       send();
     }
   }
@@ -94,7 +97,7 @@ class LinkServer {
     last_valid_ms_ = now_ms;
     const std::uint32_t mask = Board::lock();
     const std::uint32_t start = Board::counts();
-    tick(robot_, params_, demo_, state_, measurement_, message_.command);
+    tick(model_, state_, measurement_, message_.command);
     const std::uint32_t stop = Board::counts();
     Board::unlock(mask);
     message_.measurement_sequence = frame.sequence;
@@ -114,9 +117,7 @@ class LinkServer {
     Board::send(out_, size);
   }
 
-  const Robot& robot_;
-  const ControllerParams<N>& params_;
-  const Demonstration& demo_;
+  const ControllerModel<Robot>& model_;
   ControllerState<N>& state_;
   LinkConfig config_;
   protocol::FrameParser parser_;

@@ -53,7 +53,8 @@ struct Mps2Board {
 const robots::Fr3 robot;
 ControllerParams<7> params;
 ControllerState<7> state;
-link::LinkServer<robots::Fr3, Mps2Board> server(robot, params, task::demonstration, state);
+ControllerModel<robots::Fr3> model;
+link::LinkServer<robots::Fr3, Mps2Board> server(model, state);
 
 // Every frame waiting in the receive buffers: ARP and echo answered, datagrams to the link.
 // An exchange's link cost: the receive interrupt, the endpoint, the parser, the command's
@@ -90,8 +91,8 @@ extern "C" int firmware_main() {
   link::LinkConfig config;
   config.watchdog_ms = TANDEM_WATCHDOG_MS;
   board::semihostingSetting("watchdog_ms", config.watchdog_ms);
-  if (!firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(), params,
-                                  state)
+  if (!firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration, task::placement(),
+                                  params, model, state)
            .ok()) {
     board::semihostingWrite("tandem: controller parameters rejected\n");
     return 2;

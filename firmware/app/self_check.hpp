@@ -17,7 +17,8 @@ int selfCheck(const Robot& robot, ControllerParams<Robot::kJoints>& params, cons
               double& checksum) {
   params.gravity_in_command = false;  // the robot's interface adds gravity
   params.null_space.posture << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;
-  if (!initialize(params, demo, placement, state).ok()) return -1;
+  ControllerModel<Robot> model;
+  if (!initialize(robot, params, demo, placement, model, state).ok()) return -1;
   m.q = params.null_space.posture;
   checksum = 0.0;
   int bad = 0;
@@ -27,7 +28,7 @@ int selfCheck(const Robot& robot, ControllerParams<Robot::kJoints>& params, cons
     m.qdot.setConstant(0.02 * s * (1.0 - s));
     m.q += params.dt * m.qdot;
     m.w_est[1] = k > 500 && k < 700 ? 12.0 : 0.0;  // a push the arbitrator sees
-    tick(robot, params, demo, state, m, cmd);
+    tick(model, state, m, cmd);
     bad += !cmd.tau.allFinite() || (cmd.status & kStatusSafeState) != 0;
     checksum += cmd.tau.sum();
   }

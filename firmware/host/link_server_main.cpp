@@ -71,10 +71,11 @@ int main(int argc, char** argv) {
     static const robots::Fr3 robot;
     static ControllerParams<7> params;
     static ControllerState<7> state;
-    const Check c = firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(),
-                                               params, state);
+    static ControllerModel<robots::Fr3> model;
+    const Check c = firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration,
+                                               task::placement(), params, model, state);
     if (!c.ok()) throw std::runtime_error(std::string("controller: ") + c.field + ": " + c.reason);
-    static link::LinkServer<robots::Fr3, HostBoard> server(robot, params, task::demonstration, state);
+    static link::LinkServer<robots::Fr3, HostBoard> server(model, state);
     server.configure(config);
 
     g_socket = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);

@@ -56,8 +56,9 @@ int main(int argc, char** argv) {
     const robots::Fr3 robot;
     ControllerParams<7> params;
     ControllerState<7> state;
-    const Check c = firmware::initializeForFr3(&task::applyParams<7>, task::demonstration, task::placement(),
-                                               params, state);
+    ControllerModel<robots::Fr3> model;
+    const Check c = firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration,
+                                               task::placement(), params, model, state);
     if (!c.ok()) throw std::runtime_error(std::string("controller: ") + c.field + ": " + c.reason);
 
     host::QemuOptions options;
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
       round_trips.push_back(round_trip * 1e6);
       m.counter = reply.measurement_sequence;  // the board ticked on the link's numbering
       Command<7> reference;
-      tick(robot, params, task::demonstration, state, m, reference);
+      tick(model, state, m, reference);
       const double d = host::commandDifference(reply.command, reference);
       if (!(d <= worst)) {
         worst = d;

@@ -52,7 +52,8 @@ int main() {
   const Demonstration& demo = demo_tables->demonstration();
   ControllerParams<N> params;
   ControllerState<N> state;
-  if (!initialize(params, demo, test::identityPlacement(demo), state).ok()) return 2;
+  ControllerModel<plants::GantryRobot<N>> model;
+  if (!initialize(robot, params, demo, test::identityPlacement(demo), model, state).ok()) return 2;
   Measurement<N> m;
   Command<N> cmd;
   m.obstacle_count = 2;
@@ -79,7 +80,7 @@ int main() {
     m.x_goal = Vec3(0.5, 0.0, k % 200 == 0 ? 0.0 : 0.1);
     if (k == 3000) m.qdot[2] = NAN;  // the safe state and the recovery too
     if (k == 3001) m.qdot[2] = 0.0;
-    tick(robot, params, demo, state, m, cmd);
+    tick(model, state, m, cmd);
   }
   const long count = g_allocations.load() - before;
   std::printf("%ld heap allocations in 5000 ticks\n", count);

@@ -101,7 +101,8 @@ void BM_TickFr3(benchmark::State& state) {
   fr3.computeTerms(m.q, m.qdot, t);
   Placement placement = test::identityPlacement(demo);
   placement.world_origin = t.flange.position;  // the line starts at the robot
-  if (!initialize(params, demo, placement, s).ok()) state.SkipWithError("init");
+  ControllerModel<robots::Fr3> model;
+  if (!initialize(fr3, params, demo, placement, model, s).ok()) state.SkipWithError("init");
   m.obstacle_count = 2;
   m.obstacles[0] = Obstacle{t.flange.position + Vec3(0.1, 0.05, 0), 0.03, true};
   m.obstacles[1] = Obstacle{t.flange.position + Vec3(0.2, -0.05, 0), 0.03, true};
@@ -110,7 +111,7 @@ void BM_TickFr3(benchmark::State& state) {
   for (auto _ : state) {
     m.counter = ++k;
     m.q[0] = params.null_space.posture[0] + 0.2 * (k % 1000) / 1000.0;
-    tick(fr3, params, demo, s, m, cmd);
+    tick(model, s, m, cmd);
     benchmark::DoNotOptimize(cmd.tau);
   }
   if (cmd.status & kStatusSafeState) state.SkipWithError("safe state");

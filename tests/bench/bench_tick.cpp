@@ -15,7 +15,9 @@ void BM_Tick(benchmark::State& state) {
   const Demonstration& demo = tables->demonstration();
   ControllerParams<N> params;
   ControllerState<N> s;
-  if (!initialize(params, demo, test::identityPlacement(demo), s).ok()) state.SkipWithError("init");
+  ControllerModel<plants::GantryRobot<N>> model;
+  if (!initialize(robot, params, demo, test::identityPlacement(demo), model, s).ok())
+    state.SkipWithError("init");
   Measurement<N> m;
   Command<N> cmd;
   m.obstacle_count = 2;
@@ -27,7 +29,7 @@ void BM_Tick(benchmark::State& state) {
     m.q[0] = 0.5 * (k % 1000) / 1000.0;
     m.q[1] = 0.01;
     m.qdot[0] = 0.1;
-    tick(robot, params, demo, s, m, cmd);
+    tick(model, s, m, cmd);
     benchmark::DoNotOptimize(cmd.tau);
   }
 }

@@ -57,12 +57,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const plants::GantryRobot<N> robot;
   ControllerParams<N> params;
   ControllerState<N> state;
+  ControllerModel<plants::GantryRobot<N>> model;
   Placement placement;
-  if (!initialize(params, tables->demonstration(), placement, state).ok()) std::abort();
+  if (!initialize(robot, params, tables->demonstration(), placement, model, state).ok()) std::abort();
   protocol::FrameParser host_parser;
   CheckingBoard::parser = &host_parser;
-  link::LinkServer<plants::GantryRobot<N>, CheckingBoard> server(robot, params, tables->demonstration(),
-                                                                 state);
+  link::LinkServer<plants::GantryRobot<N>, CheckingBoard> server(model, state);
   server.configure(link::LinkConfig{});
 
   // The parser on its own: what it delivers is intact and in order.

@@ -29,7 +29,8 @@ Metrics runLoop(const Demonstration& demo, const Placement& placement, double se
   const plants::GantryRobot<N> robot;
   ControllerParams<N> params;
   ControllerState<N> state;
-  CHECK(initialize(params, demo, placement, state).ok());
+  ControllerModel<plants::GantryRobot<N>> model;
+  CHECK(initialize(robot, params, demo, placement, model, state).ok());
   plants::GantryPlant<N> plant;
   plant.q.head<3>() =
       placement.toWorld(Vec3(demo.position[0][0], demo.position[0][1], demo.position[0][2])) + start_offset;
@@ -52,7 +53,7 @@ Metrics runLoop(const Demonstration& demo, const Placement& placement, double se
     m.qdot = plant.qdot;
     m.w_s = -w_env;
     m.w_est = -w_env;
-    tick(robot, params, demo, state, m, cmd);
+    tick(model, state, m, cmd);
     out.safe_ticks += (cmd.status & kStatusSafeState) != 0;
     if (k * params.dt > settle) {
       const double e = (x - state.motion.x_nearest).norm();

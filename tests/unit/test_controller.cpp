@@ -39,6 +39,7 @@ TEST_GROUP(Controller) {
   Robot robot;
   Robot unlimited = unlimitedRobot();
   ControllerParams<N> params;
+  ControllerModel<Robot> model;
   ControllerState<N> state;
   Measurement<N> m;
   Command<N> cmd;
@@ -46,20 +47,21 @@ TEST_GROUP(Controller) {
 
   void setup() override {
     const Demonstration& demo = line->demonstration();
-    CHECK(initialize(params, demo, test::identityPlacement(demo), state).ok());
+    CHECK(initialize(robot, params, demo, test::identityPlacement(demo), model, state).ok());
     m.q[0] = 0.3;
     m.q[1] = 0.05;
   }
   void step() {
     m.counter = ++counter;
-    tick(robot, params, line->demonstration(), state, m, cmd);
+    tick(model, state, m, cmd);
   }
   // A stiff reference pull the torque-rate limit clips: start it with a tank at psi_initial.
   void startClippedPull(double psi_initial) {
     params.impedance.k_bar = Vec6::Constant(1e5);
     params.reference.position_error_limit = 10.0;
     params.tank.psi_initial = psi_initial;
-    CHECK(initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state)
+    CHECK(initialize(robot, params, line->demonstration(), test::identityPlacement(line->demonstration()),
+                     model, state)
               .ok());
     step();
   }
@@ -85,33 +87,62 @@ TEST(Controller, ANominalTickGivesAFiniteCommand) {
 TEST(Controller, InitializeRejectsBadParametersAndTables) {
   ControllerParams<N> bad = params;
   bad.dt = 0.0;
-  STRCMP_EQUAL("dt", initialize(bad, line->demonstration(), Placement{}, state).field);
+  STRCMP_EQUAL("dt", initialize(robot, bad, line->demonstration(), Placement{}, model, state).field);
   bad = params;
   bad.motion.v_th = -1;
-  STRCMP_EQUAL("motion.v_th", initialize(bad, line->demonstration(), Placement{}, state).field);
+  STRCMP_EQUAL("motion.v_th", initialize(robot, bad, line->demonstration(), Placement{}, model, state).field);
   bad = params;
   bad.null_space.damping[2] = -1;
-  STRCMP_EQUAL("null_space.damping", initialize(bad, line->demonstration(), Placement{}, state).field);
+  STRCMP_EQUAL("null_space.damping",
+               initialize(robot, bad, line->demonstration(), Placement{}, model, state).field);
   bad = params;
   bad.null_space.stiffness[2] = NAN;
-  STRCMP_EQUAL("null_space.stiffness", initialize(bad, line->demonstration(), Placement{}, state).field);
+  STRCMP_EQUAL("null_space.stiffness",
+               initialize(robot, bad, line->demonstration(), Placement{}, model, state).field);
   bad = params;
   bad.null_space.posture[0] = INFINITY;
-  STRCMP_EQUAL("null_space.posture", initialize(bad, line->demonstration(), Placement{}, state).field);
+  STRCMP_EQUAL("null_space.posture",
+               initialize(robot, bad, line->demonstration(), Placement{}, model, state).field);
   bad = params;
   bad.input.recovery_ticks = 0;
-  STRCMP_EQUAL("input.recovery_ticks", initialize(bad, line->demonstration(), Placement{}, state).field);
+  STRCMP_EQUAL("input.recovery_ticks",
+               initialize(robot, bad, line->demonstration(), Placement{}, model, state).field);
   Placement placement;
   placement.scale = 0.0;
-  STRCMP_EQUAL("placement", initialize(params, line->demonstration(), placement, state).field);
+  STRCMP_EQUAL("placement", initialize(robot, params, line->demonstration(), placement, model, state).field);
   Demonstration broken = line->demonstration();
   broken.count = 0;
-  STRCMP_EQUAL("demonstration", initialize(params, broken, Placement{}, state).field);
+  STRCMP_EQUAL("demonstration", initialize(robot, params, broken, Placement{}, model, state).field);
   CHECK_FALSE(state.initialized);
   // An uninitialized controller only answers with the safe flag.
   step();
   CHECK(cmd.status & kStatusNotInitialized);
   CHECK(cmd.status & kStatusSafeState);
+}
+
+TEST(Controller, OnlyAValidatedModelTicks) {
+  // A model initialize() did not make, or made from rejected parameters, gives the safe
+  // state; the model keeps its own copy, so the caller's parameters changed afterwards do
+  // not reach the tick.
+  ControllerModel<Robot> unmade;
+  m.counter = ++counter;
+  tick(unmade, state, m, cmd);
+  LONGS_EQUAL(kStatusNotInitialized | kStatusSafeState, cmd.status);
+  CHECK(cmd.tau == JointVector<N>::Zero());
+  ControllerParams<N> bad = params;
+  bad.dt = NAN;
+  ControllerState<N> other;
+  STRCMP_EQUAL("dt", initialize(robot, bad, line->demonstration(), Placement{}, unmade, other).field);
+  CHECK(!unmade.valid());
+  m.counter = ++counter;
+  tick(unmade, other, m, cmd);
+  LONGS_EQUAL(kStatusNotInitialized | kStatusSafeState, cmd.status);
+  CHECK(model.valid());
+  params.dt = NAN;  // after initialize(): the model's copy is still the validated one
+  step();
+  CHECK(model.params().dt == 0.001);
+  LONGS_EQUAL(0, cmd.status & ~kStatusRateLimited);
+  CHECK(cmd.tau.allFinite());
 }
 
 TEST(Controller, ParameterValidationCoversEveryGroup) {
@@ -233,7 +264,7 @@ TEST(Controller, EveryInputFieldIsChecked) {
   expect(kStatusInputOutOfRange);
   // Stale: the counter does not advance.
   step();
-  tick(robot, params, line->demonstration(), state, m, cmd);
+  tick(model, state, m, cmd);
   CHECK(cmd.status & kStatusInputStale);
 }
 
@@ -254,19 +285,20 @@ TEST(Controller, StartAndGoalUpdates) {
 TEST(Controller, ClosedTasksIgnoreStartAndGoal) {
   auto circle = test::circleDemonstration();
   const Demonstration& demo = circle->demonstration();
-  CHECK(initialize(params, demo, test::identityPlacement(demo), state).ok());
+  CHECK(initialize(robot, params, demo, test::identityPlacement(demo), model, state).ok());
   m.has_start_goal = true;
   m.x_goal = Vec3(1, 0, 0);
   m.counter = ++counter;
-  tick(robot, params, demo, state, m, cmd);
+  tick(model, state, m, cmd);
   CHECK(cmd.status & kStatusPlacementInvalid);
 }
 
 TEST(Controller, TorqueAndRateLimits) {
   params.impedance.k_bar = Vec6::Constant(1e5);  // outside the tank: always acts
   params.reference.position_error_limit = 10.0;
-  CHECK(
-      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  CHECK(initialize(robot, params, line->demonstration(), test::identityPlacement(line->demonstration()),
+                   model, state)
+            .ok());
   step();
   state.reference.pose.position += Vec3(0.5, 0.5, 0.5);  // a large error on purpose
   step();
@@ -286,8 +318,9 @@ TEST(Controller, TankDepletionLatchesLowImpedance) {
   params.tank.psi_initial = params.tank.psi_low;
   params.reference.linear_acceleration_limit = 1e-12;  // no feed-forward to speak of
   params.reference.angular_acceleration_limit = 1e-12;
-  CHECK(
-      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  CHECK(initialize(robot, params, line->demonstration(), test::identityPlacement(line->demonstration()),
+                   model, state)
+            .ok());
   step();
   LONGS_EQUAL(0, cmd.status & kStatusTankDepleted);
   // Moving towards a displaced reference: the variable spring would put in 800 N/m * 0.04 m
@@ -331,12 +364,15 @@ TEST(Controller, TheLatchHoldsBelowPsiResume) {
 TEST(Controller, NumericalFaultGivesTheSafeState) {
   FaultyRobot faulty;
   const Demonstration& demo = line->demonstration();
+  ControllerModel<FaultyRobot> faulty_model;  // the same parameters and tables on the faulty robot
+  ControllerState<N> scratch;
+  CHECK(initialize(faulty, params, demo, test::identityPlacement(demo), faulty_model, scratch).ok());
   m.counter = ++counter;
-  tick(faulty, params, demo, state, m, cmd);
+  tick(faulty_model, state, m, cmd);
   LONGS_EQUAL(0, cmd.status & kStatusSafeState);
   faulty.fault = true;
   m.counter = ++counter;
-  tick(faulty, params, demo, state, m, cmd);
+  tick(faulty_model, state, m, cmd);
   CHECK(cmd.status & kStatusNumericalFault);
   CHECK(cmd.status & kStatusSafeState);
   CHECK(cmd.tau.allFinite());
@@ -348,8 +384,11 @@ TEST(Controller, AFaultedTickCommitsNothing) {
   // the placement and the output were committed before the check.
   FaultyRobot faulty;
   const Demonstration& demo = line->demonstration();
+  ControllerModel<FaultyRobot> faulty_model;  // the same parameters and tables on the faulty robot
+  ControllerState<N> scratch;
+  CHECK(initialize(faulty, params, demo, test::identityPlacement(demo), faulty_model, scratch).ok());
   m.counter = ++counter;
-  tick(faulty, params, demo, state, m, cmd);
+  tick(faulty_model, state, m, cmd);
   LONGS_EQUAL(0, cmd.status & kStatusSafeState);
   const ControllerState<N> before = state;
   m.q[0] += 0.2;      // elsewhere: a committed evaluation would differ
@@ -359,7 +398,7 @@ TEST(Controller, AFaultedTickCommitsNothing) {
   m.x_goal = Vec3(0.1, 0.8, 0.0);  // a new placement, rotated
   faulty.fault = true;
   m.counter = ++counter;
-  tick(faulty, params, demo, state, m, cmd);
+  tick(faulty_model, state, m, cmd);
   CHECK(cmd.status & kStatusNumericalFault);
   CHECK(before.motion.i_min >= 0 && before.motion.xdot_ref.norm() > 0.0);
   LONGS_EQUAL(-1, state.motion.i_min);
@@ -385,7 +424,7 @@ TEST(Controller, TheBoundedSearchIsInTheStatus) {
   params.motion.search_leaf_budget = 1;
   const std::unique_ptr<codegen::TaskTables> circle = test::circleDemonstration(2001, 0.1);
   const Demonstration& demo = circle->demonstration();
-  CHECK(initialize(params, demo, test::identityPlacement(demo), state).ok());
+  CHECK(initialize(robot, params, demo, test::identityPlacement(demo), model, state).ok());
   int inexact = 0, exact = 0;
   for (int k = 0; k < 40; ++k) {
     // Jumps between points on the loop (exact: one leaf holds the nearest) and points near
@@ -395,7 +434,7 @@ TEST(Controller, TheBoundedSearchIsInTheStatus) {
     m.q[0] = radius * std::cos(angle);
     m.q[1] = radius * std::sin(angle);
     m.counter = ++counter;
-    tick(robot, params, demo, state, m, cmd);
+    tick(model, state, m, cmd);
     const bool flagged = (cmd.status & kStatusNearestInexact) != 0;
     CHECK(flagged == !state.motion.nearest_exact);
     (flagged ? inexact : exact) += 1;
@@ -407,8 +446,9 @@ TEST(Controller, TheBoundedSearchIsInTheStatus) {
 
 TEST(Controller, WithoutGravityInTheCommand) {
   params.gravity_in_command = false;
-  CHECK(
-      initialize(params, line->demonstration(), test::identityPlacement(line->demonstration()), state).ok());
+  CHECK(initialize(robot, params, line->demonstration(), test::identityPlacement(line->demonstration()),
+                   model, state)
+            .ok());
   m.qdot[3] = NAN;
   step();
   CHECK(cmd.status & kStatusSafeState);
@@ -456,6 +496,11 @@ TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
   for (TankPort port : {TankPort::kError, TankPort::kPhysical}) {
     params.tank.port = port;
     startClippedPull(params.tank.psi_initial);
+    ControllerModel<Robot> twin_model;  // the same parameters and tables on the unlimited gantry
+    ControllerState<N> scratch;
+    CHECK(initialize(unlimited, params, line->demonstration(), test::identityPlacement(line->demonstration()),
+                     twin_model, scratch)
+              .ok());
     int limited_ticks = 0;
     for (int i = 0; i < 20; ++i) {
       ControllerState<N> twin = state;
@@ -466,7 +511,7 @@ TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
           m.q.head<3>() + (i < 10 ? 1.0 : 0.0) * Vec3(0.5, -0.5, 0.5);  // as it set it
       twin_m.qdot = m.qdot;
       twin_m.counter = m.counter;
-      tick(unlimited, params, line->demonstration(), twin, twin_m, twin_cmd);
+      tick(twin_model, twin, twin_m, twin_cmd);
       const bool limited = (cmd.status & (kStatusRateLimited | kStatusTorqueLimited)) != 0;
       LONGS_EQUAL(0, twin_cmd.status & (kStatusRateLimited | kStatusTorqueLimited));
       if (!limited) {

@@ -65,7 +65,8 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
     const ControllerParams<N> p = randomParams(rng);
     const Demonstration& demo = (run % 2 ? circle : line)->demonstration();
     ControllerState<N> s;
-    CHECK(initialize(p, demo, test::identityPlacement(demo), s).ok());
+    ControllerModel<plants::GantryRobot<N>> model;
+    CHECK(initialize(robot, p, demo, test::identityPlacement(demo), model, s).ok());
     Measurement<N> m;
     Command<N> cmd;
     for (int i = 0; i < 3; ++i) m.q[i] = uniform(rng, -0.5, 0.5);
@@ -94,7 +95,7 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
       m.obstacles[1] = Obstacle{m.q.head<3>(), 0.05, true};  // the robot inside an obstacle
       const bool was_low = s.low_impedance;
       const double psi_before = s.psi;
-      tick(robot, p, demo, s, m, cmd);
+      tick(model, s, m, cmd);
       ++ticks;
       // The latch: low impedance never ends below psi_resume.
       if (was_low && psi_before < p.tank.psi_resume) CHECK(cmd.status & kStatusTankDepleted);

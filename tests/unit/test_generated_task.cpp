@@ -214,13 +214,14 @@ TEST(GeneratedTask, ParametersAreTheTaskFilesAndValid) {
   ControllerState<7> s;
   const Placement placement = tasks::leaf_polish::placement();
   const Demonstration& d = tasks::leaf_polish::demonstration;
-  CHECK(initialize(p, d, placement, s).ok());
+  ControllerModel<plants::GantryRobot<7>> model;
+  CHECK(initialize(robot, p, d, placement, model, s).ok());
   Measurement<7> m;
   m.q.head<3>() = placement.toWorld(Vec3(d.position[0][0], d.position[0][1], d.position[0][2]));
   Command<7> cmd;
   for (std::uint32_t k = 1; k <= 200; ++k) {
     m.counter = k;
-    tick(robot, p, d, s, m, cmd);
+    tick(model, s, m, cmd);
     CHECK(cmd.tau.allFinite());
     LONGS_EQUAL(0, cmd.status & (kStatusNumericalFault | kStatusSafeState | kStatusInputOutOfRange));
   }

@@ -19,6 +19,8 @@ TEST_GROUP(ImpedanceController) {
     pose.position = Vec3(0.01, 0, 0);
     in.xi_dot.setZero();  // the tick fills them; they have no default
     in.xi_dot_ref.setZero();
+    in.w_ref.setZero();
+    in.w_s.setZero();
   }
   void compute(TankPort port) {
     in.difference = poseDifference(pose, reference);

@@ -60,6 +60,7 @@ TEST_GROUP(LinkServer) {
   plants::GantryRobot<N> robot;
   std::unique_ptr<codegen::TaskTables> tables = test::lineDemonstration(101, 0.3);
   ControllerParams<N> params;
+  ControllerModel<plants::GantryRobot<N>> model;
   ControllerState<N> state;
   FrameParser host_parser;
   Measurement<N> m;
@@ -69,13 +70,14 @@ TEST_GROUP(LinkServer) {
     FakeBoard::commands = 0;
     FakeBoard::counts_now = 0;
     params.input.recovery_ticks = 3;
-    CHECK(initialize(params, tables->demonstration(), test::identityPlacement(tables->demonstration()), state)
+    CHECK(initialize(robot, params, tables->demonstration(), test::identityPlacement(tables->demonstration()),
+                     model, state)
               .ok());
   }
 };
 
 TEST(LinkServer, EveryValidMeasurementGivesOneCommandAndNothingElseDoes) {
-  Server server(robot, params, tables->demonstration(), state);
+  Server server(model, state);
   link::LinkConfig config;
   config.watchdog_ms = 20;
   server.configure(config);
@@ -127,7 +129,7 @@ TEST(LinkServer, EveryValidMeasurementGivesOneCommandAndNothingElseDoes) {
 }
 
 TEST(LinkServer, WatchdogEntersTheSafeStateSendsHeartbeatsAndRecovers) {
-  Server server(robot, params, tables->demonstration(), state);
+  Server server(model, state);
   link::LinkConfig config;
   config.watchdog_ms = 20;
   server.configure(config);

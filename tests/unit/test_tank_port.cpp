@@ -52,7 +52,8 @@ TEST(TankPort, ThePhysicalTankPaysExactlyWhatTheCommandDelivers) {
     ControllerState<7> s;
     Placement placement = test::identityPlacement(demo);
     placement.world_origin = Vec3(0.45, 0.0, 0.45);
-    CHECK(initialize(p, demo, placement, s).ok());
+    ControllerModel<robots::Fr3> model;
+    CHECK(initialize(fr3, p, demo, placement, model, s).ok());
     Measurement<7> m;
     Command<7> cmd;
     m.q = p.null_space.posture;
@@ -70,7 +71,7 @@ TEST(TankPort, ThePhysicalTankPaysExactlyWhatTheCommandDelivers) {
       const Pose reference_before = s.reference.pose;
       const bool primed = s.reference.primed;
       const double psi_before = s.psi;
-      tick(fr3, p, demo, s, m, cmd);
+      tick(model, s, m, cmd);
       LONGS_EQUAL(0, cmd.status & kStatusSafeState);
       low += (cmd.status & kStatusTankDepleted) != 0;
       limited += (cmd.status & (kStatusTorqueLimited | kStatusRateLimited)) != 0;

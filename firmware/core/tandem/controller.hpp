@@ -1,4 +1,6 @@
-// One controller tick: (parameters, tables, state, measurement) -> (state, command).
+// One controller tick: (model, state, measurement) -> (state, command); the model (the
+// robot, the parameters, the demonstration's tables: controller_model.hpp) is what
+// initialize() validated.
 //
 //   robot model -> MotionGenerator (alpha_h of the last tick) -> reference integrator
 //   -> AuthorityArbitrator -> ImpedanceController + EnergyTank -> joint torques -> limits
@@ -13,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "tandem/controller_model.hpp"
 #include "tandem/controller_params.hpp"
 #include "tandem/demonstration.hpp"
 #include "tandem/placement.hpp"
@@ -73,10 +76,12 @@ struct ControllerState {
   double unpaid_work = 0.0;  // J: work over the next period the tank could not pay (limits, safe ramp)
 };
 
+namespace detail {
+
 // Validates parameters and tables and resets the state. Returns the first failed check.
 template <int N>
-Check initialize(const ControllerParams<N>& params, const Demonstration& demo, const Placement& placement,
-                 ControllerState<N>& state) {
+Check initializeState(const ControllerParams<N>& params, const Demonstration& demo,
+                      const Placement& placement, ControllerState<N>& state) {
   state = ControllerState<N>{};
   const Check c = validate(params);
   if (!c.ok()) return c;
@@ -90,8 +95,6 @@ Check initialize(const ControllerParams<N>& params, const Demonstration& demo, c
   state.initialized = true;
   return Check{};
 }
-
-namespace detail {
 
 template <int N>
 std::uint32_t checkMeasurement(const ControllerParams<N>& p, const RobotLimits<N>& limits,
@@ -178,16 +181,38 @@ void fillCommand(const ControllerState<N>& s, std::uint32_t status, std::int32_t
 
 }  // namespace detail
 
+// The command without a valid model or state: zero torque, the safe state's flag.
+template <int N>
+void notInitializedCommand(Command<N>& cmd) {
+  cmd = Command<N>{};
+  cmd.status = kStatusNotInitialized | kStatusSafeState;
+}
+
+// Validates the parameters, the demonstration's tables and the placement, makes the model
+// (valid only if every check passed) and resets the state. Returns the first failed check.
+template <class Robot>
+Check initialize(const Robot& robot, const ControllerParams<Robot::kJoints>& params,
+                 const Demonstration& demo, const Placement& placement, ControllerModel<Robot>& model,
+                 ControllerState<Robot::kJoints>& state) {
+  const Check c = detail::initializeState(params, demo, placement, state);
+  model.robot_ = &robot;
+  model.params_ = params;
+  model.demonstration_ = &demo;
+  model.valid_ = c.ok();
+  return c;
+}
+
 // The safe command: gravity compensation at the last valid configuration (if the command
 // carries gravity), otherwise zero; no impedance, no force feed-forward; rate-limited. On the
 // physical port the tank pays its ramp, qdot^T (tau - g(q)), at a finite measurement `m`
 // (without one, m = nullptr as on a watchdog's heartbeat, or a non-finite one, it cannot be
 // known, and kStatusSafeRampUnpaid says so).
 template <class Robot>
-void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
-                 ControllerState<Robot::kJoints>& s, const Measurement<Robot::kJoints>* m,
-                 std::uint32_t status, Command<Robot::kJoints>& cmd) {
+void safeCommand(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& s,
+                 const Measurement<Robot::kJoints>* m, std::uint32_t status, Command<Robot::kJoints>& cmd) {
   constexpr int N = Robot::kJoints;
+  const Robot& robot = model.robot();
+  const ControllerParams<N>& p = model.params();
   JointVector<N> target = JointVector<N>::Zero();
   if (p.gravity_in_command && s.have_valid_q) {
     RobotTerms<N> terms;
@@ -221,21 +246,22 @@ void safeCommand(const Robot& robot, const ControllerParams<Robot::kJoints>& p,
 }
 
 template <class Robot>
-void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const Demonstration& demo,
-          ControllerState<Robot::kJoints>& s, const Measurement<Robot::kJoints>& m,
-          Command<Robot::kJoints>& cmd) {
+void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& s,
+          const Measurement<Robot::kJoints>& m, Command<Robot::kJoints>& cmd) {
   constexpr int N = Robot::kJoints;
-  if (!s.initialized) {
-    cmd = Command<N>{};
-    cmd.status = kStatusNotInitialized | kStatusSafeState;
+  if (!model.valid() || !s.initialized) {
+    notInitializedCommand(cmd);
     return;
   }
+  const Robot& robot = model.robot();
+  const ControllerParams<N>& p = model.params();
+  const Demonstration& demo = model.demonstration();
   std::uint32_t status = detail::checkMeasurement(p, robot.limits(), m, s);
   s.last_counter = m.counter;
   s.have_counter = true;
   if (status != 0) {
     s.valid_streak = 0;
-    safeCommand(robot, p, s, &m, status, cmd);
+    safeCommand(model, s, &m, status, cmd);
     return;
   }
   const bool first_valid = !s.have_valid_q;
@@ -245,11 +271,13 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   RobotTerms<N> terms;
   robot.computeTerms(m.q, m.qdot, terms);
   Pose pose = terms.flange;
-  const Vec6 xi_dot = terms.jacobian * m.qdot;
+  ImpedanceInput in;  // xi_dot, the pose difference and e computed once for every user below
+  in.xi_dot = terms.jacobian * m.qdot;
+  const Vec6& xi_dot = in.xi_dot;
 
   if (s.safe) {  // leave the safe state only after a run of valid measurements
     if (++s.valid_streak < p.input.recovery_ticks) {
-      safeCommand(robot, p, s, &m, kStatusRecovering, cmd);
+      safeCommand(model, s, &m, kStatusRecovering, cmd);
       return;
     }
     s.safe = false;
@@ -296,9 +324,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
   const bool physical = p.tank.port == TankPort::kPhysical;
   const auto& ns = p.null_space;
 
-  ImpedanceInput in;  // the pose difference, e and xi_dot computed once for every user below
   in.difference = poseDifference(pose, reference.pose);
-  in.xi_dot = xi_dot;
   in.w_ref = motion.w_ref;
   in.w_s = m.w_s;
   in.alpha_h = alpha_h;
@@ -374,7 +400,7 @@ void tick(const Robot& robot, const ControllerParams<Robot::kJoints>& p, const D
       motion_status != 0) {
     if (m.has_start_goal) s.placement = placement_before;
     s.motion = MotionOutput{};
-    safeCommand(robot, p, s, &m, status | motion_status | kStatusNumericalFault, cmd);
+    safeCommand(model, s, &m, status | motion_status | kStatusNumericalFault, cmd);
     return;
   }
 

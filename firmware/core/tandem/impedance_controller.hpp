@@ -36,14 +36,14 @@ Check validate(const ImpedanceParams& p);
 Vec6 variableStiffness(const ImpedanceParams& p, double alpha_h);
 Vec6 variableDamping(const ImpedanceParams& p, const Vec6& stiffness);
 
-// The tick fills every field it uses (the velocities are left uninitialized here: zeroing
-// them cost the board memset calls every tick that the tick's stores then overwrite).
+// The tick fills every field it uses (the vectors are left uninitialized here: zeroing them
+// cost the board memset calls every tick that the tick's stores then overwrite).
 struct ImpedanceInput {
   PoseDifference difference;  // xi against xi_ref (the tick's, spatial_spring.hpp)
   Vec6 xi_dot;                // measured [v; omega]
   Vec6 xi_dot_ref;            // reference [v; omega] (unused in low impedance)
-  Vec6 w_ref = Vec6::Zero();  // reference wrench, exerted on the environment
-  Vec6 w_s = Vec6::Zero();    // wrist sensor, exerted by the robot on the tool side
+  Vec6 w_ref;                 // reference wrench, exerted on the environment
+  Vec6 w_s;                   // wrist sensor, exerted by the robot on the tool side
   double alpha_h = 0.0;
   double beta = 0.0;  // gate of eq (16): the integral runs only while beta > 0
 };

@@ -22,8 +22,9 @@ int main() {
   ControllerParams<6> params;
   tasks::button_press::applyParams(params);
   ControllerState<6> state;
-  const Check c =
-      initialize(params, tasks::button_press::demonstration, tasks::button_press::placement(), state);
+  ControllerModel<CartesianRobot> model;
+  const Check c = initialize(robot, params, tasks::button_press::demonstration,
+                             tasks::button_press::placement(), model, state);
   if (!c.ok()) {
     std::printf("initialize: %s: %s\n", c.field, c.reason);
     return 1;
@@ -33,7 +34,7 @@ int main() {
   m.q.head<3>() = Vec3(0.4, -0.2, 0.32);
   for (std::uint32_t k = 1; k <= 100; ++k) {
     m.counter = k;
-    tick(robot, params, tasks::button_press::demonstration, state, m, cmd);
+    tick(model, state, m, cmd);
     if (cmd.status & kStatusSafeState) return 1;
   }
   std::printf("tank %.3f J, i_min %d\n", cmd.tank_energy, cmd.i_min);
