@@ -2,7 +2,8 @@
 // parameters (a copy, so changing the caller's afterwards changes nothing) and the
 // demonstration's tables. Only initialize() makes a valid one, so no tick runs on
 // parameters that were not validated; a default-constructed model is not valid, and the
-// tick answers it with the safe state and kStatusNotInitialized.
+// tick answers it with the safe state and kStatusNotInitialized. The robot and the tables
+// are referred to, not copied (the tables are in flash on the board): they must outlive it.
 #pragma once
 
 #include "tandem/check.hpp"
