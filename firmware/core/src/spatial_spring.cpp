@@ -3,17 +3,7 @@
 #include "tandem/so3.hpp"
 
 namespace tandem {
-namespace {
-
-// Unit quaternion of R_ref^T R with non-negative scalar part.
-Quat relativeOrientation(const Pose& pose, const Pose& reference) {
-  Quat q = reference.orientation.conjugate() * pose.orientation;
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  return q;
-}
-
-}  // namespace
-
+// R_ref^T R with eta >= 0 written out here (no helper call: the tick computes it once).
 PoseDifference poseDifference(const Pose& pose, const Pose& reference) {
   PoseDifference d;
   d.dx = pose.position - reference.position;
@@ -60,8 +50,9 @@ void springWrenches(const Vec6& k_a, const Vec6& k_b, const PoseDifference& d, V
 }
 
 double springEnergy(const Vec6& stiffness, const Pose& pose, const Pose& reference) {
-  const Vec3 dx = pose.position - reference.position;
-  const Vec3 eps = relativeOrientation(pose, reference).vec();
+  const PoseDifference d = poseDifference(pose, reference);
+  const Vec3& dx = d.dx;
+  const Vec3 eps = d.relative.vec();
   return 0.5 * dx.dot(stiffness.head<3>().cwiseProduct(dx)) +
          2.0 * eps.dot(stiffness.tail<3>().cwiseProduct(eps));
 }
