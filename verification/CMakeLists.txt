@@ -7,8 +7,8 @@ add_subdirectory(proofs)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-add_library(tandem_verification STATIC environment.cpp run_config.cpp passivity_run.cpp simbody_run.cpp
-                                       cvode_plant.cpp)
+add_library(tandem_verification STATIC environment.cpp run_config.cpp draw_coverage.cpp passivity_run.cpp
+                                       simbody_run.cpp cvode_plant.cpp)
 target_include_directories(tandem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The plants it shares with the simulation (not the simulation itself), the board's set-up.
 # SUNDIALS first: Simbody's SimTKmath exports CVODE symbols of its own (an older copy), and
@@ -29,6 +29,8 @@ target_compile_definitions(tandem-verify PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SO
 # tank bounds); a smaller error-port campaign likewise on its own port. The negative controls
 # must fail, each in at least the share of its runs given (its detection rate).
 set(campaign ${CMAKE_CURRENT_BINARY_DIR}/campaign)
+# The draws cover the parameter tables (every key varies or is said fixed, with the reason).
+add_test(NAME verification.draws COMMAND tandem-verify --draws 300)
 foreach(shard 0 1)
   add_test(NAME verification.cvode.shard${shard}
            COMMAND tandem-verify --plant cvode --runs 500 --seed 1 --shard ${shard}/2 --check all

@@ -8,6 +8,7 @@
 // Results are JSON lines, one per run (shards' files concatenate). Exit status: 0 iff the
 // outcome is the expected one (no violation, or with --expect violations at least one).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "draw_coverage.hpp"
 #include "passivity_run.hpp"
 #include "simbody_run.hpp"
 
@@ -99,6 +101,30 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   return j;
 }
 
+// --draws: the parameter tables' keys over the draws; 1 if one is neither drawn nor said fixed.
+int checkDraws(long draws, const std::vector<std::string>& lasa_shapes) {
+  int problems = 0;
+  const std::vector<KeyCoverage> keys = drawCoverage(draws, lasa_shapes);
+  std::printf("%-44s %12s %12s  %s\n", "key", "min", "max", "drawn");
+  for (const KeyCoverage& k : keys) {
+    std::printf("%-44s %12.4g %12.4g  %s%s\n", k.key.c_str(), k.min, k.max,
+                k.fixed_reason ? "fixed: " : (k.varies ? "yes" : "NO: neither drawn nor said fixed"),
+                k.fixed_reason ? k.fixed_reason : "");
+    if (!k.ok()) {
+      std::printf("  ^ %s\n", k.varies ? "said fixed (draw_coverage.cpp) but varies" : "not drawn");
+      ++problems;
+    }
+  }
+  for (const FixedKey& f : fixedKeys()) {
+    if (std::none_of(keys.begin(), keys.end(), [&f](const KeyCoverage& k) { return k.key == f.key; })) {
+      std::printf("fixed key %s is not in the parameter tables\n", f.key);
+      ++problems;
+    }
+  }
+  std::printf("%zu keys, %ld draws of each sweep: %d problems\n", keys.size(), draws, problems);
+  return problems == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -149,6 +175,12 @@ int main(int argc, char** argv) {
                  "kd search leaves per tick (0: exact, the default; 4: the flashed configuration)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-torque-limits", no_limits, "Simbody FR3: without its torque and torque-rate limits");
+  long draws = 0;
+  app.add_option(
+         "--draws", draws,
+         "check the draws instead of running: every key of the parameter tables varies over this many "
+         "draws of each sweep, or is a key the campaign keeps fixed (printed with the reason)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--source", source, "the repository (model/tasks and ../shared/data/lasa)");
   CLI11_PARSE(app, argc, argv);
 
@@ -183,6 +215,7 @@ int main(int argc, char** argv) {
                                                   : Sweep::kStandard;
 
   DemonstrationLibrary library(source + "/model/tasks", codegen::lasaFolder(source + "/../shared/data/lasa"));
+  if (draws > 0) return checkDraws(draws, library.lasaShapes());
   std::ofstream file;
   const std::string partial = out + ".partial";
   if (!out.empty()) {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "tandem_codegen/output.hpp"
 #include "tandem_codegen/task_tables.hpp"
@@ -36,6 +37,22 @@ std::string vec(const Eigen::Matrix<double, K, 1>& v) {
   for (int i = 0; i < K; ++i) s += (i ? ", " : "") + num(v[i]);
   return s;
 }
+
+// Writes one key of a parameter section as a C++ statement (the fields' types of the tables).
+struct EmitKey {
+  std::ostringstream& out;
+  std::string prefix;  // "  p.motion."
+  void operator()(const char* key, double v) { out << prefix << key << " = " << num(v) << ";\n"; }
+  void operator()(const char* key, bool v) {
+    out << prefix << key << " = " << (v ? "true" : "false") << ";\n";
+  }
+  void operator()(const char* key, const Vec3& v) { out << prefix << key << " << " << vec<3>(v) << ";\n"; }
+  void operator()(const char* key, const Vec6& v) { out << prefix << key << " << " << vec<6>(v) << ";\n"; }
+  void operator()(const char* key, TankPort v) {
+    out << prefix << key << " = tandem::TankPort::" << (v == TankPort::kPhysical ? "kPhysical" : "kError")
+        << ";\n";
+  }
+};
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -119,46 +136,11 @@ EmittedTask emitTask(const TaskModel& task, const std::string& name) {
   h << "}\n\n"
     << "// The task's controller parameters (the robot's own stay as they are).\n"
     << "template <int N>\nvoid applyParams(ControllerParams<N>& p) {\n"
-    << "  p.dt = " << num(p.dt) << ";\n"
-    << "  p.motion.lambda_linear << " << vec<3>(p.motion.lambda_linear) << ";\n"
-    << "  p.motion.lambda_angular << " << vec<3>(p.motion.lambda_angular) << ";\n"
-    << "  p.motion.v_th = " << num(p.motion.v_th) << ";\n"
-    << "  p.motion.omega_th = " << num(p.motion.omega_th) << ";\n"
-    << "  p.motion.w_th = " << num(p.motion.w_th) << ";\n"
-    << "  p.motion.k_obs = " << num(p.motion.k_obs) << ";\n"
-    << "  p.motion.rho = " << num(p.motion.rho) << ";\n"
-    << "  p.motion.clearance_min = " << num(p.motion.clearance_min) << ";\n"
-    << "  p.motion.v_dir << " << vec<3>(p.motion.v_dir) << ";\n"
-    << "  p.motion.v_ff_min = " << num(p.motion.v_ff_min) << ";\n"
-    << "  p.motion.rotate_wrench = " << (p.motion.rotate_wrench ? "true" : "false") << ";\n"
-    << "  p.arbitrator.a = " << num(p.arbitrator.a) << ";\n"
-    << "  p.arbitrator.b = " << num(p.arbitrator.b) << ";\n"
-    << "  p.arbitrator.c1 = " << num(p.arbitrator.c1) << ";\n"
-    << "  p.arbitrator.c2 = " << num(p.arbitrator.c2) << ";\n"
-    << "  p.arbitrator.g_plus = " << num(p.arbitrator.g_plus) << ";\n"
-    << "  p.arbitrator.g_minus = " << num(p.arbitrator.g_minus) << ";\n"
-    << "  p.impedance.k_max << " << vec<6>(p.impedance.k_max) << ";\n"
-    << "  p.impedance.k_bar << " << vec<6>(p.impedance.k_bar) << ";\n"
-    << "  p.impedance.d_bar << " << vec<6>(p.impedance.d_bar) << ";\n"
-    << "  p.impedance.damping_ratio = " << num(p.impedance.damping_ratio) << ";\n"
-    << "  p.impedance.k_w << " << vec<6>(p.impedance.k_w) << ";\n"
-    << "  p.impedance.k_i << " << vec<6>(p.impedance.k_i) << ";\n"
-    << "  p.impedance.integral_limit << " << vec<6>(p.impedance.integral_limit) << ";\n"
-    << "  p.tank.psi_low = " << num(p.tank.psi_low) << ";\n"
-    << "  p.tank.psi_high = " << num(p.tank.psi_high) << ";\n"
-    << "  p.tank.psi_initial = " << num(p.tank.psi_initial) << ";\n"
-    << "  p.tank.psi_resume = " << num(p.tank.psi_resume) << ";\n"
-    << "  p.tank.port = tandem::TankPort::" << (p.tank.port == TankPort::kPhysical ? "kPhysical" : "kError")
-    << ";\n"
-    << "  p.reference.pull_gain = " << num(p.reference.pull_gain) << ";\n"
-    << "  p.reference.anchor_gain = " << num(p.reference.anchor_gain) << ";\n"
-    << "  p.reference.position_error_limit = " << num(p.reference.position_error_limit) << ";\n"
-    << "  p.reference.orientation_error_limit = " << num(p.reference.orientation_error_limit) << ";\n"
-    << "  p.reference.limit_gain = " << num(p.reference.limit_gain) << ";\n"
-    << "  p.reference.acceleration_time_constant = " << num(p.reference.acceleration_time_constant) << ";\n"
-    << "  p.reference.linear_acceleration_limit = " << num(p.reference.linear_acceleration_limit) << ";\n"
-    << "  p.reference.angular_acceleration_limit = " << num(p.reference.angular_acceleration_limit) << ";\n"
-    << "}\n\n}  // namespace tandem::tasks::" << name << "\n";
+    << "  p.dt = " << num(p.dt) << ";\n";
+  visitTaskSections(p, [&h](const char* section, const auto& params) {
+    std::decay_t<decltype(params)>::visit(params, EmitKey{h, std::string("  p.") + section + "."});
+  });
+  h << "}\n\n}  // namespace tandem::tasks::" << name << "\n";
   e.header = h.str();
 
   std::ostringstream s;

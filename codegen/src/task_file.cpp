@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "tandem/authority_arbitrator.hpp"
 #include "tandem_codegen/lasa.hpp"
@@ -15,6 +16,20 @@ namespace tandem::codegen {
 namespace {
 
 using Section = YamlSection<TaskFileError>;
+
+// Reads one key of a parameter section into its field (the fields' types of the tables).
+struct ReadKey {
+  Section& section;
+  void operator()(const char* key, double& field) { field = section.number(key, field); }
+  void operator()(const char* key, bool& field) { field = section.flag(key, field); }
+  void operator()(const char* key, Vec3& field) { field = section.vector<3>(key, field); }
+  void operator()(const char* key, Vec6& field) { field = section.vector<6>(key, field); }
+  void operator()(const char* key, TankPort& field) {
+    const int fallback = field == TankPort::kPhysical ? 0 : 1;
+    field =
+        section.choice(key, {"physical", "error"}, fallback) == 0 ? TankPort::kPhysical : TankPort::kError;
+  }
+};
 
 std::string folderOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -141,65 +156,13 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   p.dt = top.number("dt", p.dt);
   top.check(validateCommon(p.dt, 0.0), "");
 
-  Section motion = top.child("motion");
-  p.motion.lambda_linear = motion.vector<3>("lambda_linear", p.motion.lambda_linear);
-  p.motion.lambda_angular = motion.vector<3>("lambda_angular", p.motion.lambda_angular);
-  p.motion.v_th = motion.number("v_th", p.motion.v_th);
-  p.motion.omega_th = motion.number("omega_th", p.motion.omega_th);
-  p.motion.w_th = motion.number("w_th", p.motion.w_th);
-  p.motion.k_obs = motion.number("k_obs", p.motion.k_obs);
-  p.motion.rho = motion.number("rho", p.motion.rho);
-  p.motion.clearance_min = motion.number("clearance_min", p.motion.clearance_min);
-  p.motion.v_dir = motion.vector<3>("v_dir", p.motion.v_dir);
-  p.motion.v_ff_min = motion.number("v_ff_min", p.motion.v_ff_min);
-  motion.finish();
-  motion.check(validate(p.motion), "motion");
-
-  Section arb = top.child("arbitrator");
-  p.arbitrator.a = arb.number("a", p.arbitrator.a);
-  p.arbitrator.b = arb.number("b", p.arbitrator.b);
-  p.arbitrator.c1 = arb.number("c1", p.arbitrator.c1);
-  p.arbitrator.c2 = arb.number("c2", p.arbitrator.c2);
-  p.arbitrator.g_plus = arb.number("g_plus", p.arbitrator.g_plus);
-  p.arbitrator.g_minus = arb.number("g_minus", p.arbitrator.g_minus);
-  arb.finish();
-  arb.check(validate(p.arbitrator), "arbitrator");
-
-  Section imp = top.child("impedance");
-  p.impedance.k_max = imp.vector<6>("k_max", p.impedance.k_max);
-  p.impedance.k_bar = imp.vector<6>("k_bar", p.impedance.k_bar);
-  p.impedance.d_bar = imp.vector<6>("d_bar", p.impedance.d_bar);
-  p.impedance.damping_ratio = imp.number("damping_ratio", p.impedance.damping_ratio);
-  p.impedance.k_w = imp.vector<6>("k_w", p.impedance.k_w);
-  p.impedance.k_i = imp.vector<6>("k_i", p.impedance.k_i);
-  p.impedance.integral_limit = imp.vector<6>("integral_limit", p.impedance.integral_limit);
-  imp.finish();
-  imp.check(validate(p.impedance), "impedance");
-
-  Section tank = top.child("tank");
-  p.tank.psi_low = tank.number("psi_low", p.tank.psi_low);
-  p.tank.psi_high = tank.number("psi_high", p.tank.psi_high);
-  p.tank.psi_initial = tank.number("psi_initial", p.tank.psi_initial);
-  p.tank.psi_resume = tank.number("psi_resume", p.tank.psi_resume);
-  p.tank.port = tank.choice("port", {"physical", "error"}, 0) == 0 ? TankPort::kPhysical : TankPort::kError;
-  tank.finish();
-  tank.check(validate(p.tank), "tank");
-
-  Section ref = top.child("reference");
-  p.reference.pull_gain = ref.number("pull_gain", p.reference.pull_gain);
-  p.reference.anchor_gain = ref.number("anchor_gain", p.reference.anchor_gain);
-  p.reference.position_error_limit = ref.number("position_error_limit", p.reference.position_error_limit);
-  p.reference.orientation_error_limit =
-      ref.number("orientation_error_limit", p.reference.orientation_error_limit);
-  p.reference.limit_gain = ref.number("limit_gain", p.reference.limit_gain);
-  p.reference.acceleration_time_constant =
-      ref.number("acceleration_time_constant", p.reference.acceleration_time_constant);
-  p.reference.linear_acceleration_limit =
-      ref.number("linear_acceleration_limit", p.reference.linear_acceleration_limit);
-  p.reference.angular_acceleration_limit =
-      ref.number("angular_acceleration_limit", p.reference.angular_acceleration_limit);
-  ref.finish();
-  ref.check(validate(p.reference), "reference");
+  // The parameter sections, each by its struct's table (the core's visit functions).
+  visitTaskSections(p, [&top](const char* name, auto& section) {
+    Section keys = top.child(name);
+    std::decay_t<decltype(section)>::visit(section, ReadKey{keys});
+    keys.finish();
+    keys.check(validate(section), name);
+  });
 
   const YAML::Node obstacles = top.raw("obstacles");
   if (present(obstacles)) {
@@ -246,7 +209,6 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
     pl.start = place.vector<3>("start", Vec3::Zero());
     pl.goal = place.vector<3>("goal", Vec3::Zero());
   }
-  p.motion.rotate_wrench = place.flag("rotate_wrench", false);
   place.finish();
   top.finish();
 

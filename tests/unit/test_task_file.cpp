@@ -1,8 +1,13 @@
 #include <unistd.h>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "support/fixtures.hpp"
 #include "tandem_codegen/emit_task.hpp"
@@ -135,19 +140,22 @@ TEST(TaskFile, LimitsBoundTheDemonstration) {
   }
 }
 
-// placement.rotate_wrench is read (open and closed tasks), defaults to false, and reaches the
-// generated parameters.
+// motion.rotate_wrench is read, defaults to false, and reaches the generated parameters; the
+// key it had before issue 18 (placement.rotate_wrench) is refused.
 TEST(TaskFile, RotateWrenchIsATaskOption) {
   Files f;
   std::ofstream(f.demo) << demonstrationCsv(20, false);
   std::ofstream(f.task) << kOpen;
   CHECK_FALSE(codegen::readTaskFile(f.task).params.motion.rotate_wrench);
-  std::ofstream(f.task) << kOpen + "placement: {start: [0, 0, 0], goal: [0, 0.5, 0], rotate_wrench: true}\n";
+  std::ofstream(f.task)
+      << kOpen + "placement: {start: [0, 0, 0], goal: [0, 0.5, 0]}\nmotion: {rotate_wrench: true}\n";
   const codegen::TaskModel task = codegen::readTaskFile(f.task);
   CHECK(task.params.motion.rotate_wrench);
   CHECK(contains(codegen::emitTask(task, "rotated").header, "p.motion.rotate_wrench = true;"));
-  CHECK(contains(errorOf(kOpen + "placement: {rotate_wrench: 2}\n"),
-                 ":2: placement.rotate_wrench: found '2', allowed: true or false"));
+  CHECK(contains(errorOf(kOpen + "motion: {rotate_wrench: 2}\n"),
+                 ":2: motion.rotate_wrench: found '2', allowed: true or false"));
+  CHECK(contains(errorOf(kOpen + "placement: {rotate_wrench: true}\n"),
+                 ":2: placement.rotate_wrench: unknown key"));
 }
 
 TEST(TaskFile, ResamplesWhenAsked) {
@@ -245,4 +253,132 @@ TEST(TaskFile, EveryErrorNamesTheFileLineKeyAndWhatIsAllowed) {
   } catch (const codegen::TaskFileError& e) {
     CHECK(contains(e.what(), "no/such/task.yaml: cannot open the task file"));
   }
+}
+
+// Issue 18, item 3: one table per parameter struct (the core's visit functions).
+namespace {
+
+// "section.key" of every entry of the parameter tables, in their order.
+std::vector<std::string> tableKeys() {
+  std::vector<std::string> keys;
+  codegen::TaskParams p;
+  visitTaskSections(p, [&keys](const char* section, auto& params) {
+    std::decay_t<decltype(params)>::visit(
+        params, [&](const char* key, auto&) { keys.push_back(std::string(section) + "." + key); });
+  });
+  return keys;
+}
+
+// A valid value other than the default, as YAML and as the numbers the emitter must write.
+struct Changed {
+  std::string yaml;
+  std::vector<double> numbers;  // empty: a word ("true", "kError") in `word`
+  std::string word;
+};
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+double other(double v) { return v > 0.0 ? 0.75 * v : 0.25; }
+Changed changed(double v) { return {exact(other(v)), {other(v)}, ""}; }
+Changed changed(bool v) { return {v ? "false" : "true", {}, v ? "false" : "true"}; }
+Changed changed(TankPort v) {
+  return v == TankPort::kPhysical ? Changed{"error", {}, "tandem::TankPort::kError"}
+                                  : Changed{"physical", {}, "tandem::TankPort::kPhysical"};
+}
+template <int K>
+Changed changed(const Eigen::Matrix<double, K, 1>& v) {
+  Changed c{"[", {}, ""};
+  for (int i = 0; i < K; ++i) {
+    c.numbers.push_back(other(v[i]));
+    c.yaml += (i ? ", " : "") + exact(other(v[i]));
+  }
+  c.yaml += "]";
+  return c;
+}
+
+std::vector<std::string> linesOf(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+// Each key of the tables, set alone in a task file to a value that is not its default, is
+// read and emitted: the generated header differs from the default task's in that one line,
+// and the line carries the value written (parsed back, exactly). The banner's input hash aside.
+TEST(TaskFile, EveryTableKeyIsReadAndEmitted) {
+  Files f;
+  std::ofstream(f.demo) << demonstrationCsv(20, false);
+  std::ofstream(f.task) << kOpen;
+  const std::vector<std::string> base = linesOf(codegen::emitTask(codegen::readTaskFile(f.task), "t").header);
+  const codegen::TaskParams defaults;
+  int keys = 0;
+  visitTaskSections(defaults, [&](const char* section, const auto& params) {
+    std::decay_t<decltype(params)>::visit(params, [&](const char* key, const auto& value) {
+      const Changed c = changed(value);
+      std::ofstream(f.task) << kOpen << section << ": {" << key << ": " << c.yaml << "}\n";
+      const std::vector<std::string> lines =
+          linesOf(codegen::emitTask(codegen::readTaskFile(f.task), "t").header);
+      LONGS_EQUAL(base.size(), lines.size());
+      int differing = 0;
+      for (size_t i = 0; i < lines.size(); ++i) {
+        if (lines[i] == base[i] || lines[i].rfind("//", 0) == 0) continue;  // (the banner: input SHA-256)
+        ++differing;
+        const std::string head = std::string("  p.") + section + "." + key + " ";
+        CHECK(contains(lines[i], head));
+        const std::string rhs = lines[i].substr(lines[i].find_first_of("=<") + 2);
+        if (c.numbers.empty()) {
+          STRCMP_EQUAL((c.word + ";").c_str(), rhs.c_str());
+        } else {
+          const char* at = rhs.c_str();
+          for (double expected : c.numbers) {
+            char* end = nullptr;
+            DOUBLES_EQUAL(expected, std::strtod(at, &end), 0.0);
+            CHECK(end != at);
+            at = end + (*end == ',' ? 1 : 0);
+          }
+          STRCMP_EQUAL(";", at);
+        }
+      }
+      LONGS_EQUAL(1, differing);
+      ++keys;
+    });
+  });
+  LONGS_EQUAL(static_cast<long>(tableKeys().size()), keys);
+  CHECK(keys >= 30);
+}
+
+// model/README.md's task-key table documents every key of the parameter tables, and no key
+// of a parameter section that the tables do not have.
+TEST(TaskFile, TheReadmeDocumentsEveryTableKey) {
+  const std::string path = std::string(TANDEM_SOURCE_DIR) + "/model/README.md";
+  std::ifstream in(path);
+  CHECK_TEXT(in.good(), path.c_str());
+  std::set<std::string> documented;
+  bool in_table = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("## ", 0) == 0) in_table = line == "## Task files (YAML)";
+    if (!in_table || line.rfind("| `", 0) != 0) continue;
+    const std::string cell = line.substr(1, line.find('|', 1) - 1);  // the first column
+    for (size_t open = cell.find('`'); open != std::string::npos; open = cell.find('`', open)) {
+      const size_t close = cell.find('`', open + 1);
+      documented.insert(cell.substr(open + 1, close - open - 1));
+      open = close + 1;
+    }
+  }
+  const std::vector<std::string> keys = tableKeys();
+  const std::set<std::string> table(keys.begin(), keys.end());
+  std::set<std::string> sections;
+  for (const std::string& key : keys) sections.insert(key.substr(0, key.find('.')));
+  for (const std::string& key : keys)
+    CHECK_TEXT(documented.count(key) == 1, ("undocumented: " + key).c_str());
+  for (const std::string& key : documented) {
+    if (sections.count(key.substr(0, key.find('.'))) == 1)
+      CHECK_TEXT(table.count(key) == 1, ("documented but not in a table: " + key).c_str());
+  }
+  CHECK(documented.count("dt") == 1 && documented.count("demonstration") == 1);
 }

@@ -13,6 +13,19 @@ struct ArbitratorParams {
   double c2 = 0.5;         // weight of |w_ref - w_s| (tool-side force error), >= 0
   double g_plus = 0.02;    // rise gain of eq (19), in (0, 1]
   double g_minus = 0.002;  // fall gain of eq (19), in (0, 0.5] so that g_alpha <= 1
+
+  // The table of the task keys (`arbitrator.<name>` in a task file, model/README.md), in this
+  // order; the task reader, the emitter, the documentation test and the suite's draw check
+  // walk it. Self: ArbitratorParams or const ArbitratorParams.
+  template <class Self, class Visitor>
+  static void visit(Self& p, Visitor&& key) {
+    key("a", p.a);
+    key("b", p.b);
+    key("c1", p.c1);
+    key("c2", p.c2);
+    key("g_plus", p.g_plus);
+    key("g_minus", p.g_minus);
+  }
 };
 
 Check validate(const ArbitratorParams& p);

@@ -42,6 +42,17 @@ struct ControllerParams {
   bool gravity_in_command = true;     // false where the robot adds gravity itself (Franka)
 };
 
+// The sections of a task file, each a parameter struct with its own table (visit): for
+// ControllerParams and for codegen's TaskParams, which have these members.
+template <class Params, class Visitor>
+void visitTaskSections(Params& p, Visitor&& section) {
+  section("motion", p.motion);
+  section("arbitrator", p.arbitrator);
+  section("impedance", p.impedance);
+  section("tank", p.tank);
+  section("reference", p.reference);
+}
+
 Check validate(const MotionParams& p);
 Check validate(const InputLimits& p);
 Check validateCommon(double dt, double task_regularization);

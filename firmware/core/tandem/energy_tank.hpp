@@ -41,6 +41,20 @@ struct TankParams {
   double psi_resume = 20.0;   // low impedance ends once psi >= psi_resume (J), in (psi_low, psi_high]
   TankPort port = TankPort::kPhysical;
   TankRule rule = TankRule::kDiscrete;
+
+  // The table of the task keys (`tank.<name>` in a task file, model/README.md), in this
+  // order; the task reader, the emitter, the documentation test and the suite's draw check
+  // walk it.
+  // Not in it: rule, the negative controls' seam (negative_controls.hpp). Self: TankParams or const
+  // TankParams.
+  template <class Self, class Visitor>
+  static void visit(Self& p, Visitor&& key) {
+    key("psi_low", p.psi_low);
+    key("psi_high", p.psi_high);
+    key("psi_initial", p.psi_initial);
+    key("psi_resume", p.psi_resume);
+    key("port", p.port);
+  }
 };
 
 Check validate(const TankParams& p);

@@ -28,6 +28,20 @@ struct ImpedanceParams {
   Vec6 k_w = Vec6::Constant(0.5);              // K_w, force proportional gain (1), >= 0
   Vec6 k_i = Vec6::Constant(2.0);              // K_i, force integral gain (1/s), >= 0
   Vec6 integral_limit = Vec6::Constant(10.0);  // |int e_w| clamp (N s, Nm s), >= 0
+
+  // The table of the task keys (`impedance.<name>` in a task file, model/README.md), in this
+  // order; the task reader, the emitter, the documentation test and the suite's draw check
+  // walk it. Self: ImpedanceParams or const ImpedanceParams.
+  template <class Self, class Visitor>
+  static void visit(Self& p, Visitor&& key) {
+    key("k_max", p.k_max);
+    key("k_bar", p.k_bar);
+    key("d_bar", p.d_bar);
+    key("damping_ratio", p.damping_ratio);
+    key("k_w", p.k_w);
+    key("k_i", p.k_i);
+    key("integral_limit", p.integral_limit);
+  }
 };
 
 Check validate(const ImpedanceParams& p);

@@ -25,10 +25,30 @@ struct MotionParams {
   Vec3 v_dir = Vec3::Zero();   // guidance direction of eq (11) (dimensionless: added to a unit vector)
   double v_ff_min = 1e-6;      // |v_ff| below this has no direction, eq (11) guard (m/s)
   int search_leaf_budget = 0;  // kd-tree leaves per search at most; 0: exact, >= 0
-  // eq (15)'s W_d in the placed frame, (R f_d, R tau_d) (task key placement.rotate_wrench).
+  // eq (15)'s W_d in the placed frame, (R f_d, R tau_d) (task key motion.rotate_wrench).
   // The paper names orientations and angular velocities as untransformed and leaves wrenches
   // unstated: false (the default) keeps them as demonstrated.
   bool rotate_wrench = false;
+
+  // The table of the task keys (`motion.<name>` in a task file, model/README.md), in this
+  // order; the task reader, the emitter, the documentation test and the suite's draw check
+  // walk it.
+  // Not in it: search_leaf_budget, the board's real-time bound (firmware/app/fr3_setup.hpp). Self:
+  // MotionParams or const MotionParams.
+  template <class Self, class Visitor>
+  static void visit(Self& p, Visitor&& key) {
+    key("lambda_linear", p.lambda_linear);
+    key("lambda_angular", p.lambda_angular);
+    key("v_th", p.v_th);
+    key("omega_th", p.omega_th);
+    key("w_th", p.w_th);
+    key("k_obs", p.k_obs);
+    key("rho", p.rho);
+    key("clearance_min", p.clearance_min);
+    key("v_dir", p.v_dir);
+    key("v_ff_min", p.v_ff_min);
+    key("rotate_wrench", p.rotate_wrench);
+  }
 };
 
 struct MotionOutput {

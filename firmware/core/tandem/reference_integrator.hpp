@@ -41,6 +41,21 @@ struct ReferenceParams {
   double acceleration_time_constant = 0.0;    // tau, lag of xi_dot_ref behind the desired twist (s), >= 0
   double linear_acceleration_limit = 30.0;    // |xi_ddot_ref| linear part at most (m/s^2), > 0
   double angular_acceleration_limit = 100.0;  // |xi_ddot_ref| angular part at most (rad/s^2), > 0
+
+  // The table of the task keys (`reference.<name>` in a task file, model/README.md), in this
+  // order; the task reader, the emitter, the documentation test and the suite's draw check
+  // walk it. Self: ReferenceParams or const ReferenceParams.
+  template <class Self, class Visitor>
+  static void visit(Self& p, Visitor&& key) {
+    key("pull_gain", p.pull_gain);
+    key("anchor_gain", p.anchor_gain);
+    key("position_error_limit", p.position_error_limit);
+    key("orientation_error_limit", p.orientation_error_limit);
+    key("limit_gain", p.limit_gain);
+    key("acceleration_time_constant", p.acceleration_time_constant);
+    key("linear_acceleration_limit", p.linear_acceleration_limit);
+    key("angular_acceleration_limit", p.angular_acceleration_limit);
+  }
 };
 
 Check validate(const ReferenceParams& p);
