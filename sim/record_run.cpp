@@ -12,6 +12,7 @@
 #include "button_press_task.hpp"
 #include "fr3_setup.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/plants/closed_loop.hpp"
 #include "tandem/plants/rigid_body_plant.hpp"
 #include "tandem/protocol/messages.hpp"
 #include "tandem_codegen/output.hpp"
@@ -37,56 +38,74 @@ int main(int argc, char** argv) {
     std::cerr << "tandem-record: " << c.field << ": " << c.reason << "\n";
     return 1;
   }
-  plants::RigidBodyPlant<robots::Fr3> plant;
-  plant.q = params.null_space.posture;
+  // The plant: the FR3's rigid-body dynamics with the button and the hand on the flange.
+  struct ButtonAndHand {
+    const robots::Fr3& robot;
+    plants::RigidBodyPlant<robots::Fr3> arm;
+    double dt;
+    const Vec3 button{0.60, 0.20, 0.115};  // top of the button (m); the press ends 5 mm lower
+    const double button_stiffness = 3000.0, button_radius = 0.03;
+    bool touching = false;
+    Vec3 hand_target = Vec3::Zero();
+    RobotTerms<7> terms{};
+    Vec6 w_button = Vec6::Zero(), w_human = Vec6::Zero();  // on the robot
 
-  const Vec3 button(0.60, 0.20, 0.115);  // top of the button (m); the press ends 5 mm lower
-  const double button_stiffness = 3000.0, button_radius = 0.03;
-  std::string frames;
-  bool touching = false;
-  Vec3 hand_target = Vec3::Zero();
-  Measurement<7> m;
-  Command<7> cmd;
+    void sense(long k, Measurement<7>& m) {
+      const double t = static_cast<double>(k + 1) * dt;
+      robot.computeTerms(arm.q, arm.qdot, terms);
+      const Vec3& x = terms.flange.position;
+      w_button.setZero();
+      if (x.z() < button.z() && (x - button).head<2>().norm() < button_radius) {
+        w_button[2] = button_stiffness * (button.z() - x.z());
+      }
+      // The human's hand: an impedance that drags the flange 8 cm sideways, 2 s to 3 s.
+      w_human.setZero();
+      if (t >= 2.0 && t < 3.0) {
+        if (!touching) hand_target = x + Vec3(0.0, 0.08, 0.0);
+        touching = true;
+        w_human.head<3>() = 300.0 * (hand_target - x) - 40.0 * (terms.jacobian.topRows<3>() * arm.qdot);
+      }
+      m.q = arm.q;
+      m.qdot = arm.qdot;
+      m.w_s = -w_button;  // exerted by the robot, measured by the wrist sensor
+      m.w_est = -(w_button + w_human);
+    }
+    void hold(const Command<7>& cmd, double h) {
+      arm.step(robot, h, cmd.tau, terms.jacobian.transpose() * (w_button + w_human));
+    }
+  };
+  // Each tick's measurement as a frame, and the progress.
+  struct FrameWriter : plants::AfterControlOnly {
+    const ButtonAndHand& plant;
+    int ticks;
+    double seconds;
+    std::string frames;
+    void afterControl(long k, const Measurement<7>& m, const Command<7>& cmd) {
+      std::uint8_t payload[protocol::measurementPayloadSize<7>(kMaxObstacles, true)];
+      std::uint8_t frame[protocol::kMaxFrame];
+      const std::size_t length = protocol::encodeMeasurement(m, payload);
+      const std::size_t size = protocol::encodeFrame(protocol::FrameType::kMeasurement, m.counter, payload,
+                                                     length, frame, sizeof frame);
+      frames.append(reinterpret_cast<const char*>(frame), size);
+      const long tick = k + 1;
+      if (tick % 500 == 0 || tick == ticks) {
+        const Vec3& x = plant.terms.flange.position;
+        std::fprintf(stderr,
+                     "\rtandem-record: %5.1f/%.1f s  flange %.3f %.3f %.3f m  button %5.2f N  alpha_h %.2f",
+                     static_cast<double>(tick) * plant.dt, seconds, x.x(), x.y(), x.z(), plant.w_button[2],
+                     cmd.alpha_h);
+      }
+    }
+  };
+
+  ButtonAndHand plant{robot, {}, params.dt};
+  plant.arm.q = params.null_space.posture;
   const int ticks = static_cast<int>(seconds / params.dt + 0.5);
-  for (int k = 1; k <= ticks; ++k) {
-    const double t = k * params.dt;
-    RobotTerms<7> terms;
-    robot.computeTerms(plant.q, plant.qdot, terms);
-    const Vec3& x = terms.flange.position;
-    Vec6 w_button = Vec6::Zero();  // on the robot
-    if (x.z() < button.z() && (x - button).head<2>().norm() < button_radius) {
-      w_button[2] = button_stiffness * (button.z() - x.z());
-    }
-    // The human's hand: an impedance that drags the flange 8 cm sideways, 2 s to 3 s.
-    Vec6 w_human = Vec6::Zero();
-    if (t >= 2.0 && t < 3.0) {
-      if (!touching) hand_target = x + Vec3(0.0, 0.08, 0.0);
-      touching = true;
-      w_human.head<3>() = 300.0 * (hand_target - x) - 40.0 * (terms.jacobian.topRows<3>() * plant.qdot);
-    }
-
-    m.counter = static_cast<std::uint32_t>(k);
-    m.q = plant.q;
-    m.qdot = plant.qdot;
-    m.w_s = -w_button;  // exerted by the robot, measured by the wrist sensor
-    m.w_est = -(w_button + w_human);
-    tick(model, state, m, cmd);
-
-    std::uint8_t payload[protocol::measurementPayloadSize<7>(kMaxObstacles, true)];
-    std::uint8_t frame[protocol::kMaxFrame];
-    const std::size_t length = protocol::encodeMeasurement(m, payload);
-    const std::size_t size = protocol::encodeFrame(protocol::FrameType::kMeasurement, m.counter, payload,
-                                                   length, frame, sizeof frame);
-    frames.append(reinterpret_cast<const char*>(frame), size);
-    plant.step(robot, params.dt, cmd.tau, terms.jacobian.transpose() * (w_button + w_human));
-    if (k % 500 == 0 || k == ticks) {
-      std::fprintf(stderr,
-                   "\rtandem-record: %5.1f/%.1f s  flange %.3f %.3f %.3f m  button %5.2f N  alpha_h %.2f", t,
-                   seconds, x.x(), x.y(), x.z(), w_button[2], cmd.alpha_h);
-    }
-  }
+  plants::InProcessController<ControllerModel<robots::Fr3>, ControllerState<7>> controller{model, state};
+  FrameWriter writer{{}, plant, ticks, seconds, {}};
+  plants::runClosedLoop<7>(ticks, params.dt, plant, controller, writer);
   std::fprintf(stderr, "\n");
-  codegen::writeAtomically(out, frames);
+  codegen::writeAtomically(out, writer.frames);
   std::cout << "tandem-record: " << ticks << " measurement frames in " << out << "\n";
   return 0;
 }
