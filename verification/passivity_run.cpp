@@ -8,9 +8,10 @@
 #include <stdexcept>
 
 #include "cvode_plant.hpp"
-#include "storage_account.hpp"
+#include "storage_observer.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/negative_controls.hpp"
+#include "tandem/plants/closed_loop.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
@@ -126,67 +127,83 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     plant.reset(0.0, q0, qdot0);
   }
 
+  // The plant side: the CVODE plant, the sensors (bias, white noise), the moving obstacles and
+  // goal; the held input carries the reference's twist for the error port's supply.
+  struct CvodeSide {
+    const RunConfig& c;
+    const RunSetup& setup;
+    const plants::InertialGantry& robot;
+    CvodePlant& plant;
+    const ControllerState<6>& state;
+    TankPort check_port;
+    std::mt19937_64 noise_rng;
+    std::normal_distribution<double> noise{0.0, 1.0};
+    double now = 0.0;
+    RobotTerms<6> terms{};
+
+    void sense(long, Measurement<6>& m) {
+      const double t = plant.time();
+      now = t;
+      m.q = plant.q();
+      m.qdot = plant.qdot();
+      robot.computeTerms(m.q, m.qdot, terms);
+      const Vec6 twist = terms.jacobian * m.qdot;
+      const EnvironmentWrench w = setup.environment.evaluate(t, terms.flange.position, twist);
+      Vec6 n_s, n_est;
+      for (int i = 0; i < 6; ++i) {
+        n_s[i] = c.sensor_noise * noise(noise_rng);
+        n_est[i] = c.sensor_noise * noise(noise_rng);
+      }
+      m.w_s = -w.contact + c.sensor_bias + n_s;  // exerted by the robot
+      m.w_est = -(w.contact + w.human) + n_est;
+      m.obstacle_count = 0;
+      for (const MovingObstacle& o : setup.obstacles) {
+        if (t < o.detected_at) continue;
+        m.obstacles[m.obstacle_count] = o.obstacle;
+        m.obstacles[m.obstacle_count].center += t * o.velocity;
+        ++m.obstacle_count;
+      }
+      m.has_start_goal = !c.demonstration.closed;
+      m.x_start = setup.x_start;
+      m.x_goal = setup.x_goal + std::sin(2.0 * M_PI * c.goal_frequency * t) * c.goal_motion;
+    }
+    PlantSample<6> sample(const Measurement<6>& m) const {
+      const PlantEnergy energy = plant.energy();
+      PlantSample<6> out;
+      if (check_port == TankPort::kPhysical) {
+        out.supplied = energy.physical_supplied;
+        out.throughput = energy.physical_environment_absolute + energy.physical_controller_absolute;
+        out.kinetic = 0.5 * m.qdot.dot(terms.inertia * m.qdot);  // the plant is the model
+        out.q = m.q;
+        out.qdot = m.qdot;
+        out.gravity = terms.gravity;
+        out.gravity_potential = energy.gravity_work;
+        out.integration_bound = energy.integration_residual;
+      } else {
+        out.supplied = energy.supplied;
+        out.throughput = energy.environment_absolute + energy.controller_absolute;
+      }
+      return out;
+    }
+    void hold(const Command<6>& cmd, double dt) {
+      HeldInput in;
+      in.tau = cmd.tau;
+      in.reference_twist = asVector(state.reference_twist);
+      in.reference_acceleration = state.reference.acceleration;
+      in.task_wrench = state.task_wrench;
+      plant.advance(dt, in);
+    }
+  };
+
   StorageAccount<6> account(options.tolerance, options.check_port);
   TraceFile trace(options.trace_file);
   RunResult result;
-  std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  const long ticks = static_cast<long>(std::lround(c.duration / c.dt));
-  Measurement<6> m;
-  Command<6> cmd;
-  for (long k = 0; k < ticks; ++k) {
-    const double t = plant.time();
-    m.counter = static_cast<std::uint32_t>(k + 1);
-    m.q = plant.q();
-    m.qdot = plant.qdot();
-    RobotTerms<6> terms;
-    robot.computeTerms(m.q, m.qdot, terms);
-    const Vec6 twist = terms.jacobian * m.qdot;
-    const EnvironmentWrench w = setup.environment.evaluate(t, terms.flange.position, twist);
-    Vec6 n_s, n_est;
-    for (int i = 0; i < 6; ++i) {
-      n_s[i] = c.sensor_noise * noise(noise_rng);
-      n_est[i] = c.sensor_noise * noise(noise_rng);
-    }
-    m.w_s = -w.contact + c.sensor_bias + n_s;  // exerted by the robot
-    m.w_est = -(w.contact + w.human) + n_est;
-    m.obstacle_count = 0;
-    for (const MovingObstacle& o : setup.obstacles) {
-      if (t < o.detected_at) continue;
-      m.obstacles[m.obstacle_count] = o.obstacle;
-      m.obstacles[m.obstacle_count].center += t * o.velocity;
-      ++m.obstacle_count;
-    }
-    m.has_start_goal = !c.demonstration.closed;
-    m.x_start = setup.x_start;
-    m.x_goal = setup.x_goal + std::sin(2.0 * M_PI * c.goal_frequency * t) * c.goal_motion;
-
-    account.beforeTick(state);
-    tick(model, state, m, cmd);
-    const PlantEnergy energy = plant.energy();
-    PlantSample<6> sample;
-    if (options.check_port == TankPort::kPhysical) {
-      sample.supplied = energy.physical_supplied;
-      sample.throughput = energy.physical_environment_absolute + energy.physical_controller_absolute;
-      sample.kinetic = 0.5 * m.qdot.dot(terms.inertia * m.qdot);  // the plant is the model
-      sample.q = m.q;
-      sample.qdot = m.qdot;
-      sample.gravity = terms.gravity;
-      sample.gravity_potential = energy.gravity_work;
-      sample.integration_bound = energy.integration_residual;
-    } else {
-      sample.supplied = energy.supplied;
-      sample.throughput = energy.environment_absolute + energy.controller_absolute;
-    }
-    const IntervalResult r = account.afterTick(params, terms, state, cmd, sample, result);
-    trace.row(t, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
-    HeldInput in;
-    in.tau = cmd.tau;
-    in.reference_twist = asVector(state.reference_twist);
-    in.reference_acceleration = state.reference.acceleration;
-    in.task_wrench = state.task_wrench;
-    plant.advance(c.dt, in);
-  }
+  CvodeSide side{c, setup, robot, plant, state, options.check_port, std::mt19937_64(c.seed ^ 0x5EED5EEDULL)};
+  plants::InProcessController<ControllerModel<plants::InertialGantry>, ControllerState<6>> controller{model,
+                                                                                                      state};
+  StorageObserver<6, CvodeSide> storage{account, trace, params, state, side, result};
+  plants::runClosedLoop<6>(static_cast<long>(std::lround(c.duration / c.dt)), c.dt, side, controller,
+                           storage);
   trace.finish();
   result.check = account.summary();
   result.sampling_error = account.samplingError();
