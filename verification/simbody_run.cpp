@@ -6,9 +6,10 @@
 
 #include "Fr3_dynamics.hpp"
 #include "fr3_setup.hpp"
-#include "storage_account.hpp"
+#include "storage_observer.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/negative_controls.hpp"
+#include "tandem/plants/closed_loop.hpp"
 #include "tandem/plants/simbody_arm.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/robot_description.hpp"
@@ -125,105 +126,122 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
                  return Vec3((w.human + w.contact).head<3>());
                }});
 
+  // The plant side: Simbody's FR3 with the environment on the flange point, the sensors
+  // (bias, white noise), and the energies integrated over the sub-steps of each held period.
+  struct SimbodySide {
+    const RunConfig& c;
+    const Fr3Model& robot;
+    plants::SimbodyArm& arm;
+    const Environment& environment;
+    const ControllerState<7>& state;
+    bool physical;
+    std::mt19937_64 noise_rng;
+    std::normal_distribution<double> noise{0.0, 1.0};
+    double now = 0.0;
+    RobotTerms<7> terms{};
+    Vec6 twist = Vec6::Zero(), w_env = Vec6::Zero();
+    double supplied = 0.0, throughput = 0.0;
+    double physical_supplied = 0.0, physical_throughput = 0.0, friction = 0.0;
+    // The trapezoidal rule's error on a sub-step is at most h/2 |P_j+1 - P_j| for a power that
+    // is monotone between the sub-steps, a step (a hand's push that starts) included.
+    double supply_error_bound = 0.0;
+    double residual = 0.0;  // RunResult::integration_error
+
+    void sense(long, Measurement<7>& m) {
+      now = arm.time();
+      m.q = arm.q();
+      m.qdot = arm.qdot();
+      robot.computeTerms(m.q, m.qdot, terms);
+      twist = terms.jacobian * m.qdot;
+      EnvironmentWrench w = environment.evaluate(now, arm.flangePosition(), twist);
+      w.human.tail<3>().setZero();  // the plant takes forces on points
+      w.contact.tail<3>().setZero();
+      w_env = w.human + w.contact;
+      for (int i = 0; i < 6; ++i) {
+        m.w_s[i] = -w.contact[i] + c.sensor_bias[i] + c.sensor_noise * noise(noise_rng);
+        m.w_est[i] = -w_env[i] + c.sensor_noise * noise(noise_rng);
+      }
+    }
+    PlantSample<7> sample(const Measurement<7>& m) const {
+      PlantSample<7> out;
+      if (physical) {
+        out.supplied = physical_supplied;
+        out.throughput = physical_throughput;
+        out.kinetic = arm.kineticEnergy();  // Simbody's own, rotor inertia included
+        out.q = m.q;
+        out.qdot = m.qdot;
+        out.gravity = arm.gravityTorque();
+        out.gravity_potential = arm.gravityEnergy();
+        out.integration_bound = supply_error_bound + residual;
+      } else {
+        out.supplied = supplied;
+        out.throughput = throughput;
+      }
+      return out;
+    }
+    // The period in sub-steps with the torque held: the supplied energy by the trapezoidal
+    // rule on the sub-steps (xi_dot_ref moves with its held acceleration).
+    void hold(const Command<7>& cmd, double dt) {
+      const Vec6 reference_twist = asVector(state.reference_twist);
+      const Vec6 reference_acceleration = state.reference.acceleration;
+      const JointVector<7> qdot = arm.qdot();                     // the sensed one (m.qdot)
+      const Eigen::VectorXd tau = cmd.tau + arm.gravityTorque();  // the interface's gravity compensation
+      double power = (twist - reference_twist).dot(w_env);
+      throughput += dt * std::abs((twist - reference_twist).dot(state.task_wrench));
+      // The physical port: the point loads' power on the flange point, the controller's
+      // torque on qdot, and the joints' friction.
+      double physical_power = twist.head<3>().dot(w_env.head<3>());
+      double controller_power = std::abs(qdot.dot(cmd.tau));
+      double friction_power = arm.frictionTorque().dot(qdot);
+      const double energy0 = arm.kineticEnergy() + arm.gravityEnergy(), supplied0 = physical_supplied,
+                   friction0 = friction;
+      const Eigen::VectorXd q0 = arm.q();
+      const double h = dt / kSupplySubsteps;
+      for (int j = 1; j <= kSupplySubsteps; ++j) {
+        arm.step(h, tau);
+        RobotTerms<7> sub;
+        robot.computeTerms(arm.q(), arm.qdot(), sub);
+        const Vec6 sub_twist = sub.jacobian * arm.qdot();
+        EnvironmentWrench sw = environment.evaluate(arm.time(), arm.flangePosition(), sub_twist);
+        const Vec6 sub_w_env = (Vec6() << (sw.human + sw.contact).head<3>(), Vec3::Zero()).finished();
+        const double sub_power =
+            (sub_twist - (reference_twist + (j * h) * reference_acceleration)).dot(sub_w_env);
+        supplied += 0.5 * h * (power + sub_power);
+        throughput += 0.5 * h * (std::abs(power) + std::abs(sub_power));
+        power = sub_power;
+        const double sub_physical = sub_twist.head<3>().dot(sub_w_env.head<3>());
+        const double sub_controller = std::abs(arm.qdot().dot(cmd.tau));
+        const double sub_friction = arm.frictionTorque().dot(arm.qdot());
+        physical_supplied += 0.5 * h * (physical_power + sub_physical);
+        supply_error_bound += 0.5 * h * std::abs(sub_physical - physical_power);
+        physical_throughput +=
+            0.5 * h * (std::abs(physical_power) + std::abs(sub_physical) + controller_power + sub_controller);
+        friction += 0.5 * h * (friction_power + sub_friction);
+        physical_power = sub_physical;
+        controller_power = sub_controller;
+        friction_power = sub_friction;
+      }
+      // The interval's residual of the arm's energy balance, d(T + P)/dt = qdot^T tau + the
+      // loads' power - the friction's: Simbody's integration error and the trapezoidal rule's
+      // (on the supply and the friction) together; 0 for exact integration.
+      residual += std::abs(arm.kineticEnergy() + arm.gravityEnergy() - energy0 - tau.dot(arm.q() - q0) -
+                           (physical_supplied - supplied0) + (friction - friction0));
+    }
+  };
+
   StorageAccount<7> account(options.tolerance, options.check_port);
   TraceFile trace(options.trace_file);
   RunResult result;
-  std::mt19937_64 noise_rng(c.seed ^ 0x5EED5EEDULL);
-  std::normal_distribution<double> noise(0.0, 1.0);
   const double dt = params.dt;
   const long ticks = static_cast<long>(std::lround(c.duration / dt));
-  Measurement<7> m;
-  Command<7> cmd;
-  double supplied = 0.0, throughput = 0.0;
-  double physical_supplied = 0.0, physical_throughput = 0.0, friction = 0.0;
-  // The trapezoidal rule's error on a sub-step is at most h/2 |P_j+1 - P_j| for a power that
-  // is monotone between the sub-steps, a step (a hand's push that starts) included.
-  double supply_error_bound = 0.0;
-  double residual = 0.0;  // RunResult::integration_error
-  for (long k = 0; k < ticks; ++k) {
-    const double now = arm.time();
-    m.counter = static_cast<std::uint32_t>(k + 1);
-    m.q = arm.q();
-    m.qdot = arm.qdot();
-    RobotTerms<7> terms;
-    robot.computeTerms(m.q, m.qdot, terms);
-    const Vec6 twist = terms.jacobian * m.qdot;
-    EnvironmentWrench w = environment.evaluate(now, arm.flangePosition(), twist);
-    w.human.tail<3>().setZero();  // the plant takes forces on points
-    w.contact.tail<3>().setZero();
-    const Vec6 w_env = w.human + w.contact;
-    for (int i = 0; i < 6; ++i) {
-      m.w_s[i] = -w.contact[i] + c.sensor_bias[i] + c.sensor_noise * noise(noise_rng);
-      m.w_est[i] = -w_env[i] + c.sensor_noise * noise(noise_rng);
-    }
-    account.beforeTick(state);
-    tick(model, state, m, cmd);
-    PlantSample<7> sample;
-    if (physical) {
-      sample.supplied = physical_supplied;
-      sample.throughput = physical_throughput;
-      sample.kinetic = arm.kineticEnergy();  // Simbody's own, rotor inertia included
-      sample.q = m.q;
-      sample.qdot = m.qdot;
-      sample.gravity = arm.gravityTorque();
-      sample.gravity_potential = arm.gravityEnergy();
-      sample.integration_bound = supply_error_bound + residual;
-    } else {
-      sample.supplied = supplied;
-      sample.throughput = throughput;
-    }
-    const IntervalResult r = account.afterTick(params, terms, state, cmd, sample, result);
-    trace.row(now, account.lastSample(), r, state.impedance.zeta, state.alpha_h, cmd.status);
-    // The interval ahead, in sub-steps with the torque held: the supplied energy by the
-    // trapezoidal rule on the sub-steps (xi_dot_ref moves with its held acceleration).
-    const Vec6 reference_twist = asVector(state.reference_twist);
-    const Vec6 reference_acceleration = state.reference.acceleration;
-    const Eigen::VectorXd tau = cmd.tau + arm.gravityTorque();  // the interface's gravity compensation
-    double power = (twist - reference_twist).dot(w_env);
-    throughput += dt * std::abs((twist - reference_twist).dot(state.task_wrench));
-    // The physical port: the point loads' power on the flange point, the controller's
-    // torque on qdot, and the joints' friction.
-    double physical_power = twist.head<3>().dot(w_env.head<3>());
-    double controller_power = std::abs(m.qdot.dot(cmd.tau));
-    double friction_power = arm.frictionTorque().dot(m.qdot);
-    const double energy0 = arm.kineticEnergy() + arm.gravityEnergy(), supplied0 = physical_supplied,
-                 friction0 = friction;
-    const Eigen::VectorXd q0 = arm.q();
-    const double h = dt / kSupplySubsteps;
-    for (int j = 1; j <= kSupplySubsteps; ++j) {
-      arm.step(h, tau);
-      RobotTerms<7> sub;
-      robot.computeTerms(arm.q(), arm.qdot(), sub);
-      const Vec6 sub_twist = sub.jacobian * arm.qdot();
-      EnvironmentWrench sw = environment.evaluate(arm.time(), arm.flangePosition(), sub_twist);
-      const Vec6 sub_w_env = (Vec6() << (sw.human + sw.contact).head<3>(), Vec3::Zero()).finished();
-      const double sub_power =
-          (sub_twist - (reference_twist + (j * h) * reference_acceleration)).dot(sub_w_env);
-      supplied += 0.5 * h * (power + sub_power);
-      throughput += 0.5 * h * (std::abs(power) + std::abs(sub_power));
-      power = sub_power;
-      const double sub_physical = sub_twist.head<3>().dot(sub_w_env.head<3>());
-      const double sub_controller = std::abs(arm.qdot().dot(cmd.tau));
-      const double sub_friction = arm.frictionTorque().dot(arm.qdot());
-      physical_supplied += 0.5 * h * (physical_power + sub_physical);
-      supply_error_bound += 0.5 * h * std::abs(sub_physical - physical_power);
-      physical_throughput +=
-          0.5 * h * (std::abs(physical_power) + std::abs(sub_physical) + controller_power + sub_controller);
-      friction += 0.5 * h * (friction_power + sub_friction);
-      physical_power = sub_physical;
-      controller_power = sub_controller;
-      friction_power = sub_friction;
-    }
-    // The interval's residual of the arm's energy balance, d(T + P)/dt = qdot^T tau + the
-    // loads' power - the friction's: Simbody's integration error and the trapezoidal rule's
-    // (on the supply and the friction) together; 0 for exact integration.
-    residual += std::abs(arm.kineticEnergy() + arm.gravityEnergy() - energy0 - tau.dot(arm.q() - q0) -
-                         (physical_supplied - supplied0) + (friction - friction0));
-  }
+  SimbodySide side{c, robot, arm, environment, state, physical, std::mt19937_64(c.seed ^ 0x5EED5EEDULL)};
+  plants::InProcessController<ControllerModel<Fr3Model>, ControllerState<7>> controller{model, state};
+  StorageObserver<7, SimbodySide> storage{account, trace, params, state, side, result};
+  plants::runClosedLoop<7>(ticks, dt, side, controller, storage);
   trace.finish();
   result.check = account.summary();
-  result.friction_dissipated = friction;
-  result.integration_error = residual;
+  result.friction_dissipated = side.friction;
+  result.integration_error = side.residual;
   result.sampling_error = account.samplingError();
   result.plant_evaluations = ticks * 4 * kSupplySubsteps;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
