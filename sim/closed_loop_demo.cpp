@@ -12,6 +12,7 @@
 #include <string>
 
 #include "tandem/controller.hpp"
+#include "tandem/plants/closed_loop.hpp"
 #include "tandem/plants/gantry_robot.hpp"
 #include "tandem_codegen/output.hpp"
 #include "tandem_codegen/task_tables.hpp"
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
     params.null_space.stiffness = JointVector<N>::Constant(2.0);
     ControllerState<N> state;
     ControllerModel<plants::GantryRobot<N>> model;
-    const Check c = initialize(robot, params, demo, placement, model, state);
+    const Validation c = initialize(robot, params, demo, placement, model, state);
     if (!c.ok()) throw std::runtime_error(std::string(c.field) + ": " + c.reason);
 
     // The world: an obstacle half-way, a human push, and a stiff button under the goal.
@@ -94,7 +95,6 @@ int main(int argc, char** argv) {
     Obstacle obstacle{mid + Vec3(0.0, 0.0, -0.01), 0.03, true};
     // The hand: an impedance that drags the flange 8 cm along +y from where it grabbed it.
     const double push_begin = 3.0, push_end = 4.0, hand_stiffness = 300.0, hand_damping = 30.0;
-    Vec3 hand_target = Vec3::Zero();
     // A stiff surface under the pressing point: a button 5 mm above the goal (15 N there)
     // for an open task, a table for a closed one, its top as far above the path as the
     // demonstrated force presses into it.
@@ -104,62 +104,88 @@ int main(int argc, char** argv) {
                                    ? placement.toWorld(first).z() - rec.wrench.front()[2] / surface_stiffness
                                    : goal_world.z() + 0.005;
 
-    plants::GantryPlant<N> plant;
-    plant.q = inverseKinematics(placement.toWorld(first) + Vec3(0.03, 0.04, 0.05), 0.0);
-    Measurement<N> m;
-    Command<N> cmd;
+    // The plant side: the gantry, a surface under the goal (or the loop), a hand that pushes
+    // the arm 8 cm sideways from push_begin to push_end, the obstacle on the path.
+    struct GantrySide {
+      const plants::GantryRobot<N>& robot;
+      plants::GantryPlant<N> plant;
+      double dt, surface_top, surface_stiffness, push_begin, push_end, hand_stiffness, hand_damping;
+      Obstacle obstacle;
+      Vec3 hand_target = Vec3::Zero();
+      RobotTerms<N> terms{};
+      Vec3 x = Vec3::Zero();
+      bool pushing = false;
+      Vec6 w_env = Vec6::Zero();  // the environment's wrench on the robot
+
+      void sense(long k, Measurement<N>& m) {
+        const double t = static_cast<double>(k) * dt;
+        robot.computeTerms(plant.q, plant.qdot, terms);
+        x = terms.flange.position;
+        Vec6 w_contact = Vec6::Zero();
+        if (x.z() < surface_top) {
+          w_contact[2] = surface_stiffness * (surface_top - x.z()) - 20.0 * (terms.jacobian * plant.qdot)[2];
+          w_contact[2] = std::max(0.0, w_contact[2]);
+        }
+        pushing = t >= push_begin && t < push_end;
+        if (k == static_cast<int>(push_begin / dt)) hand_target = x + Vec3(0.0, 0.08, 0.0);
+        w_env = w_contact;
+        if (pushing) {
+          const Vec3 v = (terms.jacobian * plant.qdot).head<3>();
+          w_env.head<3>() += hand_stiffness * (hand_target - x) - hand_damping * v;
+        }
+        m.q = plant.q;
+        m.qdot = plant.qdot;
+        m.w_s = -w_contact;  // the sensor sees the tool-side contact only
+        m.w_est = -w_env;    // joint torques see every contact
+        m.obstacle_count = 1;
+        m.obstacles[0] = obstacle;
+      }
+      void hold(const Command<N>& cmd, double h) { plant.step(robot, h, cmd.tau, w_env); }
+    };
+    // The path (every 10th period), the figures of the run, the progress.
+    struct PathWriter : plants::AfterControlOnly {
+      const GantrySide& side;
+      const ControllerState<N>& state;
+      std::ostringstream& path;
+      long ticks;
+      double max_push_deviation = 0.0, min_clearance = 1e9, max_fz = 0.0;
+      void afterControl(long k, const Measurement<N>& m, const Command<N>& cmd) {
+        const double t = static_cast<double>(k) * side.dt;
+        const Vec3& x = side.x;
+        if (cmd.status & kStatusSafeState)
+          throw std::runtime_error("controller entered the safe state at t = " + std::to_string(t) +
+                                   " s, status " + std::to_string(cmd.status));
+        min_clearance = std::min(min_clearance, (x - side.obstacle.center).norm() - side.obstacle.radius);
+        if (side.pushing)
+          max_push_deviation = std::max(max_push_deviation, (x - state.motion.x_nearest).norm());
+        max_fz = std::max(max_fz, -m.w_s[2]);
+        if (k % 10 == 0) {
+          const Vec3& r = state.reference.pose.position;
+          const Vec3& n = state.motion.x_nearest;
+          path << t << ',' << x.x() << ',' << x.y() << ',' << x.z() << ',' << r.x() << ',' << r.y() << ','
+               << r.z() << ',' << n.x() << ',' << n.y() << ',' << n.z() << ',' << cmd.alpha_h << ','
+               << cmd.tank_energy << ',' << state.motion.w_ref[2] << ',' << m.w_s[2] << ','
+               << state.motion.beta << ',' << state.impedance.zeta << ',' << cmd.i_min << ',' << cmd.status
+               << '\n';
+        }
+        if (k % (ticks / 10) == 0) std::fprintf(stderr, "\rsimulating %3ld%%", 100 * k / ticks);
+      }
+    };
+
+    GantrySide side{robot,      {},       params.dt,      surface_top,  surface_stiffness,
+                    push_begin, push_end, hand_stiffness, hand_damping, obstacle};
+    side.plant.q = inverseKinematics(placement.toWorld(first) + Vec3(0.03, 0.04, 0.05), 0.0);
 
     AtomicFile path_csv(opt.out + "/path.csv");
     auto& path = path_csv.stream();
     path << "t,x,y,z,x_ref,y_ref,z_ref,x_near,y_near,z_near,alpha_h,psi,fz_ref,fz_s,beta,zeta,i_min,status\n";
     const int ticks = static_cast<int>(opt.duration / params.dt);
-    double max_push_deviation = 0.0, min_clearance = 1e9, max_fz = 0.0;
-    for (int k = 0; k < ticks; ++k) {
-      const double t = k * params.dt;
-      RobotTerms<N> terms;
-      robot.computeTerms(plant.q, plant.qdot, terms);
-      const Vec3 x = terms.flange.position;
-
-      Vec6 w_env = Vec6::Zero();  // the environment's wrench on the robot
-      Vec6 w_contact = Vec6::Zero();
-      if (x.z() < surface_top) {
-        w_contact[2] = surface_stiffness * (surface_top - x.z()) - 20.0 * (terms.jacobian * plant.qdot)[2];
-        w_contact[2] = std::max(0.0, w_contact[2]);
-      }
-      const bool pushing = t >= push_begin && t < push_end;
-      if (k == static_cast<int>(push_begin / params.dt)) hand_target = x + Vec3(0.0, 0.08, 0.0);
-      w_env = w_contact;
-      if (pushing) {
-        const Vec3 v = (terms.jacobian * plant.qdot).head<3>();
-        w_env.head<3>() += hand_stiffness * (hand_target - x) - hand_damping * v;
-      }
-
-      m.counter = static_cast<std::uint32_t>(k + 1);
-      m.q = plant.q;
-      m.qdot = plant.qdot;
-      m.w_s = -w_contact;  // the sensor sees the tool-side contact only
-      m.w_est = -w_env;    // joint torques see every contact
-      m.obstacle_count = 1;
-      m.obstacles[0] = obstacle;
-      tick(model, state, m, cmd);
-      if (cmd.status & kStatusSafeState)
-        throw std::runtime_error("controller entered the safe state at t = " + std::to_string(t) +
-                                 " s, status " + std::to_string(cmd.status));
-
-      min_clearance = std::min(min_clearance, (x - obstacle.center).norm() - obstacle.radius);
-      if (pushing) max_push_deviation = std::max(max_push_deviation, (x - state.motion.x_nearest).norm());
-      max_fz = std::max(max_fz, -m.w_s[2]);
-      if (k % 10 == 0) {
-        const Vec3& r = state.reference.pose.position;
-        const Vec3& n = state.motion.x_nearest;
-        path << t << ',' << x.x() << ',' << x.y() << ',' << x.z() << ',' << r.x() << ',' << r.y() << ','
-             << r.z() << ',' << n.x() << ',' << n.y() << ',' << n.z() << ',' << cmd.alpha_h << ','
-             << cmd.tank_energy << ',' << state.motion.w_ref[2] << ',' << m.w_s[2] << ',' << state.motion.beta
-             << ',' << state.impedance.zeta << ',' << cmd.i_min << ',' << cmd.status << '\n';
-      }
-      plant.step(robot, params.dt, cmd.tau, w_env);
-      if (k % (ticks / 10) == 0) std::fprintf(stderr, "\rsimulating %3d%%", 100 * k / ticks);
-    }
+    plants::InProcessController<ControllerModel<plants::GantryRobot<N>>, ControllerState<N>> controller{
+        model, state};
+    PathWriter writer{{}, side, state, path, ticks};
+    plants::runClosedLoop<N>(ticks, params.dt, side, controller, writer);
+    const double max_push_deviation = writer.max_push_deviation, min_clearance = writer.min_clearance,
+                 max_fz = writer.max_fz;
     std::fprintf(stderr, "\rsimulating 100%%\n");
     path_csv.commit();
 
@@ -191,7 +217,7 @@ int main(int argc, char** argv) {
     field_csv.commit();
 
     RobotTerms<N> terms;
-    robot.computeTerms(plant.q, plant.qdot, terms);
+    robot.computeTerms(side.plant.q, side.plant.qdot, terms);
     const double goal_error =
         opt.closed ? 0.0 : (terms.flange.position.head<2>() - goal_world.head<2>()).norm();
     AtomicFile summary(opt.out + "/summary.json");

@@ -17,23 +17,18 @@ TaskSetup loadTask(const std::string& task_file) {
 }
 
 CoreController::CoreController(const TaskSetup& task) : task_(task) {
-  const Check c =
+  const Validation c =
       initialize(robot_, task_.params, task_.tables->demonstration(), task_.placement, model_, state_);
   if (!c.ok()) throw std::runtime_error(task_.model.path + ": " + c.field + ": " + c.reason);
 }
 
-Command<7> CoreController::exchange(const Measurement<7>& m) {
-  Command<7> cmd;
-  tick(model_, state_, m, cmd);
-  return cmd;
-}
+void CoreController::exchange(const Measurement<7>& m, Command<7>& cmd) { tick(model_, state_, m, cmd); }
 
-Command<7> GuidingController::exchange(const Measurement<7>& m) {
-  Command<7> cmd;
+void GuidingController::exchange(const Measurement<7>& m, Command<7>& cmd) {
+  cmd = Command<7>{};
   cmd.tau = -damping_ * m.qdot;
   cmd.status = kStatusOk;
   cmd.alpha_h = 1.0;  // the human leads
-  return cmd;
 }
 
 namespace {
@@ -60,7 +55,7 @@ FirmwareController::FirmwareController(const std::string& image, const std::stri
   held_.tau.setZero();
 }
 
-Command<7> FirmwareController::exchange(const Measurement<7>& m) {
+void FirmwareController::exchange(const Measurement<7>& m, Command<7>& cmd) {
   ++exchanges_;
   last_measurement_ = m;
   const auto reply = link_.tryExchange(m, kReplyTimeoutS);
@@ -69,13 +64,14 @@ Command<7> FirmwareController::exchange(const Measurement<7>& m) {
     held_ = reply->command;
     recovering_ += (held_.status & kStatusRecovering) != 0 ? 1 : 0;
     safe_ += (held_.status & kStatusSafeState) != 0 ? 1 : 0;
-    return held_;
+    cmd = held_;
+    return;
   }
   // No answer: the robot's interface holds the last command for a few periods, then
   // commands zero torque (it keeps compensating gravity), as the board's safe state does.
   ++missed_;
   if (++consecutive_missed_ > kHoldPeriods) held_.tau.setZero();
-  return held_;
+  cmd = held_;
 }
 
 LinkReport FirmwareController::finish() {

@@ -23,7 +23,8 @@ namespace tandem::sim {
 class Controller {
  public:
   virtual ~Controller() = default;
-  virtual Command<7> exchange(const Measurement<7>& m) = 0;
+  // The command for the measurement (plants::runClosedLoop's controller).
+  virtual void exchange(const Measurement<7>& m, Command<7>& cmd) = 0;
   // The tank's flows of the last exchange, where the controller's state is visible (core).
   virtual const TankFlows* tankFlows() const { return nullptr; }
 };
@@ -43,7 +44,7 @@ TaskSetup loadTask(const std::string& task_file);
 class CoreController : public Controller {
  public:
   explicit CoreController(const TaskSetup& task);  // throws if initialize() rejects it
-  Command<7> exchange(const Measurement<7>& m) override;
+  void exchange(const Measurement<7>& m, Command<7>& cmd) override;
   const TankFlows* tankFlows() const override { return &state_.tank_flows; }
   const ControllerState<7>& state() const { return state_; }
 
@@ -59,7 +60,7 @@ class CoreController : public Controller {
 class GuidingController : public Controller {
  public:
   explicit GuidingController(double damping) : damping_(damping) {}
-  Command<7> exchange(const Measurement<7>& m) override;
+  void exchange(const Measurement<7>& m, Command<7>& cmd) override;
 
  private:
   double damping_;
@@ -86,7 +87,7 @@ class FirmwareController : public Controller {
   // `faults`: the injector's settings (parseFaultRates), empty for none; `watchdog_ms` the
   // board's (its clock is the host's real time: see firmware/README.md).
   FirmwareController(const std::string& image, const std::string& faults, std::uint32_t watchdog_ms);
-  Command<7> exchange(const Measurement<7>& m) override;
+  void exchange(const Measurement<7>& m, Command<7>& cmd) override;
   // Ends the run: one more exchange of the last measurement past the fault injector (the
   // board's counters then cover every faulted datagram), and what the link did.
   LinkReport finish();

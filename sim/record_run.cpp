@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
   ControllerParams<7> params;
   ControllerState<7> state;
   ControllerModel<robots::Fr3> model;
-  const Check c = firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration,
-                                             task::placement(), params, model, state);
+  const Validation c = firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration,
+                                                  task::placement(), params, model, state);
   if (!c.ok()) {
     std::cerr << "tandem-record: " << c.field << ": " << c.reason << "\n";
     return 1;

@@ -112,7 +112,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   drawn.motion.search_leaf_budget = options.search_leaf_budget;
   ControllerState<6> state;
   ControllerModel<plants::InertialGantry> model;
-  const Check init = initialize(robot, drawn, demo, setup.placement, model, state);
+  const Validation init = initialize(robot, drawn, demo, setup.placement, model, state);
   if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
   NegativeControls::setTankRule(model, options.rule);  // the negative controls' rules (test seam)
   const ControllerParams<6>& params = model.params();

@@ -109,7 +109,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   params.tank.port = options.port;
   ControllerState<7> state;
   ControllerModel<Fr3Model> model;
-  const Check init = initialize(robot, params, tables.demonstration(), placement, model, state);
+  const Validation init = initialize(robot, params, tables.demonstration(), placement, model, state);
   if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
   NegativeControls::setTankRule(model, options.rule);  // the negative controls' rules (test seam)
   params = model.params();

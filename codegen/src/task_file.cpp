@@ -154,14 +154,14 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
 
   TaskParams& p = task.params;
   p.dt = top.number("dt", p.dt);
-  top.check(validateCommon(p.dt, 0.0), "");
+  top.requireValid(validateCommon(p.dt, 0.0), "");
 
   // The parameter sections, each by its struct's table (the core's visit functions).
   visitTaskSections(p, [&top](const char* name, auto& section) {
     Section keys = top.child(name);
     std::decay_t<decltype(section)>::visit(section, ReadKey{keys});
     keys.finish();
-    keys.check(validate(section), name);
+    keys.requireValid(validate(section), name);
   });
 
   const YAML::Node obstacles = top.raw("obstacles");

@@ -11,7 +11,7 @@
 #include <set>
 #include <string>
 
-#include "tandem/check.hpp"
+#include "tandem/validation.hpp"
 
 namespace tandem::codegen {
 
@@ -112,7 +112,7 @@ class YamlSection {
     }
   }
   // Reports a failed core validation at the key it names ("motion.v_th").
-  void check(const Check& c, const char* group) const {
+  void requireValid(const Validation& c, const char* group) const {
     if (c.ok()) return;
     std::string field = c.field;
     const std::string head = std::string(group) + ".";

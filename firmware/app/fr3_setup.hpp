@@ -21,9 +21,10 @@ inline void configureForFr3(ControllerParams<7>& params) {
 // generated applyParams), then the settings above, then initialize().
 // `params` is the caller's (the board's is static, not on the stack); the model keeps a copy.
 template <class Robot>
-Check initializeForFr3(void (*apply_params)(ControllerParams<7>&), const Robot& robot,
-                       const Demonstration& demo, const Placement& placement, ControllerParams<7>& params,
-                       ControllerModel<Robot>& model, ControllerState<7>& state) {
+Validation initializeForFr3(void (*apply_params)(ControllerParams<7>&), const Robot& robot,
+                            const Demonstration& demo, const Placement& placement,
+                            ControllerParams<7>& params, ControllerModel<Robot>& model,
+                            ControllerState<7>& state) {
   apply_params(params);
   configureForFr3(params);
   return initialize(robot, params, demo, placement, model, state);

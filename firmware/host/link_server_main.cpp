@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
     static ControllerParams<7> params;
     static ControllerState<7> state;
     static ControllerModel<robots::Fr3> model;
-    const Check c = firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration,
-                                               task::placement(), params, model, state);
+    const Validation c = firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration,
+                                                    task::placement(), params, model, state);
     if (!c.ok()) throw std::runtime_error(std::string("controller: ") + c.field + ": " + c.reason);
     static link::LinkServer<robots::Fr3, HostBoard> server(model, state);
     server.configure(config);

@@ -57,8 +57,8 @@ int main(int argc, char** argv) {
     ControllerParams<7> params;
     ControllerState<7> state;
     ControllerModel<robots::Fr3> model;
-    const Check c = firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration,
-                                               task::placement(), params, model, state);
+    const Validation c = firmware::initializeForFr3(&task::applyParams<7>, robot, task::demonstration,
+                                                    task::placement(), params, model, state);
     if (!c.ok()) throw std::runtime_error(std::string("controller: ") + c.field + ": " + c.reason);
 
     host::QemuOptions options;

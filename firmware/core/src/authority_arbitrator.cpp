@@ -7,7 +7,7 @@
 
 namespace tandem {
 
-Check validate(const ArbitratorParams& p) {
+Validation validate(const ArbitratorParams& p) {
   if (!(p.a > 0.0) || !std::isfinite(p.a)) return fail("arbitrator.a", "must be finite and > 0");
   if (!(p.b >= 0.0) || !std::isfinite(p.b)) return fail("arbitrator.b", "must be finite and >= 0");
   if (!(p.c1 >= 0.0) || !std::isfinite(p.c1)) return fail("arbitrator.c1", "must be finite and >= 0");
@@ -17,7 +17,7 @@ Check validate(const ArbitratorParams& p) {
   if (!(p.g_minus > 0.0 && p.g_minus <= 0.5)) {
     return fail("arbitrator.g_minus", "must be in (0, 0.5] so that g_alpha of eq (19) stays <= 1");
   }
-  return Check{};
+  return Validation{};
 }
 
 double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est, const Vec6& w_ref) {

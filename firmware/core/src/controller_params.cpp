@@ -10,7 +10,7 @@ bool nonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
 
 }  // namespace
 
-Check validate(const MotionParams& p) {
+Validation validate(const MotionParams& p) {
   if (!p.lambda_linear.allFinite() || !(p.lambda_linear.array() > 0.0).all()) {
     return fail("motion.lambda_linear", "must be finite and > 0 (positive definite)");
   }
@@ -26,24 +26,24 @@ Check validate(const MotionParams& p) {
   if (!p.v_dir.allFinite()) return fail("motion.v_dir", "must be finite");
   if (!positive(p.v_ff_min)) return fail("motion.v_ff_min", "must be finite and > 0");
   if (p.search_leaf_budget < 0) return fail("motion.search_leaf_budget", "must be >= 0");
-  return Check{};
+  return Validation{};
 }
 
-Check validate(const InputLimits& p) {
+Validation validate(const InputLimits& p) {
   if (!nonNegative(p.joint_margin)) return fail("input.joint_margin", "must be finite and >= 0");
   if (!positive(p.velocity_factor)) return fail("input.velocity_factor", "must be finite and > 0");
   if (!positive(p.wrench_max)) return fail("input.wrench_max", "must be finite and > 0");
   if (!positive(p.position_max)) return fail("input.position_max", "must be finite and > 0");
   if (p.recovery_ticks < 1) return fail("input.recovery_ticks", "must be >= 1");
-  return Check{};
+  return Validation{};
 }
 
-Check validateCommon(double dt, double task_regularization) {
+Validation validateCommon(double dt, double task_regularization) {
   if (!(dt > 0.0 && dt <= 0.1)) return fail("dt", "must be in (0, 0.1] s");
   if (!nonNegative(task_regularization)) {
     return fail("task_regularization", "must be finite and >= 0");
   }
-  return Check{};
+  return Validation{};
 }
 
 }  // namespace tandem

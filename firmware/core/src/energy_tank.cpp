@@ -5,7 +5,7 @@
 
 namespace tandem {
 
-Check validate(const TankParams& p) {
+Validation validate(const TankParams& p) {
   if (!std::isfinite(p.psi_low) || !(p.psi_low > 0.0)) {
     return fail("tank.psi_low", "must be finite and > 0 (s(0) > 0)");
   }
@@ -24,7 +24,7 @@ Check validate(const TankParams& p) {
   if (p.rule != TankRule::kDiscrete) {
     return fail("tank.rule", "only the discrete rule may run a robot (the others are negative controls)");
   }
-  return Check{};
+  return Validation{};
 }
 
 TankStep stepTank(const TankParams& p, double psi, double dt, double power_in, double power_u) {

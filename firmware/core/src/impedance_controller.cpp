@@ -11,7 +11,7 @@ bool finiteAtLeast(const Vec6& v, double lower) { return v.allFinite() && (v.arr
 
 }  // namespace
 
-Check validate(const ImpedanceParams& p) {
+Validation validate(const ImpedanceParams& p) {
   if (!finiteAtLeast(p.k_max, 0.0)) return fail("impedance.k_max", "must be finite and >= 0");
   if (!p.k_bar.allFinite() || !(p.k_bar.array() > 0.0).all()) {
     return fail("impedance.k_bar", "must be finite and > 0 (positive definite)");
@@ -27,7 +27,7 @@ Check validate(const ImpedanceParams& p) {
   if (!finiteAtLeast(p.integral_limit, 0.0)) {
     return fail("impedance.integral_limit", "must be finite and >= 0");
   }
-  return Check{};
+  return Validation{};
 }
 
 Vec6 variableStiffness(const ImpedanceParams& p, double alpha_h) { return (1.0 - alpha_h) * p.k_max; }

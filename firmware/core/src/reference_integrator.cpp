@@ -19,7 +19,7 @@ double pullFactor(const ReferenceParams& p, double alpha_h, double error_norm, d
 
 }  // namespace
 
-Check validate(const ReferenceParams& p) {
+Validation validate(const ReferenceParams& p) {
   if (!finiteNonNegative(p.pull_gain)) return fail("reference.pull_gain", "must be finite and >= 0");
   if (!finiteNonNegative(p.anchor_gain)) return fail("reference.anchor_gain", "must be finite and >= 0");
   if (!std::isfinite(p.position_error_limit) || !(p.position_error_limit > 0.0)) {
@@ -38,7 +38,7 @@ Check validate(const ReferenceParams& p) {
   if (!std::isfinite(p.angular_acceleration_limit) || !(p.angular_acceleration_limit > 0.0)) {
     return fail("reference.angular_acceleration_limit", "must be finite and > 0");
   }
-  return Check{};
+  return Validation{};
 }
 
 void anchorReference(const Pose& measured, ReferenceState& state) {

@@ -1,8 +1,8 @@
 // Human-authority arbitration from wrench differences, eqs (17)-(19).
 #pragma once
 
-#include "tandem/check.hpp"
 #include "tandem/types.hpp"
+#include "tandem/validation.hpp"
 
 namespace tandem {
 
@@ -28,7 +28,7 @@ struct ArbitratorParams {
   }
 };
 
-Check validate(const ArbitratorParams& p);
+Validation validate(const ArbitratorParams& p);
 
 // w_diff of eq (17).
 double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est, const Vec6& w_ref);

@@ -80,10 +80,10 @@ namespace detail {
 
 // Validates parameters and tables and resets the state. Returns the first failed check.
 template <int N>
-Check initializeState(const ControllerParams<N>& params, const Demonstration& demo,
-                      const Placement& placement, ControllerState<N>& state) {
+Validation initializeState(const ControllerParams<N>& params, const Demonstration& demo,
+                           const Placement& placement, ControllerState<N>& state) {
   state = ControllerState<N>{};
-  const Check c = validate(params);
+  const Validation c = validate(params);
   if (!c.ok()) return c;
   if (const char* wrong = demonstrationError(demo)) return fail("demonstration", wrong);
   if (!std::isfinite(placement.scale) || !(placement.scale > 0.0) || !placement.rotation.allFinite() ||
@@ -93,12 +93,12 @@ Check initializeState(const ControllerParams<N>& params, const Demonstration& de
   state.placement = placement;
   state.psi = params.tank.psi_initial;
   state.initialized = true;
-  return Check{};
+  return Validation{};
 }
 
 template <int N>
-std::uint32_t checkMeasurement(const ControllerParams<N>& p, const RobotLimits<N>& limits,
-                               const Measurement<N>& m, const ControllerState<N>& s) {
+std::uint32_t measurementFaults(const ControllerParams<N>& p, const RobotLimits<N>& limits,
+                                const Measurement<N>& m, const ControllerState<N>& s) {
   std::uint32_t status = 0;
   if (s.have_counter && m.counter == s.last_counter) status |= kStatusInputStale;
   bool finite = m.q.allFinite() && m.qdot.allFinite() && m.w_est.allFinite() && m.w_s.allFinite();
@@ -191,10 +191,10 @@ void notInitializedCommand(Command<N>& cmd) {
 // Validates the parameters, the demonstration's tables and the placement, makes the model
 // (valid only if every check passed) and resets the state. Returns the first failed check.
 template <class Robot>
-Check initialize(const Robot& robot, const ControllerParams<Robot::kJoints>& params,
-                 const Demonstration& demo, const Placement& placement, ControllerModel<Robot>& model,
-                 ControllerState<Robot::kJoints>& state) {
-  const Check c = detail::initializeState(params, demo, placement, state);
+Validation initialize(const Robot& robot, const ControllerParams<Robot::kJoints>& params,
+                      const Demonstration& demo, const Placement& placement, ControllerModel<Robot>& model,
+                      ControllerState<Robot::kJoints>& state) {
+  const Validation c = detail::initializeState(params, demo, placement, state);
   model.robot_ = &robot;
   model.params_ = params;
   model.demonstration_ = &demo;
@@ -256,7 +256,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   const Robot& robot = model.robot();
   const ControllerParams<N>& p = model.params();
   const Demonstration& demo = model.demonstration();
-  std::uint32_t status = detail::checkMeasurement(p, robot.limits(), m, s);
+  std::uint32_t status = detail::measurementFaults(p, robot.limits(), m, s);
   s.last_counter = m.counter;
   s.have_counter = true;
   if (status != 0) {

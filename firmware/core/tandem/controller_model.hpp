@@ -6,10 +6,10 @@
 // are referred to, not copied (the tables are in flash on the board): they must outlive it.
 #pragma once
 
-#include "tandem/check.hpp"
 #include "tandem/controller_params.hpp"
 #include "tandem/demonstration.hpp"
 #include "tandem/placement.hpp"
+#include "tandem/validation.hpp"
 
 namespace tandem {
 
@@ -28,9 +28,9 @@ class ControllerModel {
 
  private:
   template <class R>
-  friend Check initialize(const R& robot, const ControllerParams<R::kJoints>& params,
-                          const Demonstration& demo, const Placement& placement, ControllerModel<R>& model,
-                          ControllerState<R::kJoints>& state);
+  friend Validation initialize(const R& robot, const ControllerParams<R::kJoints>& params,
+                               const Demonstration& demo, const Placement& placement,
+                               ControllerModel<R>& model, ControllerState<R::kJoints>& state);
   friend struct NegativeControls;  // the passivity suite's tank rules (negative_controls.hpp)
 
   const Robot* robot_ = nullptr;

@@ -2,12 +2,12 @@
 #pragma once
 
 #include "tandem/authority_arbitrator.hpp"
-#include "tandem/check.hpp"
 #include "tandem/energy_tank.hpp"
 #include "tandem/impedance_controller.hpp"
 #include "tandem/motion_generator.hpp"
 #include "tandem/reference_integrator.hpp"
 #include "tandem/robot_model.hpp"
+#include "tandem/validation.hpp"
 
 namespace tandem {
 
@@ -53,13 +53,13 @@ void visitTaskSections(Params& p, Visitor&& section) {
   section("reference", p.reference);
 }
 
-Check validate(const MotionParams& p);
-Check validate(const InputLimits& p);
-Check validateCommon(double dt, double task_regularization);
+Validation validate(const MotionParams& p);
+Validation validate(const InputLimits& p);
+Validation validateCommon(double dt, double task_regularization);
 
 template <int N>
-Check validate(const ControllerParams<N>& p) {
-  Check c = validateCommon(p.dt, p.task_regularization);
+Validation validate(const ControllerParams<N>& p) {
+  Validation c = validateCommon(p.dt, p.task_regularization);
   if (c.ok()) c = validate(p.motion);
   if (c.ok()) c = validate(p.arbitrator);
   if (c.ok()) c = validate(p.impedance);
@@ -75,7 +75,7 @@ Check validate(const ControllerParams<N>& p) {
     return fail("null_space.damping", "must be finite and >= 0");
   }
   if (!n.posture.allFinite()) return fail("null_space.posture", "must be finite");
-  return Check{};
+  return Validation{};
 }
 
 }  // namespace tandem

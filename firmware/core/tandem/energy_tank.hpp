@@ -15,7 +15,7 @@
 // until psi has been refilled to psi_resume (interpretation.md, "The tank's port").
 #pragma once
 
-#include "tandem/check.hpp"
+#include "tandem/validation.hpp"
 
 namespace tandem {
 
@@ -57,7 +57,7 @@ struct TankParams {
   }
 };
 
-Check validate(const TankParams& p);
+Validation validate(const TankParams& p);
 
 struct TankStep {
   double zeta = 0.0;       // eq (27)

@@ -12,11 +12,11 @@
 // cannot pay, runs the low-impedance wrench instead.
 #pragma once
 
-#include "tandem/check.hpp"
 #include "tandem/energy_tank.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem/tank_flows.hpp"
 #include "tandem/types.hpp"
+#include "tandem/validation.hpp"
 
 namespace tandem {
 
@@ -44,7 +44,7 @@ struct ImpedanceParams {
   }
 };
 
-Check validate(const ImpedanceParams& p);
+Validation validate(const ImpedanceParams& p);
 
 // K(t) = (1 - alpha_h) K_max and D(t) = 2 d sqrt(K(t)), elementwise.
 Vec6 variableStiffness(const ImpedanceParams& p, double alpha_h);

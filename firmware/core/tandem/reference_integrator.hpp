@@ -27,8 +27,8 @@
 // verification/README.md).
 #pragma once
 
-#include "tandem/check.hpp"
 #include "tandem/types.hpp"
+#include "tandem/validation.hpp"
 
 namespace tandem {
 
@@ -58,7 +58,7 @@ struct ReferenceParams {
   }
 };
 
-Check validate(const ReferenceParams& p);
+Validation validate(const ReferenceParams& p);
 
 struct ReferenceState {
   Pose pose;                         // xi_ref

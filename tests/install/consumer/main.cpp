@@ -23,8 +23,8 @@ int main() {
   tasks::button_press::applyParams(params);
   ControllerState<6> state;
   ControllerModel<CartesianRobot> model;
-  const Check c = initialize(robot, params, tasks::button_press::demonstration,
-                             tasks::button_press::placement(), model, state);
+  const Validation c = initialize(robot, params, tasks::button_press::demonstration,
+                                  tasks::button_press::placement(), model, state);
   if (!c.ok()) {
     std::printf("initialize: %s: %s\n", c.field, c.reason);
     return 1;

@@ -3,12 +3,12 @@
 
 namespace tandem {
 
-struct Check {
-  const char* field = nullptr;  // nullptr when the check passed
+struct Validation {
+  const char* field = nullptr;  // nullptr when valid
   const char* reason = nullptr;
   bool ok() const { return field == nullptr; }
 };
 
-inline Check fail(const char* field, const char* reason) { return Check{field, reason}; }
+inline Validation fail(const char* field, const char* reason) { return Validation{field, reason}; }
 
 }  // namespace tandem
