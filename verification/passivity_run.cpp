@@ -14,6 +14,7 @@
 #include "tandem/plants/closed_loop.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/task_tables.hpp"
+#include "wrench_sensors.hpp"
 
 namespace tandem::verification {
 
@@ -136,8 +137,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     CvodePlant& plant;
     const ControllerState<6>& state;
     TankPort check_port;
-    std::mt19937_64 noise_rng;
-    std::normal_distribution<double> noise{0.0, 1.0};
+    WrenchSensors sensors;
     double now = 0.0;
     RobotTerms<6> terms{};
 
@@ -149,13 +149,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
       robot.computeTerms(m.q, m.qdot, terms);
       const Vec6 twist = terms.jacobian * m.qdot;
       const EnvironmentWrench w = setup.environment.evaluate(t, terms.flange.position, twist);
-      Vec6 n_s, n_est;
-      for (int i = 0; i < 6; ++i) {
-        n_s[i] = c.sensor_noise * noise(noise_rng);
-        n_est[i] = c.sensor_noise * noise(noise_rng);
-      }
-      m.w_s = -w.contact + c.sensor_bias + n_s;  // exerted by the robot
-      m.w_est = -(w.contact + w.human) + n_est;
+      sensors.measure(-w.contact, -(w.contact + w.human), m);  // exerted by the robot
       m.obstacle_count = 0;
       for (const MovingObstacle& o : setup.obstacles) {
         if (t < o.detected_at) continue;
@@ -198,7 +192,13 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   StorageAccount<6> account(options.tolerance, options.check_port);
   TraceFile trace(options.trace_file);
   RunResult result;
-  CvodeSide side{c, setup, robot, plant, state, options.check_port, std::mt19937_64(c.seed ^ 0x5EED5EEDULL)};
+  CvodeSide side{c,
+                 setup,
+                 robot,
+                 plant,
+                 state,
+                 options.check_port,
+                 {c.sensor_bias, c.sensor_noise, std::mt19937_64(c.seed ^ 0x5EED5EEDULL)}};
   plants::InProcessController<ControllerModel<plants::InertialGantry>, ControllerState<6>> controller{model,
                                                                                                       state};
   StorageObserver<6, CvodeSide> storage{account, trace, params, state, side, result};

@@ -15,6 +15,7 @@
 #include "tandem_codegen/robot_description.hpp"
 #include "tandem_codegen/task_tables.hpp"
 #include "trace_file.hpp"
+#include "wrench_sensors.hpp"
 
 namespace tandem::verification {
 namespace {
@@ -129,14 +130,12 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   // The plant side: Simbody's FR3 with the environment on the flange point, the sensors
   // (bias, white noise), and the energies integrated over the sub-steps of each held period.
   struct SimbodySide {
-    const RunConfig& c;
     const Fr3Model& robot;
     plants::SimbodyArm& arm;
     const Environment& environment;
     const ControllerState<7>& state;
     bool physical;
-    std::mt19937_64 noise_rng;
-    std::normal_distribution<double> noise{0.0, 1.0};
+    WrenchSensors sensors;
     double now = 0.0;
     RobotTerms<7> terms{};
     Vec6 twist = Vec6::Zero(), w_env = Vec6::Zero();
@@ -157,10 +156,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
       w.human.tail<3>().setZero();  // the plant takes forces on points
       w.contact.tail<3>().setZero();
       w_env = w.human + w.contact;
-      for (int i = 0; i < 6; ++i) {
-        m.w_s[i] = -w.contact[i] + c.sensor_bias[i] + c.sensor_noise * noise(noise_rng);
-        m.w_est[i] = -w_env[i] + c.sensor_noise * noise(noise_rng);
-      }
+      sensors.measure(-w.contact, -w_env, m);
     }
     PlantSample<7> sample(const Measurement<7>& m) const {
       PlantSample<7> out;
@@ -234,7 +230,8 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   RunResult result;
   const double dt = params.dt;
   const long ticks = static_cast<long>(std::lround(c.duration / dt));
-  SimbodySide side{c, robot, arm, environment, state, physical, std::mt19937_64(c.seed ^ 0x5EED5EEDULL)};
+  SimbodySide side{robot, arm,      environment,
+                   state, physical, {c.sensor_bias, c.sensor_noise, std::mt19937_64(c.seed ^ 0x5EED5EEDULL)}};
   plants::InProcessController<ControllerModel<Fr3Model>, ControllerState<7>> controller{model, state};
   StorageObserver<7, SimbodySide> storage{account, trace, params, state, side, result};
   plants::runClosedLoop<7>(ticks, dt, side, controller, storage);

@@ -39,14 +39,14 @@ struct CheckTolerance {
 };
 
 struct StorageSample {
-  double kinetic = 0.0;     // 1/2 e_dot^T M_x e_dot
-  double potential = 0.0;   // U(Kbar)
-  double psi = 0.0;         // tank energy at the sample
-  double supplied = 0.0;    // S, cumulative
-  double throughput = 0.0;  // cumulative integral of |e_dot^T w_env| + |e_dot^T w_task|
-  double hold = 0.0;        // the rectangle rule's error bound for the interval ending here
-  double unpaid = 0.0;      // the torque limits' work over that interval the core reported unpaid (J, >= 0)
-  double integration = 0.0; // the plant's bound on its supply integral's error over that interval (J, >= 0)
+  double kinetic = 0.0;      // 1/2 e_dot^T M_x e_dot
+  double potential = 0.0;    // U(Kbar)
+  double psi = 0.0;          // tank energy at the sample
+  double supplied = 0.0;     // S, cumulative
+  double throughput = 0.0;   // cumulative integral of |e_dot^T w_env| + |e_dot^T w_task|
+  double hold = 0.0;         // the rectangle rule's error bound for the interval ending here
+  double unpaid = 0.0;       // the torque limits' work over that interval the core reported unpaid (J, >= 0)
+  double integration = 0.0;  // the plant's bound on its supply integral's error over that interval (J, >= 0)
   double storage() const { return kinetic + potential + psi; }
 };
 

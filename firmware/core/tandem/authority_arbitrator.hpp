@@ -14,9 +14,7 @@ struct ArbitratorParams {
   double g_plus = 0.02;    // rise gain of eq (19), in (0, 1]
   double g_minus = 0.002;  // fall gain of eq (19), in (0, 0.5] so that g_alpha <= 1
 
-  // The table of the task keys (`arbitrator.<name>` in a task file, model/README.md), in this
-  // order; the task reader, the emitter, the documentation test and the suite's draw check
-  // walk it. Self: ArbitratorParams or const ArbitratorParams.
+  // The task keys `arbitrator.<name>`, in order (visitTaskSections, controller_params.hpp).
   template <class Self, class Visitor>
   static void visit(Self& p, Visitor&& key) {
     key("a", p.a);

@@ -42,8 +42,11 @@ struct ControllerParams {
   bool gravity_in_command = true;     // false where the robot adds gravity itself (Franka)
 };
 
-// The sections of a task file, each a parameter struct with its own table (visit): for
-// ControllerParams and for codegen's TaskParams, which have these members.
+// The sections of a task file, each a parameter struct with its table: `P::visit(params,
+// key)` calls key(name, field) for each task key in order (Self: P or const P). The task
+// reader and the emitter (codegen), the test of model/README.md and the suite's draw check
+// (tandem-verify --draws) walk them. For ControllerParams and codegen's TaskParams, which
+// have these members.
 template <class Params, class Visitor>
 void visitTaskSections(Params& p, Visitor&& section) {
   section("motion", p.motion);

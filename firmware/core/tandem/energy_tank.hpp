@@ -42,11 +42,8 @@ struct TankParams {
   TankPort port = TankPort::kPhysical;
   TankRule rule = TankRule::kDiscrete;
 
-  // The table of the task keys (`tank.<name>` in a task file, model/README.md), in this
-  // order; the task reader, the emitter, the documentation test and the suite's draw check
-  // walk it.
-  // Not in it: rule, the negative controls' seam (negative_controls.hpp). Self: TankParams or const
-  // TankParams.
+  // The task keys `tank.<name>`, in order (visitTaskSections, controller_params.hpp).
+  // Not in it: rule, the negative controls' seam (negative_controls.hpp).
   template <class Self, class Visitor>
   static void visit(Self& p, Visitor&& key) {
     key("psi_low", p.psi_low);

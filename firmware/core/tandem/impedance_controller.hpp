@@ -29,9 +29,7 @@ struct ImpedanceParams {
   Vec6 k_i = Vec6::Constant(2.0);              // K_i, force integral gain (1/s), >= 0
   Vec6 integral_limit = Vec6::Constant(10.0);  // |int e_w| clamp (N s, Nm s), >= 0
 
-  // The table of the task keys (`impedance.<name>` in a task file, model/README.md), in this
-  // order; the task reader, the emitter, the documentation test and the suite's draw check
-  // walk it. Self: ImpedanceParams or const ImpedanceParams.
+  // The task keys `impedance.<name>`, in order (visitTaskSections, controller_params.hpp).
   template <class Self, class Visitor>
   static void visit(Self& p, Visitor&& key) {
     key("k_max", p.k_max);

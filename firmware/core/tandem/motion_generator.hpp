@@ -30,11 +30,8 @@ struct MotionParams {
   // unstated: false (the default) keeps them as demonstrated.
   bool rotate_wrench = false;
 
-  // The table of the task keys (`motion.<name>` in a task file, model/README.md), in this
-  // order; the task reader, the emitter, the documentation test and the suite's draw check
-  // walk it.
-  // Not in it: search_leaf_budget, the board's real-time bound (firmware/app/fr3_setup.hpp). Self:
-  // MotionParams or const MotionParams.
+  // The task keys `motion.<name>`, in order (visitTaskSections, controller_params.hpp).
+  // Not in it: search_leaf_budget, the board's real-time bound (firmware/app/fr3_setup.hpp).
   template <class Self, class Visitor>
   static void visit(Self& p, Visitor&& key) {
     key("lambda_linear", p.lambda_linear);

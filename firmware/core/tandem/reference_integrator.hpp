@@ -42,9 +42,7 @@ struct ReferenceParams {
   double linear_acceleration_limit = 30.0;    // |xi_ddot_ref| linear part at most (m/s^2), > 0
   double angular_acceleration_limit = 100.0;  // |xi_ddot_ref| angular part at most (rad/s^2), > 0
 
-  // The table of the task keys (`reference.<name>` in a task file, model/README.md), in this
-  // order; the task reader, the emitter, the documentation test and the suite's draw check
-  // walk it. Self: ReferenceParams or const ReferenceParams.
+  // The task keys `reference.<name>`, in order (visitTaskSections, controller_params.hpp).
   template <class Self, class Visitor>
   static void visit(Self& p, Visitor&& key) {
     key("pull_gain", p.pull_gain);
