@@ -78,6 +78,27 @@ nlohmann::json takeOvers(const Scenario& sc, const RunResult& run) {
   return out;
 }
 
+// A largest value and when it happened.
+struct Largest {
+  double value = 0.0;
+  double at_s = -1.0;  // none yet
+  void add(double v, double t) {
+    if (at_s < 0.0 || v > value) {
+      value = v;
+      at_s = t;
+    }
+  }
+  nlohmann::json at() const { return at_s < 0.0 ? nlohmann::json() : nlohmann::json(at_s); }
+};
+
+// Producing force: on the button, reference force on (at least 0.5 N), no human acting.
+bool producingForce(const TickRecord& r) {
+  return r.button_travel > 0.0 && std::abs(r.f_ref.z()) >= 0.5 && !r.human_active;
+}
+
+constexpr double kProductionPeriod = 2.5;  // s after a press (the paper's)
+constexpr double kSteadyStateEnd = 3.0;    // s after a press: the steady state's window ends
+
 }  // namespace
 
 std::vector<Vec3> placedDemonstration(const TaskSetup& task) {
@@ -100,7 +121,8 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   };
   // Presses: the travel passes the snap point (d_peak) going down.
   std::vector<double> presses;
-  double peak_button = 0.0, peak_measured = 0.0, worst = 0.0;
+  double peak_button = 0.0, peak_measured = 0.0;
+  Largest whole_contact;
   for (std::size_t i = 0; i < run.ticks.size(); ++i) {
     const TickRecord& r = run.ticks[i];
     peak_button = std::max(peak_button, r.button_force);
@@ -108,36 +130,58 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
     if (i > 0 && r.button_travel >= button.d_peak && run.ticks[i - 1].button_travel < button.d_peak) {
       presses.push_back(r.t);
     }
-    // Producing force: on the button, reference force on, no human acting.
-    if (r.button_travel > 0.0 && std::abs(r.f_ref.z()) >= 0.5 && !r.human_active) {
-      worst = std::max(worst, std::abs(r.f_ref.z() - r.f_s.z()));
-    }
+    if (producingForce(r)) whole_contact.add(std::abs(r.f_ref.z() - r.f_s.z()), r.t);
   }
   j["peak_button_force_N"] = peak_button;
   j["peak_measured_force_N"] = peak_measured;
   j["pressed"] = !presses.empty();
   j["presses_s"] = presses;
   j["target_force_N"] = 15.0;
-  j["largest_force_error_N"] = worst;
-  j["largest_force_error_paper_N"] = 1.313;
-  // Steady state: 2.5 s to 3.0 s after the first press that no human interrupts.
+  // The whole contact (every tick producing force).
+  j["largest_force_error_N"] = whole_contact.value;
+  j["largest_force_error_at_s"] = whole_contact.at();
+  // The paper's window: the force production period after each press, [t_press, t_press +
+  // 2.5 s) ("after approximately 2.5 s the force error reduces to a steady state"); the
+  // steady state: the mean over 2.5-3.0 s after a press no human interrupts within 3 s.
+  Largest production;
+  nlohmann::json per_press = nlohmann::json::array();
   j["steady_state_force_error_N"] = nullptr;
+  bool steady_taken = false;
   for (double t_press : presses) {
-    if (human_between(t_press, t_press + 3.0)) continue;
+    Largest window;
     double sum = 0.0;
     int n = 0;
     for (const TickRecord& r : run.ticks) {
-      if (r.t >= t_press + 2.5 && r.t < t_press + 3.0) {
+      if (r.t >= t_press && r.t < t_press + kProductionPeriod && producingForce(r)) {
+        window.add(std::abs(r.f_ref.z() - r.f_s.z()), r.t);
+      }
+      if (r.t >= t_press + kProductionPeriod && r.t < t_press + kSteadyStateEnd) {
         sum += std::abs(r.f_ref.z() - r.f_s.z());
         ++n;
       }
     }
-    if (n > 0) {
-      j["steady_state_press_s"] = t_press;
-      j["steady_state_force_error_N"] = sum / n;
+    const bool interrupted = human_between(t_press, t_press + kSteadyStateEnd);
+    nlohmann::json press;
+    press["press_s"] = t_press;
+    press["interrupted"] = interrupted;
+    press["force_production_error_N"] = window.value;
+    press["force_production_error_at_s"] = window.at();
+    press["steady_state_force_error_N"] = !interrupted && n > 0 ? nlohmann::json(sum / n) : nlohmann::json();
+    per_press.push_back(press);
+    if (window.at_s >= 0.0) production.add(window.value, window.at_s);
+    if (!interrupted && !steady_taken) {  // the first press no human interrupts
+      steady_taken = true;
+      if (n > 0) {
+        j["steady_state_press_s"] = t_press;
+        j["steady_state_force_error_N"] = sum / n;
+      }
     }
-    break;
   }
+  j["force_production_error_N"] = production.value;
+  j["force_production_error_at_s"] = production.at();
+  j["force_production_error_paper_N"] = 1.313;
+  j["largest_force_error_paper_N"] = 1.313;
+  j["presses"] = per_press;
   j["steady_state_force_error_paper_N"] = 0.142;
   j["take_overs"] = takeOvers(sc, run);
   j["alpha_h_rise_delay_paper_s"] = 0.150;

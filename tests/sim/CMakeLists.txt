@@ -5,6 +5,12 @@ set(check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py --s
 set(scenarios ${PROJECT_SOURCE_DIR}/sim/scenarios)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 
+# The button's force-error metrics on a hand-made run (the paper's window, the steady state,
+# the whole contact; issue 19).
+add_executable(tandem_sim_metrics_tests test_button_metrics.cpp)
+target_link_libraries(tandem_sim_metrics_tests PRIVATE tandem_sim PkgConfig::CPPUTEST)
+add_test(NAME sim.ButtonMetrics COMMAND tandem_sim_metrics_tests)
+
 # Fig. 5: the sphere is passed (clearance > 0), the goal reached, the path a little longer.
 add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
   --check metrics.goal_reached == true
@@ -16,7 +22,8 @@ add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
 # Figs. 6-7, the whole 60 s: three take-overs by a hand on the flange, the press, a push on
 # the body (link 4), the press again. The human takes authority within 300 ms of a touch;
 # at each release the reference is on the robot (within 2 cm: no snap back) and the flange
-# is slow; the button snaps (15 N reached); force errors (paper: 1.313 N, 0.142 N).
+# is slow; the button snaps (15 N reached); force errors (paper: 1.313 N, 0.142 N; issue 19:
+# the steady state within its goal of 0.1 N, the window's 3.82 N not yet within 1.0 N).
 set(take_over_checks "")
 foreach(k 0 1 2 3)
   list(APPEND take_over_checks
@@ -28,7 +35,7 @@ add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
   --check metrics.pressed == true
   --check metrics.peak_button_force_N ">=" 15.0
   --check metrics.largest_force_error_N "<=" 5.0
-  --check metrics.steady_state_force_error_N "<=" 0.2
+  --check metrics.steady_state_force_error_N "<=" 0.1
   ${take_over_checks}
   --check tank.account_residual_abs_J "<=" 1e-6
   --check tank.mode_changes == 0
