@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Fr3_dynamics.hpp"
 #include "tandem/host/command_difference.hpp"
 
 namespace tandem::sim {
@@ -96,6 +97,44 @@ bool producingForce(const TickRecord& r) {
   return r.button_travel > 0.0 && std::abs(r.f_ref.z()) >= 0.5 && !r.human_active;
 }
 
+// The arm's apparent mass along z at the flange point, 1 / (J M^-1 J^T)_zz, with the plant's
+// armature on every joint (kg).
+double apparentMass(const JointVector<7>& q, double armature) {
+  const robots::Fr3 model;
+  RobotTerms<7> t;
+  model.computeTerms(q, JointVector<7>::Zero(), t);
+  const Eigen::Matrix<double, 7, 7> m = t.inertia + armature * Eigen::Matrix<double, 7, 7>::Identity();
+  const Eigen::Matrix<double, 6, 6> a = t.jacobian * m.ldlt().solve(t.jacobian.transpose());
+  return 1.0 / a(2, 2);
+}
+
+// An ideal force source on the same button: a point of the arm's apparent mass pushed down
+// by exactly the reference force (|f_ref,z| of each period, held), gravity compensated, from
+// the run's travel and speed at the press; the button's force read each period as the
+// wrist sensor would. The largest |f_ref - f_button| on the periods the run counts
+// (producing force) in [t_press, t_press + period), up to the first a human acts in.
+Largest idealSource(const Button& button, double mass, const RunResult& run, std::size_t press,
+                    double period) {
+  constexpr int kSubsteps = 200;  // per control period (the hard stop's period is ~10 ms)
+  const double dt = run.ticks.size() > 1 ? run.ticks[1].t - run.ticks[0].t : 1e-3, h = dt / kSubsteps;
+  const TickRecord& at_press = run.ticks[press];
+  // d below the top (m), d_dot downward (m/s); the button's force reads the point's position.
+  Vec3 p = button.top - Vec3(0.0, 0.0, at_press.button_travel);
+  Vec3 v(0.0, 0.0, at_press.xdot.z());
+  Largest out;
+  for (std::size_t i = press; i < run.ticks.size() && run.ticks[i].t < at_press.t + period; ++i) {
+    const TickRecord& r = run.ticks[i];
+    if (r.human_active) break;
+    const double push = std::abs(r.f_ref.z());
+    if (producingForce(r)) out.add(std::abs(push - button.force(p, v).z()), r.t);
+    for (int k = 0; k < kSubsteps; ++k) {  // semi-implicit Euler
+      v.z() += h * (button.force(p, v).z() - push) / mass;
+      p.z() += h * v.z();
+    }
+  }
+  return out;
+}
+
 constexpr double kProductionPeriod = 2.5;  // s after a press (the paper's)
 constexpr double kSteadyStateEnd = 3.0;    // s after a press: the steady state's window ends
 
@@ -121,6 +160,7 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   };
   // Presses: the travel passes the snap point (d_peak) going down.
   std::vector<double> presses;
+  std::vector<std::size_t> press_ticks;
   double peak_button = 0.0, peak_measured = 0.0;
   Largest whole_contact;
   for (std::size_t i = 0; i < run.ticks.size(); ++i) {
@@ -129,6 +169,7 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
     peak_measured = std::max(peak_measured, -r.f_s.z());
     if (i > 0 && r.button_travel >= button.d_peak && run.ticks[i - 1].button_travel < button.d_peak) {
       presses.push_back(r.t);
+      press_ticks.push_back(i);
     }
     if (producingForce(r)) whole_contact.add(std::abs(r.f_ref.z() - r.f_s.z()), r.t);
   }
@@ -144,10 +185,15 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   // 2.5 s) ("after approximately 2.5 s the force error reduces to a steady state"); the
   // steady state: the mean over 2.5-3.0 s after a press no human interrupts within 3 s.
   Largest production;
+  // The apparent mass at the first press (the presses are at the same pose).
+  const double mass =
+      press_ticks.empty() ? 0.0 : apparentMass(run.ticks[press_ticks[0]].q, sc.plant.armature);
   nlohmann::json per_press = nlohmann::json::array();
   j["steady_state_force_error_N"] = nullptr;
   bool steady_taken = false;
-  for (double t_press : presses) {
+  Largest ideal;
+  for (std::size_t press_index = 0; press_index < presses.size(); ++press_index) {
+    const double t_press = presses[press_index];
     Largest window;
     double sum = 0.0;
     int n = 0;
@@ -167,6 +213,14 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
     press["force_production_error_N"] = window.value;
     press["force_production_error_at_s"] = window.at();
     press["steady_state_force_error_N"] = !interrupted && n > 0 ? nlohmann::json(sum / n) : nlohmann::json();
+    // Beside ours: an ideal force source on the same button from the same state, and the
+    // snap's floor, |f_ref| - f_snap at the press (the button's force on the latch travel
+    // without its damper: what no push of the reference force can avoid).
+    const Largest source = idealSource(button, mass, run, press_ticks[press_index], kProductionPeriod);
+    press["ideal_force_source_error_N"] = source.value;
+    press["ideal_force_source_error_at_s"] = source.at();
+    press["snap_floor_N"] = std::abs(run.ticks[press_ticks[press_index]].f_ref.z()) - button.f_snap;
+    if (source.at_s >= 0.0) ideal.add(source.value, source.at_s);
     per_press.push_back(press);
     if (window.at_s >= 0.0) production.add(window.value, window.at_s);
     if (!interrupted && !steady_taken) {  // the first press no human interrupts
@@ -180,6 +234,9 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   j["force_production_error_N"] = production.value;
   j["force_production_error_at_s"] = production.at();
   j["force_production_error_paper_N"] = 1.313;
+  j["ideal_force_source_error_N"] = ideal.value;
+  j["ideal_force_source_error_at_s"] = ideal.at();
+  j["ideal_force_source_mass_kg"] = mass;
   j["largest_force_error_paper_N"] = 1.313;
   j["presses"] = per_press;
   j["steady_state_force_error_paper_N"] = 0.142;

@@ -99,6 +99,7 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
       const JointVector<N> q = arm.q(), qdot = arm.qdot();
       r = TickRecord{};
       r.t = t;
+      r.q = q;
       r.x = arm.pointPosition(last, flange);
       r.xdot = arm.pointVelocity(last, flange);
       r.orientation = Quat(arm.flangeRotation());

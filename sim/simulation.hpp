@@ -15,6 +15,7 @@ namespace tandem::sim {
 // as the controller's convention; N, m, s).
 struct TickRecord {
   double t = 0.0;
+  JointVector<7> q = JointVector<7>::Zero();  // the arm's joints (rad)
   Vec3 x = Vec3::Zero(), xdot = Vec3::Zero(), x_ref = Vec3::Zero();
   Quat orientation = Quat::Identity();  // of the flange
   Vec6 w_s = Vec6::Zero();              // the wrist sensor's reading

@@ -1,5 +1,6 @@
 // The button scenario's force-error metrics (issue 19, item 2) on a hand-made run whose
 // answers are worked out by hand: when each error happens and which window holds it.
+#include <algorithm>
 #include <cmath>
 
 #include "metrics.hpp"
@@ -80,6 +81,27 @@ TEST(ButtonMetrics, ThePapersWindowTheSteadyStateAndTheWholeContact) {
   DOUBLES_EQUAL(2.0, second["force_production_error_N"].get<double>(), 1e-9);
   DOUBLES_EQUAL(9.6, second["force_production_error_at_s"].get<double>(), 1e-9);
   CHECK_FALSE(j["presses"][0]["interrupted"].get<bool>());
+}
+
+// The ideal force source on the default button (f_snap 5 N from d_snap 13 mm, the hard stop
+// at 15 mm: 5e4 N/m, 200 N s/m), from rest at 13 mm under 15 N. At the press it reads f_snap:
+// an error of exactly 10 N (the snap floor, 15 N - f_snap). Then the net 10 N drives it
+// 2 mm to the stop: by the work done its speed there is at most v = sqrt(2 10 N 2 mm / m),
+// and the stop's spring and damper push back at most v sqrt(k m) + c v above 15 N.
+TEST(ButtonMetrics, AnIdealForceSourceOnTheSameButton) {
+  const nlohmann::json j = buttonMetrics(buttonScenario(), handMadeRun());
+  const nlohmann::json& first = j["presses"][0];
+  DOUBLES_EQUAL(10.0, first["snap_floor_N"].get<double>(), 1e-12);
+  const double m = j["ideal_force_source_mass_kg"].get<double>();
+  CHECK(m > 0.5 && m < 50.0);  // an arm's apparent mass at the flange
+  const Button b;
+  const double v = std::sqrt(2.0 * (15.0 - b.f_snap) * (b.d_stop - b.d_snap) / m);
+  const double bound = std::max(10.0, v * std::sqrt(b.k_stop * m) + b.c_stop * v);
+  const double e = first["ideal_force_source_error_N"].get<double>();
+  CHECK(e >= 10.0 - 1e-9);
+  CHECK(e <= bound);
+  CHECK(first["ideal_force_source_error_at_s"].get<double>() >= 2.0);
+  CHECK(j["ideal_force_source_error_N"].get<double>() >= e);
 }
 
 // Without a press there is no window: the figures are null, not zero.
