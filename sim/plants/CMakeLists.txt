@@ -1,4 +1,5 @@
-# The plants the simulation, the passivity suite and the tests share.
+# The plants the simulation, the passivity suite and the tests share, and their one closed loop
+# (tandem/plants/closed_loop.hpp).
 # tandem_plants: the analytic ones, header-only (the gantry arms, a rigid serial robot on a
 # robot model's terms); every build has them (the target's tests and the fuzzers too).
 add_library(tandem_plants INTERFACE)
