@@ -13,7 +13,7 @@
 
 #include "tandem/controller.hpp"
 #include "tandem/plants/closed_loop.hpp"
-#include "tandem/plants/gantry_robot.hpp"
+#include "tandem/plants/gantry.hpp"
 #include "tandem_codegen/output.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
                             : placementFromStartGoal(first, last, x_start, x_goal, placement);
     if (pe != PlacementError::kNone) throw std::runtime_error(std::string("placement: ") + toString(pe));
 
-    plants::GantryRobot<N> robot;
+    plants::Gantry<N> robot;
     ControllerParams<N> params;
     params.motion.v_dir = Vec3(0.0, 0.0, 0.05);
     params.motion.k_obs = 0.002;
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     params.null_space.posture.setZero();
     params.null_space.stiffness = JointVector<N>::Constant(2.0);
     ControllerState<N> state;
-    ControllerModel<plants::GantryRobot<N>> model;
+    ControllerModel<plants::Gantry<N>> model;
     const Validation c = initialize(robot, params, demo, placement, model, state);
     if (!c.ok()) throw std::runtime_error(std::string(c.field) + ": " + c.reason);
 
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
     // The plant side: the gantry, a surface under the goal (or the loop), a hand that pushes
     // the arm 8 cm sideways from push_begin to push_end, the obstacle on the path.
     struct GantrySide {
-      const plants::GantryRobot<N>& robot;
+      const plants::Gantry<N>& robot;
       plants::GantryPlant<N> plant;
       double dt, surface_top, surface_stiffness, push_begin, push_end, hand_stiffness, hand_damping;
       Obstacle obstacle;
@@ -180,8 +180,8 @@ int main(int argc, char** argv) {
     auto& path = path_csv.stream();
     path << "t,x,y,z,x_ref,y_ref,z_ref,x_near,y_near,z_near,alpha_h,psi,fz_ref,fz_s,beta,zeta,i_min,status\n";
     const int ticks = static_cast<int>(opt.duration / params.dt);
-    plants::InProcessController<ControllerModel<plants::GantryRobot<N>>, ControllerState<N>> controller{
-        model, state};
+    plants::InProcessController<ControllerModel<plants::Gantry<N>>, ControllerState<N>> controller{model,
+                                                                                                   state};
     PathWriter writer{{}, side, state, path, ticks};
     plants::runClosedLoop<N>(ticks, params.dt, side, controller, writer);
     const double max_push_deviation = writer.max_push_deviation, min_clearance = writer.min_clearance,

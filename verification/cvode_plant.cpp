@@ -18,7 +18,7 @@ constexpr int kStates = 19;  // q (6), qdot (6); error port: supplied, |environm
 }
 
 struct CvodePlant::Impl {
-  const plants::InertialGantry& robot;
+  const plants::Gantry<6>& robot;
   const Environment& environment;
   HeldInput input;
   double t_start = 0.0;  // the interval's sample time
@@ -39,7 +39,7 @@ struct CvodePlant::Impl {
     return 0.5 * qdot.dot(terms.inertia * qdot);
   }
 
-  Impl(const plants::InertialGantry& r, const Environment& e) : robot(r), environment(e) {}
+  Impl(const plants::Gantry<6>& r, const Environment& e) : robot(r), environment(e) {}
 
   ~Impl() {
     if (cvode != nullptr) CVodeFree(&cvode);
@@ -99,7 +99,7 @@ void require(int flag, const char* call) {
 
 }  // namespace
 
-CvodePlant::CvodePlant(const plants::InertialGantry& robot, const Environment& environment,
+CvodePlant::CvodePlant(const plants::Gantry<6>& robot, const Environment& environment,
                        const CvodeTolerances& tol)
     : impl_(std::make_unique<Impl>(robot, environment)) {
   Impl& m = *impl_;

@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "environment.hpp"
-#include "tandem/plants/inertial_gantry.hpp"
+#include "tandem/plants/gantry.hpp"
 
 namespace tandem::verification {
 
@@ -48,7 +48,7 @@ struct PlantEnergy {
 
 class CvodePlant {
  public:
-  CvodePlant(const plants::InertialGantry& robot, const Environment& environment,
+  CvodePlant(const plants::Gantry<6>& robot, const Environment& environment,
              const CvodeTolerances& tolerances);
   ~CvodePlant();
   CvodePlant(const CvodePlant&) = delete;

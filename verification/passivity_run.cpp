@@ -105,14 +105,14 @@ RunSetup setUp(const RunConfig& c, DemonstrationLibrary& library) {
 RunResult runOnCvode(const RunConfig& c, const RunOptions& options, DemonstrationLibrary& library) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunSetup setup = setUp(c, library);
-  const plants::InertialGantry robot(c.inertias);
+  const plants::Gantry<6> robot(c.inertias, plants::Gantry<6>::wideLimits());
   const Demonstration& demo = setup.tables->demonstration();
 
   ControllerParams<6> drawn = c.params;
   drawn.tank.port = options.port;
   drawn.motion.search_leaf_budget = options.search_leaf_budget;
   ControllerState<6> state;
-  ControllerModel<plants::InertialGantry> model;
+  ControllerModel<plants::Gantry<6>> model;
   const Validation init = initialize(robot, drawn, demo, setup.placement, model, state);
   if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
   NegativeControls::setTankRule(model, options.rule);  // the negative controls' rules (test seam)
@@ -122,7 +122,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   JointVector<6> qdot0;
   {
     RobotTerms<6> t;
-    const JointVector<6> q0 = plants::InertialGantry::jointsFor(setup.initial);
+    const JointVector<6> q0 = plants::Gantry<6>::jointsFor(setup.initial);
     robot.computeTerms(q0, JointVector<6>::Zero(), t);
     qdot0 = t.jacobian.partialPivLu().solve(c.initial_twist);
     plant.reset(0.0, q0, qdot0);
@@ -133,7 +133,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   struct CvodeSide {
     const RunConfig& c;
     const RunSetup& setup;
-    const plants::InertialGantry& robot;
+    const plants::Gantry<6>& robot;
     CvodePlant& plant;
     const ControllerState<6>& state;
     TankPort check_port;
@@ -199,8 +199,8 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
                  state,
                  options.check_port,
                  {c.sensor_bias, c.sensor_noise, std::mt19937_64(c.seed ^ 0x5EED5EEDULL)}};
-  plants::InProcessController<ControllerModel<plants::InertialGantry>, ControllerState<6>> controller{model,
-                                                                                                      state};
+  plants::InProcessController<ControllerModel<plants::Gantry<6>>, ControllerState<6>> controller{model,
+                                                                                                 state};
   StorageObserver<6, CvodeSide> storage{account, trace, params, state, side, result};
   plants::runClosedLoop<6>(static_cast<long>(std::lround(c.duration / c.dt)), c.dt, side, controller,
                            storage);

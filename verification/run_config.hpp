@@ -10,7 +10,7 @@
 #include "environment.hpp"
 #include "tandem/controller_params.hpp"
 #include "tandem/obstacle.hpp"
-#include "tandem/plants/inertial_gantry.hpp"
+#include "tandem/plants/gantry.hpp"
 
 namespace tandem::verification {
 

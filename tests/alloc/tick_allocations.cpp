@@ -47,12 +47,12 @@ using namespace tandem;
 
 int main() {
   constexpr int N = 7;
-  const plants::GantryRobot<N> robot;
+  const plants::Gantry<N> robot;
   auto demo_tables = test::lineDemonstration(1000, 0.5, 0.3);
   const Demonstration& demo = demo_tables->demonstration();
   ControllerParams<N> params;
   ControllerState<N> state;
-  ControllerModel<plants::GantryRobot<N>> model;
+  ControllerModel<plants::Gantry<N>> model;
   if (!initialize(robot, params, demo, test::identityPlacement(demo), model, state).ok()) return 2;
   Measurement<N> m;
   Command<N> cmd;

@@ -10,12 +10,12 @@ using namespace tandem;
 constexpr int N = 7;
 
 void BM_Tick(benchmark::State& state) {
-  const plants::GantryRobot<N> robot;
+  const plants::Gantry<N> robot;
   auto tables = test::lineDemonstration(1000, 0.5, 0.3);
   const Demonstration& demo = tables->demonstration();
   ControllerParams<N> params;
   ControllerState<N> s;
-  ControllerModel<plants::GantryRobot<N>> model;
+  ControllerModel<plants::Gantry<N>> model;
   if (!initialize(robot, params, demo, test::identityPlacement(demo), model, s).ok())
     state.SkipWithError("init");
   Measurement<N> m;
@@ -35,7 +35,7 @@ void BM_Tick(benchmark::State& state) {
 }
 
 void BM_ModelTermsOnly(benchmark::State& state) {
-  const plants::GantryRobot<N> robot;
+  const plants::Gantry<N> robot;
   JointVector<N> q = JointVector<N>::Constant(0.1), qdot = JointVector<N>::Constant(0.1);
   for (auto _ : state) {
     RobotTerms<N> t;

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "link_server.hpp"
-#include "tandem/plants/gantry_robot.hpp"
+#include "tandem/plants/gantry.hpp"
 #include "tandem/protocol/crc32.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
@@ -54,15 +54,15 @@ std::unique_ptr<codegen::TaskTables> line() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::unique_ptr<codegen::TaskTables> tables = line();
-  static const plants::GantryRobot<N> robot;
+  static const plants::Gantry<N> robot;
   ControllerParams<N> params;
   ControllerState<N> state;
-  ControllerModel<plants::GantryRobot<N>> model;
+  ControllerModel<plants::Gantry<N>> model;
   Placement placement;
   if (!initialize(robot, params, tables->demonstration(), placement, model, state).ok()) std::abort();
   protocol::FrameParser host_parser;
   CheckingBoard::parser = &host_parser;
-  link::LinkServer<plants::GantryRobot<N>, CheckingBoard> server(model, state);
+  link::LinkServer<plants::Gantry<N>, CheckingBoard> server(model, state);
   server.configure(link::LinkConfig{});
 
   // The parser on its own: what it delivers is intact and in order.

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "tandem/controller.hpp"
-#include "tandem/plants/gantry_robot.hpp"
+#include "tandem/plants/gantry.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
 namespace tandem::test {

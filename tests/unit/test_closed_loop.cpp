@@ -26,10 +26,10 @@ struct Metrics {
 // `surface_z`, so that the reference wrench has something to push on.
 Metrics runLoop(const Demonstration& demo, const Placement& placement, double seconds, double surface_z,
                 const Vec3& start_offset, double settle) {
-  const plants::GantryRobot<N> robot;
+  const plants::Gantry<N> robot;
   ControllerParams<N> params;
   ControllerState<N> state;
-  ControllerModel<plants::GantryRobot<N>> model;
+  ControllerModel<plants::Gantry<N>> model;
   CHECK(initialize(robot, params, demo, placement, model, state).ok());
   plants::GantryPlant<N> plant;
   plant.q.head<3>() =

@@ -9,7 +9,7 @@ using namespace tandem;
 namespace {
 
 constexpr int N = 7;
-using Robot = plants::GantryRobot<N>;
+using Robot = plants::Gantry<N>;
 
 // A robot model whose terms turn non-finite on request (to reach the numerical guard).
 struct FaultyRobot {
@@ -81,7 +81,7 @@ TEST(Controller, ANominalTickGivesAFiniteCommand) {
   LONGS_EQUAL(3, cmd.i_min);
   DOUBLES_EQUAL(params.tank.psi_initial, cmd.tank_energy, 1e-2);
   // Gravity compensation is in the command from the first tick on.
-  DOUBLES_EQUAL(robot.jointInertia(2) * Robot::kGravity, cmd.tau[2], 2.0);
+  DOUBLES_EQUAL(robot.inertias().carriage_mass[2] * Robot::kGravity, cmd.tau[2], 2.0);
 }
 
 TEST(Controller, InitializeRejectsBadParametersAndTables) {

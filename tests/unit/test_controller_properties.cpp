@@ -57,7 +57,7 @@ TEST_GROUP(ControllerProperties){};
 
 TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
   std::mt19937 rng(2024);
-  const plants::GantryRobot<N> robot;
+  const plants::Gantry<N> robot;
   auto line = test::lineDemonstration(50, 0.4, 0.5);
   auto circle = test::circleDemonstration(120, 0.15);
   int ticks = 0, depleted = 0, human = 0;
@@ -65,7 +65,7 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
     const ControllerParams<N> p = randomParams(rng);
     const Demonstration& demo = (run % 2 ? circle : line)->demonstration();
     ControllerState<N> s;
-    ControllerModel<plants::GantryRobot<N>> model;
+    ControllerModel<plants::Gantry<N>> model;
     CHECK(initialize(robot, p, demo, test::identityPlacement(demo), model, s).ok());
     Measurement<N> m;
     Command<N> cmd;

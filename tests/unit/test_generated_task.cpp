@@ -210,11 +210,11 @@ TEST(GeneratedTask, ParametersAreTheTaskFilesAndValid) {
   // The generated task drives the controller: the gantry held on the placed first sample,
   // 200 ticks; the nearest sample is the first, the feed-forward its placed velocity
   // (eq 6 by hand: s R v_d), the commands finite and free of faults.
-  const plants::GantryRobot<7> robot;
+  const plants::Gantry<7> robot;
   ControllerState<7> s;
   const Placement placement = tasks::leaf_polish::placement();
   const Demonstration& d = tasks::leaf_polish::demonstration;
-  ControllerModel<plants::GantryRobot<7>> model;
+  ControllerModel<plants::Gantry<7>> model;
   CHECK(initialize(robot, p, d, placement, model, s).ok());
   Measurement<7> m;
   m.q.head<3>() = placement.toWorld(Vec3(d.position[0][0], d.position[0][1], d.position[0][2]));

@@ -3,7 +3,7 @@
 // heartbeats and recovery. Runs on the host and on the target.
 #include "link_server.hpp"
 #include "support/fixtures.hpp"
-#include "tandem/plants/gantry_robot.hpp"
+#include "tandem/plants/gantry.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -41,7 +41,7 @@ CommandMessage<N> FakeBoard::last;
 int FakeBoard::commands = 0;
 std::uint32_t FakeBoard::counts_now = 0;
 
-using Server = link::LinkServer<plants::GantryRobot<N>, FakeBoard>;
+using Server = link::LinkServer<plants::Gantry<N>, FakeBoard>;
 
 struct Wire {
   std::uint8_t data[kMaxFrame];
@@ -57,10 +57,10 @@ struct Wire {
 }  // namespace
 
 TEST_GROUP(LinkServer) {
-  plants::GantryRobot<N> robot;
+  plants::Gantry<N> robot;
   std::unique_ptr<codegen::TaskTables> tables = test::lineDemonstration(101, 0.3);
   ControllerParams<N> params;
-  ControllerModel<plants::GantryRobot<N>> model;
+  ControllerModel<plants::Gantry<N>> model;
   ControllerState<N> state;
   FrameParser host_parser;
   Measurement<N> m;

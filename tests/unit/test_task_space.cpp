@@ -4,7 +4,7 @@
 #include "Fr3_dynamics.hpp"
 #include "support/chain_matrices.hpp"
 #include "support/finite_difference_terms.hpp"
-#include "tandem/plants/gantry_robot.hpp"
+#include "tandem/plants/gantry.hpp"
 #include "tandem/task_space.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -12,7 +12,7 @@
 using namespace tandem;
 
 TEST_GROUP(TaskSpace) {
-  plants::GantryRobot<7> robot;
+  plants::Gantry<7> robot;
   std::mt19937 rng{4};
   JointVector<7> randomJoints(double scale) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -67,7 +67,7 @@ TEST(TaskSpace, NullSpaceTorqueCausesNoTaskAcceleration) {
 }
 
 TEST(TaskSpace, SquareJacobianGivesTheClassicalTerms) {
-  plants::GantryRobot<6> r6;
+  plants::Gantry<6> r6;
   RobotTerms<6> t;
   JointVector<6> q;
   q << 0.1, 0.2, 0.3, 0.4, -0.5, 0.6;
