@@ -100,4 +100,5 @@ add_test(NAME verification.shards-merge
 # The campaigns run in the release build (label `release`; toolchain/test.sh): the core they
 # link is optimized there, and they add nothing to the core's coverage, which the unit tests
 # measure.
-set_tests_properties(${campaign_tests} verification.report verification.shards-merge PROPERTIES LABELS release)
+set_tests_properties(${campaign_tests} verification.report verification.shards-merge verification.draws
+                     PROPERTIES LABELS release)
