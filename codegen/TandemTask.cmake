@@ -1,8 +1,11 @@
-# tandem_add_task(NAME FILE): runs tandem-codegen on the task file at build time and makes
-# the library target tandem_task_<NAME> with the generated tables (header <NAME>_task.hpp).
+# tandem_add_task(NAME FILE [DEMONSTRATION csv]): runs tandem-codegen on the task file at
+# build time and makes the library target tandem_task_<NAME> with the generated tables
+# (header <NAME>_task.hpp). DEMONSTRATION: a taught demonstration replaces the file's, at its
+# own start and goal (tandem-codegen --demonstration).
 # TANDEM_CODEGEN_COMMAND and TANDEM_CORE_TARGET name the generator and the core (the
 # project's own targets in its build; Tandem::tandem-codegen and Tandem::core installed).
 function(tandem_add_task name file)
+  cmake_parse_arguments(ARG "" "DEMONSTRATION" "" ${ARGN})
   get_filename_component(file "${file}" ABSOLUTE)
   set(out "${CMAKE_CURRENT_BINARY_DIR}/tandem_tasks/${name}")
   file(MAKE_DIRECTORY "${out}")
@@ -11,12 +14,17 @@ function(tandem_add_task name file)
   string(REGEX REPLACE "^demonstration:[ ]*([^ #]+).*$" "\\1" demo "${demo_line}")
   get_filename_component(folder "${file}" DIRECTORY)
   set(inputs "${file}")
-  if(demo)
+  set(options)
+  if(ARG_DEMONSTRATION)
+    get_filename_component(taught "${ARG_DEMONSTRATION}" ABSOLUTE)
+    list(APPEND inputs "${taught}")
+    set(options --demonstration "${taught}")
+  elseif(demo)
     list(APPEND inputs "${folder}/${demo}")
   endif()
   add_custom_command(
     OUTPUT "${out}/${name}_task.hpp" "${out}/${name}_task.cpp"
-    COMMAND ${TANDEM_CODEGEN_COMMAND} --task "${file}" --name ${name} --out "${out}" --quiet
+    COMMAND ${TANDEM_CODEGEN_COMMAND} --task "${file}" --name ${name} --out "${out}" --quiet ${options}
     DEPENDS ${TANDEM_CODEGEN_COMMAND} ${inputs}
     COMMENT "Generating task ${name} from ${file}"
     VERBATIM)

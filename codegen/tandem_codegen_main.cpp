@@ -18,7 +18,7 @@ using namespace tandem::codegen;
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string task_file, robot_file, flange = "fr3_flange", name, out_dir;
+  std::string task_file, robot_file, flange = "fr3_flange", name, out_dir, demonstration;
   std::vector<double> tool_com;
   double tool_mass = -1.0, torque_rate = 1000.0, armature = 0.0;
   bool quiet = false;
@@ -26,6 +26,10 @@ int main(int argc, char** argv) {
   auto* task_opt = app.add_option("--task", task_file, "task file (YAML)");
   auto* robot_opt = app.add_option("--robot", robot_file, "robot description (URDF)")->excludes(task_opt);
   task_opt->excludes(robot_opt);
+  app.add_option("--demonstration", demonstration,
+                 "task: a taught demonstration (CSV) instead of the task file's, at its own start and goal")
+      ->needs(task_opt)
+      ->check(CLI::ExistingFile);
   app.add_option("--flange", flange, "robot: the flange link")->needs(robot_opt);
   app.add_option("--tool-mass", tool_mass, "robot: mass of the link 'tool' (kg)")
       ->needs(robot_opt)
@@ -61,7 +65,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (task_file.empty()) throw std::invalid_argument("give --task or --robot");
-    const TaskModel task = readTaskFile(task_file);
+    const TaskModel task = readTaskFile(task_file, {demonstration});
     const EmittedTask emitted = emitTask(task, name);
     writeTask(emitted, name, out_dir);
     if (!quiet) {

@@ -36,16 +36,37 @@ set(heap_wraps malloc calloc realloc free _malloc_r _calloc_r _realloc_r _free_r
 list(TRANSFORM heap_wraps PREPEND "-Wl,--wrap=")
 set(board_link_options -T${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an500/mps2_an500.ld ${heap_wraps})
 
-# The image: the link server and the controller on the generated task and FR3.
-add_executable(tandem-firmware app/main.cpp)
-target_compile_definitions(tandem-firmware PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
-                           TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp" TANDEM_WATCHDOG_MS=${TANDEM_WATCHDOG_MS}
-                           "TANDEM_BOARD_MAC=${TANDEM_BOARD_MAC}" "TANDEM_BOARD_IP=${board_ip}"
-                           "TANDEM_HOST_IP=${host_ip}" TANDEM_BOARD_PORT=${TANDEM_BOARD_PORT})
-target_link_libraries(tandem-firmware PRIVATE tandem_board tandem_link_server tandem_board_setup tandem_protocol tandem_task_${TANDEM_FIRMWARE_TASK}
-                      tandem_robot_Fr3)
-target_link_options(tandem-firmware PRIVATE ${board_link_options} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/tandem-firmware.map)
-set_target_properties(tandem-firmware PROPERTIES SUFFIX .elf)
+# An image: the link server and the controller on a generated task and FR3.
+function(tandem_add_image target task)
+  add_executable(${target} app/main.cpp)
+  target_compile_definitions(${target} PRIVATE TANDEM_TASK_NAME=${task} TANDEM_TASK_HEADER="${task}_task.hpp"
+                             TANDEM_WATCHDOG_MS=${TANDEM_WATCHDOG_MS} "TANDEM_BOARD_MAC=${TANDEM_BOARD_MAC}"
+                             "TANDEM_BOARD_IP=${board_ip}" "TANDEM_HOST_IP=${host_ip}" TANDEM_BOARD_PORT=${TANDEM_BOARD_PORT})
+  target_link_libraries(${target} PRIVATE tandem_board tandem_link_server tandem_board_setup tandem_protocol
+                        tandem_task_${task} tandem_robot_Fr3)
+  target_link_options(${target} PRIVATE ${board_link_options} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${target}.map)
+  set_target_properties(${target} PROPERTIES SUFFIX .elf)
+endfunction()
+tandem_add_image(tandem-firmware ${TANDEM_FIRMWARE_TASK})
+
+# The button task as the paper made it, taught kinesthetically: with a host build's tandem-sim
+# (TANDEM_SIM_EXECUTABLE) the build runs the teaching scenario (seeded, deterministic), and
+# the image tandem-firmware-taught links the button task on what it recorded
+# (taught/recorded_demonstration.csv, at its own start and goal).
+set(TANDEM_SIM_EXECUTABLE "" CACHE FILEPATH "a host build's tandem-sim: the taught button image")
+if(TANDEM_SIM_EXECUTABLE)
+  set(teaching ${PROJECT_SOURCE_DIR}/sim/scenarios/kinesthetic_button.yaml)
+  set(taught ${CMAKE_CURRENT_BINARY_DIR}/taught)
+  add_custom_command(
+    OUTPUT ${taught}/recorded_demonstration.csv
+    COMMAND ${TANDEM_SIM_EXECUTABLE} --scenario ${teaching} --out ${taught} --no-figures > ${taught}.log
+    DEPENDS ${TANDEM_SIM_EXECUTABLE} ${teaching} ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
+            ${PROJECT_SOURCE_DIR}/model/tasks/button_press/demonstration.csv
+    COMMENT "Teaching the button press in simulation (${teaching})")
+  tandem_add_task(button_press_taught ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
+                  DEMONSTRATION ${taught}/recorded_demonstration.csv)
+  tandem_add_image(tandem-firmware-taught button_press_taught)
+endif()
 
 # The self-check image: the controller on a synthetic motion, compared with a host build.
 add_executable(tandem-self-check app/self_check_main.cpp)

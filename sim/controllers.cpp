@@ -3,12 +3,13 @@
 #include <stdexcept>
 
 #include "fr3_setup.hpp"
+#include "tandem/so3.hpp"
 
 namespace tandem::sim {
 
-TaskSetup loadTask(const std::string& task_file) {
+TaskSetup loadTask(const std::string& task_file, const std::string& demonstration) {
   TaskSetup t;
-  t.model = codegen::readTaskFile(task_file);
+  t.model = codegen::readTaskFile(task_file, {demonstration});
   t.tables = std::make_unique<codegen::TaskTables>(t.model.recording, t.model.closed, t.model.limits);
   codegen::applyTaskParams(t.model.params, t.params);
   firmware::configureForFr3(t.params);
@@ -27,6 +28,15 @@ void CoreController::exchange(const Measurement<7>& m, Command<7>& cmd) { tick(m
 void GuidingController::exchange(const Measurement<7>& m, Command<7>& cmd) {
   cmd = Command<7>{};
   cmd.tau = -damping_ * m.qdot;
+  if (rotation_stiffness_ > 0.0 || rotation_damping_ > 0.0) {
+    robot_.computeTerms(m.q, m.qdot, terms_);
+    const Quat& r = terms_.flange.orientation;
+    if (!have_hold_) hold_ = r;
+    have_hold_ = true;
+    const Vec3 error = logMap(hold_ * r.conjugate());  // world frame
+    const Vec3 omega = terms_.jacobian.bottomRows<3>() * m.qdot;
+    cmd.tau += terms_.jacobian.bottomRows<3>().transpose() * (rotation_stiffness_ * error - rotation_damping_ * omega);
+  }
   cmd.status = kStatusOk;
   cmd.alpha_h = 1.0;  // the human leads
 }

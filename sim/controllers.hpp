@@ -38,8 +38,9 @@ struct TaskSetup {
 };
 
 // Reads the task file and applies the board's settings; throws std::runtime_error naming
-// the file on any error.
-TaskSetup loadTask(const std::string& task_file);
+// the file on any error. `demonstration`: a taught one instead of the file's, at its own
+// start and goal (codegen::TaskOverrides).
+TaskSetup loadTask(const std::string& task_file, const std::string& demonstration = "");
 
 class CoreController : public Controller {
  public:
@@ -56,14 +57,21 @@ class CoreController : public Controller {
 };
 
 // Guiding mode for kinesthetic teaching, as a Franka's: no controller, the interface's
-// gravity compensation and a light joint damping, tau = -damping qdot.
+// gravity compensation and a light joint damping, tau = -damping qdot; with the rotations
+// locked (rotation_stiffness > 0) also tau += J_w^T (K_r log(R_0 R^T) - D_r omega), R_0
+// the flange's orientation at the first exchange.
 class GuidingController : public Controller {
  public:
-  explicit GuidingController(double damping) : damping_(damping) {}
+  GuidingController(double damping, double rotation_stiffness = 0.0, double rotation_damping = 0.0)
+      : damping_(damping), rotation_stiffness_(rotation_stiffness), rotation_damping_(rotation_damping) {}
   void exchange(const Measurement<7>& m, Command<7>& cmd) override;
 
  private:
-  double damping_;
+  double damping_, rotation_stiffness_, rotation_damping_;
+  robots::Fr3 robot_;
+  RobotTerms<7> terms_;
+  bool have_hold_ = false;
+  Quat hold_ = Quat::Identity();
 };
 
 // What the firmware-in-the-loop link did over a run.

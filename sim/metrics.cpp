@@ -191,10 +191,14 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   nlohmann::json per_press = nlohmann::json::array();
   j["steady_state_force_error_N"] = nullptr;
   bool steady_taken = false;
-  Largest ideal;
+  Largest ideal, holding_all;
   for (std::size_t press_index = 0; press_index < presses.size(); ++press_index) {
     const double t_press = presses[press_index];
-    Largest window;
+    // Holding: after the force production period, while the contact lasts (producing force;
+    // a limit cycle on the hard stop shows here, not in the paper's windows).
+    const double hold_end = press_index + 1 < presses.size() ? presses[press_index + 1] : INFINITY;
+    bool holding_on = true;
+    Largest window, holding;
     double sum = 0.0;
     int n = 0;
     for (const TickRecord& r : run.ticks) {
@@ -205,6 +209,10 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
         sum += std::abs(r.f_ref.z() - r.f_s.z());
         ++n;
       }
+      if (holding_on && r.t >= t_press + kProductionPeriod && r.t < hold_end) {
+        holding_on = producingForce(r);
+        if (holding_on) holding.add(std::abs(r.f_ref.z() - r.f_s.z()), r.t);
+      }
     }
     const bool interrupted = human_between(t_press, t_press + kSteadyStateEnd);
     nlohmann::json press;
@@ -213,6 +221,9 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
     press["force_production_error_N"] = window.value;
     press["force_production_error_at_s"] = window.at();
     press["steady_state_force_error_N"] = !interrupted && n > 0 ? nlohmann::json(sum / n) : nlohmann::json();
+    press["holding_force_error_N"] = holding.at_s >= 0.0 ? nlohmann::json(holding.value) : nlohmann::json();
+    press["holding_force_error_at_s"] = holding.at();
+    if (holding.at_s >= 0.0) holding_all.add(holding.value, holding.at_s);
     // Beside ours: an ideal force source on the same button from the same state, and the
     // snap's floor, |f_ref| - f_snap at the press (the button's force on the latch travel
     // without its damper: what no push of the reference force can avoid).
@@ -234,6 +245,8 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   j["force_production_error_N"] = production.value;
   j["force_production_error_at_s"] = production.at();
   j["force_production_error_paper_N"] = 1.313;
+  j["holding_force_error_N"] = holding_all.at_s >= 0.0 ? nlohmann::json(holding_all.value) : nlohmann::json();
+  j["holding_force_error_at_s"] = holding_all.at();
   j["ideal_force_source_error_N"] = ideal.value;
   j["ideal_force_source_error_at_s"] = ideal.at();
   j["ideal_force_source_mass_kg"] = mass;

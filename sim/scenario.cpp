@@ -80,6 +80,7 @@ HumanAction readHuman(Section h, int joints) {
   a.stiffness = nonNegative(h, "stiffness", 300.0);
   a.damping = nonNegative(h, "damping", 40.0);
   a.travel = positive(h, "travel", 0.7);
+  a.smooth = h.flag("smooth", false);
   if (a.travel > 1.0) h.failKey("travel", "allowed: a fraction in (0, 1]");
   h.finish();
   return a;
@@ -99,6 +100,11 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   sc.name = top.text("name");
   const std::string task = top.text("task");
   sc.task = task[0] == '/' ? task : folderOf(path) + "/" + task;
+  if (top.has("teaching")) {
+    const std::string teaching = top.text("teaching");
+    sc.teaching = teaching[0] == '/' ? teaching : folderOf(path) + "/" + teaching;
+  }
+  top.raw("teaching");
   sc.duration = positive(top, "duration", 10.0);
   const double seed = top.number("seed", 1.0);
   if (seed < 0 || seed != static_cast<unsigned>(seed)) top.failKey("seed", "allowed: a non-negative integer");
@@ -212,6 +218,8 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
     Section g = top.child("guiding");
     sc.guiding = true;
     sc.guiding_damping = nonNegative(g, "damping", sc.guiding_damping);
+    sc.guiding_rotation_stiffness = nonNegative(g, "rotation_stiffness", 0.0);
+    sc.guiding_rotation_damping = nonNegative(g, "rotation_damping", 0.0);
     g.finish();
   } else {
     top.raw("guiding");

@@ -38,6 +38,9 @@ enum class MetricsKind { kNone, kButton, kObstacle, kPolish, kTeaching };
 struct Scenario {
   std::string name;
   std::string task;           // task file (resolved against the scenario's folder)
+  // A teaching scenario (resolved likewise) that records the task's demonstration: it runs
+  // first, and the task is reproduced on what it recorded (at its own start and goal).
+  std::string teaching;
   double duration = 10.0;     // s
   Eigen::VectorXd initial_q;  // default: the null-space posture
   plants::ArmOptions plant;
@@ -54,8 +57,13 @@ struct Scenario {
   // Kinesthetic teaching: the arm in guiding mode (gravity compensated by the interface, a
   // light joint damping, no controller) while the human guides it; the run is recorded as
   // a demonstration (model/ format) while a human acts, every `record_period`.
+  // The rotations may be locked, as a Franka's guiding mode can lock roll, pitch and yaw
+  // (libfranka's setGuidingMode): the interface then holds the flange's orientation at the
+  // start with a rotational spring and damper (the demonstrator guides the position only).
   bool guiding = false;
-  double guiding_damping = 1.0;  // Nm s/rad
+  double guiding_damping = 1.0;              // Nm s/rad
+  double guiding_rotation_stiffness = 0.0;   // Nm/rad; 0: the rotations are free
+  double guiding_rotation_damping = 0.0;     // Nm s/rad
   std::string record_file;       // in the output folder; empty: no recording
   double record_period = 0.005;  // s
 };

@@ -47,12 +47,14 @@ std::string demonstrationCsv(const TaskSetup& task) {
 
 // The run as a demonstration in the model/ format (tandem-codegen reads it), sampled every
 // `period` while a human acts: flange pose, and the wrist sensor's wrench as exerted by the
-// robot (the demonstration's force convention).
+// robot (the demonstration's force convention). The recording stops when the last hand
+// begins to let go (its fade-out), as a demonstrator stops it before releasing the arm:
+// the release is not part of the task.
 std::string recordedDemonstration(const Scenario& sc, const RunResult& run) {
   double first = 1e300, last = -1e300;
   for (const HumanAction& a : sc.human) {
     first = std::min(first, a.start);
-    last = std::max(last, a.end);
+    last = std::max(last, a.end - a.ramp);
   }
   std::ostringstream o;
   o.precision(9);
@@ -135,111 +137,152 @@ nlohmann::json linkReportJson(const LinkReport& r) {
             {"link_up", n.link_up}}}};
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::string scenario_file, controller = "core", out, image = "build/firmware/firmware/tandem-firmware.elf";
-  std::string link_faults;
+// What a run is asked for on the command line.
+struct RunRequest {
+  std::string scenario_file, controller = "core", image = "build/firmware/firmware/tandem-firmware.elf";
+  std::string link_faults, task_file, demonstration;
   std::uint32_t watchdog_ms = 200;
   double seconds = -1.0;
   bool no_figures = false;
+};
+
+// Runs the scenario, writes its outputs to `out` and returns its summary. A scenario that is
+// reproduced from a teaching (`teaching:`) runs the teaching first (to out/teaching) and
+// reproduces the task on what it recorded, unless --task names a task file to use as it is.
+nlohmann::json simulate(const RunRequest& q, const std::string& out) {
+  Scenario sc = readScenario(q.scenario_file);
+  if (!q.task_file.empty()) sc.task = q.task_file;
+  std::filesystem::create_directories(out);
+  std::string taught;
+  nlohmann::json teaching;
+  if (!q.demonstration.empty()) {
+    if (sc.teaching.empty()) throw std::runtime_error(q.scenario_file + ": --demonstration: the scenario has no teaching");
+    taught = q.demonstration;  // what the teaching recorded, e.g. the build's for the image
+  } else if (!sc.teaching.empty() && q.task_file.empty()) {
+    const Scenario teacher = readScenario(sc.teaching);
+    if (!teacher.guiding || teacher.record_file.empty() || !teacher.teaching.empty()) {
+      throw std::runtime_error(q.scenario_file + ": teaching: " + sc.teaching +
+                               " is not a teaching scenario (allowed: guiding, record, no teaching of its own)");
+    }
+    RunRequest t;
+    t.scenario_file = sc.teaching;
+    t.no_figures = q.no_figures;
+    teaching = simulate(t, out + "/teaching");
+    taught = teaching["recorded_demonstration"].get<std::string>();
+  }
+  const TaskSetup task = loadTask(sc.task, taught);
+  nlohmann::json summary;
+  summary["scenario"] = sc.name;
+  summary["scenario_file"] = q.scenario_file;
+  summary["task"] = sc.task;
+  if (!taught.empty()) {
+    summary["taught_demonstration"] = taught;
+    summary["teaching"] = {{"scenario_file", sc.teaching}, {"metrics", teaching["metrics"]}};
+  }
+  RunOptions options;
+  options.duration = q.seconds;
+  RunResult core_run, firmware_run;
+  if (sc.guiding) {
+    if (q.controller != "core") {
+      throw std::runtime_error(q.scenario_file + ": a guiding scenario runs without a controller; leave --controller");
+    }
+    GuidingController g(sc.guiding_damping, sc.guiding_rotation_stiffness, sc.guiding_rotation_damping);
+    options.label = "tandem-sim guiding";
+    core_run = runScenario(sc, task, g, options);
+    summary["core"] = {{"real_time_factor", core_run.realTimeFactor()}, {"wall_s", core_run.wall_seconds}};
+  } else if (q.controller == "core" || q.controller == "both") {
+    CoreController c(task);
+    options.label = "tandem-sim core";
+    core_run = runScenario(sc, task, c, options);
+    summary["core"] = {{"real_time_factor", core_run.realTimeFactor()}, {"wall_s", core_run.wall_seconds}};
+  }
+  if (q.controller == "firmware" || q.controller == "both") {
+    FirmwareController f(q.image, q.link_faults, q.watchdog_ms);
+    options.label = "tandem-sim firmware";
+    firmware_run = runScenario(sc, task, f, options);
+    summary["firmware"] = {{"real_time_factor", firmware_run.realTimeFactor()},
+                           {"wall_s", firmware_run.wall_seconds},
+                           {"image", q.image},
+                           {"watchdog_ms", q.watchdog_ms},
+                           {"link", linkReportJson(f.finish())}};
+  }
+  const RunResult& run = q.controller == "firmware" ? firmware_run : core_run;
+  RunResult free_run;
+  if (sc.compare_unobstructed) {
+    CoreController c(task);
+    RunOptions free_options = options;
+    free_options.without_obstacles = true;
+    free_options.label = "tandem-sim unobstructed";
+    free_run = runScenario(sc, task, c, free_options);
+  }
+  summary["controller"] = q.controller;
+  summary["simulated_s"] = run.ticks.empty() ? 0.0 : run.ticks.back().t + task.params.dt;
+  summary["ticks"] = run.ticks.size();
+  summary["torque_rate_limited_ticks"] = run.rate_limited;
+  summary["torque_effort_limited_ticks"] = run.effort_limited;
+  summary["metrics"] = metricsOf(sc, task, run, sc.compare_unobstructed ? &free_run : nullptr);
+  if (q.controller == "both") summary["agreement"] = agreement(core_run, firmware_run);
+  const nlohmann::json tank = tankAccount(task.params.tank.psi_low, run);
+  if (!tank.empty()) summary["tank"] = tank;
+
+  codegen::writeAtomically(out + "/trajectory.csv", trajectoryCsv(run));
+  codegen::writeAtomically(out + "/demonstration.csv", demonstrationCsv(task));
+  if (!tank.empty()) codegen::writeAtomically(out + "/tank.csv", tankAccountCsv(run));
+  if (sc.compare_unobstructed) codegen::writeAtomically(out + "/unobstructed.csv", trajectoryCsv(free_run));
+  if (!sc.record_file.empty()) {
+    codegen::writeAtomically(out + "/" + sc.record_file, recordedDemonstration(sc, run));
+    summary["recorded_demonstration"] = out + "/" + sc.record_file;
+  }
+  codegen::writeAtomically(out + "/summary.json", summary.dump(2) + "\n");
+  if (!q.no_figures) {
+    const std::string command = "gnuplot -e \"dir='" + out + "'; title='" + sc.name + "'\" " +
+                                TANDEM_SOURCE_DIR + "/sim/plot_scenario.gp";
+    if (std::system(command.c_str()) != 0) throw std::runtime_error("gnuplot failed: " + command);
+    std::cout << "tandem-sim: figures " << out << "/path.png " << out << "/timeseries.png\n";
+    if (!tank.empty()) {
+      const std::string tank_plot = "gnuplot -e \"dir='" + out + "'; title='" + sc.name +
+                                    "'; psi_low=" + std::to_string(task.params.tank.psi_low) + "\" " +
+                                    TANDEM_SOURCE_DIR + "/sim/plot_tank.gp";
+      if (std::system(tank_plot.c_str()) != 0) throw std::runtime_error("gnuplot failed: " + tank_plot);
+      std::cout << "tandem-sim: figure " << out << "/tank.png\n";
+    }
+  }
+  return summary;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  RunRequest q;
+  std::string out;
   CLI::App app{"Run a simulation scenario on the Simbody Franka Research 3"};
-  app.add_option("--scenario", scenario_file, "scenario file (sim/scenarios/*.yaml)")
+  app.add_option("--scenario", q.scenario_file, "scenario file (sim/scenarios/*.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--controller", controller, "core (in-process), firmware (the image under QEMU) or both")
+  app.add_option("--task", q.task_file,
+                 "the task file instead of the scenario's, as it is (a scenario's teaching is not run)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--demonstration", q.demonstration,
+                 "what the scenario's teaching recorded (its recorded_demonstration.csv), instead of teaching again")
+      ->check(CLI::ExistingFile)
+      ->excludes("--task");
+  app.add_option("--controller", q.controller, "core (in-process), firmware (the image under QEMU) or both")
       ->check(CLI::IsMember({"core", "firmware", "both"}));
-  app.add_option("--image", image, "the firmware image (--controller firmware/both)");
+  app.add_option("--image", q.image, "the firmware image (--controller firmware/both)");
   app.add_option(
-      "--link-faults", link_faults,
+      "--link-faults", q.link_faults,
       "faults on the firmware's link: drop=,corrupt=,duplicate=,reorder=,delay= (rates), delay_s=, "
       "burst_every=, burst_length=, burst_s=, seed=");
-  app.add_option("--watchdog-ms", watchdog_ms, "the image's watchdog (its clock is the host's real time)")
+  app.add_option("--watchdog-ms", q.watchdog_ms, "the image's watchdog (its clock is the host's real time)")
       ->check(CLI::Range(1u, 100000u));
   app.add_option("--out", out, "output folder (created)")->required();
-  app.add_option("--seconds", seconds, "simulated time instead of the scenario's (s)")
+  app.add_option("--seconds", q.seconds, "simulated time instead of the scenario's (s)")
       ->check(CLI::Range(0.01, 3600.0));
-  app.add_flag("--no-figures", no_figures, "write CSV and JSON only");
+  app.add_flag("--no-figures", q.no_figures, "write CSV and JSON only");
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const Scenario sc = readScenario(scenario_file);
-    const TaskSetup task = loadTask(sc.task);
-    std::filesystem::create_directories(out);
-    nlohmann::json summary;
-    summary["scenario"] = sc.name;
-    summary["scenario_file"] = scenario_file;
-    summary["task"] = sc.task;
-    RunOptions options;
-    options.duration = seconds;
-    RunResult core_run, firmware_run;
-    if (sc.guiding) {
-      if (controller != "core") {
-        throw std::runtime_error(scenario_file +
-                                 ": a guiding scenario runs without a controller; leave --controller");
-      }
-      GuidingController g(sc.guiding_damping);
-      options.label = "tandem-sim guiding";
-      core_run = runScenario(sc, task, g, options);
-      summary["core"] = {{"real_time_factor", core_run.realTimeFactor()}, {"wall_s", core_run.wall_seconds}};
-    } else if (controller == "core" || controller == "both") {
-      CoreController c(task);
-      options.label = "tandem-sim core";
-      core_run = runScenario(sc, task, c, options);
-      summary["core"] = {{"real_time_factor", core_run.realTimeFactor()}, {"wall_s", core_run.wall_seconds}};
-    }
-    if (controller == "firmware" || controller == "both") {
-      FirmwareController f(image, link_faults, watchdog_ms);
-      options.label = "tandem-sim firmware";
-      firmware_run = runScenario(sc, task, f, options);
-      summary["firmware"] = {{"real_time_factor", firmware_run.realTimeFactor()},
-                             {"wall_s", firmware_run.wall_seconds},
-                             {"image", image},
-                             {"watchdog_ms", watchdog_ms},
-                             {"link", linkReportJson(f.finish())}};
-    }
-    const RunResult& run = controller == "firmware" ? firmware_run : core_run;
-    RunResult free_run;
-    if (sc.compare_unobstructed) {
-      CoreController c(task);
-      RunOptions free_options = options;
-      free_options.without_obstacles = true;
-      free_options.label = "tandem-sim unobstructed";
-      free_run = runScenario(sc, task, c, free_options);
-    }
-    summary["controller"] = controller;
-    summary["simulated_s"] = run.ticks.empty() ? 0.0 : run.ticks.back().t + task.params.dt;
-    summary["ticks"] = run.ticks.size();
-    summary["torque_rate_limited_ticks"] = run.rate_limited;
-    summary["torque_effort_limited_ticks"] = run.effort_limited;
-    summary["metrics"] = metricsOf(sc, task, run, sc.compare_unobstructed ? &free_run : nullptr);
-    if (controller == "both") summary["agreement"] = agreement(core_run, firmware_run);
-    const nlohmann::json tank = tankAccount(task.params.tank.psi_low, run);
-    if (!tank.empty()) summary["tank"] = tank;
-
-    codegen::writeAtomically(out + "/trajectory.csv", trajectoryCsv(run));
-    codegen::writeAtomically(out + "/demonstration.csv", demonstrationCsv(task));
-    if (!tank.empty()) codegen::writeAtomically(out + "/tank.csv", tankAccountCsv(run));
-    if (sc.compare_unobstructed) codegen::writeAtomically(out + "/unobstructed.csv", trajectoryCsv(free_run));
-    if (!sc.record_file.empty()) {
-      codegen::writeAtomically(out + "/" + sc.record_file, recordedDemonstration(sc, run));
-      summary["recorded_demonstration"] = out + "/" + sc.record_file;
-    }
-    codegen::writeAtomically(out + "/summary.json", summary.dump(2) + "\n");
-    std::cout << summary.dump(2) << "\n";
-    if (!no_figures) {
-      const std::string command = "gnuplot -e \"dir='" + out + "'; title='" + sc.name + "'\" " +
-                                  TANDEM_SOURCE_DIR + "/sim/plot_scenario.gp";
-      if (std::system(command.c_str()) != 0) throw std::runtime_error("gnuplot failed: " + command);
-      std::cout << "tandem-sim: figures " << out << "/path.png " << out << "/timeseries.png\n";
-      if (!tank.empty()) {
-        const std::string tank_plot = "gnuplot -e \"dir='" + out + "'; title='" + sc.name +
-                                      "'; psi_low=" + std::to_string(task.params.tank.psi_low) + "\" " +
-                                      TANDEM_SOURCE_DIR + "/sim/plot_tank.gp";
-        if (std::system(tank_plot.c_str()) != 0) throw std::runtime_error("gnuplot failed: " + tank_plot);
-        std::cout << "tandem-sim: figure " << out << "/tank.png\n";
-      }
-    }
+    std::cout << simulate(q, out).dump(2) << "\n";
   } catch (const std::exception& e) {
     std::cerr << "tandem-sim: " << e.what() << "\n";
     return 1;

@@ -12,7 +12,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 host=${1:-build/host-release}
 cost=${2:-}
-cmake --preset firmware -DTANDEM_CODEGEN_EXECUTABLE="$PWD/$host/codegen/tandem-codegen" > /dev/null
+cmake --build "$host" --target tandem-sim tandem-codegen > /dev/null
+cmake --preset firmware -DTANDEM_CODEGEN_EXECUTABLE="$PWD/$host/codegen/tandem-codegen" \
+  -DTANDEM_SIM_EXECUTABLE="$PWD/$host/sim/tandem-sim" > /dev/null
 cmake --build --preset firmware -j "$(nproc)"
 image=build/firmware/firmware/tandem-firmware.elf
 echo "== image (bytes), task button_press:"

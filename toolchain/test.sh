@@ -32,7 +32,7 @@ ctest --preset host-coverage -j "$jobs" --label-exclude release
 
 stage "the passivity campaigns and the scenarios, optimized (label release)"
 cmake --preset host-release > /dev/null
-cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-sim tandem-codegen tandem_sim_metrics_tests
+cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-sim tandem-codegen tandem_sim_tests
 ctest --preset host-release -j "$jobs" --label-regex release
 
 # Any sanitizer report fails the test that made it (and two planted defects must be reported).

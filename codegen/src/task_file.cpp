@@ -78,15 +78,15 @@ DemonstrationRecording resample(const DemonstrationRecording& in, size_t n) {
 
 }  // namespace
 
-TaskModel readTaskFile(const std::string& path) {
+TaskModel readTaskFile(const std::string& path, const TaskOverrides& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TaskFileError(path + ": cannot open the task file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parseTaskFile(text.str(), path);
+  return parseTaskFile(text.str(), path, overrides);
 }
 
-TaskModel parseTaskFile(const std::string& text, const std::string& path) {
+TaskModel parseTaskFile(const std::string& text, const std::string& path, const TaskOverrides& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -97,7 +97,8 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   Section top(path, root, "");
   TaskModel task;
   task.path = path;
-  const bool from_lasa = top.has("lasa");
+  const bool taught = !overrides.demonstration.empty();
+  const bool from_lasa = top.has("lasa") && !taught;
   Section lasa = top.child("lasa");
   std::vector<int> lasa_demos;
   double lasa_scale = 0.001;
@@ -128,6 +129,10 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
     lasa_rpy = lasa.vector<3>("rpy", lasa_rpy);
     lasa_wrench = lasa.vector<6>("wrench", lasa_wrench);
     lasa.finish();
+  } else if (taught) {
+    top.raw("demonstration");
+    top.raw("lasa");
+    task.demonstration_path = overrides.demonstration;
   } else {
     const std::string demonstration = top.text("demonstration");
     task.demonstration_path = demonstration[0] == '/' ? demonstration : folderOf(path) + "/" + demonstration;
@@ -211,6 +216,7 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path) {
   }
   place.finish();
   top.finish();
+  if (taught) pl = TaskPlacement{};  // where it was taught
 
   // The demonstration: read, sized, closed.
   DemonstrationRecording rec;

@@ -55,10 +55,17 @@ struct TaskModel {
   DemonstrationRecording recording;  // validated, resampled, closed exactly if closed
 };
 
-TaskModel readTaskFile(const std::string& path);
+// A task taught elsewhere: its demonstration (a model/-format CSV) replaces the one the
+// task file names, at its own start and goal (the file's placement is not applied: the
+// demonstration was taught where the task is). Empty: the task file as it is.
+struct TaskOverrides {
+  std::string demonstration;
+};
+
+TaskModel readTaskFile(const std::string& path, const TaskOverrides& overrides = {});
 
 // The same from the file's text; `path` names it in messages and anchors relative paths.
-TaskModel parseTaskFile(const std::string& text, const std::string& path);
+TaskModel parseTaskFile(const std::string& text, const std::string& path, const TaskOverrides& overrides = {});
 
 // R = Rz(yaw) Ry(pitch) Rx(roll) from (roll, pitch, yaw).
 Mat3 rotationFromRpy(const Vec3& rpy);

@@ -3,8 +3,13 @@
 # times a hand grasps the flange, guides it elsewhere and lets go, and the robot resumes
 # from there; later, while the robot presses, the human pushes on its body (link 4, the
 # flange side of the wrist sensor), and the robot gives way and comes back to press again.
+# The demonstration is taught first, as the paper's was (kinesthetic_button.yaml: the arm
+# in guiding mode, a hand pressing the button through its snap), and the task is
+# reproduced on the recording at its own start and goal with the task file's parameters
+# (tandem-sim --task model/tasks/button_press/task.yaml: on the synthetic sample instead).
 name: button_press
 task: ../../model/tasks/button_press/task.yaml
+teaching: kinesthetic_button.yaml
 duration: 60
 metrics: button
 plant: {armature: 0.1, friction: true, substeps: 1}

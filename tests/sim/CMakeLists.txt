@@ -6,10 +6,12 @@ set(scenarios ${PROJECT_SOURCE_DIR}/sim/scenarios)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 
 # The button's force-error metrics on a hand-made run (the paper's window, the steady state,
-# the whole contact; issue 19).
-add_executable(tandem_sim_metrics_tests test_button_metrics.cpp)
-target_link_libraries(tandem_sim_metrics_tests PRIVATE tandem_sim PkgConfig::CPPUTEST)
-add_test(NAME sim.ButtonMetrics COMMAND tandem_sim_metrics_tests)
+# holding, the whole contact), and teaching (the smooth hand, locked rotations, the
+# scenario keys); issue 19.
+add_executable(tandem_sim_tests main.cpp test_button_metrics.cpp test_teaching.cpp)
+target_link_libraries(tandem_sim_tests PRIVATE tandem_sim PkgConfig::CPPUTEST)
+add_test(NAME sim.ButtonMetrics COMMAND tandem_sim_tests -sg ButtonMetrics)
+add_test(NAME sim.Teaching COMMAND tandem_sim_tests -sg Teaching)
 
 # Fig. 5: the sphere is passed (clearance > 0), the goal reached, the path a little longer.
 add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
@@ -19,27 +21,46 @@ add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
   --check metrics.path_length_ratio "<" 1.5
   -- --scenario ${scenarios}/obstacle_avoidance.yaml)
 
-# Figs. 6-7, the whole 60 s: three take-overs by a hand on the flange, the press, a push on
-# the body (link 4), the press again. The human takes authority within 300 ms of a touch;
-# at each release the reference is on the robot (within 2 cm: no snap back) and the flange
-# is slow; the button snaps (15 N reached); force errors (paper: 1.313 N, 0.142 N; issue 19:
-# the steady state within its goal of 0.1 N, the window's 3.82 N not yet within 1.0 N).
+# Figs. 6-7, the whole 60 s, as the paper made them: the demonstration is taught first
+# (kinesthetic_button.yaml, in guiding mode: the scenario's `teaching`), then reproduced with
+# three take-overs by a hand on the flange, the press, a push on the body (link 4), the press
+# again. The human takes authority within 200 ms of a touch; at each release the reference
+# is on the robot (within 2 cm: no snap back) and the flange is slow; the button snaps (15 N
+# reached) after the last take-over on the flange and again after the push; force errors
+# (paper: 1.313 N in the production window, 0.142 N steady; issue 19's goals: 1.0 N, not met
+# (2.79 N, sim/README.md), and 0.1 N, met); the hold after each window stays within 0.5 N
+# (no limit cycle on the hard stop).
 set(take_over_checks "")
 foreach(k 0 1 2 3)
   list(APPEND take_over_checks
-    --check metrics.take_overs.${k}.alpha_h_rise_delay_s "<=" 0.3
+    --check metrics.take_overs.${k}.alpha_h_rise_delay_s "<=" 0.2
     --check metrics.take_overs.${k}.reference_to_flange_at_release_m "<=" 0.02
     --check metrics.take_overs.${k}.peak_speed_after_release_m_s "<=" 0.35)
 endforeach()
-add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button
+set(button_checks
   --check metrics.pressed == true
   --check metrics.peak_button_force_N ">=" 15.0
-  --check metrics.largest_force_error_N "<=" 5.0
+  --check metrics.presses.0.press_s ">" 16.5
+  --check metrics.presses.1.press_s ">" 46.0
+  --check metrics.force_production_error_N "<=" 3.0
+  --check metrics.largest_force_error_N "<=" 3.0
   --check metrics.steady_state_force_error_N "<=" 0.1
-  ${take_over_checks}
+  --check metrics.holding_force_error_N "<=" 0.5
+  ${take_over_checks})
+add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button ${button_checks}
   --check tank.account_residual_abs_J "<=" 1e-6
   --check tank.mode_changes == 0
+  --check teaching.metrics.peak_wrist_force_N ">=" 13.0
   -- --scenario ${scenarios}/button_press.yaml)
+
+# The same with the image in the loop under QEMU (the taught image, tandem-firmware-taught,
+# on the recording the firmware build made): the same goals (the tank's account needs the
+# core's flows, which the image does not send).
+set(taught ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/taught/recorded_demonstration.csv)
+add_test(NAME sim.ButtonPressFirmware COMMAND ${check} --out ${out}/button_firmware ${button_checks}
+  --check firmware.link.missed == 0
+  -- --scenario ${scenarios}/button_press.yaml --controller firmware
+     --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware-taught.elf --demonstration ${taught})
 
 # Figs. 8-9, the whole 120 s: the closed contour is followed in contact (loops, path error),
 # the obstacle detected at 12 s is passed (clearance > 0); on the physical port the tank pays
@@ -63,12 +84,20 @@ add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
   --check tank.spent_minus_losses_abs_J "<=" 0.5
   -- --scenario ${scenarios}/leaf_polishing.yaml)
 
-# The firmware image under QEMU closes the same loop to the same bits as the core.
+# The firmware image under QEMU closes the same loop to the same bits as the core: the
+# taught image on the taught task, and the image on the sample demonstration.
 add_test(NAME sim.CoreEqualsFirmware COMMAND ${check} --out ${out}/both
   --check agreement.ticks == 1500
   --check agreement.largest_command_difference "<=" 0.0
   --check agreement.largest_flange_difference_m "<=" 0.0
   -- --scenario ${scenarios}/button_press.yaml --controller both --seconds 1.5
+     --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware-taught.elf --demonstration ${taught})
+add_test(NAME sim.CoreEqualsFirmwareSample COMMAND ${check} --out ${out}/both_sample
+  --check agreement.ticks == 1500
+  --check agreement.largest_command_difference "<=" 0.0
+  --check agreement.largest_flange_difference_m "<=" 0.0
+  -- --scenario ${scenarios}/button_press.yaml --controller both --seconds 1.5
+     --task ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
      --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
 
 # The image in the loop through the seeded fault injector (10 s of the button task each):
@@ -78,6 +107,7 @@ add_test(NAME sim.CoreEqualsFirmware COMMAND ${check} --out ${out}/both
 # stale one. Bursts longer than the watchdog trip it once each, the board sends heartbeats in
 # its safe state and recovers after recovery_ticks (10) valid measurements each time.
 set(link_run --scenario ${scenarios}/button_press.yaml --controller firmware --seconds 10 --watchdog-ms 250
+    --task ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
     --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
 set(l firmware.link)
 set(link_identities
@@ -122,19 +152,19 @@ add_test(NAME sim.ScenarioErrorNamesLine COMMAND tandem-sim --scenario ${CMAKE_C
 set_tests_properties(sim.ScenarioErrorNamesLine PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_scenario.yaml:7: plant.fricton: unknown key")
 
-# Kinesthetic teaching: the hand guides the arm in guiding mode onto the button and holds
-# about 15 N; the recording is a demonstration the code generator accepts.
+# Kinesthetic teaching: the hand guides the arm in guiding mode onto the button and presses
+# it (about 14 N at the stop); the recording is a demonstration the code generator accepts
+# for the button task (tandem-codegen --demonstration, as the firmware build does).
 add_test(NAME sim.KinestheticTeaching COMMAND ${check} --out ${out}/kinesthetic
   --check metrics.peak_wrist_force_N ">=" 13.0
   --check metrics.flange_to_last_waypoint_at_release_m "<=" 0.02
   --check recorded_demonstration == "\"${out}/kinesthetic/recorded_demonstration.csv\""
   -- --scenario ${scenarios}/kinesthetic_button.yaml)
 set_tests_properties(sim.KinestheticTeaching PROPERTIES FIXTURES_SETUP taught)
-file(WRITE ${out}/kinesthetic/task.yaml "# the button task on the demonstration taught in simulation\n"
-     "demonstration: recorded_demonstration.csv\ncapacity: 2048\nresample: true\n")
 file(MAKE_DIRECTORY ${out}/kinesthetic/generated)
-add_test(NAME sim.TaughtDemonstrationGenerates COMMAND tandem-codegen --task ${out}/kinesthetic/task.yaml
-  --name taught --out ${out}/kinesthetic/generated)
+add_test(NAME sim.TaughtDemonstrationGenerates COMMAND tandem-codegen
+  --task ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
+  --demonstration ${out}/kinesthetic/recorded_demonstration.csv --name taught --out ${out}/kinesthetic/generated)
 set_tests_properties(sim.TaughtDemonstrationGenerates PROPERTIES FIXTURES_REQUIRED taught)
 
 # The scenarios run in the release build (label `release`; toolchain/test.sh): 50 times

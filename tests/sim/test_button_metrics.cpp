@@ -5,7 +5,6 @@
 
 #include "metrics.hpp"
 
-#include <CppUTest/CommandLineTestRunner.h>
 #include <CppUTest/TestHarness.h>
 
 using namespace tandem;
@@ -81,6 +80,13 @@ TEST(ButtonMetrics, ThePapersWindowTheSteadyStateAndTheWholeContact) {
   DOUBLES_EQUAL(2.0, second["force_production_error_N"].get<double>(), 1e-9);
   DOUBLES_EQUAL(9.6, second["force_production_error_at_s"].get<double>(), 1e-9);
   CHECK_FALSE(j["presses"][0]["interrupted"].get<bool>());
+  // Holding, after each window until the next press: 0.2 N from 4.5 s (the first press's),
+  // 0.1 N after the second (the human's 10 N at 10.5 s is before its hold begins at 12 s).
+  DOUBLES_EQUAL(0.2, j["presses"][0]["holding_force_error_N"].get<double>(), 1e-9);
+  DOUBLES_EQUAL(4.5, j["presses"][0]["holding_force_error_at_s"].get<double>(), 0.011);
+  DOUBLES_EQUAL(0.1, second["holding_force_error_N"].get<double>(), 1e-9);
+  CHECK(second["holding_force_error_at_s"].get<double>() >= 12.0 - 1e-9);
+  DOUBLES_EQUAL(0.2, j["holding_force_error_N"].get<double>(), 1e-9);
 }
 
 // The ideal force source on the default button (f_snap 5 N from d_snap 13 mm, the hard stop
@@ -104,6 +110,19 @@ TEST(ButtonMetrics, AnIdealForceSourceOnTheSameButton) {
   CHECK(j["ideal_force_source_error_N"].get<double>() >= e);
 }
 
+// Holding ends with the contact: off the button from 6.0 s to 6.5 s, a 5 N error at 7.0 s on
+// the way back does not count for the first press.
+TEST(ButtonMetrics, HoldingEndsWithTheContact) {
+  RunResult run = handMadeRun();
+  for (TickRecord& r : run.ticks) {
+    if (r.t > 5.995 && r.t < 6.505) r.button_travel = 0.0;
+    if (std::abs(r.t - 7.0) < 0.004) r.f_s = Vec3(0.0, 0.0, 10.0);
+  }
+  const nlohmann::json j = buttonMetrics(buttonScenario(), run);
+  DOUBLES_EQUAL(0.2, j["presses"][0]["holding_force_error_N"].get<double>(), 1e-9);
+  DOUBLES_EQUAL(5.0, j["largest_force_error_N"].get<double>(), 1e-9);  // the whole contact sees it
+}
+
 // Without a press there is no window: the figures are null, not zero.
 TEST(ButtonMetrics, NoPressNoWindow) {
   RunResult run = handMadeRun();
@@ -112,7 +131,6 @@ TEST(ButtonMetrics, NoPressNoWindow) {
   CHECK_FALSE(j["pressed"].get<bool>());
   CHECK(j["force_production_error_at_s"].is_null());
   CHECK(j["steady_state_force_error_N"].is_null());
+  CHECK(j["holding_force_error_N"].is_null());
   DOUBLES_EQUAL(4.0, j["largest_force_error_N"].get<double>(), 1e-9);
 }
-
-int main(int argc, char** argv) { return CommandLineTestRunner::RunAllTests(argc, argv); }

@@ -112,6 +112,33 @@ TEST(TaskFile, AnAbsoluteDemonstrationPathIsTakenAsIs) {
   CHECK(contains(errorOf("demonstration: /nonexistent/demo.csv\n"), "/nonexistent/demo.csv"));
 }
 
+// Issue 19: a taught demonstration replaces the file's (which need not exist), at its own
+// start and goal: the file's placement is not applied, its parameters are.
+TEST(TaskFile, ATaughtDemonstrationReplacesTheFilesAtItsOwnStartAndGoal) {
+  Files f;
+  f.demo = "task_file_test_taught.csv";
+  std::ofstream(f.task) << "demonstration: not_there.csv\n"
+                        << "placement: {start: [1, 1, 1], goal: [2, 2, 2]}\nmotion: {v_th: 0.3}\n";
+  std::ofstream(f.demo) << demonstrationCsv(20, false);
+  const codegen::TaskModel t = codegen::readTaskFile(f.task, {f.demo});
+  STRCMP_EQUAL(f.demo.c_str(), t.demonstration_path.c_str());
+  LONGS_EQUAL(20, t.recording.time.size());
+  DOUBLES_EQUAL(0.5, t.recording.position.back()[0], 1e-6);  // the CSV's last x, as written
+  DOUBLES_EQUAL(0.3, t.params.motion.v_th, 0.0);
+  CHECK_FALSE(t.placement.has_start_goal);
+  // The identity: the demonstration's start and goal stay where they are.
+  const Placement p = codegen::taskPlacement(t);
+  CHECK((p.toWorld(Vec3(0.0, 0.0, 0.2)) - Vec3(0.0, 0.0, 0.2)).norm() < 1e-12);
+  CHECK((p.toWorld(Vec3(0.5, 0.0, 0.2)) - Vec3(0.5, 0.0, 0.2)).norm() < 1e-12);
+  // Without it, the file's own demonstration is missing: an error naming it.
+  try {
+    codegen::readTaskFile(f.task);
+    FAIL("expected an error");
+  } catch (const std::runtime_error& e) {
+    STRCMP_CONTAINS("not_there.csv", e.what());
+  }
+}
+
 // Issue 16, item 6: a task's `limits:` bound its demonstration's samples; the generator
 // checks the velocities it differentiates (the straight line moves 0.5 m in 1 s).
 TEST(TaskFile, LimitsBoundTheDemonstration) {
