@@ -21,12 +21,13 @@ set y2range [0:1]
 unset y2tics
 human = dir."/trajectory.csv"
 set ylabel "force (N)"
-set key top right
+set key top left Left reverse opaque
 plot human using 1:($20 > 1 ? 1 : 1/0) axes x1y2 with impulses lc rgb "#e0e0e0" title "human acting", \
      dir."/trajectory.csv" using 1:17 with lines lc rgb "#2ca02c" title "|f_ref|", \
      "" using 1:18 with lines lc rgb "#1f77b4" title "|f_s| (wrist)", \
      "" using 1:19 with lines lc rgb "#d62728" title "|f_est| (joint torques)", \
      "" using 1:20 with lines lc rgb "#7f7f7f" dt 2 title "|f_human|"
+set key top right noreverse Right noopaque
 set ylabel "alpha_h"
 set yrange [-0.05:1.05]
 plot human using 1:($20 > 1 ? 1 : 1/0) axes x1y2 with impulses lc rgb "#e0e0e0" notitle, \

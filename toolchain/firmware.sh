@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Builds the firmware images (Cortex-M7, QEMU mps2-an500) with the host build's
-# tandem-codegen; checks that a program that allocates cannot link; prints the image's
+# tandem-codegen: tandem-firmware on the button task's sample demonstration, and
+# tandem-firmware-taught on the demonstration the build teaches in simulation (a host
+# tandem-sim runs sim/scenarios/kinesthetic_button.yaml; TANDEM_SIM names it, default the
+# host build's); checks that a program that allocates cannot link; prints the image's
 # sizes and its static worst-case stack (the build fails above the budgets); runs the
 # self-check under QEMU against the same check built for the host.
 # With --cost: also replays a recorded 10-second button_press run to the image under
@@ -12,13 +15,18 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 host=${1:-build/host-release}
 cost=${2:-}
-cmake --build "$host" --target tandem-sim tandem-codegen > /dev/null
+# The taught image's demonstration is recorded by a tandem-sim: TANDEM_SIM, or the host build's.
+sim=${TANDEM_SIM:-}
+if [ -z "$sim" ]; then
+  cmake --build "$host" --target tandem-sim > /dev/null
+  sim=$PWD/$host/sim/tandem-sim
+fi
 cmake --preset firmware -DTANDEM_CODEGEN_EXECUTABLE="$PWD/$host/codegen/tandem-codegen" \
-  -DTANDEM_SIM_EXECUTABLE="$PWD/$host/sim/tandem-sim" > /dev/null
+  -DTANDEM_SIM_EXECUTABLE="$sim" > /dev/null
 cmake --build --preset firmware -j "$(nproc)"
 image=build/firmware/firmware/tandem-firmware.elf
-echo "== image (bytes), task button_press:"
-arm-none-eabi-size "$image"
+echo "== images (bytes): task button_press on the sample demonstration, and on the taught one:"
+arm-none-eabi-size "$image" build/firmware/firmware/tandem-firmware-taught.elf
 echo "== static worst-case stack (build/firmware/firmware/stack_usage.txt):"
 cat build/firmware/firmware/stack_usage.txt
 

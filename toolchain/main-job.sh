@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The main job: set-up, Release build, generation of the button task, the firmware image,
-# and the paper's button-press experiment (Figs. 6-7) on the Simbody Franka Research 3 with
-# the firmware image in the loop under QEMU; then its figures and summary. Also the core's
+# The main job: set-up, Release build, the firmware images (the build teaches the button
+# task in simulation, sim/scenarios/kinesthetic_button.yaml, and links the taught task into
+# tandem-firmware-taught), generation of the taught button task, and the paper's
+# button-press experiment (Figs. 6-7) on the Simbody Franka Research 3 with the taught image
+# in the loop under QEMU; then its figures and summary. Also the core's
 # closed loop against the gantry plant on the sample demonstrations (build/demo).
 # Usage: toolchain/main-job.sh [seconds]   (default: the scenario's 60 s; the image in the
 #        loop over QEMU's emulated Ethernet runs it in about 30 s, real-time factor about 2)
@@ -14,18 +16,19 @@ toolchain/setup.sh
 cmake --preset host-release > /dev/null
 cmake --build --preset host-release -j "$(nproc)"
 
-echo "== generate the button task (tables and kd-tree as C++; the build does the same for the image)"
-mkdir -p build/generated/button_press
-build/host-release/codegen/tandem-codegen --task model/tasks/button_press/task.yaml --name button_press \
-  --out build/generated/button_press
-
-echo "== the firmware image"
+echo "== the firmware images (the build records the taught demonstration)"
 toolchain/firmware.sh build/host-release
+taught=build/firmware/firmware/taught/recorded_demonstration.csv
+
+echo "== generate the taught button task (tables and kd-tree as C++; the build does the same for the image)"
+mkdir -p build/generated/button_press
+build/host-release/codegen/tandem-codegen --task model/tasks/button_press/task.yaml --demonstration "$taught" \
+  --name button_press --out build/generated/button_press
 
 out=build/sim/button_press_firmware
-echo "== button press with take-overs, firmware image in the loop under QEMU (UDP over its Ethernet) -> $out"
-args=(--scenario sim/scenarios/button_press.yaml --controller firmware
-      --image build/firmware/firmware/tandem-firmware.elf --out "$out")
+echo "== button press with take-overs, taught image in the loop under QEMU (UDP over its Ethernet) -> $out"
+args=(--scenario sim/scenarios/button_press.yaml --controller firmware --demonstration "$taught"
+      --image build/firmware/firmware/tandem-firmware-taught.elf --out "$out")
 if [ -n "$seconds" ]; then args+=(--seconds "$seconds"); fi
 build/host-release/sim/tandem-sim "${args[@]}"
 

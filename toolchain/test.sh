@@ -23,16 +23,18 @@ cmake --build --preset host-coverage -j "$jobs" --target tandem_unit_tests tande
   tandem_host_self_check tandem_firmware_tests tandem-record tandem-replay tandem_lasa_tests tandem-lasa \
   tandem-prove tandem-codegen
 
+stage "release build of the passivity campaigns and the scenarios (label release; its tandem-sim teaches the firmware build)"
+cmake --preset host-release > /dev/null
+cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-sim tandem-codegen tandem_sim_tests
+
 stage "firmware images (the QEMU tests in CTest run them)"
-toolchain/firmware.sh build/host-coverage
+TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-coverage
 
 stage "CTest in the coverage build"
 find build/host-coverage -name '*.gcda' -delete
 ctest --preset host-coverage -j "$jobs" --label-exclude release
 
 stage "the passivity campaigns and the scenarios, optimized (label release)"
-cmake --preset host-release > /dev/null
-cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-sim tandem-codegen tandem_sim_tests
 ctest --preset host-release -j "$jobs" --label-regex release
 
 # Any sanitizer report fails the test that made it (and two planted defects must be reported).
@@ -56,7 +58,7 @@ gcovr --root . --filter 'firmware/core/' \
 echo "coverage report: $out/index.html"
 
 stage "instructions per tick on the emulated Cortex-M7 (figures in build/firmware/figures)"
-toolchain/firmware.sh build/host-coverage --cost
+TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-coverage --cost
 
 stage "the parsers and the link under libFuzzer, briefly"
 toolchain/fuzz.sh 30
