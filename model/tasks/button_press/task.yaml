@@ -1,4 +1,8 @@
-# Press an emergency-stop button (about 15 N) and keep pressing it.
+# Press an emergency-stop button (about 15 N) and keep pressing it. The demonstration named
+# here is the synthetic sample (toolchain/make_sample_demonstrations.py); the paper's task is
+# these parameters on the demonstration taught in simulation (sim/scenarios/
+# kinesthetic_button.yaml), placed where it was taught: tandem-codegen --demonstration, as
+# the firmware build's taught image and sim/scenarios/button_press.yaml use it.
 demonstration: demonstration.csv
 closed: false
 capacity: 2048
@@ -20,7 +24,8 @@ impedance:
   k_i: 2.0
   integral_limit: 10.0
 # The tank is this task's energy budget on the physical port (model/README.md): the 60 s
-# scenario (reach, three take-overs, the press, a push on the body) spends 3.5 J, nearly all
-# of it on joint friction; the dampers refill a little. 10 J above psi_low is about three runs.
+# scenario (reach, three take-overs, the press, a push on the body) spends 1.8 J on the taught
+# demonstration (3.5 J on this sample one), less than the joint friction takes; the dampers
+# refill a little. 10 J above psi_low is several runs.
 tank: {psi_low: 10.0, psi_high: 30.0, psi_initial: 20.0, psi_resume: 15.0}
 reference: {anchor_gain: 2.0}   # 1/s: the reference does not stay behind the robot at the goal
