@@ -35,7 +35,8 @@ void GuidingController::exchange(const Measurement<7>& m, Command<7>& cmd) {
     have_hold_ = true;
     const Vec3 error = logMap(hold_ * r.conjugate());  // world frame
     const Vec3 omega = terms_.jacobian.bottomRows<3>() * m.qdot;
-    cmd.tau += terms_.jacobian.bottomRows<3>().transpose() * (rotation_stiffness_ * error - rotation_damping_ * omega);
+    cmd.tau += terms_.jacobian.bottomRows<3>().transpose() *
+               (rotation_stiffness_ * error - rotation_damping_ * omega);
   }
   cmd.status = kStatusOk;
   cmd.alpha_h = 1.0;  // the human leads

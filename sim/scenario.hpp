@@ -37,7 +37,7 @@ enum class MetricsKind { kNone, kButton, kObstacle, kPolish, kTeaching };
 
 struct Scenario {
   std::string name;
-  std::string task;           // task file (resolved against the scenario's folder)
+  std::string task;  // task file (resolved against the scenario's folder)
   // A teaching scenario (resolved likewise) that records the task's demonstration: it runs
   // first, and the task is reproduced on what it recorded (at its own start and goal).
   std::string teaching;
@@ -61,11 +61,11 @@ struct Scenario {
   // (libfranka's setGuidingMode): the interface then holds the flange's orientation at the
   // start with a rotational spring and damper (the demonstrator guides the position only).
   bool guiding = false;
-  double guiding_damping = 1.0;              // Nm s/rad
-  double guiding_rotation_stiffness = 0.0;   // Nm/rad; 0: the rotations are free
-  double guiding_rotation_damping = 0.0;     // Nm s/rad
-  std::string record_file;       // in the output folder; empty: no recording
-  double record_period = 0.005;  // s
+  double guiding_damping = 1.0;             // Nm s/rad
+  double guiding_rotation_stiffness = 0.0;  // Nm/rad; 0: the rotations are free
+  double guiding_rotation_damping = 0.0;    // Nm s/rad
+  std::string record_file;                  // in the output folder; empty: no recording
+  double record_period = 0.005;             // s
 };
 
 Scenario readScenario(const std::string& path);

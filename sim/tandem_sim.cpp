@@ -156,13 +156,15 @@ nlohmann::json simulate(const RunRequest& q, const std::string& out) {
   std::string taught;
   nlohmann::json teaching;
   if (!q.demonstration.empty()) {
-    if (sc.teaching.empty()) throw std::runtime_error(q.scenario_file + ": --demonstration: the scenario has no teaching");
+    if (sc.teaching.empty())
+      throw std::runtime_error(q.scenario_file + ": --demonstration: the scenario has no teaching");
     taught = q.demonstration;  // what the teaching recorded, e.g. the build's for the image
   } else if (!sc.teaching.empty() && q.task_file.empty()) {
     const Scenario teacher = readScenario(sc.teaching);
     if (!teacher.guiding || teacher.record_file.empty() || !teacher.teaching.empty()) {
-      throw std::runtime_error(q.scenario_file + ": teaching: " + sc.teaching +
-                               " is not a teaching scenario (allowed: guiding, record, no teaching of its own)");
+      throw std::runtime_error(
+          q.scenario_file + ": teaching: " + sc.teaching +
+          " is not a teaching scenario (allowed: guiding, record, no teaching of its own)");
     }
     RunRequest t;
     t.scenario_file = sc.teaching;
@@ -184,7 +186,8 @@ nlohmann::json simulate(const RunRequest& q, const std::string& out) {
   RunResult core_run, firmware_run;
   if (sc.guiding) {
     if (q.controller != "core") {
-      throw std::runtime_error(q.scenario_file + ": a guiding scenario runs without a controller; leave --controller");
+      throw std::runtime_error(q.scenario_file +
+                               ": a guiding scenario runs without a controller; leave --controller");
     }
     GuidingController g(sc.guiding_damping, sc.guiding_rotation_stiffness, sc.guiding_rotation_damping);
     options.label = "tandem-sim guiding";
@@ -262,8 +265,9 @@ int main(int argc, char** argv) {
   app.add_option("--task", q.task_file,
                  "the task file instead of the scenario's, as it is (a scenario's teaching is not run)")
       ->check(CLI::ExistingFile);
-  app.add_option("--demonstration", q.demonstration,
-                 "what the scenario's teaching recorded (its recorded_demonstration.csv), instead of teaching again")
+  app.add_option(
+         "--demonstration", q.demonstration,
+         "what the scenario's teaching recorded (its recorded_demonstration.csv), instead of teaching again")
       ->check(CLI::ExistingFile)
       ->excludes("--task");
   app.add_option("--controller", q.controller, "core (in-process), firmware (the image under QEMU) or both")

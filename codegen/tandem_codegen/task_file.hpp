@@ -65,7 +65,8 @@ struct TaskOverrides {
 TaskModel readTaskFile(const std::string& path, const TaskOverrides& overrides = {});
 
 // The same from the file's text; `path` names it in messages and anchors relative paths.
-TaskModel parseTaskFile(const std::string& text, const std::string& path, const TaskOverrides& overrides = {});
+TaskModel parseTaskFile(const std::string& text, const std::string& path,
+                        const TaskOverrides& overrides = {});
 
 // R = Rz(yaw) Ry(pitch) Rx(roll) from (roll, pitch, yaw).
 Mat3 rotationFromRpy(const Vec3& rpy);
