@@ -9,7 +9,7 @@ set(out ${CMAKE_CURRENT_BINARY_DIR})
 # holding, the whole contact), and teaching (the smooth hand, locked rotations, the
 # scenario keys); issue 19.
 add_executable(tandem_sim_tests main.cpp test_button_metrics.cpp test_teaching.cpp)
-target_link_libraries(tandem_sim_tests PRIVATE tandem_sim PkgConfig::CPPUTEST)
+target_link_libraries(tandem_sim_tests PRIVATE tandem_sim tandem_test_support PkgConfig::CPPUTEST)
 add_test(NAME sim.ButtonMetrics COMMAND tandem_sim_tests -sg ButtonMetrics)
 add_test(NAME sim.Teaching COMMAND tandem_sim_tests -sg Teaching)
 

@@ -1,19 +1,8 @@
-#include <yaml-cpp/yaml.h>
+#include "support/yaml_warm_up.hpp"
 
 #include <CppUTest/CommandLineTestRunner.h>
 
-// yaml-cpp builds function-local statics (its scanner's patterns) on first use and frees
-// them at exit; made here, before the tests run, CppUTest's leak check does not take them
-// for a test's leaks.
-static void warmUpYaml() {
-  YAML::Load("a: 1\nb: {c: [1, 2.5, -3e2], d: 'x'}\ne:\n  - {f: true}\n  - g\n# comment\n");
-  try {
-    YAML::Load("a: {b: [1\n");
-  } catch (const YAML::Exception&) {
-  }
-}
-
 int main(int argc, char** argv) {
-  warmUpYaml();
+  tandem::test::warmUpYaml();
   return CommandLineTestRunner::RunAllTests(argc, argv);
 }
