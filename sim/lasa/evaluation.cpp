@@ -6,7 +6,13 @@
 
 namespace tandem::lasa {
 
-double velocityRmse(const Field& f, const std::vector<Vec2>& x, const std::vector<Vec2>& v) {
+double publishedRmse(const Field& f, const std::vector<Vec2>& x, const std::vector<Vec2>& v) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) sum += std::sqrt((f(x[i]) - v[i]).squaredNorm() / 2.0);
+  return sum / static_cast<double>(x.size());
+}
+
+double rmsVelocityError(const Field& f, const std::vector<Vec2>& x, const std::vector<Vec2>& v) {
   double sum = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) sum += (f(x[i]) - v[i]).squaredNorm();
   return std::sqrt(sum / static_cast<double>(x.size()));
@@ -34,6 +40,27 @@ std::vector<Vec2> reproduce(const Field& f, const Vec2& start, const Vec2& targe
     path.push_back(x);
   }
   return path;
+}
+
+std::vector<std::vector<Vec2>> simulateTogether(const Field& f, const std::vector<Vec2>& starts) {
+  std::vector<std::vector<Vec2>> paths;
+  for (const Vec2& s : starts) paths.push_back({s});
+  int slow_steps = 0;  // consecutive steps on which every component of every velocity was slow
+  while (!starts.empty() && static_cast<int>(paths.front().size()) < kMaxStates) {
+    bool slow = true, finite = true;
+    std::vector<Vec2> next;
+    for (const std::vector<Vec2>& p : paths) {
+      const Vec2 v = f(p.back());
+      slow = slow && v.cwiseAbs().maxCoeff() < kStopSpeed;
+      next.push_back(p.back() + kEulerStep * v);
+      finite = finite && next.back().allFinite();
+    }
+    slow_steps = slow ? slow_steps + 1 : 0;
+    // The states whose velocities were slow are kept; the step they lead to is not taken.
+    if (slow_steps >= kStopSteps || !finite) break;
+    for (std::size_t k = 0; k < paths.size(); ++k) paths[k].push_back(next[k]);
+  }
+  return paths;
 }
 
 double dtwDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
@@ -106,12 +133,19 @@ void boundingBox(const ShapeSplit& split, double margin, Vec2& low, Vec2& high) 
 
 TestScores score(const Field& f, const ShapeSplit& split, int grid_n) {
   TestScores s;
-  s.rmse = velocityRmse(f, split.test_x, split.test_v);
-  s.edot = meanEdot(f, split.test_x, split.test_v);
+  s.rmse = publishedRmse(f, split.published_test_x, split.published_test_v);
+  s.rms_error = rmsVelocityError(f, split.published_test_x, split.published_test_v);
+  s.edot = meanEdot(f, split.published_test_x, split.published_test_v);
+  std::vector<Vec2> starts;
+  for (const Trajectory& demo : split.published_test) starts.push_back(demo.x[kReproductionStart]);
+  const std::vector<std::vector<Vec2>> together = simulateTogether(f, starts);
+  for (std::size_t k = 0; k < together.size(); ++k) {
+    s.dtwd += dtwDistance(together[k], split.published_test[k].x) / static_cast<double>(together.size());
+  }
   for (const Trajectory& demo : split.test) {
     const std::vector<Vec2> reference(demo.x.begin() + kReproductionStart, demo.x.end());
     const std::vector<Vec2> path = reproduce(f, reference.front(), split.target);
-    s.dtwd += dtwDistance(reference, path) / static_cast<double>(split.test.size());
+    s.dtwd_from_20th += dtwDistance(reference, path) / static_cast<double>(split.test.size());
     s.swept_area += sweptErrorArea(demo, kReproductionStart, path) / static_cast<double>(split.test.size());
     if ((path.back() - split.target).norm() <= kArrivalRadius) ++s.converged_tests;
   }

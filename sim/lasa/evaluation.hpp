@@ -1,12 +1,21 @@
-// The benchmark's metrics on one learned field (see NOTES.md of the dataset for the
-// protocol they follow):
-//   velocity RMSE  sqrt(mean_i |xdot_i - f(x_i)|^2) over the test samples;
-//   edot           mean_i |1 - cos angle(f(x_i), xdot_i)| (samples where either velocity
-//                  is zero, the demonstrations' last ones, are left out);
+// The benchmark's metrics on one learned field. Those that sit beside a published figure
+// are computed as the published figures are (the LPV-DS authors' evaluation code, as
+// ../shared/data/lasa/NOTES.md describes it), on the published test samples (every 2nd
+// sample of demonstrations 5-7 from the first, ShapeSplit::published_test):
+//   RMSE           mean_i |xdot_i - f(x_i)| / sqrt(2): per sample the root of the mean over
+//                  the two coordinates of the squared error, then the mean over samples;
+//   edot           mean_i |1 - cos angle(f(x_i), xdot_i)| (a sample where either velocity
+//                  is zero has no direction and is left out);
 //   DTWD           dynamic-time-warping distance (sum of Euclidean distances along the best
-//                  warping path) between a test demonstration from its 20th kept sample and
-//                  the reproduction simulated from there (forward Euler, dt 0.01 s, at most
-//                  3000 steps, ending within kArrivalRadius of the target);
+//                  warping path) between each whole test demonstration and the reproduction
+//                  from its 20th kept sample, the three starts simulated together (forward
+//                  Euler, dt 0.01 s) until every velocity component of every start has been
+//                  below 0.1 for 4 steps, or 2999 states (simulateTogether).
+// Beside them, the benchmark's own:
+//   RMS error      sqrt(mean_i |xdot_i - f(x_i)|^2), about 1.7 x the published RMSE here;
+//   DTWD from the 20th sample  the test demonstration from its 20th kept sample against
+//                  the reproduction from there, stopping within kArrivalRadius of the target
+//                  or after 3000 steps (reproduce);
 //   swept area     sum over the demonstration's kept samples of the area of the
 //                  quadrilateral (d_i, d_i+1, r_i+1, r_i), r the reproduction at the
 //                  demonstration's times (Khansari-Zadeh and Billard's swept error area);
@@ -26,9 +35,20 @@ using Field = std::function<Vec2(const Vec2&)>;
 constexpr double kEulerStep = 0.01;  // s
 constexpr int kMaxSteps = 3000;
 constexpr double kArrivalRadius = 1.0;  // dataset units (mm): 1 % of the workspace
+// The published reproductions' stop: every velocity component below kStopSpeed (mm/s) on
+// the last kStopSteps steps, or kMaxStates states.
+constexpr double kStopSpeed = 0.1;
+constexpr int kStopSteps = 4;
+constexpr int kMaxStates = 2999;
 
-double velocityRmse(const Field& f, const std::vector<Vec2>& x, const std::vector<Vec2>& v);
+double publishedRmse(const Field& f, const std::vector<Vec2>& x, const std::vector<Vec2>& v);
+double rmsVelocityError(const Field& f, const std::vector<Vec2>& x, const std::vector<Vec2>& v);
 double meanEdot(const Field& f, const std::vector<Vec2>& x, const std::vector<Vec2>& v);
+
+// Forward Euler at kEulerStep from every start together: the states of each start, its
+// start first, until the published stop holds for all of them (a non-finite state stops it
+// too).
+std::vector<std::vector<Vec2>> simulateTogether(const Field& f, const std::vector<Vec2>& starts);
 
 // Forward Euler from `start`: the states, `start` first; stops on arrival or after kMaxSteps.
 std::vector<Vec2> reproduce(const Field& f, const Vec2& start, const Vec2& target);
@@ -44,10 +64,11 @@ double sweptErrorArea(const Trajectory& demo, int first, const std::vector<Vec2>
 bool converges(const Field& f, const Vec2& start, const Vec2& target);
 
 struct TestScores {
-  double rmse = 0.0, edot = 0.0;
-  double dtwd = 0.0, swept_area = 0.0;  // means over the test demonstrations
-  int converged_tests = 0;              // of the test demonstrations
-  double grid_converged = 0.0;          // fraction of the grid's starts
+  double rmse = 0.0, edot = 0.0, dtwd = 0.0;     // as published
+  double rms_error = 0.0, dtwd_from_20th = 0.0;  // the benchmark's own
+  double swept_area = 0.0;                       // DTWDs and area: means over the test demonstrations
+  int converged_tests = 0;                       // of the test demonstrations
+  double grid_converged = 0.0;                   // fraction of the grid's starts
   int grid_starts = 0;
 };
 

@@ -19,6 +19,16 @@ Trajectory subsample(const codegen::LasaDemo& demo) {
   return tr;
 }
 
+Trajectory publishedSubsample(const codegen::LasaDemo& demo) {
+  Trajectory tr;
+  for (std::size_t k = 0; k < demo.pos.size(); k += kSubsample) {
+    tr.x.emplace_back(demo.pos[k][0], demo.pos[k][1]);
+    tr.v.emplace_back(demo.vel[k][0], demo.vel[k][1]);
+    tr.t.push_back(demo.t[k] - demo.t[0]);
+  }
+  return tr;
+}
+
 ShapeSplit splitShape(const std::string& shape, const std::vector<codegen::LasaDemo>& demos) {
   if (demos.size() != 7) {
     throw std::invalid_argument("LASA shape " + shape + ": " + std::to_string(demos.size()) +
@@ -37,6 +47,12 @@ ShapeSplit splitShape(const std::string& shape, const std::vector<codegen::LasaD
     auto& vs = training ? s.train_v : s.test_v;
     xs.insert(xs.end(), tr.x.begin(), tr.x.end());
     vs.insert(vs.end(), tr.v.begin(), tr.v.end());
+    if (!training) {
+      Trajectory published = publishedSubsample(demos[d]);
+      s.published_test_x.insert(s.published_test_x.end(), published.x.begin(), published.x.end());
+      s.published_test_v.insert(s.published_test_v.end(), published.v.begin(), published.v.end());
+      s.published_test.push_back(std::move(published));
+    }
     (training ? s.train : s.test).push_back(std::move(tr));
   }
   s.target = s.train.front().x.back();

@@ -23,7 +23,11 @@ struct ShapeSplit {
   std::vector<Trajectory> train, test;  // demonstrations 1-4 and 5-7
   std::vector<Vec2> train_x, train_v;   // all training samples, concatenated
   std::vector<Vec2> test_x, test_v;     // all test samples, concatenated
-  Vec2 target = Vec2::Zero();           // where every demonstration ends
+  // The test demonstrations as the published figures keep them (every 2nd sample from the
+  // first: the last kept one is still moving), and their samples concatenated.
+  std::vector<Trajectory> published_test;
+  std::vector<Vec2> published_test_x, published_test_v;
+  Vec2 target = Vec2::Zero();  // where every demonstration ends
 };
 
 constexpr int kTrainDemos = 4;
@@ -38,5 +42,8 @@ ShapeSplit splitShape(const std::string& shape, const std::vector<codegen::LasaD
 
 // Every 2nd sample of one demonstration, ending with its last (the target, at rest).
 Trajectory subsample(const codegen::LasaDemo& demo);
+
+// Every 2nd sample from the first, as the published figures keep them (MATLAB's 1:2:end).
+Trajectory publishedSubsample(const codegen::LasaDemo& demo);
 
 }  // namespace tandem::lasa

@@ -61,15 +61,15 @@ struct ShapeResult {
 std::string csvText(const std::vector<ShapeResult>& results) {
   std::ostringstream s;
   s << std::setprecision(8)
-    << "shape,single_pattern,method,demonstration,components,train_s,query_us,rmse,edot,dtwd,swept_area,"
-       "converged_tests,test_starts,grid_converged,grid_starts\n";
+    << "shape,single_pattern,method,demonstration,components,train_s,query_us,rmse,edot,dtwd,rms_error,"
+       "dtwd_from_20th,swept_area,converged_tests,test_starts,grid_converged,grid_starts\n";
   for (const ShapeResult& r : results) {
     for (const MethodScores& m : r.methods) {
       s << r.shape << ',' << singlePattern(r.shape) << ',' << m.method << ',' << m.demonstration << ','
         << m.components << ',' << m.train_seconds << ',' << 1e6 * m.query_seconds << ',' << m.scores.rmse
-        << ',' << m.scores.edot << ',' << m.scores.dtwd << ',' << m.scores.swept_area << ','
-        << m.scores.converged_tests << ",3," << m.scores.grid_converged << ',' << m.scores.grid_starts
-        << '\n';
+        << ',' << m.scores.edot << ',' << m.scores.dtwd << ',' << m.scores.rms_error << ','
+        << m.scores.dtwd_from_20th << ',' << m.scores.swept_area << ',' << m.scores.converged_tests << ",3,"
+        << m.scores.grid_converged << ',' << m.scores.grid_starts << '\n';
     }
   }
   return s.str();
@@ -77,7 +77,8 @@ std::string csvText(const std::vector<ShapeResult>& results) {
 
 struct Overall {
   int shapes = 0, converged_tests = 0, test_starts = 0;
-  double rmse = 0, edot = 0, dtwd = 0, swept_area = 0, train_s = 0, query_us = 0;
+  double rmse = 0, edot = 0, dtwd = 0, rms_error = 0, dtwd_from_20th = 0, swept_area = 0, train_s = 0,
+         query_us = 0;
   double grid_min = 1.0, grid_mean = 0.0;
 };
 
@@ -95,6 +96,8 @@ std::vector<std::pair<std::string, Overall>> overall(const std::vector<ShapeResu
       o.rmse += m.scores.rmse;
       o.edot += m.scores.edot;
       o.dtwd += m.scores.dtwd;
+      o.rms_error += m.scores.rms_error;
+      o.dtwd_from_20th += m.scores.dtwd_from_20th;
       o.swept_area += m.scores.swept_area;
       o.train_s += m.train_seconds;
       o.query_us += 1e6 * m.query_seconds;
@@ -106,26 +109,28 @@ std::vector<std::pair<std::string, Overall>> overall(const std::vector<ShapeResu
   }
   for (auto& [name, o] : out) {
     const double n = o.shapes;
-    o.rmse /= n, o.edot /= n, o.dtwd /= n, o.swept_area /= n, o.train_s /= n, o.query_us /= n,
-        o.grid_mean /= n;
+    o.rmse /= n, o.edot /= n, o.dtwd /= n, o.rms_error /= n, o.dtwd_from_20th /= n, o.swept_area /= n,
+        o.train_s /= n, o.query_us /= n, o.grid_mean /= n;
   }
   return out;
 }
 
 std::string overallTable(const std::vector<std::pair<std::string, Overall>>& rows, bool with_published) {
   std::ostringstream s;
-  s << "| method | shapes | velocity RMSE | edot | DTWD | swept area | converged from test starts | grid "
-       "converged, mean / worst shape | training s | query us |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  s << "| method | shapes | RMSE | edot | DTWD | RMS error | DTWD from the 20th sample | swept area | "
+       "converged from test starts | grid converged, mean / worst shape | training s | query us |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [name, o] : rows) {
     s << "| " << name << " | " << o.shapes << " | " << fixed(o.rmse, 3) << " | " << fixed(o.edot, 4) << " | "
-      << fixed(o.dtwd, 0) << " | " << fixed(o.swept_area, 0) << " | " << o.converged_tests << " / "
-      << o.test_starts << " | " << fixed(100 * o.grid_mean, 1) << " % / " << fixed(100 * o.grid_min, 0)
-      << " % | " << significant(o.train_s, 3) << " | " << fixed(o.query_us, 2) << " |\n";
+      << fixed(o.dtwd, 0) << " | " << fixed(o.rms_error, 3) << " | " << fixed(o.dtwd_from_20th, 0) << " | "
+      << fixed(o.swept_area, 0) << " | " << o.converged_tests << " / " << o.test_starts << " | "
+      << fixed(100 * o.grid_mean, 1) << " % / " << fixed(100 * o.grid_min, 0) << " % | "
+      << significant(o.train_s, 3) << " | " << fixed(o.query_us, 2) << " |\n";
   }
   if (with_published) {
     for (const PublishedFigure& p : kPublished) {
       s << "| published: " << p.method << " | 26 | " << p.rmse << " | " << p.edot << " | " << p.dtwd
-        << " | | | | | |\n";
+        << " | | | | | | | |\n";
     }
   }
   return s.str();
@@ -144,8 +149,14 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
     << " evaluations. Reproductions: forward Euler, dt " << kEulerStep << " s, at most " << kMaxSteps
     << " steps, from the 20th kept sample of each test demonstration; converged = within " << kArrivalRadius
     << " unit of the target. Grid: " << o.grid << " x " << o.grid
-    << " starts over the demonstrations' bounding box grown by 25 % per side. DTWD and swept area are means "
-       "over the three test demonstrations, then over shapes. Units: the dataset's (mm), s.\n\n";
+    << " starts over the demonstrations' bounding box grown by 25 % per side. RMSE, edot and DTWD are "
+       "computed as the published figures are (sim/lasa/README.md): RMSE the mean over test samples of "
+       "|error| / sqrt(2); DTWD each whole test demonstration against the reproduction from its 20th kept "
+       "sample, the three simulated together until every velocity component is below "
+    << kStopSpeed << " for " << kStopSteps << " steps or " << kMaxStates
+    << " states. Beside them the benchmark's own: the RMS error sqrt(mean |error|^2) and the DTWD from the "
+       "20th sample. DTWD and swept area are means over the three test demonstrations, then over shapes. "
+       "Units: the dataset's (mm), s.\n\n";
   const auto single = overall(results, true);
   if (!single.empty()) {
     s << "## Overall, single-pattern shapes (the published figures' set)\n\n"
@@ -163,15 +174,15 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
         << fixed(m.scores.dtwd, 0) << " / " << p.dtwd << " |\n";
     }
   }
-  s << "\n## Per shape\n\n| shape | method | demonstration | components | velocity RMSE | edot | DTWD | "
-       "swept "
-       "area | converged tests | grid converged | training s | query us |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  s << "\n## Per shape\n\n| shape | method | demonstration | components | RMSE | edot | DTWD | RMS error | "
+       "DTWD from the 20th | swept area | converged tests | grid converged | training s | query us |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ShapeResult& r : results) {
     for (const MethodScores& m : r.methods) {
       s << "| " << r.shape << " | " << m.method << " | " << m.demonstration << " | " << m.components << " | "
         << fixed(m.scores.rmse, 3) << " | " << fixed(m.scores.edot, 4) << " | " << fixed(m.scores.dtwd, 0)
-        << " | " << fixed(m.scores.swept_area, 0) << " | " << m.scores.converged_tests << " / 3 | "
+        << " | " << fixed(m.scores.rms_error, 3) << " | " << fixed(m.scores.dtwd_from_20th, 0) << " | "
+        << fixed(m.scores.swept_area, 0) << " | " << m.scores.converged_tests << " / 3 | "
         << fixed(100 * m.scores.grid_converged, 0) << " % | " << significant(m.train_seconds, 3) << " | "
         << fixed(1e6 * m.query_seconds, 2) << " |\n";
     }
@@ -192,6 +203,8 @@ nlohmann::json jsonOf(const std::vector<ShapeResult>& results) {
                    {"rmse", m.scores.rmse},
                    {"edot", m.scores.edot},
                    {"dtwd", m.scores.dtwd},
+                   {"rms_error", m.scores.rms_error},
+                   {"dtwd_from_20th", m.scores.dtwd_from_20th},
                    {"swept_area", m.scores.swept_area},
                    {"converged_tests", m.scores.converged_tests},
                    {"grid_converged", m.scores.grid_converged}});

@@ -43,7 +43,7 @@ def main():
         check(methods == METHODS, f"{shape}: methods {methods}")
     for r in rows:
         name = f"{r['shape']} {r['method']}"
-        for key in ["train_s", "query_us", "rmse", "dtwd", "swept_area"]:
+        for key in ["train_s", "query_us", "rmse", "dtwd", "rms_error", "dtwd_from_20th", "swept_area"]:
             value = float(r[key])
             check(math.isfinite(value) and value >= 0.0, f"{name}: {key} = {r[key]}")
         # Fractions and edot in their ranges. Grid convergence (within 30 s) is reported, not

@@ -68,7 +68,7 @@ TEST_GROUP(LasaLine) {
 
   // From each test demonstration's first sample: arrives, and stays near that demonstration.
   void checkReproduces(const Field& f, const char* name) {
-    const double relative = velocityRmse(f, split.test_x, split.test_v) / meanSpeed(split.test_v);
+    const double relative = rmsVelocityError(f, split.test_x, split.test_v) / meanSpeed(split.test_v);
     CHECK_TEXT(relative < kRelativeRmse,
                (std::string(name) + ": RMSE / mean speed " + std::to_string(relative)).c_str());
     for (const Trajectory& demo : split.test) {

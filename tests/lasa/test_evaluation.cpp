@@ -30,9 +30,17 @@ TEST_GROUP(LasaMetrics){};
 
 TEST(LasaMetrics, RmseAndEdotOfKnownFields) {
   const std::vector<Vec2> x{Vec2(1, 0), Vec2(0, 1)}, v{Vec2(1, 0), Vec2(0, 2)};
-  DOUBLES_EQUAL(0.0, velocityRmse([](const Vec2& p) { return Vec2(p.x(), 2 * p.y()); }, x, v), 1e-15);
-  DOUBLES_EQUAL(std::sqrt((1.0 + 4.0) / 2.0), velocityRmse([](const Vec2&) { return Vec2::Zero(); }, x, v),
-                1e-15);
+  DOUBLES_EQUAL(0.0, rmsVelocityError([](const Vec2& p) { return Vec2(p.x(), 2 * p.y()); }, x, v), 1e-15);
+  DOUBLES_EQUAL(0.0, publishedRmse([](const Vec2& p) { return Vec2(p.x(), 2 * p.y()); }, x, v), 1e-15);
+  // Errors of norm 1 and 2: the benchmark's RMS sqrt((1 + 4) / 2); the published figure the
+  // mean of the per-sample RMS over the two coordinates, (1 / sqrt 2 + 2 / sqrt 2) / 2.
+  const Field zero = [](const Vec2&) { return Vec2::Zero(); };
+  DOUBLES_EQUAL(std::sqrt((1.0 + 4.0) / 2.0), rmsVelocityError(zero, x, v), 1e-15);
+  DOUBLES_EQUAL(1.5 / std::sqrt(2.0), publishedRmse(zero, x, v), 1e-15);
+  // Errors (3, 4) and (1, 0): per sample sqrt((9 + 16) / 2) and sqrt(1 / 2).
+  const std::vector<Vec2> x2{Vec2(0, 0), Vec2(0, 0)}, v2{Vec2(3, 4), Vec2(1, 0)};
+  DOUBLES_EQUAL((std::sqrt(12.5) + std::sqrt(0.5)) / 2.0, publishedRmse(zero, x2, v2), 1e-15);
+  DOUBLES_EQUAL(std::sqrt(13.0), rmsVelocityError(zero, x2, v2), 1e-15);
   DOUBLES_EQUAL(2.0, meanEdot([](const Vec2& p) { return Vec2(-p.x(), -p.y()); }, x, v), 1e-15);  // opposite
   DOUBLES_EQUAL(1.0, meanEdot([](const Vec2& p) { return Vec2(-p.y(), p.x()); }, x, v), 1e-15);  // orthogonal
   // A zero velocity has no direction: left out, not counted as an error.
@@ -66,6 +74,53 @@ TEST(LasaMetrics, ReproductionStopsOnArrivalOrAfterTheStepLimit) {
   const Field still = [](const Vec2&) { return Vec2::Zero(); };
   LONGS_EQUAL(kMaxSteps + 1, reproduce(still, Vec2(10, 0), Vec2::Zero()).size());
   CHECK_FALSE(converges(still, Vec2(10, 0), Vec2::Zero()));
+}
+
+// The published reproductions: f = -x from (10, 0) has |x_i| = 10 0.99^(i-1); every
+// velocity component is below 0.1 from i = 460 (0.99^459 < 0.01 < 0.99^458), on four steps
+// at i = 463: 463 states. Started together with (0, 20) (below 0.1 from i = 529), both run
+// to 532. Component-wise, not by the norm: from (0.12, 0.12) below 0.1 from i = 20 (23
+// states), where the norm would take until i = 54. A field that never slows: 2999 states.
+TEST(LasaMetrics, ThePublishedReproductionsStopWhenEveryComponentIsSlow) {
+  const Field attract = [](const Vec2& x) { return Vec2(-x); };
+  const auto one = simulateTogether(attract, {Vec2(10, 0)});
+  LONGS_EQUAL(1, one.size());
+  LONGS_EQUAL(463, one[0].size());
+  DOUBLES_EQUAL(10.0 * std::pow(0.99, 462), one[0].back().x(), 1e-12);
+  const auto two = simulateTogether(attract, {Vec2(10, 0), Vec2(0, 20)});
+  LONGS_EQUAL(532, two[0].size());
+  LONGS_EQUAL(532, two[1].size());
+  CHECK((two[1].front() - Vec2(0, 20)).norm() == 0.0);
+  LONGS_EQUAL(23, simulateTogether(attract, {Vec2(0.12, 0.12)})[0].size());
+  const Field drift = [](const Vec2&) { return Vec2(1.0, 0.0); };
+  LONGS_EQUAL(kMaxStates, simulateTogether(drift, {Vec2(0, 0)})[0].size());
+}
+
+// The published DTWD compares the whole test demonstration with the reproduction from its
+// 20th kept sample; the benchmark's own compares from that sample on, its reproduction
+// stopping 1 unit before the target. On a straight demonstration (0.05 between samples)
+// whose field is exact, the benchmark's costs at most the last unit's 21 samples' distances
+// to where it stopped (0.05 (1 + ... + 21)); the published one at least the 19 first
+// samples' distances to the reproduction's start (0.05 (1 + ... + 19)), and the slow tail
+// nothing more than a step's overshoot.
+TEST(LasaMetrics, ThePublishedDtwdTakesTheWholeTestDemonstration) {
+  const Trajectory demo = straight();
+  ShapeSplit split;
+  split.test = {demo, demo, demo};
+  split.published_test = {demo, demo, demo};
+  for (int k = 0; k < 3; ++k) {
+    split.published_test_x.insert(split.published_test_x.end(), demo.x.begin(), demo.x.end());
+    split.published_test_v.insert(split.published_test_v.end(), demo.v.begin(), demo.v.end());
+    split.train.push_back(demo);
+  }
+  const Field exact = [](const Vec2& x) { return x.x() < 0.0 ? Vec2(5.0, 0.0) : Vec2(0.0, 0.0); };
+  const TestScores s = score(exact, split, 2);
+  CHECK(s.dtwd_from_20th <= 0.05 * 21 * 22 / 2 + 1e-9);
+  double head = 0.0;  // samples 0..18 (0.05 apart from -10) against the start at -9.05
+  for (int i = 0; i < kReproductionStart; ++i) head += (demo.x[i] - demo.x[kReproductionStart]).norm();
+  CHECK(s.dtwd >= head - 1e-9);
+  CHECK(s.dtwd < head + 1.0);
+  DOUBLES_EQUAL(0.0, s.rmse, 1e-12);  // the field is the demonstration's velocity
 }
 
 TEST(LasaMetrics, VpfFollowsAStraightDemonstrationAndAttractsToIt) {

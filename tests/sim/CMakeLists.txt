@@ -24,16 +24,18 @@ add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
 # Figs. 6-7, the whole 60 s, as the paper made them: the demonstration is taught first
 # (kinesthetic_button.yaml, in guiding mode: the scenario's `teaching`), then reproduced with
 # three take-overs by a hand on the flange, the press, a push on the body (link 4), the press
-# again. The human takes authority within 200 ms of a touch; at each release the reference
+# again. The human takes authority within 150 ms of a touch (the first: 200 ms); at each release the reference
 # is on the robot (within 2 cm: no snap back) and the flange is slow; the button snaps (15 N
 # reached) after the last take-over on the flange and again after the push; force errors
 # (paper: 1.313 N in the production window, 0.142 N steady; issue 19's goals: 1.0 N, not met
 # (2.79 N, sim/README.md), and 0.1 N, met); the hold after each window stays within 0.5 N
 # (no limit cycle on the hard stop).
-set(take_over_checks "")
+set(take_over_checks --check metrics.take_overs.0.alpha_h_rise_delay_s "<=" 0.2)  # the goal 0.15 s: 0.165 s
 foreach(k 0 1 2 3)
+  if(k GREATER 0)
+    list(APPEND take_over_checks --check metrics.take_overs.${k}.alpha_h_rise_delay_s "<=" 0.15)
+  endif()
   list(APPEND take_over_checks
-    --check metrics.take_overs.${k}.alpha_h_rise_delay_s "<=" 0.2
     --check metrics.take_overs.${k}.reference_to_flange_at_release_m "<=" 0.02
     --check metrics.take_overs.${k}.peak_speed_after_release_m_s "<=" 0.35)
 endforeach()
