@@ -10,6 +10,7 @@ target_link_libraries(tandem_lasa PUBLIC tandem_codegen)
 
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
 add_executable(tandem-lasa tandem_lasa.cpp)
-target_link_libraries(tandem-lasa PRIVATE tandem_lasa CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(tandem-lasa PRIVATE tandem_lasa CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(tandem-lasa PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,39 +16,47 @@ double secondsSince(Clock::time_point start) {
 
 std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOptions& options) {
   std::vector<LearnedField> fields;
+  for (int t = 0; t < options.trainings; ++t) {
+    SedsOptions seds_options = options.seds;
+    seds_options.seed += static_cast<std::uint64_t>(t);
+    auto start = Clock::now();
+    auto seds =
+        std::make_shared<SedsResult>(learnSeds(split.train_x, split.train_v, split.target, seds_options));
+    fields.push_back({"SEDS",
+                      "demonstrations 1-4",
+                      t,
+                      seds->ds.components(),
+                      secondsSince(start),
+                      [seds](const Vec2& x) { return seds->ds.velocity(x); },
+                      seds,
+                      {}});
+  }
+  for (int t = 0; t < options.trainings; ++t) {
+    LpvDsOptions lpv_options = options.lpv_ds;
+    lpv_options.seed += static_cast<std::uint64_t>(t);
+    auto start = Clock::now();
+    auto lpv =
+        std::make_shared<LpvDsResult>(learnLpvDs(split.train_x, split.train_v, split.target, lpv_options));
+    fields.push_back({"LPV-DS",
+                      "demonstrations 1-4",
+                      t,
+                      lpv->ds.components(),
+                      secondsSince(start),
+                      [lpv](const Vec2& x) { return lpv->ds.velocity(x); },
+                      lpv,
+                      {}});
+  }
 
   auto start = Clock::now();
-  auto seds =
-      std::make_shared<SedsResult>(learnSeds(split.train_x, split.train_v, split.target, options.seds));
-  fields.push_back({"SEDS",
-                    "demonstrations 1-4",
-                    seds->ds.components(),
-                    secondsSince(start),
-                    [seds](const Vec2& x) { return seds->ds.velocity(x); },
-                    seds,
-                    {}});
-
-  start = Clock::now();
-  auto lpv =
-      std::make_shared<LpvDsResult>(learnLpvDs(split.train_x, split.train_v, split.target, options.lpv_ds));
-  fields.push_back({"LPV-DS",
-                    "demonstrations 1-4",
-                    lpv->ds.components(),
-                    secondsSince(start),
-                    [lpv](const Vec2& x) { return lpv->ds.velocity(x); },
-                    lpv,
-                    {}});
-
-  start = Clock::now();
   auto mean = std::make_shared<VpfField>(meanTrajectory(split.train), options.vpf);
-  fields.push_back({"VPF (mean)", "mean of demonstrations 1-4",
+  fields.push_back({"VPF (mean)", "mean of demonstrations 1-4", 0,
                     static_cast<int>(mean->demonstration().x.size()), secondsSince(start),
                     [mean](const Vec2& x) { return mean->velocity(x); }, mean, mean->demonstration().x});
 
   start = Clock::now();
   const int best = bestSingleDemonstration(split, options.vpf);
   auto single = std::make_shared<VpfField>(split.train[static_cast<std::size_t>(best)], options.vpf);
-  fields.push_back({"VPF (best single)", "demonstration " + std::to_string(best + 1),
+  fields.push_back({"VPF (best single)", "demonstration " + std::to_string(best + 1), 0,
                     static_cast<int>(single->demonstration().x.size()), secondsSince(start),
                     [single](const Vec2& x) { return single->velocity(x); }, single,
                     single->demonstration().x});
@@ -59,6 +67,7 @@ MethodScores scoreField(const LearnedField& learned, const ShapeSplit& split, in
   MethodScores m;
   m.method = learned.method;
   m.demonstration = learned.demonstration;
+  m.training = learned.training;
   m.components = learned.components;
   m.train_seconds = learned.train_seconds;
   m.scores = score(learned.field, split, grid);

@@ -18,12 +18,14 @@ struct BenchmarkOptions {
   SedsOptions seds;
   LpvDsOptions lpv_ds;
   VpfOptions vpf;
-  int grid = 10;  // convergence from grid x grid starts
+  int grid = 10;      // convergence from grid x grid starts
+  int trainings = 1;  // SEDS and LPV-DS trained this often per shape (seeds seed, seed + 1, ...)
 };
 
 struct LearnedField {
   std::string method;         // "SEDS", "LPV-DS", "VPF (mean)", "VPF (best single)"
   std::string demonstration;  // what it was learned from
+  int training = 0;           // which of the trainings (0 for the VPF: deterministic, once)
   int components = 0;         // Gaussians (SEDS, LPV-DS); demonstration samples (VPF)
   double train_seconds = 0.0;
   Field field;
@@ -34,12 +36,14 @@ struct LearnedField {
 
 struct MethodScores {
   std::string method, demonstration;
+  int training = 0;
   int components = 0;
   double train_seconds = 0.0, query_seconds = 0.0;  // learning; one evaluation of f
   TestScores scores;
 };
 
-// The four fields of a shape, each timed.
+// The fields of a shape, each timed: SEDS and LPV-DS once per training (their seeds advanced
+// by the training's index), then the two VPFs once.
 std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOptions& options);
 
 // Scores and the time per query (mean over repeated passes over the test samples).

@@ -2,22 +2,29 @@
 // SEDS and LPV-DS (the paper's Fig. 4, on every shape and with numbers).
 //
 //   tandem-lasa --out DIR [--data FOLDER] [--shapes A,B,...] [--figures A,B,...]
+//               [--trainings N] [--jobs J]
 //
-// Writes DIR/results.csv (one row per shape and method), DIR/results.md (the per-shape and
-// overall tables beside the published figures), DIR/results.json, and for each figure
+// Writes DIR/results.csv (one row per shape, method and training), DIR/results.md (the
+// per-shape and overall tables beside the published figures: means over the trainings,
+// spreads over shapes and trainings), DIR/results.json, and for each figure
 // shape DIR/fig4/<shape>/fig4.png with its data (streamlines, demonstrations,
 // reproductions). Progress goes to stderr.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "benchmark.hpp"
 #include "published.hpp"
@@ -61,13 +68,14 @@ struct ShapeResult {
 std::string csvText(const std::vector<ShapeResult>& results) {
   std::ostringstream s;
   s << std::setprecision(8)
-    << "shape,single_pattern,method,demonstration,components,train_s,query_us,rmse,edot,dtwd,rms_error,"
+    << "shape,single_pattern,method,demonstration,training,components,train_s,query_us,rmse,edot,dtwd,rms_"
+       "error,"
        "dtwd_from_20th,swept_area,converged_tests,test_starts,grid_converged,grid_starts\n";
   for (const ShapeResult& r : results) {
     for (const MethodScores& m : r.methods) {
       s << r.shape << ',' << singlePattern(r.shape) << ',' << m.method << ',' << m.demonstration << ','
-        << m.components << ',' << m.train_seconds << ',' << 1e6 * m.query_seconds << ',' << m.scores.rmse
-        << ',' << m.scores.edot << ',' << m.scores.dtwd << ',' << m.scores.rms_error << ','
+        << m.training << ',' << m.components << ',' << m.train_seconds << ',' << 1e6 * m.query_seconds << ','
+        << m.scores.rmse << ',' << m.scores.edot << ',' << m.scores.dtwd << ',' << m.scores.rms_error << ','
         << m.scores.dtwd_from_20th << ',' << m.scores.swept_area << ',' << m.scores.converged_tests << ",3,"
         << m.scores.grid_converged << ',' << m.scores.grid_starts << '\n';
     }
@@ -76,13 +84,17 @@ std::string csvText(const std::vector<ShapeResult>& results) {
 }
 
 struct Overall {
-  int shapes = 0, converged_tests = 0, test_starts = 0;
+  int shapes = 0, rows = 0, converged_tests = 0, test_starts = 0;
+  double rmse_sq = 0, edot_sq = 0, dtwd_sq = 0;              // sums of squares (the spreads)
+  double rmse_spread = 0, edot_spread = 0, dtwd_spread = 0;  // over shapes and trainings
   double rmse = 0, edot = 0, dtwd = 0, rms_error = 0, dtwd_from_20th = 0, swept_area = 0, train_s = 0,
          query_us = 0;
   double grid_min = 1.0, grid_mean = 0.0;
 };
 
-// Means per method (in the order methods appear) over every shape, or the single-pattern ones.
+// Means per method (in the order methods appear) over every shape and training, or the
+// single-pattern shapes'; the spreads (standard deviations) over the same rows, as the
+// published figures give theirs.
 std::vector<std::pair<std::string, Overall>> overall(const std::vector<ShapeResult>& results,
                                                      bool single_only) {
   std::vector<std::pair<std::string, Overall>> out;
@@ -92,7 +104,11 @@ std::vector<std::pair<std::string, Overall>> overall(const std::vector<ShapeResu
       auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == m.method; });
       if (it == out.end()) it = out.insert(out.end(), {m.method, Overall{}});
       Overall& o = it->second;
-      ++o.shapes;
+      if (m.training == 0) ++o.shapes;
+      ++o.rows;
+      o.rmse_sq += m.scores.rmse * m.scores.rmse;
+      o.edot_sq += m.scores.edot * m.scores.edot;
+      o.dtwd_sq += m.scores.dtwd * m.scores.dtwd;
       o.rmse += m.scores.rmse;
       o.edot += m.scores.edot;
       o.dtwd += m.scores.dtwd;
@@ -108,24 +124,74 @@ std::vector<std::pair<std::string, Overall>> overall(const std::vector<ShapeResu
     }
   }
   for (auto& [name, o] : out) {
-    const double n = o.shapes;
+    const double n = o.rows;
     o.rmse /= n, o.edot /= n, o.dtwd /= n, o.rms_error /= n, o.dtwd_from_20th /= n, o.swept_area /= n,
         o.train_s /= n, o.query_us /= n, o.grid_mean /= n;
+    const auto spread = [n](double sq, double mean) {
+      return std::sqrt(std::max(0.0, sq / n - mean * mean));
+    };
+    o.rmse_spread = spread(o.rmse_sq, o.rmse);
+    o.edot_spread = spread(o.edot_sq, o.edot);
+    o.dtwd_spread = spread(o.dtwd_sq, o.dtwd);
+  }
+  return out;
+}
+
+// Per shape, each method's scores averaged over its trainings (one row per method).
+std::vector<ShapeResult> meanOverTrainings(const std::vector<ShapeResult>& results) {
+  std::vector<ShapeResult> out;
+  for (const ShapeResult& r : results) {
+    ShapeResult mean{r.shape, {}};
+    std::vector<int> counts;
+    for (const MethodScores& m : r.methods) {
+      auto it = std::find_if(mean.methods.begin(), mean.methods.end(),
+                             [&](const MethodScores& x) { return x.method == m.method; });
+      if (it == mean.methods.end()) {
+        mean.methods.push_back(m);
+        counts.push_back(1);
+        continue;
+      }
+      const std::size_t k = static_cast<std::size_t>(it - mean.methods.begin());
+      TestScores& s = it->scores;
+      const TestScores& t = m.scores;
+      s.rmse += t.rmse, s.edot += t.edot, s.dtwd += t.dtwd, s.rms_error += t.rms_error;
+      s.dtwd_from_20th += t.dtwd_from_20th, s.swept_area += t.swept_area,
+          s.grid_converged += t.grid_converged;
+      s.converged_tests = std::min(s.converged_tests, t.converged_tests);  // the worst training
+      it->components += m.components;
+      it->train_seconds += m.train_seconds;
+      it->query_seconds += m.query_seconds;
+      ++counts[k];
+    }
+    for (std::size_t k = 0; k < mean.methods.size(); ++k) {
+      MethodScores& m = mean.methods[k];
+      const double n = counts[k];
+      TestScores& s = m.scores;
+      s.rmse /= n, s.edot /= n, s.dtwd /= n, s.rms_error /= n, s.dtwd_from_20th /= n, s.swept_area /= n,
+          s.grid_converged /= n;
+      m.components = static_cast<int>(std::lround(m.components / n));
+      m.train_seconds /= n;
+      m.query_seconds /= n;
+    }
+    out.push_back(std::move(mean));
   }
   return out;
 }
 
 std::string overallTable(const std::vector<std::pair<std::string, Overall>>& rows, bool with_published) {
   std::ostringstream s;
-  s << "| method | shapes | RMSE | edot | DTWD | RMS error | DTWD from the 20th sample | swept area | "
+  s << "| method | shapes x trainings | RMSE | edot | DTWD | RMS error | DTWD from the 20th sample | swept "
+       "area | "
        "converged from test starts | grid converged, mean / worst shape | training s | query us |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [name, o] : rows) {
-    s << "| " << name << " | " << o.shapes << " | " << fixed(o.rmse, 3) << " | " << fixed(o.edot, 4) << " | "
-      << fixed(o.dtwd, 0) << " | " << fixed(o.rms_error, 3) << " | " << fixed(o.dtwd_from_20th, 0) << " | "
-      << fixed(o.swept_area, 0) << " | " << o.converged_tests << " / " << o.test_starts << " | "
-      << fixed(100 * o.grid_mean, 1) << " % / " << fixed(100 * o.grid_min, 0) << " % | "
-      << significant(o.train_s, 3) << " | " << fixed(o.query_us, 2) << " |\n";
+    s << "| " << name << " | " << o.shapes << " x " << o.rows / std::max(o.shapes, 1) << " | "
+      << fixed(o.rmse, 3) << " ± " << fixed(o.rmse_spread, 2) << " | " << fixed(o.edot, 4) << " ± "
+      << fixed(o.edot_spread, 3) << " | " << fixed(o.dtwd, 0) << " ± " << fixed(o.dtwd_spread, 0) << " | "
+      << fixed(o.rms_error, 3) << " | " << fixed(o.dtwd_from_20th, 0) << " | " << fixed(o.swept_area, 0)
+      << " | " << o.converged_tests << " / " << o.test_starts << " | " << fixed(100 * o.grid_mean, 1)
+      << " % / " << fixed(100 * o.grid_min, 0) << " % | " << significant(o.train_s, 3) << " | "
+      << fixed(o.query_us, 2) << " |\n";
   }
   if (with_published) {
     for (const PublishedFigure& p : kPublished) {
@@ -163,11 +229,12 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
       << overallTable(single, true) << "\n";
   }
   s << "## Overall, every evaluated shape\n\n" << overallTable(overall(results, false), false) << "\n";
+  const std::vector<ShapeResult> per_shape = meanOverTrainings(results);
   s << "## SEDS on Leaf_1 and Leaf_2 beside its published figures\n\n| shape | RMSE (ours / published) | "
        "DTWD "
        "(ours / published) |\n|---|---|---|\n";
   for (const PublishedShapeFigure& p : kPublishedSeds) {
-    for (const ShapeResult& r : results) {
+    for (const ShapeResult& r : per_shape) {
       if (r.shape != p.shape) continue;
       const MethodScores& m = r.methods.front();
       s << "| " << p.shape << " | " << fixed(m.scores.rmse, 2) << " / " << p.rmse << " | "
@@ -177,7 +244,7 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
   s << "\n## Per shape\n\n| shape | method | demonstration | components | RMSE | edot | DTWD | RMS error | "
        "DTWD from the 20th | swept area | converged tests | grid converged | training s | query us |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const ShapeResult& r : results) {
+  for (const ShapeResult& r : per_shape) {
     for (const MethodScores& m : r.methods) {
       s << "| " << r.shape << " | " << m.method << " | " << m.demonstration << " | " << m.components << " | "
         << fixed(m.scores.rmse, 3) << " | " << fixed(m.scores.edot, 4) << " | " << fixed(m.scores.dtwd, 0)
@@ -197,6 +264,7 @@ nlohmann::json jsonOf(const std::vector<ShapeResult>& results) {
       j.push_back({{"shape", r.shape},
                    {"method", m.method},
                    {"demonstration", m.demonstration},
+                   {"training", m.training},
                    {"components", m.components},
                    {"train_s", m.train_seconds},
                    {"query_s", m.query_seconds},
@@ -275,6 +343,11 @@ int main(int argc, char** argv) {
   app.add_option("--seds-components", options.seds.components, "SEDS Gaussians")->check(CLI::Range(1, 20));
   app.add_option("--evaluations", options.seds.evaluations, "COBYLA budget of SEDS and LPV-DS")
       ->check(CLI::Range(10, 1000000));
+  app.add_option("--trainings", options.trainings, "SEDS and LPV-DS trainings per shape (seeds 1, 2, ...)")
+      ->check(CLI::Range(1, 100));
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  app.add_option("--jobs", jobs, "shapes learned in parallel (default: the cores)")
+      ->check(CLI::Range(1, 256));
   CLI11_PARSE(app, argc, argv);
   options.lpv_ds.evaluations = options.seds.evaluations;
 
@@ -283,23 +356,46 @@ int main(int argc, char** argv) {
     const std::vector<std::string> figures = split(figures_list);
     fs::create_directories(out);
     const auto started = std::chrono::steady_clock::now();
-    std::vector<ShapeResult> results;
-    std::vector<std::pair<ShapeSplit, std::vector<LearnedField>>> drawn;  // after the tables
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-      const std::string& shape = shapes[i];
-      std::cerr << "[" << i + 1 << "/" << shapes.size() << "] " << shape << ":" << std::flush;
-      const ShapeSplit sp = splitShape(shape, tandem::codegen::readLasa(data + "/" + shape + ".mat"));
-      const std::vector<LearnedField> fields = learnFields(sp, options);
-      ShapeResult r{shape, {}};
-      for (const LearnedField& f : fields) {
-        r.methods.push_back(scoreField(f, sp, options.grid));
-        std::cerr << " " << f.method << " RMSE " << fixed(r.methods.back().scores.rmse, 2) << " ("
-                  << fixed(f.train_seconds, 2) << " s);" << std::flush;
+    // Shapes in parallel (`jobs` workers), each learned and scored alone; results in the
+    // shapes' order, progress as each shape is done. The first error stops the others.
+    std::vector<ShapeResult> results(shapes.size());
+    std::vector<std::optional<std::pair<ShapeSplit, std::vector<LearnedField>>>> drawn(shapes.size());
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::mutex progress;
+    std::size_t done = 0;
+    std::string error;
+    const auto work = [&] {
+      for (std::size_t i = next++; i < shapes.size() && !failed; i = next++) {
+        try {
+          const std::string& shape = shapes[i];
+          const ShapeSplit sp = splitShape(shape, tandem::codegen::readLasa(data + "/" + shape + ".mat"));
+          std::vector<LearnedField> fields = learnFields(sp, options);
+          ShapeResult r{shape, {}};
+          std::ostringstream line;
+          for (const LearnedField& f : fields) {
+            r.methods.push_back(scoreField(f, sp, options.grid));
+            if (f.training == 0) {
+              line << " " << f.method << " RMSE " << fixed(r.methods.back().scores.rmse, 2) << " ("
+                   << fixed(f.train_seconds, 2) << " s);";
+            }
+          }
+          results[i] = std::move(r);
+          if (std::find(figures.begin(), figures.end(), shape) != figures.end()) {
+            drawn[i] = std::make_pair(sp, std::move(fields));
+          }
+          const std::lock_guard<std::mutex> lock(progress);
+          std::cerr << "[" << ++done << "/" << shapes.size() << "] " << shape << ":" << line.str() << "\n";
+        } catch (const std::exception& e) {
+          const std::lock_guard<std::mutex> lock(progress);
+          if (!failed.exchange(true)) error = e.what();
+        }
       }
-      std::cerr << "\n";
-      if (std::find(figures.begin(), figures.end(), shape) != figures.end()) drawn.push_back({sp, fields});
-      results.push_back(std::move(r));
-    }
+    };
+    std::vector<std::thread> workers;
+    for (int w = 0; w < std::min<int>(jobs, static_cast<int>(shapes.size())); ++w) workers.emplace_back(work);
+    for (std::thread& t : workers) t.join();
+    if (failed) throw std::runtime_error(error);
     tandem::codegen::writeAtomically(out + "/results.csv", csvText(results));
     tandem::codegen::writeAtomically(out + "/results.md", markdown(results, options));
     tandem::codegen::writeAtomically(out + "/results.json", jsonOf(results).dump(2) + "\n");
@@ -307,9 +403,14 @@ int main(int argc, char** argv) {
     std::cout << "tandem-lasa: " << shapes.size() << " shapes in "
               << fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1)
               << " s; " << out << "/results.md, results.csv, results.json\n";
-    for (const auto& [sp, fields] : drawn) {
-      writeFigure(out + "/fig4/" + sp.shape, sp, fields);
-      std::cout << "tandem-lasa: figure " << out << "/fig4/" << sp.shape << "/fig4.png\n";
+    for (const auto& d : drawn) {
+      if (!d) continue;
+      std::vector<LearnedField> first;  // the first training of each method
+      for (const LearnedField& f : d->second) {
+        if (f.training == 0) first.push_back(f);
+      }
+      writeFigure(out + "/fig4/" + d->first.shape, d->first, first);
+      std::cout << "tandem-lasa: figure " << out << "/fig4/" << d->first.shape << "/fig4.png\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "\ntandem-lasa: " << e.what() << "\n";
