@@ -3,9 +3,12 @@
 
 Usage: check_benchmark.py TANDEM_LASA OUT_DIR
 
-Asserts: every shape has the four methods with finite metrics; every method converges from
-every test start; the tables carry the published figures; the Fig. 4 PNGs exist; and
-a missing or truncated dataset file is an error that names the file, with no results left.
+Asserts: every shape has the four methods with finite metrics (SEDS and LPV-DS once per
+training, two trainings here, the VPFs once); every method converges from every test start;
+the overall table's means and spreads are those of the CSV's rows (recomputed here: mean
+and population standard deviation over shapes and trainings); the tables carry the
+published figures; the Fig. 4 PNGs exist; and a missing or truncated dataset file is an
+error that names the file, with no results left.
 """
 import csv
 import math
@@ -16,7 +19,8 @@ import sys
 
 SHAPES = ["Line", "Leaf_1", "Leaf_2", "Multi_Models_1"]
 FIGURES = ["Leaf_1", "Leaf_2"]
-METHODS = ["SEDS", "LPV-DS", "VPF (mean)", "VPF (best single)"]
+METHODS = ["SEDS", "SEDS", "LPV-DS", "LPV-DS", "VPF (mean)", "VPF (best single)"]
+TRAININGS = 2
 failures = []
 
 
@@ -29,8 +33,8 @@ def check(condition, message):
 def main():
     tool, out = sys.argv[1], sys.argv[2]
     shutil.rmtree(out, ignore_errors=True)
-    run = subprocess.run([tool, "--out", out, "--shapes", ",".join(SHAPES), "--figures", ",".join(FIGURES)],
-                         capture_output=True, text=True)
+    run = subprocess.run([tool, "--out", out, "--shapes", ",".join(SHAPES), "--figures", ",".join(FIGURES),
+                          "--trainings", str(TRAININGS)], capture_output=True, text=True)
     sys.stdout.write(run.stdout)
     sys.stderr.write(run.stderr)
     check(run.returncode == 0, f"tandem-lasa exited with {run.returncode}")
@@ -55,6 +59,30 @@ def main():
 
     with open(os.path.join(out, "results.md")) as f:
         md = f.read()
+    # The overall table of every evaluated shape, recomputed from the CSV.
+    every = md.split("## Overall, every evaluated shape")[1]
+    for method in dict.fromkeys(METHODS):
+        mine = [r for r in rows if r["method"] == method]
+        cells = None
+        for line in every.splitlines():
+            if line.startswith(f"| {method} |"):
+                cells = [c.strip() for c in line.strip("|").split("|")]
+                break
+        check(cells is not None, f"overall table lacks {method}")
+        if cells is None:
+            continue
+        per_shape = TRAININGS if method in ("SEDS", "LPV-DS") else 1
+        check(cells[1] == f"{len(SHAPES)} x {per_shape}", f"{method}: shapes x trainings {cells[1]!r}")
+        for column, key, digits in [(2, "rmse", 3), (3, "edot", 4), (4, "dtwd", 0)]:
+            values = [float(r[key]) for r in mine]
+            mean = sum(values) / len(values)
+            spread = math.sqrt(max(0.0, sum(v * v for v in values) / len(values) - mean * mean))
+            shown_mean, shown_spread = (float(x) for x in cells[column].split(" ± "))
+            check(abs(shown_mean - mean) <= 0.51 * 10 ** -digits,
+                  f"{method} {key}: table {shown_mean}, rows' mean {mean}")
+            spread_digits = {3: 2, 4: 3, 0: 0}[digits]
+            check(abs(shown_spread - spread) <= 0.51 * 10 ** -spread_digits,
+                  f"{method} {key}: table spread {shown_spread}, rows' {spread}")
     for text in ["published: SEDS", "published: LPV-DS, PC-GMM", "| Leaf_1 |", "## Per shape"]:
         check(text in md, f"results.md lacks {text!r}")
     for shape in FIGURES:
