@@ -241,6 +241,29 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
         << fixed(m.scores.dtwd, 0) << " / " << p.dtwd << " |\n";
     }
   }
+  // Where each VPF is better (lower) than each baseline's mean over its trainings, per metric.
+  s << "\n## Single-pattern shapes where the VPF is better than a baseline (means over its trainings)\n\n"
+       "| VPF | baseline | RMSE | edot | DTWD | of shapes |\n|---|---|---|---|---|---|\n";
+  for (const char* vpf : {"VPF (mean)", "VPF (best single)"}) {
+    for (const char* baseline : {"SEDS", "LPV-DS"}) {
+      int rmse = 0, edot = 0, dtwd = 0, shapes = 0;
+      for (const ShapeResult& r : per_shape) {
+        if (!singlePattern(r.shape)) continue;
+        const auto find = [&r](const char* name) {
+          return std::find_if(r.methods.begin(), r.methods.end(),
+                              [name](const MethodScores& m) { return m.method == name; });
+        };
+        const auto v = find(vpf), b = find(baseline);
+        if (v == r.methods.end() || b == r.methods.end()) continue;
+        ++shapes;
+        rmse += v->scores.rmse < b->scores.rmse;
+        edot += v->scores.edot < b->scores.edot;
+        dtwd += v->scores.dtwd < b->scores.dtwd;
+      }
+      s << "| " << vpf << " | " << baseline << " | " << rmse << " | " << edot << " | " << dtwd << " | " << shapes
+        << " |\n";
+    }
+  }
   s << "\n## Per shape\n\n| shape | method | demonstration | components | RMSE | edot | DTWD | RMS error | "
        "DTWD from the 20th | swept area | converged tests | grid converged | training s | query us |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
