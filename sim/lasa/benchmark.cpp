@@ -16,36 +16,31 @@ double secondsSince(Clock::time_point start) {
 
 std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOptions& options) {
   std::vector<LearnedField> fields;
-  for (int t = 0; t < options.trainings; ++t) {
-    SedsOptions seds_options = options.seds;
-    seds_options.seed += static_cast<std::uint64_t>(t);
-    auto start = Clock::now();
-    auto seds =
-        std::make_shared<SedsResult>(learnSeds(split.train_x, split.train_v, split.target, seds_options));
-    fields.push_back({"SEDS",
-                      "demonstrations 1-4",
-                      t,
-                      seds->ds.components(),
-                      secondsSince(start),
-                      [seds](const Vec2& x) { return seds->ds.velocity(x); },
-                      seds,
-                      {}});
-  }
-  for (int t = 0; t < options.trainings; ++t) {
-    LpvDsOptions lpv_options = options.lpv_ds;
-    lpv_options.seed += static_cast<std::uint64_t>(t);
-    auto start = Clock::now();
-    auto lpv =
-        std::make_shared<LpvDsResult>(learnLpvDs(split.train_x, split.train_v, split.target, lpv_options));
-    fields.push_back({"LPV-DS",
-                      "demonstrations 1-4",
-                      t,
-                      lpv->ds.components(),
-                      secondsSince(start),
-                      [lpv](const Vec2& x) { return lpv->ds.velocity(x); },
-                      lpv,
-                      {}});
-  }
+  // A baseline trained once per training, its seed advanced by the training's index.
+  const auto trained = [&](const char* method, auto learn) {
+    for (int t = 0; t < options.trainings; ++t) {
+      const auto start = Clock::now();
+      auto result = learn(static_cast<std::uint64_t>(t));
+      fields.push_back({method,
+                        "demonstrations 1-4",
+                        t,
+                        result->ds.components(),
+                        secondsSince(start),
+                        [result](const Vec2& x) { return result->ds.velocity(x); },
+                        result,
+                        {}});
+    }
+  };
+  trained("SEDS", [&](std::uint64_t t) {
+    SedsOptions o = options.seds;
+    o.seed += t;
+    return std::make_shared<SedsResult>(learnSeds(split.train_x, split.train_v, split.target, o));
+  });
+  trained("LPV-DS", [&](std::uint64_t t) {
+    LpvDsOptions o = options.lpv_ds;
+    o.seed += t;
+    return std::make_shared<LpvDsResult>(learnLpvDs(split.train_x, split.train_v, split.target, o));
+  });
 
   auto start = Clock::now();
   auto mean = std::make_shared<VpfField>(meanTrajectory(split.train), options.vpf);

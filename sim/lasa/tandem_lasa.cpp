@@ -260,8 +260,8 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
         edot += v->scores.edot < b->scores.edot;
         dtwd += v->scores.dtwd < b->scores.dtwd;
       }
-      s << "| " << vpf << " | " << baseline << " | " << rmse << " | " << edot << " | " << dtwd << " | " << shapes
-        << " |\n";
+      s << "| " << vpf << " | " << baseline << " | " << rmse << " | " << edot << " | " << dtwd << " | "
+        << shapes << " |\n";
     }
   }
   s << "\n## Per shape\n\n| shape | method | demonstration | components | RMSE | edot | DTWD | RMS error | "
