@@ -1,6 +1,7 @@
 #include "benchmark.hpp"
 
 #include <chrono>
+#include <sstream>
 
 namespace tandem::lasa {
 
@@ -55,6 +56,17 @@ std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOp
                     static_cast<int>(single->demonstration().x.size()), secondsSince(start),
                     [single](const Vec2& x) { return single->velocity(x); }, single,
                     single->demonstration().x});
+
+  start = Clock::now();
+  const VpfOptions chosen = crossValidatedOptions(split, options.cv_lambdas, options.cv_speed_factors);
+  auto validated = std::make_shared<VpfField>(meanTrajectory(split.train), chosen);
+  std::ostringstream what;
+  what << "mean of demonstrations 1-4; Lambda_L " << chosen.lambda << " 1/s; v_th " << chosen.speed_factor
+       << " x top speed";
+  fields.push_back({"VPF (cross-validated mean)", what.str(), 0,
+                    static_cast<int>(validated->demonstration().x.size()), secondsSince(start),
+                    [validated](const Vec2& x) { return validated->velocity(x); }, validated,
+                    validated->demonstration().x});
   return fields;
 }
 

@@ -20,10 +20,12 @@ struct BenchmarkOptions {
   VpfOptions vpf;
   int grid = 10;      // convergence from grid x grid starts
   int trainings = 1;  // SEDS and LPV-DS trained this often per shape (seeds seed, seed + 1, ...)
+  // The cross-validated VPF's candidates (Lambda_L in 1/s, v_th / top speed).
+  std::vector<double> cv_lambdas{0.5, 1.0, 2.0, 4.0}, cv_speed_factors{1.0, 1.5, 2.0, 3.0};
 };
 
 struct LearnedField {
-  std::string method;         // "SEDS", "LPV-DS", "VPF (mean)", "VPF (best single)"
+  std::string method;  // "SEDS", "LPV-DS", "VPF (mean)", "VPF (best single)", "VPF (cross-validated mean)"
   std::string demonstration;  // what it was learned from
   int training = 0;           // which of the trainings (0 for the VPF: deterministic, once)
   int components = 0;         // Gaussians (SEDS, LPV-DS); demonstration samples (VPF)

@@ -244,7 +244,7 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
   // Where each VPF is better (lower) than each baseline's mean over its trainings, per metric.
   s << "\n## Single-pattern shapes where the VPF is better than a baseline (means over its trainings)\n\n"
        "| VPF | baseline | RMSE | edot | DTWD | of shapes |\n|---|---|---|---|---|---|\n";
-  for (const char* vpf : {"VPF (mean)", "VPF (best single)"}) {
+  for (const char* vpf : {"VPF (mean)", "VPF (best single)", "VPF (cross-validated mean)"}) {
     for (const char* baseline : {"SEDS", "LPV-DS"}) {
       int rmse = 0, edot = 0, dtwd = 0, shapes = 0;
       for (const ShapeResult& r : per_shape) {
@@ -430,7 +430,7 @@ int main(int argc, char** argv) {
       if (!d) continue;
       std::vector<LearnedField> first;  // the first training of each method
       for (const LearnedField& f : d->second) {
-        if (f.training == 0) first.push_back(f);
+        if (f.training == 0 && f.method != "VPF (cross-validated mean)") first.push_back(f);  // Fig. 4's four
       }
       writeFigure(out + "/fig4/" + d->first.shape, d->first, first);
       std::cout << "tandem-lasa: figure " << out << "/fig4/" << d->first.shape << "/fig4.png\n";

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "evaluation.hpp"
+
 namespace tandem::lasa {
 
 namespace {
@@ -94,6 +96,39 @@ int bestSingleDemonstration(const ShapeSplit& split, const VpfOptions& options) 
       best = static_cast<int>(d);
     }
   }
+  return best;
+}
+
+VpfOptions crossValidatedOptions(const ShapeSplit& split, const std::vector<double>& lambdas,
+                                 const std::vector<double>& speed_factors, double* held_out_edot) {
+  if (split.train.size() < 2 || lambdas.empty() || speed_factors.empty()) {
+    throw std::invalid_argument("cross-validation: needs two training demonstrations and candidates");
+  }
+  VpfOptions best;
+  double best_edot = INFINITY, best_rmse = INFINITY;
+  for (double lambda : lambdas) {
+    for (double factor : speed_factors) {
+      const VpfOptions candidate{lambda, factor};
+      double edot = 0.0, rmse = 0.0;
+      for (std::size_t k = 0; k < split.train.size(); ++k) {
+        std::vector<Trajectory> others;
+        for (std::size_t j = 0; j < split.train.size(); ++j) {
+          if (j != k) others.push_back(split.train[j]);
+        }
+        const VpfField field(meanTrajectory(others), candidate);
+        const Field f = [&field](const Vec2& x) { return field.velocity(x); };
+        edot += meanEdot(f, split.train[k].x, split.train[k].v) / static_cast<double>(split.train.size());
+        rmse +=
+            publishedRmse(f, split.train[k].x, split.train[k].v) / static_cast<double>(split.train.size());
+      }
+      if (edot < best_edot || (edot == best_edot && rmse < best_rmse)) {
+        best = candidate;
+        best_edot = edot;
+        best_rmse = rmse;
+      }
+    }
+  }
+  if (held_out_edot) *held_out_edot = best_edot;
   return best;
 }
 

@@ -45,4 +45,12 @@ Trajectory meanTrajectory(const std::vector<Trajectory>& trajectories);
 // all training samples (training data only; the "single best" demonstration).
 int bestSingleDemonstration(const ShapeSplit& split, const VpfOptions& options);
 
+// Lambda_L and v_th for the mean demonstration chosen by leave-one-out cross-validation on
+// the training demonstrations only: for each candidate of `lambdas` x `speed_factors` and
+// each training demonstration k, the field of the mean of the other three is scored on k's
+// samples; the candidate with the smallest edot averaged over the four folds is chosen (the
+// metric the fixed gains lag on; ties to the smaller RMSE). `held_out_edot` gets its score.
+VpfOptions crossValidatedOptions(const ShapeSplit& split, const std::vector<double>& lambdas,
+                                 const std::vector<double>& speed_factors, double* held_out_edot = nullptr);
+
 }  // namespace tandem::lasa

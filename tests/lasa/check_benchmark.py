@@ -19,7 +19,7 @@ import sys
 
 SHAPES = ["Line", "Leaf_1", "Leaf_2", "Multi_Models_1"]
 FIGURES = ["Leaf_1", "Leaf_2"]
-METHODS = ["SEDS", "SEDS", "LPV-DS", "LPV-DS", "VPF (mean)", "VPF (best single)"]
+METHODS = ["SEDS", "SEDS", "LPV-DS", "LPV-DS", "VPF (mean)", "VPF (best single)", "VPF (cross-validated mean)"]
 TRAININGS = 2
 failures = []
 

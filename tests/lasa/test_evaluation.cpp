@@ -135,6 +135,30 @@ TEST(LasaMetrics, VpfFollowsAStraightDemonstrationAndAttractsToIt) {
   CHECK(converges([&](const Vec2& x) { return f.velocity(x); }, Vec2(-20.0, 30.0), Vec2::Zero()));
 }
 
+// Four parallel straight demonstrations 0.5 apart: a held-out one lies beside the mean of
+// the others, where the feedback Lambda_L (ybar - y) turns the field away from the held-out
+// velocity (5, 0). The angle grows with Lambda_L, so the smallest gain of the grid has the
+// smallest edot (worked out by hand); v_th is one of the grid's.
+TEST(LasaMetrics, CrossValidationChoosesOnTheTrainingDemonstrationsAlone) {
+  ShapeSplit split;
+  for (int k = 0; k < 4; ++k) {
+    Trajectory tr = straight();
+    for (Vec2& x : tr.x) x.y() += 0.5 * k;
+    split.train.push_back(tr);
+  }
+  double edot = -1.0;
+  const VpfOptions chosen = crossValidatedOptions(split, {0.5, 1.0, 2.0, 4.0}, {1.0, 1.5, 2.0, 3.0}, &edot);
+  DOUBLES_EQUAL(0.5, chosen.lambda, 0.0);
+  CHECK(chosen.speed_factor == 1.0 || chosen.speed_factor == 1.5 || chosen.speed_factor == 2.0 ||
+        chosen.speed_factor == 3.0);
+  CHECK(edot > 0.0);
+  // The larger gains do turn the field more on the held-out demonstrations.
+  double larger = -1.0;
+  crossValidatedOptions(split, {4.0}, {1.0}, &larger);
+  CHECK(larger > edot);
+  CHECK_THROWS(std::invalid_argument, crossValidatedOptions(split, {}, {1.0}));
+}
+
 TEST(LasaMetrics, BadInputIsRejectedWithItsReason) {
   std::vector<tandem::codegen::LasaDemo> six(6);
   try {
