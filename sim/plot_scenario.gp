@@ -8,6 +8,7 @@ set output dir."/path.png"
 set title title." : flange path (red) and placed demonstration (blue)"
 set xlabel "x (m)"; set ylabel "y (m)"; set zlabel "z (m)"
 set view 60, 30
+set xyplane relative 0
 set key top left
 splot dir."/demonstration.csv" using 1:2:3 with lines lw 2 lc rgb "#1f77b4" title "demonstration", \
       dir."/trajectory.csv" using 2:3:4 with lines lw 1.5 lc rgb "#d62728" title "reproduction"
