@@ -175,3 +175,8 @@ set_tests_properties(sim.TaughtDemonstrationGenerates PROPERTIES FIXTURES_REQUIR
 # faster than under coverage instrumentation, and the unit tests alone give the core's coverage.
 get_property(sim_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${sim_tests} PROPERTIES LABELS release)
+# The image in the loop answers in real time (50 ms at most): one QEMU at a time, so that two
+# of them and their hosts do not starve each other on a two-core machine.
+set_tests_properties(sim.CoreEqualsFirmware sim.CoreEqualsFirmwareSample sim.ButtonPressFirmware
+                     sim.FirmwareLinkLoss1 sim.FirmwareLinkLoss10 sim.FirmwareLinkBursts
+                     PROPERTIES RESOURCE_LOCK qemu_in_the_loop)
