@@ -34,7 +34,10 @@ def main():
     tool, out = sys.argv[1], sys.argv[2]
     shutil.rmtree(out, ignore_errors=True)
     run = subprocess.run([tool, "--out", out, "--shapes", ",".join(SHAPES), "--figures", ",".join(FIGURES),
-                          "--trainings", str(TRAININGS)], capture_output=True, text=True)
+                          "--trainings", str(TRAININGS),
+                          # one thread: in the coverage build the core's counters are not atomic,
+                          # and two threads would corrupt them for gcovr
+                          "--jobs", "1"], capture_output=True, text=True)
     sys.stdout.write(run.stdout)
     sys.stderr.write(run.stderr)
     check(run.returncode == 0, f"tandem-lasa exited with {run.returncode}")
