@@ -1,5 +1,6 @@
 #include "gmm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -16,12 +17,31 @@ double logGaussian(const Eigen::VectorXd& x, const Eigen::VectorXd& mean, const 
 
 namespace {
 
-Eigen::VectorXd logWeighted(const Gmm& g, const Eigen::VectorXd& x) {
-  Eigen::VectorXd l(g.components());
-  for (int k = 0; k < g.components(); ++k)
-    l[k] = std::log(g.priors[k]) + logGaussian(x, g.means[k], g.covariances[k]);
-  return l;
-}
+// The components' Cholesky factors and log weights (log prior + log normalizer), factored
+// once per use rather than once per point.
+struct Factored {
+  std::vector<Eigen::MatrixXd> lower;
+  std::vector<double> log_weight;
+
+  explicit Factored(const Gmm& g) {
+    for (int k = 0; k < g.components(); ++k) {
+      const Eigen::LLT<Eigen::MatrixXd> llt(g.covariances[k]);
+      lower.push_back(llt.matrixL());
+      const double d = static_cast<double>(g.covariances[k].rows());
+      log_weight.push_back(std::log(g.priors[k]) - lower.back().diagonal().array().log().sum() -
+                           0.5 * d * std::log(2.0 * M_PI));
+    }
+  }
+
+  Eigen::VectorXd logWeighted(const Gmm& g, const Eigen::VectorXd& x) const {
+    Eigen::VectorXd l(g.components());
+    for (int k = 0; k < g.components(); ++k) {
+      const Eigen::VectorXd z = lower[k].triangularView<Eigen::Lower>().solve(x - g.means[k]);
+      l[k] = log_weight[k] - 0.5 * z.squaredNorm();
+    }
+    return l;
+  }
+};
 
 double logSumExp(const Eigen::VectorXd& l) {
   const double m = l.maxCoeff();
@@ -31,13 +51,14 @@ double logSumExp(const Eigen::VectorXd& l) {
 }  // namespace
 
 Eigen::VectorXd Gmm::posteriors(const Eigen::VectorXd& x) const {
-  const Eigen::VectorXd l = logWeighted(*this, x);
+  const Eigen::VectorXd l = Factored(*this).logWeighted(*this, x);
   return (l.array() - logSumExp(l)).exp();
 }
 
 double Gmm::logLikelihood(const Eigen::MatrixXd& data) const {
+  const Factored f(*this);
   double sum = 0.0;
-  for (int i = 0; i < data.cols(); ++i) sum += logSumExp(logWeighted(*this, data.col(i)));
+  for (int i = 0; i < data.cols(); ++i) sum += logSumExp(f.logWeighted(*this, data.col(i)));
   return sum;
 }
 
@@ -69,8 +90,9 @@ Gmm fitGmm(const Eigen::MatrixXd& data, int components, std::uint64_t seed, cons
   double previous = -std::numeric_limits<double>::infinity();
   for (int it = 0; it < o.iterations; ++it) {
     double ll = 0.0;
+    const Factored f(g);
     for (int i = 0; i < n; ++i) {  // E step
-      const Eigen::VectorXd l = logWeighted(g, data.col(i));
+      const Eigen::VectorXd l = f.logWeighted(g, data.col(i));
       const double s = logSumExp(l);
       ll += s;
       r.col(i) = (l.array() - s).exp();
@@ -101,6 +123,26 @@ double bic(const Gmm& g, const Eigen::MatrixXd& data) {
   const double d = static_cast<double>(data.rows()), k = g.components();
   const double parameters = (k - 1) + k * d + k * d * (d + 1) / 2;
   return -2.0 * g.logLikelihood(data) + parameters * std::log(static_cast<double>(data.cols()));
+}
+
+int bicElbow(const std::vector<double>& bics) {
+  if (bics.empty()) throw std::invalid_argument("bicElbow: no BIC values");
+  const int n = static_cast<int>(bics.size());
+  const auto lowest = std::min_element(bics.begin(), bics.end());
+  const double top = *std::max_element(bics.begin(), bics.end()), range = top - *lowest;
+  if (n < 3 || !(range > 0.0)) return static_cast<int>(lowest - bics.begin()) + 1;
+  int best = static_cast<int>(lowest - bics.begin()) + 1;
+  double farthest = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {  // chord height minus curve height, in scaled units
+    const double s = static_cast<double>(i) / (n - 1);
+    const double chord = ((1.0 - s) * bics.front() + s * bics.back() - *lowest) / range;
+    const double below = chord - (bics[static_cast<std::size_t>(i)] - *lowest) / range;
+    if (below > farthest) {
+      farthest = below;
+      best = i + 1;
+    }
+  }
+  return best;
 }
 
 }  // namespace tandem::lasa

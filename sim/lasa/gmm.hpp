@@ -35,4 +35,9 @@ Gmm fitGmm(const Eigen::MatrixXd& data, int components, std::uint64_t seed, cons
 // Bayesian information criterion of a fit (lower is better).
 double bic(const Gmm& gmm, const Eigen::MatrixXd& data);
 
+// The elbow of a BIC curve bics[K - 1], K = 1..size: the K whose point lies farthest below
+// the chord from the first point to the last (both axes scaled to [0, 1]), where adding
+// components stops paying. A curve with no point below its chord gives its minimum's K.
+int bicElbow(const std::vector<double>& bics);
+
 }  // namespace tandem::lasa

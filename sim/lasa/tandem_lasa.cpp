@@ -209,8 +209,13 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
        "sample-by-sample mean of demonstrations 1-4 (the paper's choice); VPF (best single) the training "
        "demonstration whose field has the smallest velocity RMSE over all training samples. VPF: Lambda_L = "
     << o.vpf.lambda << " I 1/s, v_th = " << o.vpf.speed_factor
-    << " x the encoded demonstration's top speed. SEDS: " << o.seds.components
-    << " Gaussians, MSE objective, COBYLA " << o.seds.evaluations << " evaluations. LPV-DS: BIC over 1.."
+    << " x the encoded demonstration's top speed. SEDS: "
+    << (o.seds.components > 0 ? std::to_string(o.seds.components)
+                              : "BIC elbow over 1.." + std::to_string(o.seds.max_components))
+    << " Gaussians over [x; xdot], the authors' start, "
+    << (o.seds.objective == SedsObjective::MeanSquaredError ? "MSE" : "likelihood")
+    << " objective, SLSQP with analytic gradients, " << o.seds.evaluations
+    << " evaluations, Gaussians at least " << o.seds.min_width << " wide. LPV-DS: BIC over 1.."
     << o.lpv_ds.max_components << " Gaussians, P-QLF, COBYLA " << o.lpv_ds.evaluations
     << " evaluations. Reproductions: forward Euler, dt " << kEulerStep << " s, at most " << kMaxSteps
     << " steps, from the 20th kept sample of each test demonstration; converged = within " << kArrivalRadius
@@ -363,8 +368,23 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-3, 1e3));
   app.add_option("--speed-factor", options.vpf.speed_factor, "VPF v_th / top demonstrated speed")
       ->check(CLI::Range(0.1, 100.0));
-  app.add_option("--seds-components", options.seds.components, "SEDS Gaussians")->check(CLI::Range(1, 20));
-  app.add_option("--evaluations", options.seds.evaluations, "COBYLA budget of SEDS and LPV-DS")
+  app.add_option("--seds-components", options.seds.components, "SEDS Gaussians (0: the BIC elbow)")
+      ->check(CLI::Range(0, 20));
+  app.add_option("--seds-max-components", options.seds.max_components, "SEDS: the BIC elbow's largest K")
+      ->check(CLI::Range(3, 30));
+  const std::map<std::string, SedsObjective> objectives{{"mse", SedsObjective::MeanSquaredError},
+                                                        {"likelihood", SedsObjective::Likelihood}};
+  app.add_option("--seds-objective", options.seds.objective, "SEDS objective: mse or likelihood")
+      ->transform(CLI::CheckedTransformer(objectives, CLI::ignore_case));
+  app.add_option("--seds-evaluations", options.seds.evaluations, "SLSQP budget of SEDS")
+      ->check(CLI::Range(10, 1000000));
+  app.add_option("--seds-min-width", options.seds.min_width,
+                 "SEDS: smallest standard deviation of a Gaussian (the data's RMS extent is 1)")
+      ->check(CLI::Range(1e-4, 0.5));
+  app.add_option("--seds-margin", options.seds.margin,
+                 "SEDS: lambda_max(A_k + A_k^T) <= -margin (normalized units)")
+      ->check(CLI::Range(1e-6, 10.0));
+  app.add_option("--evaluations", options.lpv_ds.evaluations, "COBYLA budget of LPV-DS")
       ->check(CLI::Range(10, 1000000));
   app.add_option("--trainings", options.trainings, "SEDS and LPV-DS trainings per shape (seeds 1, 2, ...)")
       ->check(CLI::Range(1, 100));
@@ -372,7 +392,6 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", jobs, "shapes learned in parallel (default: the cores)")
       ->check(CLI::Range(1, 256));
   CLI11_PARSE(app, argc, argv);
-  options.lpv_ds.evaluations = options.seds.evaluations;
 
   try {
     const std::vector<std::string> shapes = shapes_list.empty() ? allShapes(data) : split(shapes_list);

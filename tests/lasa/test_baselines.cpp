@@ -3,6 +3,7 @@
 // grid), and every method, the project's generator included, reproduces the shape within
 // the stated tolerances.
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "evaluation.hpp"
@@ -85,13 +86,40 @@ TEST_GROUP(LasaLine) {
   }
 };
 
+// The authors' procedure: K at the BIC elbow over 1..15, SLSQP on the MSE from the safe start.
 TEST(LasaLine, SedsIsStableByConstructionAndReproducesLine) {
-  const SedsResult r = learnSeds(split.train_x, split.train_v, split.target, SedsOptions{});
+  const SedsOptions o;
+  const SedsResult r = learnSeds(split.train_x, split.train_v, split.target, o);
+  LONGS_EQUAL(o.max_components, r.bic.size());
+  CHECK(r.ds.components() >= 2 && r.ds.components() < o.max_components);           // an elbow, not an end
   for (const Mat2& a : r.ds.a) CHECK(largestEigenvalue(a + a.transpose()) < 0.0);  // A_k + A_k^T < 0
-  for (const Mat2& c : r.ds.covariances) CHECK(-largestEigenvalue(-c) > 0.0);      // Sigma_k > 0
+  CHECK(r.largest_eigenvalue < 0.0);
+  for (const Mat2& c : r.ds.covariances) CHECK(-largestEigenvalue(-c) > 0.0);  // Sigma_k > 0
   CHECK(lyapunovDecreasesOnGrid(r.ds, Mat2::Identity()));
-  CHECK(r.final_mse < r.initial_mse);  // the optimization improved on the EM start
+  CHECK(r.final_mse < 0.5 * r.initial_mse);  // the optimization improved on the safe start
+  CHECK(r.evaluations > 10 && r.evaluations <= o.evaluations + 1);
   checkReproduces([&](const Vec2& x) { return r.ds.velocity(x); }, "SEDS");
+}
+
+TEST(LasaLine, SedsWithTheLikelihoodObjectiveIsStableAndReproducesLine) {
+  SedsOptions o;
+  o.objective = SedsObjective::Likelihood;
+  o.components = 4;
+  const SedsResult r = learnSeds(split.train_x, split.train_v, split.target, o);
+  CHECK(r.bic.empty());
+  LONGS_EQUAL(4, r.ds.components());
+  CHECK(r.largest_eigenvalue < 0.0);
+  CHECK(lyapunovDecreasesOnGrid(r.ds, Mat2::Identity()));
+  checkReproduces([&](const Vec2& x) { return r.ds.velocity(x); }, "SEDS (likelihood)");
+}
+
+TEST(LasaLine, SedsRejectsOutOfRangeOptions) {
+  SedsOptions o;
+  o.min_width = 0.0;
+  CHECK_THROWS(std::invalid_argument, learnSeds(split.train_x, split.train_v, split.target, o));
+  o = SedsOptions{};
+  o.components = -1;
+  CHECK_THROWS(std::invalid_argument, learnSeds(split.train_x, split.train_v, split.target, o));
 }
 
 TEST(LasaLine, LpvDsIsStableByConstructionAndReproducesLine) {
