@@ -26,6 +26,7 @@ packages=(
   libsundials-dev           # CVODE: the passivity suite's task-space plant
   libz3-dev                 # SMT proofs of the tank and authority bounds
   libnlopt-cxx-dev libnlopt-dev  # SEDS and LPV-DS learning (LASA benchmark)
+  libdsdp-dev               # the semidefinite programs of LPV-DS (LASA benchmark)
 )
 
 missing=()

@@ -1,9 +1,12 @@
 // LPV-DS (Figueroa and Billard, CoRL 2018): a Gaussian mixture over positions (EM, the
-// number of components by BIC) and linear systems A_k learned with NLopt (COBYLA) for the
-// mean squared velocity error under the P-QLF stability constraint
-//   A_k^T P + P A_k negative definite,  P positive definite,
-// with P estimated first from the data (the quadratic Lyapunov function the demonstrations
-// violate least). x* is globally asymptotically stable (V = (x - x*)^T P (x - x*)).
+// number of components by BIC over 1..15) and linear systems A_k fitted to the velocities by
+// the convex A-step of stable_least_squares.hpp (an SDP, solved globally by DSDP) under one
+// of the paper's stability constraints:
+//   O1: A_k + A_k^T negative definite                (V = |x - x*|^2)
+//   O3: A_k^T P + P A_k negative definite, P > 0     (V = (x - x*)^T P (x - x*)), with P
+//       estimated first from the data (the quadratic Lyapunov function they violate least)
+// or both, keeping the one with the smaller training error (the published figures are the
+// best of the paper's variants). x* is globally asymptotically stable by construction.
 #pragma once
 
 #include <cstdint>
@@ -13,18 +16,23 @@
 
 namespace tandem::lasa {
 
+enum class LpvDsConstraint { O1, O3, BestOfO1O3 };
+
 struct LpvDsOptions {
-  int max_components = 7;  // BIC chooses among 1..max
-  int evaluations = 6000;
-  double margin = 1e-3;
+  int max_components = 15;  // BIC chooses among 1..max, as the authors' model selection
+  LpvDsConstraint constraint = LpvDsConstraint::BestOfO1O3;
+  int evaluations = 2000;  // COBYLA's budget for P (O3)
+  double margin = 1e-3;    // in the normalized units of scaled_data.hpp
   std::uint64_t seed = 1;
 };
 
 struct LpvDsResult {
   MixtureDs ds;
-  Mat2 p = Mat2::Identity();  // the P-QLF
-  double final_mse = 0.0;
-  int evaluations = 0;
+  Mat2 p = Mat2::Identity();  // the Lyapunov matrix of the kept variant (I for O1)
+  LpvDsConstraint kept = LpvDsConstraint::O1;
+  double final_mse = 0.0;  // over the training points, data units
+  int evaluations = 0;     // COBYLA's (P) plus DSDP's iterations
+  bool converged = true;   // DSDP converged on every A-step solved
 };
 
 LpvDsResult learnLpvDs(const std::vector<Vec2>& positions, const std::vector<Vec2>& velocities,

@@ -215,9 +215,14 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
     << " Gaussians over [x; xdot], the authors' start, "
     << (o.seds.objective == SedsObjective::MeanSquaredError ? "MSE" : "likelihood")
     << " objective, SLSQP with analytic gradients, " << o.seds.evaluations
-    << " evaluations, Gaussians at least " << o.seds.min_width << " wide. LPV-DS: BIC over 1.."
-    << o.lpv_ds.max_components << " Gaussians, P-QLF, COBYLA " << o.lpv_ds.evaluations
-    << " evaluations. Reproductions: forward Euler, dt " << kEulerStep << " s, at most " << kMaxSteps
+    << " evaluations, eigenvalue margin " << o.seds.margin
+    << ". LPV-DS: position GMM, K at the BIC minimum over 1.." << o.lpv_ds.max_components
+    << " on every 4th sample, A_k by an SDP (DSDP) under "
+    << (o.lpv_ds.constraint == LpvDsConstraint::O1 ? "O1 (A_k + A_k^T < 0)"
+        : o.lpv_ds.constraint == LpvDsConstraint::O3
+            ? "O3 (A_k^T P + P A_k < 0, P from the data)"
+            : "O1 and O3, the one with the smaller training error kept")
+    << ". Reproductions: forward Euler, dt " << kEulerStep << " s, at most " << kMaxSteps
     << " steps, from the 20th kept sample of each test demonstration; converged = within " << kArrivalRadius
     << " unit of the target. Grid: " << o.grid << " x " << o.grid
     << " starts over the demonstrations' bounding box grown by 25 % per side. RMSE, edot and DTWD are "
@@ -384,8 +389,14 @@ int main(int argc, char** argv) {
   app.add_option("--seds-margin", options.seds.margin,
                  "SEDS: lambda_max(A_k + A_k^T) <= -margin (normalized units)")
       ->check(CLI::Range(1e-6, 10.0));
-  app.add_option("--evaluations", options.lpv_ds.evaluations, "COBYLA budget of LPV-DS")
+  app.add_option("--evaluations", options.lpv_ds.evaluations, "LPV-DS: COBYLA budget of P (O3)")
       ->check(CLI::Range(10, 1000000));
+  app.add_option("--lpv-max-components", options.lpv_ds.max_components, "LPV-DS: BIC's largest K")
+      ->check(CLI::Range(1, 30));
+  const std::map<std::string, LpvDsConstraint> constraints{
+      {"o1", LpvDsConstraint::O1}, {"o3", LpvDsConstraint::O3}, {"best", LpvDsConstraint::BestOfO1O3}};
+  app.add_option("--lpv-constraint", options.lpv_ds.constraint, "LPV-DS: o1, o3 or best (of the two)")
+      ->transform(CLI::CheckedTransformer(constraints, CLI::ignore_case));
   app.add_option("--trainings", options.trainings, "SEDS and LPV-DS trainings per shape (seeds 1, 2, ...)")
       ->check(CLI::Range(1, 100));
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

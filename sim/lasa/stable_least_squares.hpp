@@ -1,0 +1,33 @@
+// LPV-DS's A-step (Figueroa and Billard, CoRL 2018, Sec. 4): the linear systems A_k that fit
+// the demonstrations' velocities best under the Lyapunov condition of a given P > 0,
+//   minimize   mean_i |sum_k h_k(x_i) A_k (x_i - x*) - xdot_i|^2
+//   subject to A_k^T P + P A_k <= -margin I       (k = 1..K; P = I is the paper's O1, a
+//                                                  learned P its O3)
+// a convex problem, solved globally as a semidefinite program with DSDP (Benson and Ye):
+// the quadratic objective through its epigraph t >= |R a - d|^2 (R^T R the normal matrix),
+// which the Schur complement makes one linear matrix inequality, and one 2 x 2 inequality per
+// component.
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "mixture_ds.hpp"
+
+namespace tandem::lasa {
+
+struct StableLeastSquares {
+  std::vector<Mat2> a;  // A_k, satisfying the constraints
+  double mse = 0.0;     // the objective at a
+  int iterations = 0;   // DSDP's
+  bool converged = false;
+};
+
+// x: the samples relative to x*; v: their velocities; h: each sample's K posteriors.
+// Throws std::invalid_argument for inconsistent sizes, a P that is not positive definite or a
+// margin <= 0, std::runtime_error when DSDP fails.
+StableLeastSquares solveStableLeastSquares(const std::vector<Vec2>& x, const std::vector<Vec2>& v,
+                                           const std::vector<Eigen::VectorXd>& h, const Mat2& p,
+                                           double margin);
+
+}  // namespace tandem::lasa
