@@ -145,13 +145,15 @@ add_subdirectory(sim)
 # The LASA benchmark: its metrics, and the three methods on Line (reads ../shared/data/lasa);
 # then the benchmark itself on a few shapes.
 add_executable(tandem_lasa_tests lasa/main.cpp lasa/test_baselines.cpp lasa/test_evaluation.cpp
-                                 lasa/test_seds_objective.cpp lasa/test_stable_least_squares.cpp)
+                                 lasa/test_seds_objective.cpp lasa/test_stable_least_squares.cpp
+                                 lasa/test_pc_gmm.cpp)
 target_link_libraries(tandem_lasa_tests PRIVATE tandem_lasa tandem_codegen PkgConfig::CPPUTEST)
 target_compile_definitions(tandem_lasa_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME lasa.Line COMMAND tandem_lasa_tests -v -g LasaLine)
 add_test(NAME lasa.Metrics COMMAND tandem_lasa_tests -v -g LasaMetrics)
 add_test(NAME lasa.SedsObjective COMMAND tandem_lasa_tests -v -g SedsObjective -g BicElbow)
 add_test(NAME lasa.StableLeastSquares COMMAND tandem_lasa_tests -v -g StableLeastSquares)
+add_test(NAME lasa.PcGmm COMMAND tandem_lasa_tests -v -g PcGmm)
 add_test(NAME lasa.Benchmark
          COMMAND ${CMAKE_COMMAND} -E env python3 ${CMAKE_CURRENT_SOURCE_DIR}/lasa/check_benchmark.py
                  $<TARGET_FILE:tandem-lasa> ${CMAKE_CURRENT_BINARY_DIR}/lasa-benchmark)

@@ -2,7 +2,7 @@
 # their learning is thousands of NLopt evaluations over thousands of samples.
 set_property(DIRECTORY PROPERTY COMPILE_OPTIONS -Wall -Wextra -Wpedantic -Werror -O2)
 find_package(NLopt CONFIG REQUIRED PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
-add_library(tandem_lasa STATIC gmm.cpp mixture_ds.cpp seds_objective.cpp seds.cpp stable_least_squares.cpp lpv_ds.cpp)
+add_library(tandem_lasa STATIC gmm.cpp mixture_ds.cpp seds_objective.cpp seds.cpp stable_least_squares.cpp pc_gmm.cpp lpv_ds.cpp)
 target_include_directories(tandem_lasa PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # DSDP (Debian's libdsdp-dev): the semidefinite programs of LPV-DS's A-step.
 find_path(DSDP_INCLUDE_DIR dsdp/dsdp5.h REQUIRED)

@@ -42,6 +42,12 @@ std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOp
     o.seed += t;
     return std::make_shared<LpvDsResult>(learnLpvDs(split.train_x, split.train_v, split.target, o));
   });
+  trained("LPV-DS (PC-GMM)", [&](std::uint64_t t) {
+    LpvDsOptions o = options.lpv_ds;
+    o.mixture = LpvDsMixture::PhysicallyConsistent;
+    o.seed += t;
+    return std::make_shared<LpvDsResult>(learnLpvDs(split.train_x, split.train_v, split.target, o));
+  });
 
   auto start = Clock::now();
   auto mean = std::make_shared<VpfField>(meanTrajectory(split.train), options.vpf);

@@ -55,11 +55,23 @@ LpvDsResult learnLpvDs(const std::vector<Vec2>& positions, const std::vector<Vec
   // single-pattern shapes: RMSE 6.53, edot 0.097, DTWD 2747 against 5.98, 0.091, 2205.)
   Eigen::MatrixXd every_4th(2, (x.cols() + 3) / 4);
   for (Eigen::Index i = 0; i < every_4th.cols(); ++i) every_4th.col(i) = x.col(4 * i);
-  std::vector<double> bics;
-  for (int k = 1; k <= std::min<int>(o.max_components, static_cast<int>(every_4th.cols())); ++k)
-    bics.push_back(bic(fitGmm(every_4th, k, o.seed + static_cast<std::uint64_t>(k)), every_4th));
-  const int components = static_cast<int>(std::min_element(bics.begin(), bics.end()) - bics.begin()) + 1;
-  const Gmm g = fitGmm(x, components, o.seed + static_cast<std::uint64_t>(components));
+  Gmm g;
+  if (o.mixture == LpvDsMixture::PhysicallyConsistent) {
+    std::vector<Vec2> x4, v4;
+    for (std::size_t i = 0; i < data.x.size(); i += 4) {
+      x4.push_back(data.x[i]);
+      v4.push_back(data.v[i]);
+    }
+    PcGmmOptions pc = o.pc_gmm;
+    pc.seed = o.seed;
+    g = fitPcGmm(x4, v4, pc).gmm;
+  } else {
+    std::vector<double> bics;
+    for (int k = 1; k <= std::min<int>(o.max_components, static_cast<int>(every_4th.cols())); ++k)
+      bics.push_back(bic(fitGmm(every_4th, k, o.seed + static_cast<std::uint64_t>(k)), every_4th));
+    const int components = static_cast<int>(std::min_element(bics.begin(), bics.end()) - bics.begin()) + 1;
+    g = fitGmm(x, components, o.seed + static_cast<std::uint64_t>(components));
+  }
   std::vector<Eigen::VectorXd> h;
   for (const Vec2& xi : data.x) h.push_back(g.posteriors(xi));
 

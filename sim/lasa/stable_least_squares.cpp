@@ -38,7 +38,7 @@ void check(int code, const char* what) {
 
 StableLeastSquares solveStableLeastSquares(const std::vector<Vec2>& x, const std::vector<Vec2>& v,
                                            const std::vector<Eigen::VectorXd>& h, const Mat2& p,
-                                           double margin) {
+                                           double margin, double ridge) {
   if (x.empty() || x.size() != v.size() || x.size() != h.size())
     throw std::invalid_argument("solveStableLeastSquares: x, v and h must be non-empty and of one length");
   const int k_count = static_cast<int>(h.front().size());
@@ -46,8 +46,8 @@ StableLeastSquares solveStableLeastSquares(const std::vector<Vec2>& x, const std
     if (hi.size() != k_count || k_count < 1)
       throw std::invalid_argument("solveStableLeastSquares: every sample needs K >= 1 posteriors");
   }
-  if (!(margin > 0.0) || !(-largestEigenvalue(-p) > 0.0) || !p.allFinite())
-    throw std::invalid_argument("solveStableLeastSquares: margin > 0 and P positive definite");
+  if (!(margin > 0.0) || !(ridge >= 0.0) || !(-largestEigenvalue(-p) > 0.0) || !p.allFinite())
+    throw std::invalid_argument("solveStableLeastSquares: margin > 0, ridge >= 0 and P positive definite");
 
   // The objective mean_i |M_i a - v_i|^2 with a = (vec A_1, ..., vec A_K) (column-major) and
   // M_i = [h_i1 (x_i^T (x) I), ..., h_iK (x_i^T (x) I)] is a^T Q a - 2 q^T a + c.
@@ -67,11 +67,9 @@ StableLeastSquares solveStableLeastSquares(const std::vector<Vec2>& x, const std
     q.noalias() += m.transpose() * v[i] / count;
     c += v[i].squaredNorm() / count;
   }
-  // Q = R^T R (a component no sample sees makes Q singular: a small ridge keeps it definite
-  // and that component's A at its smallest feasible norm). Then the objective is
-  // |R a - d|^2 + c - |d|^2 with d = R^-T q.
-  const double ridge = 1e-9 * std::max(q_matrix.trace() / n, 1e-300);
-  q_matrix.diagonal().array() += ridge;
+  // The ridge: Q + ridge mean(diag Q) I = R^T R. Then the objective is |R a - d|^2 + const
+  // with d = R^-T q.
+  q_matrix.diagonal().array() += ridge * q_matrix.trace() / n;
   const Eigen::LLT<Eigen::MatrixXd> llt(q_matrix);
   if (llt.info() != Eigen::Success)
     throw std::runtime_error("solveStableLeastSquares: normal matrix not definite");

@@ -24,10 +24,16 @@ struct StableLeastSquares {
 };
 
 // x: the samples relative to x*; v: their velocities; h: each sample's K posteriors.
-// Throws std::invalid_argument for inconsistent sizes, a P that is not positive definite or a
-// margin <= 0, std::runtime_error when DSDP fails.
+// ridge: a Tikhonov term ridge * mean(diag Q) * |a|^2 added to the objective (Q its normal
+// matrix, a the entries of every A_k). The data do not see every direction of a (the part of
+// A_k across a straight segment, a component that owns no sample), and on such a flat, unbounded
+// face of the feasible set an interior-point solver stops anywhere: the ridge picks the
+// smallest A_k there and makes the solution unique (measured, 8 shapes: EM LPV-DS RMSE 6.45
+// with 1e-9, 6.15 with 1e-4; PC-GMM 5.75 and 4.50; Line alone 12.6 and 10.2, 15.3 and 5.6).
+// Throws std::invalid_argument for inconsistent sizes, a P that is not positive definite, a
+// margin <= 0 or a ridge < 0, std::runtime_error when DSDP fails.
 StableLeastSquares solveStableLeastSquares(const std::vector<Vec2>& x, const std::vector<Vec2>& v,
                                            const std::vector<Eigen::VectorXd>& h, const Mat2& p,
-                                           double margin);
+                                           double margin, double ridge = 1e-4);
 
 }  // namespace tandem::lasa

@@ -238,6 +238,29 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
     s << "## Overall, single-pattern shapes (the published figures' set)\n\n"
       << overallTable(single, true) << "\n";
   }
+  if (!single.empty()) {
+    // Each baseline's RMSE against its published figure and the target it was built to meet.
+    struct Target {
+      const char* ours;
+      const PublishedFigure& published;
+      double tolerance;
+    };
+    const Target targets[] = {{"SEDS", kPublished[0], 0.05},
+                              {"LPV-DS", kPublished[1], 0.05},
+                              {"LPV-DS (PC-GMM)", kPublished[2], 0.10}};
+    s << "## The baselines against their published figures (RMSE; single-pattern shapes)\n\n"
+         "| ours | published | ours | published | ratio | target | met |\n|---|---|---|---|---|---|---|\n";
+    for (const Target& t : targets) {
+      const auto it =
+          std::find_if(single.begin(), single.end(), [&](const auto& p) { return p.first == t.ours; });
+      if (it == single.end()) continue;
+      const double ratio = it->second.rmse / t.published.rmse;
+      s << "| " << t.ours << " | " << t.published.method << " | " << fixed(it->second.rmse, 3) << " | "
+        << t.published.rmse << " | " << fixed(ratio, 3) << " | <= " << fixed(1.0 + t.tolerance, 2) << " | "
+        << (ratio <= 1.0 + t.tolerance ? "yes" : "no") << " |\n";
+    }
+    s << "\n";
+  }
   s << "## Overall, every evaluated shape\n\n" << overallTable(overall(results, false), false) << "\n";
   const std::vector<ShapeResult> per_shape = meanOverTrainings(results);
   s << "## SEDS on Leaf_1 and Leaf_2 beside its published figures\n\n| shape | RMSE (ours / published) | "
@@ -255,7 +278,7 @@ std::string markdown(const std::vector<ShapeResult>& results, const BenchmarkOpt
   s << "\n## Single-pattern shapes where the VPF is better than a baseline (means over its trainings)\n\n"
        "| VPF | baseline | RMSE | edot | DTWD | of shapes |\n|---|---|---|---|---|---|\n";
   for (const char* vpf : {"VPF (mean)", "VPF (best single)", "VPF (cross-validated mean)"}) {
-    for (const char* baseline : {"SEDS", "LPV-DS"}) {
+    for (const char* baseline : {"SEDS", "LPV-DS", "LPV-DS (PC-GMM)"}) {
       int rmse = 0, edot = 0, dtwd = 0, shapes = 0;
       for (const ShapeResult& r : per_shape) {
         if (!singlePattern(r.shape)) continue;
@@ -391,6 +414,19 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-6, 10.0));
   app.add_option("--evaluations", options.lpv_ds.evaluations, "LPV-DS: COBYLA budget of P (O3)")
       ->check(CLI::Range(10, 1000000));
+  app.add_option("--pc-alpha", options.lpv_ds.pc_gmm.alpha, "PC-GMM: the ddCRP's self-link weight")
+      ->check(CLI::Range(1e-6, 1e6));
+  app.add_option("--pc-length-scale", options.lpv_ds.pc_gmm.length_scale,
+                 "PC-GMM: the similarity's length scale (the data's RMS extent is 1)")
+      ->check(CLI::Range(1e-3, 10.0));
+  app.add_option("--pc-prior-width", options.lpv_ds.pc_gmm.prior_width,
+                 "PC-GMM: the NIW prior's cluster width (same units)")
+      ->check(CLI::Range(1e-3, 10.0));
+  app.add_option("--pc-sweeps", options.lpv_ds.pc_gmm.sweeps, "PC-GMM: Gibbs sweeps")
+      ->check(CLI::Range(1, 10000));
+  app.add_option("--lpv-margin", options.lpv_ds.margin,
+                 "LPV-DS: lambda_max(A_k^T P + P A_k) <= -margin (normalized units)")
+      ->check(CLI::Range(1e-6, 10.0));
   app.add_option("--lpv-max-components", options.lpv_ds.max_components, "LPV-DS: BIC's largest K")
       ->check(CLI::Range(1, 30));
   const std::map<std::string, LpvDsConstraint> constraints{

@@ -3,7 +3,7 @@
 
 Usage: check_benchmark.py TANDEM_LASA OUT_DIR
 
-Asserts: every shape has the four methods with finite metrics (SEDS and LPV-DS once per
+Asserts: every shape has every method with finite metrics (SEDS and LPV-DS once per
 training, two trainings here, the VPFs once); every method converges from every test start;
 the overall table's means and spreads are those of the CSV's rows (recomputed here: mean
 and population standard deviation over shapes and trainings); the tables carry the
@@ -19,7 +19,9 @@ import sys
 
 SHAPES = ["Line", "Leaf_1", "Leaf_2", "Multi_Models_1"]
 FIGURES = ["Leaf_1", "Leaf_2"]
-METHODS = ["SEDS", "SEDS", "LPV-DS", "LPV-DS", "VPF (mean)", "VPF (best single)", "VPF (cross-validated mean)"]
+TRAINED = ["SEDS", "LPV-DS", "LPV-DS (PC-GMM)"]
+METHODS = ["SEDS", "SEDS", "LPV-DS", "LPV-DS", "LPV-DS (PC-GMM)", "LPV-DS (PC-GMM)", "VPF (mean)", "VPF (best single)",
+           "VPF (cross-validated mean)"]
 TRAININGS = 2
 failures = []
 
@@ -74,7 +76,7 @@ def main():
         check(cells is not None, f"overall table lacks {method}")
         if cells is None:
             continue
-        per_shape = TRAININGS if method in ("SEDS", "LPV-DS") else 1
+        per_shape = TRAININGS if method in TRAINED else 1
         check(cells[1] == f"{len(SHAPES)} x {per_shape}", f"{method}: shapes x trainings {cells[1]!r}")
         for column, key, digits in [(2, "rmse", 3), (3, "edot", 4), (4, "dtwd", 0)]:
             values = [float(r[key]) for r in mine]
@@ -86,7 +88,8 @@ def main():
             spread_digits = {3: 2, 4: 3, 0: 0}[digits]
             check(abs(shown_spread - spread) <= 0.51 * 10 ** -spread_digits,
                   f"{method} {key}: table spread {shown_spread}, rows' {spread}")
-    for text in ["published: SEDS", "published: LPV-DS, PC-GMM", "| Leaf_1 |", "## Per shape"]:
+    for text in ["published: SEDS", "published: LPV-DS, PC-GMM", "| Leaf_1 |", "## Per shape",
+                 "## The baselines against their published figures"]:
         check(text in md, f"results.md lacks {text!r}")
     for shape in FIGURES:
         png = os.path.join(out, "fig4", shape, "fig4.png")

@@ -83,7 +83,7 @@ TEST_GROUP(StableLeastSquares){};
 TEST(StableLeastSquares, RecoversAStableGeneratingSystemWhenTheConstraintIsInactive) {
   const Mat2 a = (Mat2() << -1.0, 2.0, -2.0, -0.5).finished();  // a stable spiral: A + A^T = diag(-2, -1)
   const Samples s = linearSystem(a, 0.0);
-  const StableLeastSquares r = solveStableLeastSquares(s.x, s.v, s.h, Mat2::Identity(), 1e-3);
+  const StableLeastSquares r = solveStableLeastSquares(s.x, s.v, s.h, Mat2::Identity(), 1e-3, 0.0);
   CHECK(r.converged);
   CHECK((r.a[0] - a).norm() < 1e-5);
   CHECK(r.mse < 1e-9);
@@ -93,7 +93,7 @@ TEST(StableLeastSquares, MatchesSlsqpWhenTheConstraintIsActive) {
   const Mat2 a = (Mat2() << 0.4, 1.5, -1.0, -1.2).finished();  // unstable: A + A^T has eigenvalue > 0
   const Samples s = linearSystem(a, 0.05);
   const double margin = 0.1;
-  const StableLeastSquares r = solveStableLeastSquares(s.x, s.v, s.h, Mat2::Identity(), margin);
+  const StableLeastSquares r = solveStableLeastSquares(s.x, s.v, s.h, Mat2::Identity(), margin, 0.0);
   CHECK(largestEigenvalue(r.a[0] + r.a[0].transpose()) <= -margin + 1e-9);
 
   Oracle o{s, margin};
@@ -126,11 +126,25 @@ TEST(StableLeastSquares, HoldsTheLyapunovConditionOfAGivenP) {
   for (const Mat2& ak : r.a) CHECK(largestEigenvalue(ak.transpose() * p + p * ak) <= -0.05 + 1e-9);
 }
 
+// A component that owns no sample: without a ridge the problem has no unique solution; with
+// one, that component's A_k is the smallest feasible (its symmetric part at the margin, no
+// rotation), and the other is the fit.
+TEST(StableLeastSquares, TheRidgePicksTheSmallestSystemWhereTheDataSeeNothing) {
+  const Mat2 a = (Mat2() << -1.0, 2.0, -2.0, -0.5).finished();
+  Samples s = linearSystem(a, 0.0);
+  for (Eigen::VectorXd& hi : s.h) hi = Eigen::Vector2d(1.0, 0.0);
+  CHECK_THROWS(std::runtime_error, solveStableLeastSquares(s.x, s.v, s.h, Mat2::Identity(), 0.1, 0.0));
+  const StableLeastSquares r = solveStableLeastSquares(s.x, s.v, s.h, Mat2::Identity(), 0.1, 1e-6);
+  CHECK((r.a[0] - a).norm() < 1e-3);
+  CHECK((r.a[1] - (-0.05 * Mat2::Identity())).norm() < 1e-3);  // A + A^T = -margin I
+}
+
 TEST(StableLeastSquares, RejectsBadInput) {
   const Samples s = linearSystem(-Mat2::Identity(), 0.0);
   const Mat2 not_definite = (Mat2() << 1.0, 2.0, 2.0, 1.0).finished();
   CHECK_THROWS(std::invalid_argument, solveStableLeastSquares(s.x, s.v, s.h, not_definite, 0.1));
   CHECK_THROWS(std::invalid_argument, solveStableLeastSquares(s.x, s.v, s.h, Mat2::Identity(), 0.0));
+  CHECK_THROWS(std::invalid_argument, solveStableLeastSquares(s.x, s.v, s.h, Mat2::Identity(), 0.1, -1.0));
   std::vector<Vec2> fewer(s.v.begin(), s.v.end() - 1);
   CHECK_THROWS(std::invalid_argument, solveStableLeastSquares(s.x, fewer, s.h, Mat2::Identity(), 0.1));
 }
