@@ -140,7 +140,12 @@ StableLeastSquares solveStableLeastSquares(const std::vector<Vec2>& x, const std
   check(DSDPGetY(solver.dsdp, y.data(), variables), "solution");
 
   StableLeastSquares result;
-  result.converged = reason == DSDP_CONVERGED;
+  result.stop_reason = static_cast<int>(reason);
+  check(DSDPGetDualityGap(solver.dsdp, &result.gap), "duality gap");
+  // Converged: DSDP says so, or it stopped on a numerical difficulty with the duality gap
+  // already closed (|gap| <= 1e-6 (1 + t)): the point is optimal to that accuracy.
+  result.converged = reason == DSDP_CONVERGED ||
+                     std::abs(result.gap) <= 1e-6 * (1.0 + std::abs(y[static_cast<std::size_t>(n)]));
   check(DSDPGetIts(solver.dsdp, &result.iterations), "iterations");
   Eigen::VectorXd a(n);
   for (int j = 0; j < n; ++j) a[j] = y[static_cast<std::size_t>(j)];

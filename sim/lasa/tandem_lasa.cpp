@@ -496,7 +496,8 @@ int main(int argc, char** argv) {
       if (!d) continue;
       std::vector<LearnedField> first;  // the first training of each method
       for (const LearnedField& f : d->second) {
-        if (f.training == 0 && f.method != "VPF (cross-validated mean)") first.push_back(f);  // Fig. 4's four
+        if (f.training == 0 && f.method != "VPF (cross-validated mean)" && f.method != "LPV-DS (PC-GMM)")
+          first.push_back(f);  // Fig. 4's four
       }
       writeFigure(out + "/fig4/" + d->first.shape, d->first, first);
       std::cout << "tandem-lasa: figure " << out << "/fig4/" << d->first.shape << "/fig4.png\n";
