@@ -4,24 +4,14 @@
 
 namespace tandem::lasa {
 
-Trajectory subsample(const codegen::LasaDemo& demo) {
+Trajectory subsample(const codegen::LasaDemo& demo, Ending ending) {
   Trajectory tr;
   const std::size_t n = demo.pos.size();
   for (std::size_t i = 0; i < n; i += kSubsample) {
     // The last kept sample is the demonstration's last: the target, at rest. (Every 2nd
     // sample of 1000 would end one sample early, still moving: its feed-forward velocity
     // would then hold the VPF at a spurious equilibrium v_ff / Lambda past the end.)
-    const std::size_t k = (i + kSubsample >= n) ? n - 1 : i;
-    tr.x.emplace_back(demo.pos[k][0], demo.pos[k][1]);
-    tr.v.emplace_back(demo.vel[k][0], demo.vel[k][1]);
-    tr.t.push_back(demo.t[k] - demo.t[0]);
-  }
-  return tr;
-}
-
-Trajectory publishedSubsample(const codegen::LasaDemo& demo) {
-  Trajectory tr;
-  for (std::size_t k = 0; k < demo.pos.size(); k += kSubsample) {
+    const std::size_t k = (ending == Ending::Last && i + kSubsample >= n) ? n - 1 : i;
     tr.x.emplace_back(demo.pos[k][0], demo.pos[k][1]);
     tr.v.emplace_back(demo.vel[k][0], demo.vel[k][1]);
     tr.t.push_back(demo.t[k] - demo.t[0]);
@@ -48,7 +38,7 @@ ShapeSplit splitShape(const std::string& shape, const std::vector<codegen::LasaD
     xs.insert(xs.end(), tr.x.begin(), tr.x.end());
     vs.insert(vs.end(), tr.v.begin(), tr.v.end());
     if (!training) {
-      Trajectory published = publishedSubsample(demos[d]);
+      Trajectory published = subsample(demos[d], Ending::AsPublished);
       s.published_test_x.insert(s.published_test_x.end(), published.x.begin(), published.x.end());
       s.published_test_v.insert(s.published_test_v.end(), published.v.begin(), published.v.end());
       s.published_test.push_back(std::move(published));

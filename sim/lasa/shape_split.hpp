@@ -40,10 +40,10 @@ constexpr int kReproductionStart = 19;
 // if it does not have seven.
 ShapeSplit splitShape(const std::string& shape, const std::vector<codegen::LasaDemo>& demos);
 
-// Every 2nd sample of one demonstration, ending with its last (the target, at rest).
-Trajectory subsample(const codegen::LasaDemo& demo);
-
-// Every 2nd sample from the first, as the published figures keep them (MATLAB's 1:2:end).
-Trajectory publishedSubsample(const codegen::LasaDemo& demo);
+// Every 2nd sample of one demonstration from its first. Ending::Last replaces the final kept
+// sample by the demonstration's last (the target, at rest: the training data);
+// Ending::AsPublished keeps MATLAB's 1:2:end, as the published figures do (the test metrics).
+enum class Ending { Last, AsPublished };
+Trajectory subsample(const codegen::LasaDemo& demo, Ending ending = Ending::Last);
 
 }  // namespace tandem::lasa
