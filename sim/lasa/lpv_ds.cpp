@@ -53,8 +53,6 @@ LpvDsResult learnLpvDs(const std::vector<Vec2>& positions, const std::vector<Vec
   // K at the BIC minimum over 1..max on every 4th sample (as the authors select it), then the
   // fit of that K on every sample. (The elbow instead, as for SEDS, measured on the 26
   // single-pattern shapes: RMSE 6.53, edot 0.097, DTWD 2747 against 5.98, 0.091, 2205.)
-  Eigen::MatrixXd every_4th(2, (x.cols() + 3) / 4);
-  for (Eigen::Index i = 0; i < every_4th.cols(); ++i) every_4th.col(i) = x.col(4 * i);
   Gmm g;
   if (o.mixture == LpvDsMixture::PhysicallyConsistent) {
     std::vector<Vec2> x4, v4;
@@ -66,6 +64,8 @@ LpvDsResult learnLpvDs(const std::vector<Vec2>& positions, const std::vector<Vec
     pc.seed = o.seed;
     g = fitPcGmm(x4, v4, pc).gmm;
   } else {
+    Eigen::MatrixXd every_4th(2, (x.cols() + 3) / 4);
+    for (Eigen::Index i = 0; i < every_4th.cols(); ++i) every_4th.col(i) = x.col(4 * i);
     std::vector<double> bics;
     for (int k = 1; k <= std::min<int>(o.max_components, static_cast<int>(every_4th.cols())); ++k)
       bics.push_back(bic(fitGmm(every_4th, k, o.seed + static_cast<std::uint64_t>(k)), every_4th));

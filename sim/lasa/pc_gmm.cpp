@@ -54,6 +54,15 @@ struct Restaurant {
   }
 };
 
+// The NIW posterior's scale matrix Lambda_n after n points with sum and sum of squares.
+Mat2 niwPosteriorScale(double n, const Vec2& sum, const Mat2& sum_squares, const Vec2& mu0, double kappa0,
+                       const Mat2& lambda0) {
+  if (!(n > 0.0)) return lambda0;
+  const Vec2 mean = sum / n, offset = mean - mu0;
+  return lambda0 + (sum_squares - n * mean * mean.transpose()) +
+         (kappa0 * n / (kappa0 + n)) * offset * offset.transpose();
+}
+
 }  // namespace
 
 double niwLogMarginal(double n, const Vec2& sum, const Mat2& sum_squares, const Vec2& mu0, double kappa0,
@@ -63,13 +72,7 @@ double niwLogMarginal(double n, const Vec2& sum, const Mat2& sum_squares, const 
     return 0.5 * std::log(M_PI) + std::lgamma(a) + std::lgamma(a - 0.5);
   };
   const double kappa_n = kappa0 + n, nu_n = nu0 + n;
-  Mat2 lambda_n = lambda0;
-  if (n > 0.0) {
-    const Vec2 mean = sum / n;
-    const Vec2 offset = mean - mu0;
-    lambda_n +=
-        (sum_squares - n * mean * mean.transpose()) + (kappa0 * n / kappa_n) * offset * offset.transpose();
-  }
+  const Mat2 lambda_n = niwPosteriorScale(n, sum, sum_squares, mu0, kappa0, lambda0);
   return -0.5 * n * d * std::log(M_PI) + log_gamma2(0.5 * nu_n) - log_gamma2(0.5 * nu0) +
          0.5 * nu0 * std::log(lambda0.determinant()) - 0.5 * nu_n * std::log(lambda_n.determinant()) +
          0.5 * d * (std::log(kappa0) - std::log(kappa_n));
@@ -277,9 +280,7 @@ PcGmmResult fitPcGmm(const std::vector<Vec2>& x, const std::vector<Vec2>& v, con
   result.log_posterior = best.log_posterior;
   for (const Stats& s : final_stats) {  // the NIW posterior's mean Gaussian
     const double kappa_n = prior.kappa0 + s.n, nu_n = prior.nu0 + s.n;
-    const Vec2 m = s.sum / s.n, offset = m - prior.mu0;
-    const Mat2 lambda_n = prior.lambda0 + (s.squares - s.n * m * m.transpose()) +
-                          (prior.kappa0 * s.n / kappa_n) * offset * offset.transpose();
+    const Mat2 lambda_n = niwPosteriorScale(s.n, s.sum, s.squares, prior.mu0, prior.kappa0, prior.lambda0);
     result.gmm.priors.push_back(s.n / n);
     result.gmm.means.emplace_back((prior.kappa0 * prior.mu0 + s.sum) / kappa_n);
     result.gmm.covariances.emplace_back(lambda_n / (nu_n - 3.0));

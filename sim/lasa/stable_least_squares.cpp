@@ -3,6 +3,7 @@
 #include <dsdp/dsdp5.h>
 
 #include <cmath>
+#include <deque>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -86,8 +87,7 @@ StableLeastSquares solveStableLeastSquares(const std::vector<Vec2>& x, const std
   check(DSDPSetDualObjective(solver.dsdp, variables, -1.0), "objective");
   SDPCone cone = nullptr;
   check(DSDPCreateSDPCone(solver.dsdp, 1 + k_count, &cone), "cone");
-  std::vector<SparseMatrix> data;
-  data.reserve(static_cast<std::size_t>(variables + 1 + 2 * n + k_count + 4));
+  std::deque<SparseMatrix> data;  // a deque never moves its elements
   const auto set = [&](int block, int variable, int size, SparseMatrix entries) {
     data.push_back(std::move(entries));
     SparseMatrix& e = data.back();
