@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "metrics.hpp"
+#include "replay_page.hpp"
 #include "simulation.hpp"
 #include "tandem_codegen/output.hpp"
 #include "tank_account.hpp"
@@ -19,13 +21,15 @@ using namespace tandem::sim;
 
 namespace {
 
+constexpr std::size_t kTrajectoryStride = 10;  // ticks per trajectory.csv row (10 ms)
+
 std::string trajectoryCsv(const RunResult& run) {
   std::ostringstream o;
   o.precision(9);
   o << "t,x,y,z,x_ref,y_ref,z_ref,f_ref_x,f_ref_y,f_ref_z,f_s_x,f_s_y,f_s_z,f_est_x,f_est_y,f_est_z,f_ref,f_"
        "s,f_est,"
        "f_human,alpha_h,psi,status,i_min,button_force,button_travel,obstacle_clearance,speed\n";
-  for (std::size_t i = 0; i < run.ticks.size(); i += 10) {  // every 10 ms
+  for (std::size_t i = 0; i < run.ticks.size(); i += kTrajectoryStride) {
     const TickRecord& r = run.ticks[i];
     o << r.t;
     for (const Vec3* v : {&r.x, &r.x_ref, &r.f_ref, &r.f_s, &r.f_est})
@@ -237,6 +241,14 @@ nlohmann::json simulate(const RunRequest& q, const std::string& out) {
     summary["recorded_demonstration"] = out + "/" + sc.record_file;
   }
   codegen::writeAtomically(out + "/summary.json", summary.dump(2) + "\n");
+  std::ifstream urdf(std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf");
+  std::ostringstream urdf_text;
+  urdf_text << urdf.rdbuf();
+  const std::string mode = sc.guiding ? "guiding" : q.controller == "firmware" ? "firmware" : "core";
+  codegen::writeAtomically(out + "/replay.html",
+                           replayPage(TANDEM_REPLAY_TEMPLATE,
+                                      replayData(sc, task, run, mode, urdf_text.str(), kTrajectoryStride)));
+  std::cout << "tandem-sim: replay " << out << "/replay.html\n";
   if (!q.no_figures) {
     const std::string command = "gnuplot -e \"dir='" + out + "'; title='" + sc.name + "'\" " +
                                 TANDEM_SOURCE_DIR + "/sim/plot_scenario.gp";

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian package the project needs (idempotent; Debian 12, run as root).
+# Installs every Debian package the project needs (idempotent; Debian 12, run as root), and
+# the replay page's npm packages (sim/replay/package-lock.json) into sim/replay/node_modules.
 # Usage: toolchain/setup.sh
 set -euo pipefail
 
@@ -27,6 +28,7 @@ packages=(
   libz3-dev                 # SMT proofs of the tank and authority bounds
   libnlopt-cxx-dev libnlopt-dev  # SEDS and LPV-DS learning (LASA benchmark)
   libdsdp-dev               # the semidefinite programs of LPV-DS (LASA benchmark)
+  chromium                  # the replay page's tests in a real browser (headless)
 )
 
 missing=()
@@ -34,17 +36,28 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
+# Node.js and npm bundle and test the replay page; Debian's unless the machine has its own.
+command -v node > /dev/null && command -v npm > /dev/null || missing+=(nodejs npm)
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
-  exit 0
-fi
-
-if [ "$(id -u)" -ne 0 ]; then
+elif [ "$(id -u)" -ne 0 ]; then
   echo "setup: missing packages (${missing[*]}); run as root to install them" >&2
   exit 1
+else
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The replay page's libraries (three.js, urdf-loader, uPlot) and its test's (esbuild,
+# playwright-core, pngjs), as the lock file pins them; again only when the lock file changed.
+replay="$(dirname "$0")/../sim/replay"
+if cmp -s "$replay/package-lock.json" "$replay/node_modules/.tandem-lock.json"; then
+  echo "setup: npm packages of sim/replay present"
+else
+  echo "setup: npm ci in sim/replay"
+  (cd "$replay" && npm ci --no-audit --no-fund --loglevel=error)
+  cp "$replay/package-lock.json" "$replay/node_modules/.tandem-lock.json"
+fi

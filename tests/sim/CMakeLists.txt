@@ -88,6 +88,17 @@ add_test(NAME sim.LeafPolishing COMMAND ${check} --out ${out}/leaf
   --check tank.spent_minus_losses_abs_J "<=" 0.5
   -- --scenario ${scenarios}/leaf_polishing.yaml)
 
+set_tests_properties(sim.LeafPolishing PROPERTIES FIXTURES_SETUP leaf_run)
+
+# The replay page (sim/replay) in Debian's headless Chromium: the pages of two short runs
+# scrubbed and photographed (build/host-release/tests/sim/replay/screenshots), the flange the
+# page computes from the joint angles equal to the simulator's to 1e-6 m, the arm, the world
+# and the plots drawn, no console errors, nothing fetched; and the size of the whole
+# polishing run's page (under 10 MB) with its opening time (printed).
+add_test(NAME sim.ReplayPage COMMAND ${NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/sim/replay/test/replay_test.mjs
+  --sim $<TARGET_FILE:tandem-sim> --source ${PROJECT_SOURCE_DIR} --out ${out}/replay --full ${out}/leaf/replay.html)
+set_tests_properties(sim.ReplayPage PROPERTIES FIXTURES_REQUIRED leaf_run TIMEOUT 600)
+
 # The firmware image under QEMU closes the same loop to the same bits as the core: the
 # taught image on the taught task, and the image on the sample demonstration.
 add_test(NAME sim.CoreEqualsFirmware COMMAND ${check} --out ${out}/both
