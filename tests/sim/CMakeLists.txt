@@ -8,10 +8,12 @@ set(out ${CMAKE_CURRENT_BINARY_DIR})
 # The button's force-error metrics on a hand-made run (the paper's window, the steady state,
 # holding, the whole contact), and teaching (the smooth hand, locked rotations, the
 # scenario keys); issue 19.
-add_executable(tandem_sim_tests main.cpp test_button_metrics.cpp test_teaching.cpp)
+add_executable(tandem_sim_tests main.cpp test_button_metrics.cpp test_teaching.cpp test_replay_page.cpp)
 target_link_libraries(tandem_sim_tests PRIVATE tandem_sim tandem_test_support PkgConfig::CPPUTEST)
+target_compile_definitions(tandem_sim_tests PRIVATE TANDEM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME sim.ButtonMetrics COMMAND tandem_sim_tests -sg ButtonMetrics)
 add_test(NAME sim.Teaching COMMAND tandem_sim_tests -sg Teaching)
+add_test(NAME sim.ReplayPageAssembly COMMAND tandem_sim_tests -sg ReplayPage)
 
 # Fig. 5: the sphere is passed (clearance > 0), the goal reached, the path a little longer.
 add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
