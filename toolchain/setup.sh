@@ -29,6 +29,7 @@ packages=(
   libnlopt-cxx-dev libnlopt-dev  # SEDS and LPV-DS learning (LASA benchmark)
   libdsdp-dev               # the semidefinite programs of LPV-DS (LASA benchmark)
   chromium                  # the replay page's tests in a real browser (headless)
+  munge slurmctld slurmd slurm-client  # the cluster test: a one-node Slurm (verification/cluster)
 )
 
 missing=()

@@ -96,9 +96,16 @@ add_test(NAME verification.report
 set_tests_properties(verification.report PROPERTIES DEPENDS "${campaign_tests}")
 add_test(NAME verification.shards-merge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_shards.sh $<TARGET_FILE:tandem-verify> ${campaign}/shards)
+# A campaign on a one-node Slurm (verification/cluster): 4 array tasks merged equal one
+# process, run for run; a shard killed while it runs is named by the merge and recovered by
+# resubmitting it alone; a shard of another campaign and a duplicate are refused.
+add_test(NAME verification.cluster
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_cluster.sh $<TARGET_FILE:tandem-verify> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cluster)
+set_tests_properties(verification.cluster PROPERTIES TIMEOUT 1500)
 
 # The campaigns run in the release build (label `release`; toolchain/test.sh): the core they
 # link is optimized there, and they add nothing to the core's coverage, which the unit tests
 # measure.
 set_tests_properties(${campaign_tests} verification.report verification.shards-merge verification.draws
-                     PROPERTIES LABELS release)
+                     verification.cluster PROPERTIES LABELS release)

@@ -2,12 +2,23 @@
 """Merges the JSON lines of a passivity campaign (any number of shards' files) into a report.
 
 Usage: verification/report.py [--tandem-verify PATH] OUT_DIR runs.jsonl [more.jsonl ...]
+       verification/report.py --campaign DIR/campaign.json OUT_DIR [runs.jsonl ...]
 Writes OUT_DIR/report.md, OUT_DIR/summary.json, OUT_DIR/runs.csv and OUT_DIR/margins.png
 (gnuplot): the figures the suite asks for and the worst runs with the command that
 reproduces each. With --tandem-verify, the three worst CVODE runs of the firmware's rule
 are re-run with a trace and plotted (OUT_DIR/worst_PLANT_RUN.png: storage change against supply
 and allowance, cumulatively and per interval, and the tank). Runs are keyed by (plant, campaign seed, run, tank rule); a run present in
-two files must be identical there (shards that overlap are an error).
+two files must be identical there (shards that overlap are an error), and the runs of one
+campaign must agree on its parameters (CAMPAIGN_PARAMETERS: one campaign's shards run with
+different tolerances, leaf budgets or run counts are an error).
+
+--campaign (verification/cluster/submit.py wrote the file): the merge of one campaign's
+shards (DIR/shards/shard-I-of-K.jsonl, or the files given): every record must carry the
+campaign's parameters (file and line named otherwise), every run 0..runs-1 must be there
+(else the missing runs and their shards are named, no report is written, and the exit
+status is 1: `submit.py --resume DIR` reruns them); then the report, OUT_DIR/runs.jsonl
+(the merged records in run order), and the campaign's verdict as tandem-verify gives it
+(--check, --expect, --min-violating, --min-depleted): exit status 0 iff it holds.
 """
 import json
 import os
@@ -19,10 +30,16 @@ KEYS = ("plant", "campaign_seed", "run", "tank_rule", "port", "check_port", "swe
 DEFAULTS = {"port": "error", "check_port": "error", "sweep": "standard"}
 # Records written before the leaf-budget option searched exactly.
 DEFAULTS_LATER = {"search_leaf_budget": 0, "inexact_ticks": 0}
+# What the runs of one campaign (KEYS but the run) share; records older than a field lack it.
+CAMPAIGN_PARAMETERS = ("relative_tolerance", "search_leaf_budget", "campaign_runs")
+
+
+WHERE = {}  # id of a record -> "file:line"
 
 
 def load(paths):
     runs = {}
+    campaigns = {}  # KEYS but the run -> (the parameters, where first seen)
     for path in paths:
         with open(path) as f:
             for number, line in enumerate(f, 1):
@@ -40,6 +57,15 @@ def load(paths):
                 if key in runs:
                     sys.exit(f"{path}:{number}: run {key} appears twice")
                 runs[key] = r
+                WHERE[id(r)] = f"{path}:{number}"
+                campaign = key[:2] + key[3:]
+                parameters = {k: r.get(k) for k in CAMPAIGN_PARAMETERS}
+                first = campaigns.setdefault(campaign, (parameters, f"{path}:{number}"))
+                if first[0] != parameters:
+                    differ = ", ".join(f"{k} {parameters[k]} (there {first[0][k]})" for k in CAMPAIGN_PARAMETERS
+                                       if parameters[k] != first[0][k])
+                    sys.exit(f"{path}:{number}: mixed campaign parameters: run {r['run']} has {differ} "
+                             f"against {first[1]} of the same campaign")
     return [runs[k] for k in sorted(runs, key=lambda k: (k[0], k[1], k[3], k[4], k[5], k[6], k[2]))]
 
 
@@ -123,16 +149,102 @@ def plot_worst(verify, out_dir, runs, lines):
                      f"{r['worst_cumulative_margin']:.4g}; {r['description']}): ![run {r['run']}]({os.path.basename(png)})")
 
 
+def spans(indices):
+    """[0, 1, 2, 5, 7, 8] -> '0-2, 5, 7-8'."""
+    out, start = [], None
+    for k, i in enumerate(indices):
+        if start is None:
+            start = i
+        if k + 1 == len(indices) or indices[k + 1] != i + 1:
+            out.append(str(start) if start == i else f"{start}-{i}")
+            start = None
+    return ", ".join(out)
+
+
+def read_campaign(path):
+    try:
+        with open(path) as f:
+            campaign = json.load(f)
+    except (OSError, json.JSONDecodeError) as e:
+        sys.exit(f"{path}: {e}")
+    if campaign.get("format") != "tandem-campaign 1":
+        sys.exit(f"{path}: not a campaign file (format 'tandem-campaign 1')")
+    return campaign
+
+
+def check_campaign(campaign_path, campaign, paths):
+    """The shards' files of the campaign, its records checked against it; exits naming what is wrong."""
+    k, total = campaign["shards"], campaign["runs"]
+    shards = os.path.join(campaign["out"], "shards")
+    if not paths:
+        paths = [os.path.join(shards, f"shard-{i}-of-{k}.jsonl") for i in range(k)]
+        paths = [p for p in paths if os.path.exists(p)]
+        if os.path.isdir(shards):
+            foreign = sorted(f for f in os.listdir(shards) if f.endswith(".jsonl") and not f.endswith(f"-of-{k}.jsonl"))
+            if foreign:
+                sys.exit(f"{shards}: mixed campaign parameters: {', '.join(foreign)} split the campaign into other than "
+                         f"{k} shards")
+    runs = load(paths)
+    expected = campaign["records"]
+    present = set()
+    for r in runs:
+        differ = [f"{name} {r.get(name)!r} (the campaign's {value!r})" for name, value in expected.items()
+                  if r.get(name) != value]
+        if differ:
+            sys.exit(f"{WHERE[id(r)]}: mixed campaign parameters: run {r['run']} has {', '.join(differ)}; "
+                     f"the campaign is {campaign_path}")
+        if not 0 <= r["run"] < total:
+            sys.exit(f"run {r['run']} is outside the campaign's runs 0-{total - 1} ({campaign_path})")
+        present.add(r["run"])
+    missing = [i for i in range(total) if i not in present]
+    if missing:
+        dead = sorted({i % k for i in missing})
+        print(f"campaign {campaign['out']}: {len(missing)} of {total} runs missing: runs {spans(missing)}; "
+              f"shards {', '.join(map(str, dead))} of {k} wrote no file (died, or did not run)", file=sys.stderr)
+        print(f"resubmit them: verification/cluster/submit.py --resume {campaign['out']}", file=sys.stderr)
+        sys.exit(1)
+    return runs
+
+
+def verdict(campaign, runs):
+    """tandem-verify's exit status, over the whole campaign."""
+    v = campaign["verdict"]
+    counted = {"tank": lambda r: r["tank_violations"],
+               "storage": lambda r: r["interval_violations"] + r["cumulative_violations"],
+               "all": lambda r: r["tank_violations"] + r["interval_violations"] + r["cumulative_violations"]}[v["check"]]
+    violating = sum(counted(r) > 0 for r in runs)
+    depleted = sum(r["depleted_ticks"] > 0 for r in runs)
+    problems = []
+    if depleted < v["min_depleted"] * len(runs):
+        problems.append(f"{depleted} runs reach zeta = 0, fewer than --min-depleted {v['min_depleted']} asks")
+    if v["expect"] == "pass" and violating > 0:
+        problems.append(f"{violating} runs with counted ({v['check']}) violations")
+    if v["expect"] == "violations" and (violating == 0 or violating < v["min_violating"] * len(runs)):
+        problems.append(f"the negative control is caught in {violating} runs, fewer than it must be")
+    line = (f"campaign {campaign['out']}: {len(runs)} runs complete; {violating} with counted ({v['check']}) "
+            f"violations, {depleted} reaching zeta = 0; expected: {v['expect']}")
+    return line, problems
+
+
 def main():
     args = sys.argv[1:]
     verify = None
+    campaign = None
     if args[:1] == ["--tandem-verify"]:
         verify, args = args[1], args[2:]
-    if len(args) < 2:
+    if args[:1] == ["--campaign"] and len(args) >= 3:
+        campaign_path, args = args[1], args[2:]
+        campaign = read_campaign(campaign_path)
+    if len(args) < (1 if campaign else 2):
         sys.exit(__doc__)
     out_dir = args[0]
-    runs = load(args[1:])
+    runs = check_campaign(campaign_path, campaign, args[1:]) if campaign else load(args[1:])
     os.makedirs(out_dir, exist_ok=True)
+    if campaign:
+        with open(os.path.join(out_dir, "runs.jsonl.partial"), "w") as f:
+            for r in sorted(runs, key=lambda r: r["run"]):
+                f.write(json.dumps(r, sort_keys=True) + "\n")
+        os.replace(os.path.join(out_dir, "runs.jsonl.partial"), os.path.join(out_dir, "runs.jsonl"))
     summary = summarize(runs)
     with open(os.path.join(out_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1, sort_keys=True)
@@ -189,6 +301,10 @@ def main():
               f"plot '{data}' using 1:2 with lines title 'worst cumulative margin of each run', 0 title 'violation below'")
     subprocess.run(["gnuplot", "-e", script], check=False)
     print("\n".join(lines[:4 + len(summary)]))
+    if campaign:
+        line, problems = verdict(campaign, runs)
+        print(line + ("; " + "; ".join(problems) if problems else "; the verdict holds"))
+        sys.exit(1 if problems else 0)
 
 
 if __name__ == "__main__":

@@ -41,13 +41,15 @@ const char* ruleName(TankRule r) {
 
 const char* portName(TankPort p) { return p == TankPort::kPhysical ? "physical" : "error"; }
 
-nlohmann::json record(const std::string& plant, std::uint64_t campaign, long index, const RunConfig& c,
-                      const RunOptions& options, const RunResult& r, const std::string& sweep) {
+nlohmann::json record(const std::string& plant, std::uint64_t campaign, long campaign_runs, long index,
+                      const RunConfig& c, const RunOptions& options, const RunResult& r,
+                      const std::string& sweep) {
   const TankRule rule = options.rule;
   const CheckSummary& s = r.check;
   nlohmann::json j;
   j["plant"] = plant;
   j["campaign_seed"] = campaign;
+  j["campaign_runs"] = campaign_runs;  // the merge names the runs missing from a campaign's shards
   j["run"] = index;
   j["seed"] = c.seed;
   j["tank_rule"] = ruleName(rule);
@@ -92,8 +94,9 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long ind
   j["reproduce"] =
       "tandem-verify --plant " + std::string(simbody ? "simbody" : "cvode") +
       (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
-      std::to_string(campaign) + " --run " + std::to_string(index) + " --tank " + ruleName(rule) +
-      " --port " + portName(options.port) + " --check-port " + portName(options.check_port) +
+      std::to_string(campaign) + " --runs " + std::to_string(campaign_runs) + " --run " +
+      std::to_string(index) + " --tank " + ruleName(rule) + " --port " + portName(options.port) +
+      " --check-port " + portName(options.check_port) +
       (sweep == "standard" ? std::string() : " --sweep " + sweep) +
       (options.search_leaf_budget > 0 ? " --leaf-budget " + std::to_string(options.search_leaf_budget)
                                       : std::string()) +
@@ -253,7 +256,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     const std::string plant_name = plant == "simbody" && no_limits ? "simbody-no-torque-limits" : plant;
-    const nlohmann::json j = record(plant_name, seed, i, config, options, r, sweep_name);
+    const nlohmann::json j = record(plant_name, seed, runs, i, config, options, r, sweep_name);
     if (file.is_open()) file << j.dump() << '\n';
     ++done;
     const long storage = r.check.interval_violations + r.check.cumulative_violations;
