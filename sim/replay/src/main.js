@@ -10,6 +10,21 @@ import { makeWorld, showWorldAt } from './world.js';
 import { makePlots } from './plots.js';
 import { makeTimeline } from './timeline.js';
 
+// The camera on the run: the robot's base and everything the flange and the demonstration
+// visit, seen from the front right and above, filling the view.
+function frame(run, camera, controls) {
+  const box = new THREE.Box3(new THREE.Vector3(-0.1, -0.1, 0), new THREE.Vector3(0.1, 0.1, 0.6));
+  for (const points of [run.columns.x, run.demonstration]) {
+    for (let k = 0; k + 2 < points.length; k += 3) box.expandByPoint(new THREE.Vector3(points[k], points[k + 1], points[k + 2]));
+  }
+  const sphere = box.getBoundingSphere(new THREE.Sphere());
+  const direction = new THREE.Vector3(0.9, -1.1, 0.62).normalize();
+  const distance = (1.05 * sphere.radius) / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
+  controls.target.copy(sphere.center);
+  camera.position.copy(sphere.center).addScaledVector(direction, distance);
+  controls.update();
+}
+
 function start() {
   const run = readRun(document.getElementById('tandem-run'));
   document.title = `${run.scenario}: Tandem replay`;
@@ -26,10 +41,8 @@ function start() {
   THREE.Object3D.DEFAULT_UP.set(0, 0, 1);
   const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 20);
   camera.up.set(0, 0, 1);
-  camera.position.set(1.3, -1.1, 0.85);
   const controls = new OrbitControls(camera, renderer.domElement);
-  controls.target.set(0.42, 0.0, 0.24);
-  controls.update();
+  frame(run, camera, controls);
   scene.add(new THREE.HemisphereLight(0xffffff, 0x3a3f48, 1.6));
   const sun = new THREE.DirectionalLight(0xffffff, 1.8);
   sun.position.set(1.5, -1.0, 2.5);

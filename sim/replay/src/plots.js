@@ -68,7 +68,8 @@ export function makePlots(run, container) {
     (i) => `  ${c.f_s[i].toFixed(2)} / ref ${c.f_ref[i].toFixed(2)} / human ${c.f_human_norm[i].toFixed(1)}`,
     (i) => `  ${c.alpha_h[i].toFixed(3)}`,
     (i) => `  ${c.psi[i].toFixed(2)} J (psi_low ${run.psi_low} J)`,
-    (i) => `  ${MODES[mode[i]]}`,
+    // A guiding scenario has no controller: the interface compensates gravity, the hand guides.
+    run.controller === 'guiding' ? () => '  guiding mode (no controller)' : (i) => `  ${MODES[mode[i]]}`,
   ];
   return {
     charts,
