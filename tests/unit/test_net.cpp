@@ -210,6 +210,20 @@ TEST(Net, AnswersEchoWithTheSameIdentifierSequenceAndData) {
   MEMCMP_EQUAL("ping", r + 8, 4);
   // Reply checksum by hand: type 0 changes only the first word: ~(~c0 - 0x0800).
   LONGS_EQUAL(0, internetChecksum(r, sizeof request));
+  // The reply's IPv4 header (the one writer of the UDP frames' too: writeIpv4Header): the
+  // addresses swapped, no options, don't fragment; RFC 1071: the one's-complement sum of its
+  // words, the checksum included, is 0xFFFF (summed here by hand).
+  const std::uint8_t* h = board.reply() + kEthernetHeader;
+  LONGS_EQUAL(0x45, h[0]);
+  LONGS_EQUAL(20 + sizeof request, get16(h + 2));
+  LONGS_EQUAL(0x4000, get16(h + 6));
+  LONGS_EQUAL(kProtocolIcmp, h[9]);
+  CHECK(get32(h + 12) == ipv4(10, 0, 0, 2));
+  CHECK(get32(h + 16) == ipv4(10, 0, 0, 1));
+  std::uint32_t sum = 0;
+  for (int k = 0; k < 20; k += 2) sum += static_cast<std::uint32_t>(h[k] << 8 | h[k + 1]);
+  while (sum >> 16) sum = (sum & 0xFFFF) + (sum >> 16);
+  LONGS_EQUAL(0xFFFF, sum);
   icmp[0] = 13;  // a timestamp request: not answered
   put16(icmp + 2, 0);
   put16(icmp + 2, internetChecksum(icmp, sizeof request));

@@ -80,21 +80,22 @@ void FaultInjector::send(const std::uint8_t* data, std::size_t size) {
   const double u_drop = uniform_(random_), u_corrupt = uniform_(random_), u_duplicate = uniform_(random_),
                u_reorder = uniform_(random_), u_delay = uniform_(random_);
   const std::uint64_t bit = random_();
-  std::vector<std::uint8_t> datagram(data, data + size);
+  // A copy only where the datagram is changed or kept: the untouched path sends it as it is.
   if (u_drop < rates_.drop) {
     ++counts_.dropped;
   } else if (u_corrupt < rates_.corrupt && size > 10) {
+    std::vector<std::uint8_t> datagram(data, data + size);
     const std::size_t at = 10 + static_cast<std::size_t>(bit % (8 * (size - 10))) / 8;  // payload or CRC
     datagram[at] ^= static_cast<std::uint8_t>(1u << (bit % 8));
     inner_.send(datagram.data(), size);
     ++counts_.corrupted;
   } else if (u_reorder < rates_.reorder && held_.empty()) {
-    held_ = datagram;
+    held_.assign(data, data + size);
     ++counts_.reordered;
   } else if (u_delay < rates_.delay) {
     delayed_.push_back({Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(rates_.delay_s)),
-                        datagram});
+                        std::vector<std::uint8_t>(data, data + size)});
     ++counts_.delayed;
     delivered_ = true;
   } else {

@@ -15,6 +15,21 @@ std::uint16_t udpChecksum(std::uint32_t source, std::uint32_t destination, const
   return checksumFinish(checksumAdd(checksumAdd(0, pseudo, sizeof pseudo), udp, length));
 }
 
+void writeIpv4Header(std::uint8_t* ip, std::uint32_t source, std::uint32_t destination, std::uint8_t protocol,
+                     std::size_t payload_length, std::uint16_t ip_id) {
+  ip[0] = 0x45;  // version 4, 5 words
+  ip[1] = 0;     // DSCP, ECN
+  put16(ip + 2, static_cast<std::uint16_t>(kIpv4Header + payload_length));
+  put16(ip + 4, ip_id);
+  put16(ip + 6, 0x4000);  // don't fragment
+  ip[8] = kTtl;
+  ip[9] = protocol;
+  put16(ip + 10, 0);
+  put32(ip + 12, source);
+  put32(ip + 16, destination);
+  put16(ip + 10, internetChecksum(ip, kIpv4Header));
+}
+
 std::size_t writeUdpFrame(const Address& from, const Address& to, std::uint16_t ip_id,
                           const std::uint8_t* payload, std::size_t length, std::uint8_t* out,
                           std::size_t capacity) {
@@ -25,17 +40,7 @@ std::size_t writeUdpFrame(const Address& from, const Address& to, std::uint16_t 
   putMac(out + 6, from.mac);
   put16(out + 12, kEtherTypeIpv4);
   std::uint8_t* ip = out + kEthernetHeader;
-  ip[0] = 0x45;  // version 4, 5 words
-  ip[1] = 0;     // DSCP, ECN
-  put16(ip + 2, static_cast<std::uint16_t>(kIpv4Header + kUdpHeader + length));
-  put16(ip + 4, ip_id);
-  put16(ip + 6, 0x4000);  // don't fragment
-  ip[8] = kTtl;
-  ip[9] = kProtocolUdp;
-  put16(ip + 10, 0);
-  put32(ip + 12, from.ip);
-  put32(ip + 16, to.ip);
-  put16(ip + 10, internetChecksum(ip, kIpv4Header));
+  writeIpv4Header(ip, from.ip, to.ip, kProtocolUdp, kUdpHeader + length, ip_id);
   std::uint8_t* udp = ip + kIpv4Header;
   put16(udp, from.port);
   put16(udp + 2, to.port);

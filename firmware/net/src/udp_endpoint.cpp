@@ -91,17 +91,7 @@ Received UdpEndpoint::receiveIcmp(const std::uint8_t* frame, const std::uint8_t*
   putMac(reply_ + 6, config_.local.mac);
   put16(reply_ + 12, kEtherTypeIpv4);
   std::uint8_t* out = reply_ + kEthernetHeader;
-  out[0] = 0x45;
-  out[1] = 0;
-  put16(out + 2, static_cast<std::uint16_t>(kIpv4Header + length));
-  put16(out + 4, ip_id_++);
-  put16(out + 6, 0x4000);
-  out[8] = kTtl;
-  out[9] = kProtocolIcmp;
-  put16(out + 10, 0);
-  put32(out + 12, config_.local.ip);
-  put32(out + 16, get32(ip + 12));
-  put16(out + 10, internetChecksum(out, kIpv4Header));
+  writeIpv4Header(out, config_.local.ip, get32(ip + 12), kProtocolIcmp, length, ip_id_++);
   std::uint8_t* echo = out + kIpv4Header;
   for (std::size_t i = 0; i < length; ++i) echo[i] = icmp[i];
   echo[0] = 0;

@@ -75,6 +75,11 @@ inline MacAddress getMac(const std::uint8_t* p) {
 std::uint16_t udpChecksum(std::uint32_t source, std::uint32_t destination, const std::uint8_t* udp,
                           std::size_t length);
 
+// Writes an IPv4 header without options at `ip` (version 4, don't fragment, kTtl) for a
+// payload of `payload_length` bytes of `protocol`, with its header checksum.
+void writeIpv4Header(std::uint8_t* ip, std::uint32_t source, std::uint32_t destination, std::uint8_t protocol,
+                     std::size_t payload_length, std::uint16_t ip_id);
+
 // Writes Ethernet + IPv4 + UDP around `payload` from `from` to `to`, padded to kMinFrame;
 // returns the frame's size, or 0 if it does not fit in `capacity` or kMaxFrame.
 std::size_t writeUdpFrame(const Address& from, const Address& to, std::uint16_t ip_id,

@@ -35,8 +35,11 @@ struct NicCounters {
   std::uint32_t rx_dropped = 0;  // lost in the controller: its receive FIFO overflowed
   std::uint32_t rx_errors = 0;   // error status, or longer than a receive buffer
   std::uint32_t tx_frames = 0;   // frames written to the transmit FIFO
-  std::uint32_t tx_dropped = 0;  // not sent: no room in the transmit FIFO
-  std::uint32_t link_up = 0;     // the PHY's link status at the last check (0 or 1)
+  // Not sent: no room in the transmit FIFO or a size out of range (refused before the chip),
+  // or sent with an error (a transmit status with the chip's error summary bit). One count:
+  // either way the host sees a gap in the board's answers.
+  std::uint32_t tx_dropped = 0;
+  std::uint32_t link_up = 0;  // the PHY's link status at the last check (0 or 1)
 };
 
 struct NetCounters {
