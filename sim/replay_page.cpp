@@ -17,10 +17,19 @@ double rounded(double v, double scale) { return std::isfinite(v) ? std::round(v 
 
 nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
+// A file's text; `what` names it in the error.
+std::string readText(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": " + what + " is missing or unreadable");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace
 
 nlohmann::json replayData(const Scenario& sc, const TaskSetup& task, const RunResult& run,
-                          const std::string& controller, const std::string& urdf_text, std::size_t stride) {
+                          const std::string& controller, const std::string& urdf_file, std::size_t stride) {
   // Decimals kept: the joint angles to 1e-8 rad (the flange from them within 1e-7 m: the
   // page's kinematics are checked against the simulator's to 1e-6 m), positions to 1 um,
   // forces to 10 mN, alpha_h and psi to 1e-3.
@@ -30,7 +39,7 @@ nlohmann::json replayData(const Scenario& sc, const TaskSetup& task, const RunRe
   d["scenario"] = sc.name;
   d["controller"] = controller;
   d["period_s"] = task.params.dt * static_cast<double>(stride);
-  d["urdf"] = urdf_text;
+  d["urdf"] = readText(urdf_file, "the robot description");
   d["flange_link"] = "fr3_flange";
   d["joints"] = nlohmann::json::array();
   for (int k = 1; k <= 7; ++k) d["joints"].push_back("fr3_joint" + std::to_string(k));
@@ -100,16 +109,9 @@ nlohmann::json replayData(const Scenario& sc, const TaskSetup& task, const RunRe
 }
 
 std::string replayPage(const std::string& template_path, const nlohmann::json& data) {
-  std::ifstream in(template_path, std::ios::binary);
-  if (!in) {
-    throw std::runtime_error(
-        template_path +
-        ": the replay page's template is missing (it is built with tandem-sim: "
-        "cmake --build ... --target tandem_replay_page; npm packages by toolchain/setup.sh)");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string page = text.str();
+  std::string page = readText(template_path,
+                              "the replay page's template (built with tandem-sim: cmake --build ... --target "
+                              "tandem_replay_page; npm packages by toolchain/setup.sh)");
   const std::string placeholder = "<!--TANDEM_RUN-->";
   const std::size_t at = page.find(placeholder);
   if (at == std::string::npos || page.find(placeholder, at + 1) != std::string::npos) {

@@ -11,11 +11,11 @@
 
 namespace tandem::sim {
 
-// What the page shows of a run: the URDF (model/robots/fr3.urdf, as the simulator reads it),
+// What the page shows of a run: the URDF (`urdf_file`'s text, as the simulator reads it),
 // the scenario's world, the placed demonstration, and every `stride`-th tick (the
 // trajectory.csv rows): joint angles, flange, reference, forces, alpha_h, psi, status.
 nlohmann::json replayData(const Scenario& sc, const TaskSetup& task, const RunResult& run,
-                          const std::string& controller, const std::string& urdf_text, std::size_t stride);
+                          const std::string& controller, const std::string& urdf_file, std::size_t stride);
 
 // The page: the template (TANDEM_REPLAY_TEMPLATE, built by sim/replay/build.mjs) with the data
 // where it says <!--TANDEM_RUN-->; throws naming the template if it is missing or malformed.

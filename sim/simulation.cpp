@@ -9,10 +9,6 @@
 #include "tandem/plants/closed_loop.hpp"
 #include "tandem_codegen/robot_description.hpp"
 
-#ifndef TANDEM_SOURCE_DIR
-#error "TANDEM_SOURCE_DIR must name the repository (for model/robots/fr3.urdf)"
-#endif
-
 namespace tandem::sim {
 
 double RunResult::realTimeFactor() const {
@@ -25,7 +21,7 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
   const double dt = task.params.dt;
   const double duration = o.duration > 0.0 ? o.duration : sc.duration;
   const codegen::RobotDescription robot_description =
-      codegen::readRobotDescription(std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf", "fr3_flange");
+      codegen::readRobotDescription(robotDescriptionFile(), "fr3_flange");
   plants::SimbodyArm arm(robot_description, sc.plant);
   const robots::Fr3 model;
   const Vec3 flange = robot_description.flange_position;  // in the last link's frame

@@ -48,6 +48,11 @@ struct RunOptions {
   std::string label = "tandem-sim";
 };
 
+// The robot description the simulated arm is built from (and the replay page draws).
+inline std::string robotDescriptionFile() {
+  return std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf";
+}
+
 RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& controller, const RunOptions& o);
 
 }  // namespace tandem::sim

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -241,13 +240,11 @@ nlohmann::json simulate(const RunRequest& q, const std::string& out) {
     summary["recorded_demonstration"] = out + "/" + sc.record_file;
   }
   codegen::writeAtomically(out + "/summary.json", summary.dump(2) + "\n");
-  std::ifstream urdf(std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf");
-  std::ostringstream urdf_text;
-  urdf_text << urdf.rdbuf();
   const std::string mode = sc.guiding ? "guiding" : q.controller == "firmware" ? "firmware" : "core";
-  codegen::writeAtomically(out + "/replay.html",
-                           replayPage(TANDEM_REPLAY_TEMPLATE,
-                                      replayData(sc, task, run, mode, urdf_text.str(), kTrajectoryStride)));
+  codegen::writeAtomically(
+      out + "/replay.html",
+      replayPage(TANDEM_REPLAY_TEMPLATE,
+                 replayData(sc, task, run, mode, robotDescriptionFile(), kTrajectoryStride)));
   std::cout << "tandem-sim: replay " << out << "/replay.html\n";
   if (!q.no_figures) {
     const std::string command = "gnuplot -e \"dir='" + out + "'; title='" + sc.name + "'\" " +

@@ -34,10 +34,8 @@ DEFAULTS_LATER = {"search_leaf_budget": 0, "inexact_ticks": 0}
 CAMPAIGN_PARAMETERS = ("relative_tolerance", "search_leaf_budget", "campaign_runs")
 
 
-WHERE = {}  # id of a record -> "file:line"
-
-
-def load(paths):
+def load(paths, where=None):
+    """The records of the files, sorted; `where`, if given, gets each run's key -> "file:line"."""
     runs = {}
     campaigns = {}  # KEYS but the run -> (the parameters, where first seen)
     for path in paths:
@@ -57,7 +55,8 @@ def load(paths):
                 if key in runs:
                     sys.exit(f"{path}:{number}: run {key} appears twice")
                 runs[key] = r
-                WHERE[id(r)] = f"{path}:{number}"
+                if where is not None:
+                    where[tuple(r[k] for k in KEYS)] = f"{path}:{number}"
                 campaign = key[:2] + key[3:]
                 parameters = {k: r.get(k) for k in CAMPAIGN_PARAMETERS}
                 first = campaigns.setdefault(campaign, (parameters, f"{path}:{number}"))
@@ -184,14 +183,15 @@ def check_campaign(campaign_path, campaign, paths):
             if foreign:
                 sys.exit(f"{shards}: mixed campaign parameters: {', '.join(foreign)} split the campaign into other than "
                          f"{k} shards")
-    runs = load(paths)
+    where = {}
+    runs = load(paths, where)
     expected = campaign["records"]
     present = set()
     for r in runs:
         differ = [f"{name} {r.get(name)!r} (the campaign's {value!r})" for name, value in expected.items()
                   if r.get(name) != value]
         if differ:
-            sys.exit(f"{WHERE[id(r)]}: mixed campaign parameters: run {r['run']} has {', '.join(differ)}; "
+            sys.exit(f"{where[tuple(r[k] for k in KEYS)]}: mixed campaign parameters: run {r['run']} has {', '.join(differ)}; "
                      f"the campaign is {campaign_path}")
         if not 0 <= r["run"] < total:
             sys.exit(f"run {r['run']} is outside the campaign's runs 0-{total - 1} ({campaign_path})")

@@ -41,21 +41,29 @@ const char* ruleName(TankRule r) {
 
 const char* portName(TankPort p) { return p == TankPort::kPhysical ? "physical" : "error"; }
 
+// What every run of a campaign records alike (the merge of its shards checks them:
+// verification/report.py --campaign; --describe prints them).
+nlohmann::json campaignFields(const std::string& plant, std::uint64_t campaign, long campaign_runs,
+                              const RunOptions& options, const std::string& sweep) {
+  return {{"plant", plant},
+          {"campaign_seed", campaign},
+          {"campaign_runs", campaign_runs},
+          {"tank_rule", ruleName(options.rule)},
+          {"port", portName(options.port)},
+          {"check_port", portName(options.check_port)},
+          {"relative_tolerance", options.tolerance.relative},
+          {"search_leaf_budget", options.search_leaf_budget},
+          {"sweep", sweep}};
+}
+
 nlohmann::json record(const std::string& plant, std::uint64_t campaign, long campaign_runs, long index,
                       const RunConfig& c, const RunOptions& options, const RunResult& r,
                       const std::string& sweep) {
   const TankRule rule = options.rule;
   const CheckSummary& s = r.check;
-  nlohmann::json j;
-  j["plant"] = plant;
-  j["campaign_seed"] = campaign;
-  j["campaign_runs"] = campaign_runs;  // the merge names the runs missing from a campaign's shards
+  nlohmann::json j = campaignFields(plant, campaign, campaign_runs, options, sweep);
   j["run"] = index;
   j["seed"] = c.seed;
-  j["tank_rule"] = ruleName(rule);
-  j["port"] = portName(options.port);
-  j["check_port"] = portName(options.check_port);
-  j["relative_tolerance"] = options.tolerance.relative;
   j["description"] = describe(c);
   j["dt"] = c.dt;
   j["duration"] = c.duration;
@@ -64,7 +72,6 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long cam
   j["first_safe_status"] = r.first_safe_status;
   j["depleted_ticks"] = r.depleted_ticks;
   j["limited_ticks"] = r.limited_ticks;
-  j["search_leaf_budget"] = options.search_leaf_budget;
   j["inexact_ticks"] = r.inexact_ticks;
   j["intervals"] = s.intervals;
   j["interval_violations"] = s.interval_violations;
@@ -86,7 +93,6 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long cam
   j["sampling_error"] = r.sampling_error;
   j["integration_error"] = r.integration_error;
 
-  j["sweep"] = sweep;
   j["alpha_max"] = r.alpha_max;
   j["wall_seconds"] = r.wall_seconds;
   j["plant_evaluations"] = r.plant_evaluations;
@@ -185,6 +191,10 @@ int main(int argc, char** argv) {
          "draws of each sweep, or is a key the campaign keeps fixed (printed with the reason)")
       ->check(CLI::PositiveNumber);
   app.add_option("--source", source, "the repository (model/tasks and ../shared/data/lasa)");
+  bool describe_campaign = false;
+  app.add_flag("--describe", describe_campaign,
+               "print what every record of this campaign carries and how its verdict is taken (JSON), "
+               "and exit (verification/cluster/submit.py)");
   CLI11_PARSE(app, argc, argv);
 
   if (!trace.empty() && only < 0) {
@@ -217,6 +227,17 @@ int main(int argc, char** argv) {
                       : sweep_name == "polishing" ? Sweep::kPolishing
                                                   : Sweep::kStandard;
 
+  const std::string plant_name = plant == "simbody" && no_limits ? "simbody-no-torque-limits" : plant;
+  if (describe_campaign) {
+    const nlohmann::json campaign = {{"records", campaignFields(plant_name, seed, runs, options, sweep_name)},
+                                     {"verdict",
+                                      {{"check", counted},
+                                       {"expect", expect},
+                                       {"min_violating", min_violating},
+                                       {"min_depleted", min_depleted}}}};
+    std::printf("%s\n", campaign.dump(1).c_str());
+    return 0;
+  }
   DemonstrationLibrary library(source + "/model/tasks", codegen::lasaFolder(source + "/../shared/data/lasa"));
   if (draws > 0) return checkDraws(draws, library.lasaShapes());
   std::ofstream file;
@@ -255,7 +276,6 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(config.seed), e.what());
       return 2;
     }
-    const std::string plant_name = plant == "simbody" && no_limits ? "simbody-no-torque-limits" : plant;
     const nlohmann::json j = record(plant_name, seed, runs, i, config, options, r, sweep_name);
     if (file.is_open()) file << j.dump() << '\n';
     ++done;

@@ -6,10 +6,11 @@
 
 CAMPAIGN is what tandem-verify takes for a campaign (--plant, --runs, --seed, --port,
 --check-port, --tank, --sweep, --leaf-budget, --relative-tolerance, --no-torque-limits,
---check, --expect, --min-violating, --min-depleted); --shard and --out are the array's.
+--check, --expect, --min-violating, --min-depleted); --shard, --out and --source are the
+array's. tandem-verify reads them itself (--describe): its defaults are nowhere else.
 Nothing assumes a shared home: PATH, REPO and DIR are paths the compute nodes see (DIR on a
-file system they share with the submitting node), given by the user; the job scripts are
-copied by sbatch at submission.
+file system they share with the submitting node, where PATH must run too), given by the
+user; the job scripts are copied by sbatch at submission.
 
 DIR/campaign.json records the campaign (its arguments, the expected record fields, K).
 Each array task writes DIR/shards/shard-I-of-K.jsonl atomically, its log DIR/logs/; the merge
@@ -30,49 +31,27 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 FORMAT = "tandem-campaign 1"
 
 
-def campaign_parser():
-    """tandem-verify's campaign options (tandem_verify.cpp), with its defaults."""
-    p = argparse.ArgumentParser(prog="campaign", add_help=False)
-    p.add_argument("--plant", default="cvode", choices=["cvode", "simbody"])
-    p.add_argument("--runs", type=int, default=100)
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--port", default="physical", choices=["physical", "error"])
-    p.add_argument("--check-port", choices=["physical", "error"])
-    p.add_argument("--tank", default="discrete", choices=["discrete", "sampled-continuous", "disabled"])
-    p.add_argument("--sweep", default="standard", choices=["standard", "depleting", "polishing"])
-    p.add_argument("--leaf-budget", type=int, default=0)
-    p.add_argument("--relative-tolerance", type=float)
-    p.add_argument("--no-torque-limits", action="store_true")
-    p.add_argument("--check", default="all", choices=["tank", "storage", "all"])
-    p.add_argument("--expect", default="pass", choices=["pass", "violations"])
-    p.add_argument("--min-violating", type=float, default=0.0)
-    p.add_argument("--min-depleted", type=float, default=0.0)
-    return p
+# Options the array and the merge set, or that do not make a campaign.
+NOT_CAMPAIGN = ("--shard", "--out", "--run", "--trace", "--draws", "--describe", "--source")
 
 
-def describe(arguments):
-    """The campaign: what every record of it must carry, and how the merge judges it."""
+def describe(tandem_verify, arguments):
+    """The campaign as tandem-verify reads its arguments (--describe): what every record of it
+    carries and how the merge takes its verdict; its CLI refuses what it does not know."""
+    for a in arguments:
+        if a.split("=")[0] in NOT_CAMPAIGN:
+            sys.exit(f"submit.py: {a} is not a campaign argument (the array sets --shard, --out and --source)")
+    command = [tandem_verify, *arguments, "--describe"]
     try:
-        a, unknown = campaign_parser().parse_known_args(arguments)
-    except SystemExit:
-        sys.exit(f"submit.py: the campaign's arguments {shlex.join(arguments)} are not tandem-verify's")
-    if unknown:
-        sys.exit(f"submit.py: not a campaign argument (the array sets --shard and --out): {shlex.join(unknown)}")
-    if a.runs < 1:
-        sys.exit("submit.py: --runs must be positive")
-    check_port = a.check_port or a.port
-    relative = a.relative_tolerance
-    if relative is None:
-        relative = 0.0 if check_port == "physical" else 0.02
-    plant = "simbody-no-torque-limits" if a.plant == "simbody" and a.no_torque_limits else a.plant
-    return {
-        "records": {"plant": plant, "campaign_seed": a.seed, "campaign_runs": a.runs, "tank_rule": a.tank,
-                    "port": a.port, "check_port": check_port, "sweep": a.sweep,
-                    "search_leaf_budget": a.leaf_budget, "relative_tolerance": relative},
-        "verdict": {"check": a.check, "expect": a.expect, "min_violating": a.min_violating,
-                    "min_depleted": a.min_depleted},
-        "runs": a.runs,
-    }
+        done = subprocess.run(command, capture_output=True, text=True)
+    except OSError as e:
+        sys.exit(f"submit.py: cannot run {tandem_verify} here ({e}); it must run on the submitting node too")
+    if done.returncode != 0:
+        sys.exit(f"submit.py: the campaign's arguments are not tandem-verify's: {shlex.join(command)}\n"
+                 f"{(done.stderr or done.stdout).strip()}")
+    campaign = json.loads(done.stdout)
+    campaign["runs"] = campaign["records"]["campaign_runs"]
+    return campaign
 
 
 def sbatch(options, script, arguments):
@@ -147,7 +126,7 @@ def main():
             p.error(f"--{name.replace('_', '-')} is required (or --resume DIR)")
     if a.shards < 1:
         p.error("--shards must be positive")
-    described = describe(campaign_arguments)
+    described = describe(os.path.abspath(a.tandem_verify), campaign_arguments)
     if a.shards > described["runs"]:
         p.error(f"--shards {a.shards} is more than the campaign's {described['runs']} runs")
     out = os.path.abspath(a.out)

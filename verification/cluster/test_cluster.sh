@@ -108,6 +108,18 @@ grep -q "48 runs complete" "$work/b/logs/merge-job-$merge.log" || fail "the merg
 same_records "$work/b/report/runs.jsonl" "$work/b_whole.jsonl"
 python3 "$here/submit.py" --resume "$work/b" | grep -q "nothing to resubmit" || fail "--resume of a complete campaign"
 
+echo "== submit.py refuses what is not a campaign (tandem-verify reads the arguments: --describe)"
+for bad in "--shard 0/2" "--plant nope"; do
+  # shellcheck disable=SC2086
+  if python3 "$here/submit.py" --tandem-verify "$verify" --source "$source" --out "$work/refused" --shards 2 \
+    -- --runs 4 $bad 2> "$work/refused.err"; then
+    fail "submit.py accepted $bad"
+  fi
+  grep -q -- "${bad%% *}" "$work/refused.err" || fail "submit.py's refusal of $bad does not name it"
+done
+[ ! -e "$work/refused" ] || fail "a refused campaign left a folder"
+echo "ok   --shard and an unknown plant are refused, naming them, before anything is submitted"
+
 echo "== the merge refuses what is not one campaign"
 # A shard of another seed in the campaign's folder: mixed parameters, named.
 cp "$work/a/shards/shard-1-of-4.jsonl" "$work/b/shards/shard-1-of-4.jsonl"

@@ -38,7 +38,6 @@ function start() {
   view.append(renderer.domElement);
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0x1b2230);
-  THREE.Object3D.DEFAULT_UP.set(0, 0, 1);
   const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 20);
   camera.up.set(0, 0, 1);
   const controls = new OrbitControls(camera, renderer.domElement);

@@ -14,14 +14,15 @@ export const PLOT_COLOURS = {
   mode: '#37474f',
 };
 
-function chart(container, title, series, data, options = {}) {
+// One plot: its series over t, and `readout(i)`, its values at sample i beside its title.
+function chart(container, title, series, data, readout, options = {}) {
   const box = document.createElement('section');
   box.className = 'plot';
   const heading = document.createElement('h2');
   heading.textContent = title;
-  const readout = document.createElement('span');
-  readout.className = 'readout';
-  heading.append(readout);
+  const values = document.createElement('span');
+  values.className = 'readout';
+  heading.append(values);
   box.append(heading);
   container.append(box);
   const u = new uPlot({
@@ -36,7 +37,7 @@ function chart(container, title, series, data, options = {}) {
   const cursor = document.createElement('div');
   cursor.className = 'timeline-cursor';
   u.over.append(cursor);
-  return { u, box, heading, readout, cursor, series };
+  return { u, heading, cursor, show: (i) => { values.textContent = `  ${readout(i)}`; } };
 }
 
 export function makePlots(run, container) {
@@ -49,27 +50,23 @@ export function makePlots(run, container) {
       { label: '|f_s| measured', stroke: PLOT_COLOURS.force, width: 1.5 },
       { label: '|f_ref| reference', stroke: PLOT_COLOURS.forceReference, width: 1.5, dash: [6, 3] },
       { label: '|f_h| human', stroke: PLOT_COLOURS.human, width: 1 },
-    ], [t, Float64Array.from(c.f_s), Float64Array.from(c.f_ref), Float64Array.from(c.f_human_norm)]),
+    ], [t, Float64Array.from(c.f_s), Float64Array.from(c.f_ref), Float64Array.from(c.f_human_norm)],
+    (i) => `${c.f_s[i].toFixed(2)} / ref ${c.f_ref[i].toFixed(2)} / human ${c.f_human_norm[i].toFixed(1)}`),
     chart(container, 'Human authority alpha_h', [
       { label: 'alpha_h', stroke: PLOT_COLOURS.alpha, width: 1.5 },
-    ], [t, Float64Array.from(c.alpha_h)], { scales: { y: { range: [-0.05, 1.05] } } }),
+    ], [t, Float64Array.from(c.alpha_h)], (i) => c.alpha_h[i].toFixed(3), { scales: { y: { range: [-0.05, 1.05] } } }),
     chart(container, 'Tank energy psi (J)', [
       { label: 'psi', stroke: PLOT_COLOURS.psi, width: 1.5 },
       { label: 'psi_low', stroke: PLOT_COLOURS.psiLow, width: 1, dash: [4, 4] },
-    ], [t, Float64Array.from(c.psi), psiLow], { scales: { y: { range: (u, lo, hi) => [0, Math.max(hi, run.psi_low) * 1.08] } } }),
+    ], [t, Float64Array.from(c.psi), psiLow], (i) => `${c.psi[i].toFixed(2)} J (psi_low ${run.psi_low} J)`, { scales: { y: { range: (u, lo, hi) => [0, Math.max(hi, run.psi_low) * 1.08] } } }),
     chart(container, 'Controller mode', [
       { label: 'mode', stroke: PLOT_COLOURS.mode, width: 1.5, paths: uPlot.paths.stepped({ align: 1 }) },
-    ], [t, mode], {
+    ], [t, mode],
+    // A guiding scenario has no controller: the interface compensates gravity, the hand guides.
+    run.controller === 'guiding' ? () => 'guiding mode (no controller)' : (i) => MODES[mode[i]], {
       scales: { y: { range: [-0.3, 2.3] } },
       yAxis: { splits: [0, 1, 2], values: (u, v) => v.map((x) => ['track', 'low Z', 'safe'][x] ?? '') },
     }),
-  ];
-  const readouts = [
-    (i) => `  ${c.f_s[i].toFixed(2)} / ref ${c.f_ref[i].toFixed(2)} / human ${c.f_human_norm[i].toFixed(1)}`,
-    (i) => `  ${c.alpha_h[i].toFixed(3)}`,
-    (i) => `  ${c.psi[i].toFixed(2)} J (psi_low ${run.psi_low} J)`,
-    // A guiding scenario has no controller: the interface compensates gravity, the hand guides.
-    run.controller === 'guiding' ? () => '  guiding mode (no controller)' : (i) => `  ${MODES[mode[i]]}`,
   ];
   return {
     charts,
@@ -78,10 +75,10 @@ export function makePlots(run, container) {
     },
     // The cursors and readouts at sample i.
     show(i) {
-      charts.forEach((ch, k) => {
+      for (const ch of charts) {
         ch.cursor.style.left = `${ch.u.valToPos(t[i], 'x')}px`;
-        ch.readout.textContent = readouts[k](i);
-      });
+        ch.show(i);
+      }
     },
   };
 }
