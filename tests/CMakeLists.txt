@@ -7,7 +7,7 @@ target_link_libraries(tandem_test_support INTERFACE tandem_core tandem_codegen t
 
 set(unit_groups
   Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
-  ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties
+  ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties Contact
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
   RobotDescription Protocol LinkServer Net Elementary)
 
@@ -30,6 +30,7 @@ add_executable(tandem_unit_tests
   unit/test_tank_port.cpp
   unit/test_controller.cpp
   unit/test_controller_properties.cpp
+  unit/test_contact.cpp
   unit/test_closed_loop.cpp
   unit/test_demonstration_csv.cpp
   unit/test_task_file.cpp

@@ -23,6 +23,7 @@ namespace {
 
 std::vector<double> components(double v) { return {v}; }
 std::vector<double> components(bool v) { return {v ? 1.0 : 0.0}; }
+std::vector<double> components(int v) { return {static_cast<double>(v)}; }
 std::vector<double> components(TankPort v) { return {v == TankPort::kPhysical ? 0.0 : 1.0}; }
 template <int K>
 std::vector<double> components(const Eigen::Matrix<double, K, 1>& v) {

@@ -96,6 +96,26 @@ void drawController(Draw& d, RunConfig& c) {
   p.input.velocity_factor = 1.0;
 }
 
+// The keys of the progress-aware nearest sample, eq (16)'s hysteresis, the tool side's
+// low-pass and the reference's jerk limits, from a stream of their own (drawRun): every
+// other draw of a run stays as it was without them.
+void drawContactKeys(Draw& d, RunConfig& c) {
+  MotionParams& m = c.params.motion;
+  m.w_th_margin = d.uniform(0.0, 0.01);
+  m.window = d.chance(0.25) ? 0 : d.integer(1, 80);
+  m.window_distance = d.logUniform(0.002, 0.05);
+  m.window_authority = d.uniform(0.0, 1.0);
+  m.contact_force = d.logUniform(0.2, 10.0);
+  m.lateral_weight = d.uniform(0.0, 1.0);
+  m.contact_step = d.integer(1, 4);
+  m.impact_rise = d.logUniform(0.5, 20.0);
+  m.impact_speed = d.logUniform(0.002, 0.1);
+  m.impact_braking = d.logUniform(0.5, 50.0);
+  c.params.arbitrator.tool_time_constant = d.chance(0.25) ? 0.0 : d.uniform(0.0, 0.1);
+  c.params.reference.linear_jerk_limit = d.logUniform(10.0, 1e4);
+  c.params.reference.angular_jerk_limit = d.logUniform(100.0, 1e5);
+}
+
 void drawPlant(Draw& d, RunConfig& c) {
   plants::GantryInertias& g = c.inertias;
   for (double& m : g.carriage_mass) m = d.uniform(1.0, 15.0);
@@ -265,6 +285,8 @@ RunConfig drawRun(std::uint64_t seed, const std::vector<std::string>& lasa_shape
   c.seed = seed;
   c.duration = d.uniform(1.0, 3.0);
   drawController(d, c);
+  Draw contact(runSeed(seed, 0xC0A7AC7));
+  drawContactKeys(contact, c);
   drawPlant(d, c);
   drawEnvironment(d, c);
   drawTask(d, c, lasa_shapes);

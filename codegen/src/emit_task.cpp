@@ -43,6 +43,7 @@ struct EmitKey {
   std::ostringstream& out;
   std::string prefix;  // "  p.motion."
   void operator()(const char* key, double v) { out << prefix << key << " = " << num(v) << ";\n"; }
+  void operator()(const char* key, int v) { out << prefix << key << " = " << v << ";\n"; }
   void operator()(const char* key, bool v) {
     out << prefix << key << " = " << (v ? "true" : "false") << ";\n";
   }

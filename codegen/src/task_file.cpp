@@ -22,6 +22,7 @@ struct ReadKey {
   Section& section;
   void operator()(const char* key, double& field) { field = section.number(key, field); }
   void operator()(const char* key, bool& field) { field = section.flag(key, field); }
+  void operator()(const char* key, int& field) { field = section.count(key, field); }
   void operator()(const char* key, Vec3& field) { field = section.vector<3>(key, field); }
   void operator()(const char* key, Vec6& field) { field = section.vector<6>(key, field); }
   void operator()(const char* key, TankPort& field) {

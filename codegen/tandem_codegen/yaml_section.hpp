@@ -51,6 +51,14 @@ class YamlSection {
     if (!has(key)) return fallback;
     return scalar(get(key), key);
   }
+  // A whole number in [0, 2^31 - 1] (a count), or `fallback` when the key is absent.
+  int count(const char* key, int fallback) {
+    const double v = number(key, fallback);
+    if (!(v >= 0.0 && v <= 2147483647.0) || v != static_cast<double>(static_cast<long long>(v))) {
+      failKey(key, "found " + show(get(key)) + ", allowed: a whole number >= 0");
+    }
+    return static_cast<int>(v);
+  }
   bool flag(const char* key, bool fallback) {
     used_.insert(key);
     if (!has(key)) return fallback;

@@ -1,7 +1,9 @@
 // How the image configures the controller for a Franka Research 3, shared with the host
 // reference that must compute the same commands: the robot's interface adds gravity
-// compensation itself, and the null space holds the FR3's "ready" posture. The nearest-point
-// search is bounded to 4 kd-tree leaves a tick (a bounded worst case). On the path it is
+// compensation itself, and the null space holds the FR3's "ready" posture. On the path the
+// nearest sample comes from the window ahead of the last one (MotionParams::window, exact
+// within it); eq (4)'s kd search, where it decides, is bounded to 4 leaves and 128 nodes a
+// tick (a bounded worst case). On the path it is
 // exact; within 2 cm of it, moving along it at up to 3 m/s, at most 0.6 % of the ticks
 // return a sample at most 0.13 % farther than the nearest; far from it the result is never
 // worse than the last tick's nearest point (unit.BoundedSearch; firmware/core/README.md).
@@ -15,6 +17,7 @@ inline void configureForFr3(ControllerParams<7>& params) {
   params.gravity_in_command = false;
   params.null_space.posture << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;
   params.motion.search_leaf_budget = 4;
+  params.motion.search_node_budget = 128;
 }
 
 // The board's controller on a generated task: the task's parameters (`apply_params`, the

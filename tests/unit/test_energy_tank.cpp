@@ -98,8 +98,9 @@ TEST(EnergyTank, ANaNNeverFillsTheTank) {
   const TankStep nan_in = stepTank(p, 50.0, 0.001, NAN, 10.0);
   DOUBLES_EQUAL(0.0, nan_in.zeta, 0.0);
   CHECK(std::isnan(nan_in.psi_next));
-  // A NaN draw is refused (zeta = 0) and the inflow still books: 50 + 0.1.
+  // A NaN draw is a fault too: zeta = 0 and a NaN psi (a step that only refused the draw
+  // would read as an empty tank, and the tick would go on in low impedance).
   const TankStep nan_u = stepTank(p, 50.0, 0.001, 100.0, NAN);
   DOUBLES_EQUAL(0.0, nan_u.zeta, 0.0);
-  DOUBLES_EQUAL(50.1, nan_u.psi_next, 1e-12);
+  CHECK(std::isnan(nan_u.psi_next));
 }

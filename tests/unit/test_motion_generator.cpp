@@ -92,6 +92,7 @@ TEST(MotionGenerator, OrientationAttractionAndAngularReference) {
 
 TEST(MotionGenerator, WrenchGate) {
   const Demonstration& demo = line->demonstration();
+  params.w_th_margin = 0.0;  // eq (16) as written; its hysteresis: Contact.TheWrenchGateHasHysteresis
   // At the goal sample (wrench fz = -5) within w_th: beta = (1 - alpha_h)^2, eqs (15)-(16).
   evaluateMotion(params, demo, test::identityPlacement(demo), at(1.0, 0.01, 0.0), 0.5, nullptr, 0, out);
   DOUBLES_EQUAL(0.25, out.beta, 1e-15);

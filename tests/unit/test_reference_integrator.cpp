@@ -1,4 +1,5 @@
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 #include "tandem/reference_integrator.hpp"
@@ -12,8 +13,46 @@ TEST_GROUP(ReferenceIntegrator) {
   ReferenceParams p;
   ReferenceState s;
   Pose measured;
-  void setup() override { anchorReference(Pose{}, s); }
+  // The deadbeat law; the ramp after a restart (anchorReference) has tests of its own below.
+  void setup() override {
+    anchorReference(Pose{}, s);
+    s.ramping = false;
+  }
 };
+
+// After a restart from rest the acceleration ramps at the jerk limit j (by hand: j dt =
+// 0.1 m/s^2 more each tick from 0), no more than a stop at j can end at the desired twist, and the
+// twist reaches the desired 0.1 m/s without overshoot; then the ramp ends and the deadbeat
+// law takes over where the two agree (no step).
+TEST(ReferenceIntegrator, ARestartRampsAtTheJerkLimit) {
+  anchorReference(Pose{}, s);
+  CHECK(s.ramping);
+  Twist t;
+  t.linear = Vec3(0.1, 0, 0);
+  double previous = 0.0, largest_step = 0.0, fastest = 0.0;
+  int ticks = 0;
+  for (; ticks < 200 && s.ramping; ++ticks) {
+    updateAcceleration(p, 0.001, t, s);
+    const double a = s.acceleration[0];
+    if (ticks < 3) DOUBLES_EQUAL(0.1 * (ticks + 1), a, 1e-12);
+    const double j = p.linear_jerk_limit, e = 0.1 - s.twist.linear.x();
+    CHECK(a <= j * (std::sqrt(1e-6 + 2.0 * e / j) - 0.001) + 1e-12);  // a stop from here ends at 0.1
+    largest_step = std::max(largest_step, std::abs(a - previous));
+    previous = a;
+    advanceReference(0.001, s);
+    fastest = std::max(fastest, s.twist.linear.x());
+  }
+  CHECK(!s.ramping);
+  CHECK(ticks > 20);  // sqrt(4 * 0.1 / 100) = 63 ms at the jerk limit, up and down
+  CHECK(largest_step <= p.linear_jerk_limit * 0.001 + 1e-12);
+  CHECK(fastest <= 0.1 + 1e-12);
+  updateAcceleration(p, 0.001, t, s);  // the deadbeat law now
+  DOUBLES_EQUAL((0.1 - s.twist.linear.x()) / 0.001, s.acceleration[0], 1e-9);
+  CHECK(std::abs(s.acceleration[0] - previous) <= p.linear_jerk_limit * 0.001 + 1e-12);
+  restartReference(s);
+  CHECK(s.ramping);
+  DOUBLES_EQUAL(0.0, s.acceleration.norm(), 0.0);
+}
 
 TEST(ReferenceIntegrator, FollowsTheGeneratorWithoutHumanAuthority) {
   measured.position = Vec3(0.01, 0, 0);  // |e| under the soft limit

@@ -309,6 +309,7 @@ std::string exact(double v) {
 }
 double other(double v) { return v > 0.0 ? 0.75 * v : 0.25; }
 Changed changed(double v) { return {exact(other(v)), {other(v)}, ""}; }
+Changed changed(int v) { return {std::to_string(v + 3), {static_cast<double>(v + 3)}, ""}; }
 Changed changed(bool v) { return {v ? "false" : "true", {}, v ? "false" : "true"}; }
 Changed changed(TankPort v) {
   return v == TankPort::kPhysical ? Changed{"error", {}, "tandem::TankPort::kError"}

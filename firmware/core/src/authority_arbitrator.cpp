@@ -17,11 +17,27 @@ Validation validate(const ArbitratorParams& p) {
   if (!(p.g_minus > 0.0 && p.g_minus <= 0.5)) {
     return fail("arbitrator.g_minus", "must be in (0, 0.5] so that g_alpha of eq (19) stays <= 1");
   }
+  if (!(p.tool_time_constant >= 0.0) || !std::isfinite(p.tool_time_constant)) {
+    return fail("arbitrator.tool_time_constant", "must be finite and >= 0");
+  }
   return Validation{};
 }
 
+double humanSideDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est) {
+  return p.c1 * (w_s - w_est).norm();  // eq (17), first term
+}
+
+double toolSideDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_ref) {
+  return p.c2 * (w_ref - w_s).norm();  // eq (17), second term
+}
+
+double filterToolSide(const ArbitratorParams& p, double dt, double filtered_previous, double tool) {
+  const double gain = dt / (p.tool_time_constant + dt);  // 1 with no time constant: eq (17) as written
+  return filtered_previous + gain * (tool - filtered_previous);
+}
+
 double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est, const Vec6& w_ref) {
-  return p.c1 * (w_s - w_est).norm() + p.c2 * (w_ref - w_s).norm();  // eq (17)
+  return humanSideDifference(p, w_s, w_est) + toolSideDifference(p, w_s, w_ref);  // eq (17)
 }
 
 double authorityTarget(const ArbitratorParams& p, double w_diff) {
@@ -29,6 +45,8 @@ double authorityTarget(const ArbitratorParams& p, double w_diff) {
 }
 
 double updateAuthority(const ArbitratorParams& p, double alpha_previous, double alpha_target) {
+  // NaN or +-Inf never hands the authority to the robot (-Inf would give 0 in one step).
+  if (!std::isfinite(alpha_previous) || !std::isfinite(alpha_target)) return 1.0;
   const double rest = 1.0 - alpha_previous;
   const double g = alpha_target > alpha_previous ? p.g_plus : p.g_minus + p.g_minus * rest * rest;  // eq (19)
   const double alpha = alpha_previous + g * (alpha_target - alpha_previous);                        // eq (18)

@@ -20,12 +20,29 @@ Validation validate(const MotionParams& p) {
   if (!positive(p.v_th)) return fail("motion.v_th", "must be finite and > 0");
   if (!positive(p.omega_th)) return fail("motion.omega_th", "must be finite and > 0");
   if (!nonNegative(p.w_th)) return fail("motion.w_th", "must be finite and >= 0");
+  if (!nonNegative(p.w_th_margin)) return fail("motion.w_th_margin", "must be finite and >= 0");
   if (!nonNegative(p.k_obs)) return fail("motion.k_obs", "must be finite and >= 0");
   if (!(p.rho > 0.0)) return fail("motion.rho", "must be > 0");
   if (!positive(p.clearance_min)) return fail("motion.clearance_min", "must be finite and > 0");
   if (!p.v_dir.allFinite()) return fail("motion.v_dir", "must be finite");
   if (!positive(p.v_ff_min)) return fail("motion.v_ff_min", "must be finite and > 0");
+  if (p.window < 0) return fail("motion.window", "must be >= 0 (0: eq (4) alone)");
+  if (!positive(p.window_distance)) return fail("motion.window_distance", "must be finite and > 0");
+  if (!(p.window_authority >= 0.0 && p.window_authority <= 1.0)) {
+    return fail("motion.window_authority", "must be in [0, 1]");
+  }
+  if (!positive(p.contact_force)) return fail("motion.contact_force", "must be finite and > 0");
+  if (!(p.lateral_weight >= 0.0 && p.lateral_weight <= 1.0)) {
+    return fail("motion.lateral_weight", "must be in [0, 1]");
+  }
+  if (p.contact_step < 1) return fail("motion.contact_step", "must be >= 1");
+  if (!positive(p.impact_rise)) return fail("motion.impact_rise", "must be finite and > 0");
+  if (!positive(p.impact_speed)) return fail("motion.impact_speed", "must be finite and > 0");
+  if (!positive(p.impact_braking)) return fail("motion.impact_braking", "must be finite and > 0");
   if (p.search_leaf_budget < 0) return fail("motion.search_leaf_budget", "must be >= 0");
+  if (p.search_node_budget != 0 && p.search_node_budget < kKdStackSize) {
+    return fail("motion.search_node_budget", "must be 0 (no bound) or >= 64 (the deepest tree's first leaf)");
+  }
   return Validation{};
 }
 

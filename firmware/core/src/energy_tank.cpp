@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tandem {
 
@@ -29,6 +30,13 @@ Validation validate(const TankParams& p) {
 
 TankStep stepTank(const TankParams& p, double psi, double dt, double power_in, double power_u) {
   TankStep step;
+  if (!std::isfinite(psi) || !std::isfinite(power_in) || !std::isfinite(power_u)) {
+    // NaN or +-Inf: the tank cannot know what it holds (a +Inf inflow would fill it). The
+    // step says so with a NaN psi and zeta = 0; the tick's finiteness check faults on it.
+    step.zeta = 0.0;
+    step.psi_next = std::numeric_limits<double>::quiet_NaN();
+    return step;
+  }
   step.gamma = psi <= p.psi_high ? 1.0 : 0.0;  // eq (26)
   const double inflow = dt * (step.gamma * power_in);
   const double candidate = psi + (inflow - dt * power_u);

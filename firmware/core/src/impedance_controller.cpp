@@ -62,7 +62,10 @@ void computeImpedanceTerms(const ImpedanceParams& p, TankPort port, const Impeda
   const Vec6 damper = -d.cwiseProduct(e_dot);
   const Vec6 w_ref = (1.0 - out.phi) * in.w_ref;
   const Vec6 k_w = p.k_w.cwiseProduct(out.e_w);
-  const Vec6 k_i = p.k_i.cwiseProduct(force_integral);
+  // The integral's output fades with the authority as w_ref does (eq 16's (1 - alpha_h)^2):
+  // frozen while beta = 0, it would otherwise go on pressing, unscaled, under a human's hand.
+  const double fade = (1.0 - in.alpha_h) * (1.0 - in.alpha_h);
+  const Vec6 k_i = fade * p.k_i.cwiseProduct(force_integral);
   out.bracket = spring + damper + w_ref + k_w + k_i;
 
   flows.dissipation = e_dot.dot(damper_bar);  // eq (25), first bracket

@@ -172,7 +172,8 @@ const char* kdCheck(const KdTreeView& t) {
   return nullptr;
 }
 
-KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start, int max_leaves) {
+KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start, int max_leaves,
+                    int max_nodes) {
   KdNearest best;
   if (tree.count <= 0) return best;
   best.squared_distance = std::numeric_limits<double>::infinity();
@@ -181,6 +182,7 @@ KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start
     best.squared_distance = kdSquaredDistance(start.point, query);
   }
   int leaves = 0;
+  int nodes = 0;
   // Pending far sides, with the squared distance to their side of the split (a cheap
   // first bound, checked before the box).
   struct Pending {
@@ -196,6 +198,10 @@ KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start
     std::int32_t k = p.node;
     for (;;) {  // descend, nearer side first; the farther one waits on the stack
       const KdNode& n = tree.node[k];
+      if (max_nodes > 0 && nodes++ == max_nodes) {
+        best.exact = false;
+        return best;
+      }
       if (best.index >= 0) {  // once a point is known: skip nodes whose box is farther
         double bound = 0.0;   // squared distance to the node's box
         for (int c = 0; c < 3; ++c) {

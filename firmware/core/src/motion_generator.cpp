@@ -39,6 +39,68 @@ std::int32_t feedForwardIndex(const Demonstration& demo, std::int32_t i_min) {
   return (demo.closed && i_min == demo.count - 1) ? 0 : i_min;
 }
 
+std::int32_t windowedNearest(const MotionParams& p, const Demonstration& demo, std::int32_t last,
+                             const double query[3], double scale) {
+  if (p.window <= 0 || last < 0 || last >= demo.count) return -1;
+  // The metric of the last nearest sample: in contact (|f_d| > contact_force) the distance
+  // along f_d counts fully and the lateral one by lateral_weight, so that the depth of a
+  // press, not the demonstrator's sideways drift, decides which force follows.
+  const double* f = demo.wrench[last];
+  const double f_norm = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+  const bool contact = f_norm > p.contact_force;
+  const double lateral = contact ? p.lateral_weight : 1.0;
+  const double n[3] = {contact ? f[0] / f_norm : 0.0, contact ? f[1] / f_norm : 0.0,
+                       contact ? f[2] / f_norm : 0.0};
+  const std::int32_t ahead = demo.count - 1 - (demo.closed ? 0 : last);  // an open demonstration ends
+  // In contact the index advances at most contact_step samples a tick: a demonstrated force
+  // rise at one depth (an impact) is replayed as a ramp, not skipped in one step.
+  const std::int32_t reach = contact ? p.contact_step : p.window;
+  const std::int32_t span = reach < ahead ? reach : ahead;
+  std::int32_t best = -1, best_offset = 0;
+  double best_metric = 0.0, best_squared = 0.0;
+  for (std::int32_t k = 0; k <= span; ++k) {
+    std::int32_t j = last + k;
+    if (j >= demo.count) j -= demo.count;  // closed: the loop goes on from the first sample
+    const double* x = demo.position[j];
+    const double d[3] = {x[0] - query[0], x[1] - query[1], x[2] - query[2]};
+    const double squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    const double along = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+    const double metric = (1.0 - lateral) * along * along + lateral * squared;
+    if (best < 0 || metric < best_metric) {
+      best = j;
+      best_offset = k;
+      best_metric = metric;
+      best_squared = squared;
+    }
+  }
+  // The robot outran the window, or left the path: eq (4) decides.
+  if (!contact && span == p.window && best_offset == span) return -1;
+  if (!(std::sqrt(best_squared) * scale <= p.window_distance)) return -1;
+  return best;
+}
+
+double approachSpeedLimit(const MotionParams& p, const Demonstration& demo, const Placement& placement,
+                          std::int32_t i, const Vec3& x) {
+  auto force = [&demo](std::int32_t j) {
+    const double* f = demo.wrench[j];
+    return std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+  };
+  if (!(force(i) > p.contact_force)) return p.v_th;  // the first touch is the demonstration's own
+  const double rise_at = force(i) + p.impact_rise;
+  const std::int32_t ahead = demo.count - 1 - (demo.closed ? 0 : i);
+  const std::int32_t span = p.window < ahead ? p.window : ahead;
+  for (std::int32_t k = 1; k <= span; ++k) {
+    std::int32_t j = i + k;
+    if (j >= demo.count) j -= demo.count;
+    if (force(j) > rise_at) {
+      const double* xd = demo.position[j];
+      const double d = (placement.toWorld(Vec3(xd[0], xd[1], xd[2])) - x).norm();
+      return std::min(p.v_th, p.impact_speed + p.impact_braking * d);
+    }
+  }
+  return p.v_th;
+}
+
 std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, const Placement& placement,
                              const Pose& pose, double alpha_h, const Obstacle* obstacles, int obstacle_count,
                              MotionOutput& out) {
@@ -49,15 +111,26 @@ std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, c
     alpha_h = alpha_h < 0.0 ? 0.0 : 1.0;  // NaN: 1
   }
 
-  // eq (4), searched in the demonstration's frame.
+  // eq (4), searched in the demonstration's frame: in the window ahead of the last nearest
+  // sample while the robot follows the path with the authority, else over all samples.
   const Vec3 query = placement.toDemo(x);
   const double q[3] = {query.x(), query.y(), query.z()};
-  KdStart start;
-  if (out.i_min >= 0 && out.i_min < demo.count) start = KdStart{out.i_min, demo.position[out.i_min]};
-  const KdNearest nearest = kdNearest(demo.tree, q, start, p.search_leaf_budget);
-  const std::int32_t i = nearest.index;
+  const bool last_valid = out.i_min >= 0 && out.i_min < demo.count;
+  std::int32_t i = -1;
+  out.nearest_exact = true;
+  out.windowed = false;
+  if (query.allFinite()) {  // a NaN query would keep the warm start's index and look valid
+    if (alpha_h <= p.window_authority) i = windowedNearest(p, demo, out.i_min, q, placement.scale);
+    out.windowed = i >= 0;
+    if (i < 0) {
+      KdStart start;
+      if (last_valid) start = KdStart{out.i_min, demo.position[out.i_min]};
+      const KdNearest nearest = kdNearest(demo.tree, q, start, p.search_leaf_budget, p.search_node_budget);
+      i = nearest.index;
+      out.nearest_exact = nearest.exact;
+    }
+  }
   out.i_min = i;
-  out.nearest_exact = nearest.exact;
   if (i < 0 || i >= demo.count) {  // nothing to follow: at rest
     out = MotionOutput{};          // i_min = -1
     out.x_nearest = x;
@@ -96,12 +169,15 @@ std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, c
 
   // eqs (13)-(14) and the angular reference.
   const double authority = (1.0 - alpha_h) * (1.0 - alpha_h);
-  out.xdot_ref = limitNorm(authority * (out.v_fb + out.v_ff + out.v_obs), p.v_th);
+  out.speed_limit = out.windowed ? approachSpeedLimit(p, demo, placement, i, x) : p.v_th;
+  out.xdot_ref = limitNorm(authority * (out.v_fb + out.v_ff + out.v_obs), out.speed_limit);
   out.omega_ref = limitNorm(authority * (out.omega_fb + out.omega_ff), p.omega_th);
 
-  // eqs (15)-(16): the wrench only near the demonstrated pose.
+  // eqs (15)-(16): the wrench only near the demonstrated pose; an open gate closes only
+  // beyond w_th + w_th_margin (hysteresis: no chatter of the force reference at the edge).
   const double pose_error = (out.x_nearest - x).norm() + orientation_error.norm();
-  out.beta = pose_error <= p.w_th ? authority : 0.0;
+  out.gate_open = pose_error <= (out.gate_open ? p.w_th + p.w_th_margin : p.w_th);
+  out.beta = out.gate_open ? authority : 0.0;
   const double* wr = demo.wrench[i];
   for (int k = 0; k < 6; ++k) out.w_ref[k] = out.beta * wr[k];
   if (p.rotate_wrench) {

@@ -52,9 +52,12 @@ PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_l
   const Vec3 d_new = x_goal - x_start;
   const double l_demo = d_demo.norm();
   const double l_new = d_new.norm();
+  if (!std::isfinite(l_demo) || !std::isfinite(l_new)) return PlacementError::kExtentOverflow;
   if (l_demo < kMinPlacementExtent) return PlacementError::kDegenerateDemonstration;
   if (l_new < kMinPlacementExtent) return PlacementError::kStartEqualsGoal;
-  out.scale = l_new / l_demo;  // eq (2)
+  const double scale = l_new / l_demo;  // eq (2)
+  if (!std::isfinite(scale)) return PlacementError::kExtentOverflow;
+  out.scale = scale;
   out.rotation = alignRotation(d_demo / l_demo, d_new / l_new);
   out.demo_origin = demo_first;
   out.world_origin = x_start;
@@ -89,6 +92,8 @@ const char* toString(PlacementError e) {
       return "non-finite start, goal or placement";
     case PlacementError::kBadExplicitPlacement:
       return "scale must be > 0 and rotation orthonormal with det +1";
+    case PlacementError::kExtentOverflow:
+      return "the start-goal or demonstration extent, or their ratio (the scale), overflows";
   }
   return "unknown";
 }

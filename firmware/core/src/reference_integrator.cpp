@@ -17,6 +17,23 @@ double pullFactor(const ReferenceParams& p, double alpha_h, double error_norm, d
   return p.anchor_gain + p.pull_gain * alpha_h + (excess > 0.0 ? p.limit_gain * excess / error_norm : 0.0);
 }
 
+// One part of xi_ddot_ref while the reference ramps up (updateAcceleration): the velocity
+// error's deadbeat acceleration, but no more than the largest a from which a stop at the jerk
+// limit j (this tick's a dt, then a^2 / 2j) still ends at the desired twist,
+// j (sqrt(dt^2 + 2 |error| / j) - dt), reached from the last tick's at the jerk limit.
+// `settled`: the deadbeat law is within one jerk step of the last tick's acceleration and of
+// zero, so the ramp may end without a step.
+Vec3 rampedAcceleration(const Vec3& error, const Vec3& previous, double lag, double limit, double jerk,
+                        double dt, bool& settled) {
+  const double e = error.norm();
+  const double deadbeat = std::min(e / lag, limit);
+  const double stop = jerk * (std::sqrt(dt * dt + 2.0 * e / jerk) - dt);
+  const Vec3 direction = e > 0.0 ? Vec3(error / e) : Vec3::Zero();
+  const double step = jerk * dt;
+  settled = settled && deadbeat <= step && (deadbeat * direction - previous).norm() <= step;
+  return previous + limitNorm(std::min(deadbeat, stop) * direction - previous, step);
+}
+
 }  // namespace
 
 Validation validate(const ReferenceParams& p) {
@@ -38,6 +55,12 @@ Validation validate(const ReferenceParams& p) {
   if (!std::isfinite(p.angular_acceleration_limit) || !(p.angular_acceleration_limit > 0.0)) {
     return fail("reference.angular_acceleration_limit", "must be finite and > 0");
   }
+  if (!std::isfinite(p.linear_jerk_limit) || !(p.linear_jerk_limit > 0.0)) {
+    return fail("reference.linear_jerk_limit", "must be finite and > 0");
+  }
+  if (!std::isfinite(p.angular_jerk_limit) || !(p.angular_jerk_limit > 0.0)) {
+    return fail("reference.angular_jerk_limit", "must be finite and > 0");
+  }
   return Validation{};
 }
 
@@ -46,6 +69,7 @@ void anchorReference(const Pose& measured, ReferenceState& state) {
   state.twist = Twist{};
   state.acceleration.setZero();
   state.primed = true;
+  state.ramping = true;
 }
 
 Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, const Pose& measured,
@@ -65,8 +89,20 @@ Twist referenceTwist(const ReferenceParams& p, const Vec6& e, double alpha_h, co
 
 void updateAcceleration(const ReferenceParams& p, double dt, const Twist& desired, ReferenceState& state) {
   const double lag = p.acceleration_time_constant + dt;
-  state.acceleration << limitNorm((desired.linear - state.twist.linear) / lag, p.linear_acceleration_limit),
-      limitNorm((desired.angular - state.twist.angular) / lag, p.angular_acceleration_limit);
+  const Vec3 linear_error = desired.linear - state.twist.linear;
+  const Vec3 angular_error = desired.angular - state.twist.angular;
+  if (!state.ramping) {
+    state.acceleration << limitNorm(linear_error / lag, p.linear_acceleration_limit),
+        limitNorm(angular_error / lag, p.angular_acceleration_limit);
+    return;
+  }
+  bool settled = true;
+  const Vec3 linear = rampedAcceleration(linear_error, state.acceleration.head<3>(), lag,
+                                         p.linear_acceleration_limit, p.linear_jerk_limit, dt, settled);
+  const Vec3 angular = rampedAcceleration(angular_error, state.acceleration.tail<3>(), lag,
+                                          p.angular_acceleration_limit, p.angular_jerk_limit, dt, settled);
+  state.acceleration << linear, angular;
+  state.ramping = !settled;
 }
 
 void advanceReference(double dt, ReferenceState& state) {

@@ -13,6 +13,9 @@ struct ArbitratorParams {
   double c2 = 0.5;         // weight of |w_ref - w_s| (tool-side force error), >= 0
   double g_plus = 0.02;    // rise gain of eq (19), in (0, 1]
   double g_minus = 0.002;  // fall gain of eq (19), in (0, 0.5] so that g_alpha <= 1
+  // Time constant (s) of a first-order low-pass on eq (17)'s tool-side term c2 |w_ref - w_s|,
+  // >= 0 (0: eq 17 as written). An impact's force error lasts a few ms; a hand's, hundreds.
+  double tool_time_constant = 0.03;
 
   // The task keys `arbitrator.<name>`, in order (visitTaskSections, controller_params.hpp).
   template <class Self, class Visitor>
@@ -23,13 +26,24 @@ struct ArbitratorParams {
     key("c2", p.c2);
     key("g_plus", p.g_plus);
     key("g_minus", p.g_minus);
+    key("tool_time_constant", p.tool_time_constant);
   }
 };
 
 Validation validate(const ArbitratorParams& p);
 
-// w_diff of eq (17).
+// w_diff of eq (17) as written.
 double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est, const Vec6& w_ref);
+
+// Eq (17)'s two terms: the human side c1 |w_s - w_est| (touches beyond the sensor) and the
+// tool side c2 |w_ref - w_s|.
+double humanSideDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est);
+double toolSideDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_ref);
+
+// One step of the tool side's low-pass (tool_time_constant, backward Euler): the filtered
+// term after a tick of dt with the unfiltered term `tool` now. A non-finite input stays
+// non-finite (the tick faults on it).
+double filterToolSide(const ArbitratorParams& p, double dt, double filtered_previous, double tool);
 
 // alpha_hat of eq (17).
 double authorityTarget(const ArbitratorParams& p, double w_diff);
@@ -37,6 +51,7 @@ double authorityTarget(const ArbitratorParams& p, double w_diff);
 // One step of the recursive filter, eqs (18)-(19); returns alpha_h,i in [0, 1]. A NaN
 // (in alpha_previous or alpha_target) gives 1: the human's full authority, never the
 // robot's; the tick flags it as a numerical fault.
+// A non-finite alpha_target (NaN or +-Inf) gives 1 too.
 double updateAuthority(const ArbitratorParams& p, double alpha_previous, double alpha_target);
 
 }  // namespace tandem

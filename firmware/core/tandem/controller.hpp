@@ -56,6 +56,7 @@ struct ControllerState {
   Placement placement;
   ReferenceState reference;
   double alpha_h = 0.0;
+  double tool_difference = 0.0;  // eq (17)'s tool-side term, low-passed (filterToolSide)
   double psi = 0.0;
   bool low_impedance = false;  // latched until psi >= tank.psi_resume (lowImpedanceAtStart)
   Vec6 force_integral = Vec6::Zero();
@@ -283,6 +284,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
     s.safe = false;
     s.reference.primed = false;
     s.force_integral.setZero();
+    s.tool_difference = 0.0;
   }
   // A numerical fault below enters the safe state, which re-anchors xi_ref when it ends: the
   // reference may be worked on in place; everything else is committed at the end.
@@ -314,8 +316,11 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
       evaluateMotion(p.motion, demo, s.placement, pose, s.alpha_h, m.obstacles, m.obstacle_count, motion);
   if (!motion.nearest_exact) status |= kStatusNearestInexact;  // a host sees the bounded search
 
-  // Authority, eqs (17)-(19); a NaN target is a fault (updateAuthority would give 1).
-  const double w_diff = wrenchDifference(p.arbitrator, m.w_s, m.w_est, motion.w_ref);
+  // Authority, eqs (17)-(19), the tool side low-passed (an impact is not a hand); a
+  // non-finite target is a fault (updateAuthority would give 1).
+  const double tool_difference = filterToolSide(p.arbitrator, p.dt, s.tool_difference,
+                                                toolSideDifference(p.arbitrator, m.w_s, motion.w_ref));
+  const double w_diff = humanSideDifference(p.arbitrator, m.w_s, m.w_est) + tool_difference;
   const double alpha_target = authorityTarget(p.arbitrator, w_diff);
   const double alpha_h = updateAuthority(p.arbitrator, s.alpha_h, alpha_target);
 
@@ -338,12 +343,14 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   Vec6 jbar_t_null;  // Jbar^T tau_null
   Vec6 integral = s.force_integral;
   bool normal = false;
+  bool terms_finite = true;  // the normal mode's draw: a NaN in it must fault, not read as an empty tank
 
   const Vec6 e = poseError(in.difference);
   if (!lowImpedanceAtStart(p.tank, s.low_impedance, s.psi)) {
     // The normal mode: the reference follows the generator; eqs (21)-(22) with zeta = 1 if
     // the tank can pay all it draws this tick.
     const Twist desired = referenceTwist(p.reference, e, s.alpha_h, motion.xdot_ref, motion.omega_ref);
+    if (s.low_impedance) restartReference(reference);  // leaving low impedance: from rest
     updateAcceleration(p.reference, p.dt, desired, reference);
     in.xi_dot_ref = asVector(reference.twist);  // xi_dot_ref now; it moves towards the desired twist
     computeImpedanceTerms(p.impedance, p.tank.port, in, integral, it, flows);
@@ -357,6 +364,8 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
       flows.feed_forward = -xi_dot.dot(feed_forward);
       flows.null_space = -(m.qdot.dot(tau_null) - xi_dot.dot(jbar_t_null));  // -qdot^T N^T tau_null
     }
+    terms_finite = feed_forward.allFinite() && jbar_t_null.allFinite() && std::isfinite(flows.inflow()) &&
+                   std::isfinite(flows.drawn());
     step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), flows.drawn());  // eqs (25)-(27)
     if (step.zeta == 1.0) {
       normal = true;
@@ -396,7 +405,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   // A tick that faults commits nothing: the placement is restored, the generator's output
   // cleared (at rest), the reference re-anchored when the safe state ends; the rest is
   // committed below.
-  if (!tau.allFinite() || !std::isfinite(step.psi_next) || !std::isfinite(alpha_target) ||
+  if (!terms_finite || !tau.allFinite() || !std::isfinite(step.psi_next) || !std::isfinite(alpha_target) ||
       motion_status != 0) {
     if (m.has_start_goal) s.placement = placement_before;
     s.motion = MotionOutput{};
@@ -407,6 +416,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   // Commit the tick.
   s.impedance.wrench = impedance_wrench;
   s.alpha_h = alpha_h;
+  s.tool_difference = tool_difference;
   s.low_impedance = !normal;
   s.psi = step.psi_next;
   s.force_integral = integral;

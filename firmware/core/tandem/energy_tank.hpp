@@ -64,9 +64,9 @@ struct TankStep {
 };
 
 // One tick of eqs (25)-(27): power_in (>= 0) flows in below psi_high, power_u is drawn if
-// the tank keeps psi_low (zeta = 1), else nothing is drawn (zeta = 0). A NaN psi or power_in
-// gives zeta = 0 and a NaN psi_next (never a full tank: the tick faults on it); a NaN
-// power_u gives zeta = 0.
+// the tank keeps psi_low (zeta = 1), else nothing is drawn (zeta = 0). A non-finite psi,
+// power_in or power_u (NaN or +-Inf) gives zeta = 0 and a NaN psi_next (never a full tank,
+// never a quiet low-impedance step: the tick faults on it).
 TankStep stepTank(const TankParams& p, double psi, double dt, double power_in, double power_u);
 
 // Whether a tick starts in low impedance: the last tick ended in it and psi has not yet

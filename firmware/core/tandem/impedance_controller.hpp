@@ -2,10 +2,11 @@
 //
 // This part computes, from the pose error and the reference wrench, the task wrench
 //   w_imp = -Kbar e - Dbar edot + u                                           eq (21)
-//   u     = zeta (-K(t) e - D(t) edot + (1 - phi) w_ref + K_w e_w + K_i int e_w)
+//   u     = zeta (-K(t) e - D(t) edot + (1 - phi) w_ref + K_w e_w + (1 - alpha_h)^2 K_i int e_w)
 //           + phi w_ref                                                       eq (22)
 // with e_w = w_ref - w_s (the force error as negative feedback; see the interpretation),
-// K(t) = (1 - alpha_h) K_max, D(t) = 2 d sqrt(K(t)), and the tank's flows of its parts
+// K(t) = (1 - alpha_h) K_max, D(t) = 2 d sqrt(K(t)), the integral's output faded with the
+// authority as eq (16) fades w_ref (firmware/core/README.md), and the tank's flows of its parts
 // (tank_flows.hpp) on the tank's port. The stiffness terms act through spatial_spring.hpp
 // (they derive from a potential). The tick (controller.hpp) adds the model terms
 // M_x xi_ddot_ref + C_x xi_dot_ref of eq (21), decides zeta with the tank and, when the tank

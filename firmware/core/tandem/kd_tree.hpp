@@ -78,7 +78,7 @@ struct KdTreeView {
 struct KdNearest {
   std::int32_t index = -1;  // original index of the nearest point, -1 for an empty tree
   double squared_distance = 0.0;
-  bool exact = true;  // false: the leaf budget ran out first
+  bool exact = true;  // false: the leaf or the node budget ran out first
 };
 
 // A known candidate to start from (the last tick's nearest point): a sample's original index
@@ -100,10 +100,12 @@ inline double kdSquaredDistance(const double point[3], const double query[3]) {
 
 // The nearest point to `query` (ties to the smallest index). `start`, if its index is >= 0,
 // is a known candidate: the search then prunes from the first node on. `max_leaves` > 0
-// bounds the work: after that many leaves the best point so far is returned (never farther
-// than `start`), with exact = false; 0 searches exactly.
+// bounds the leaves scanned and `max_nodes` > 0 the nodes visited (each a box test, a leaf
+// included): when either runs out the best point so far is returned (never farther than
+// `start`), with exact = false. Both bound the worst case: at most max_nodes box tests and
+// max_leaves * kKdLeafSize distances. 0 leaves that bound off; both 0 search exactly.
 KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start = KdStart{},
-                    int max_leaves = 0);
+                    int max_leaves = 0, int max_nodes = 0);
 
 // Storage of a tree of n points: `point` and `index` of length n (`point` holds the
 // points on entry), `node` of length kdNodeCount(n), `bounds` of length 6.

@@ -27,7 +27,8 @@ enum class PlacementError {
   kDegenerateDemonstration,
   kStartEqualsGoal,
   kNonFinite,
-  kBadExplicitPlacement
+  kBadExplicitPlacement,
+  kExtentOverflow
 };
 
 // Smallest |x_goal - x_start| (and demonstration extent) accepted, in m.

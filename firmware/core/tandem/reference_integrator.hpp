@@ -15,8 +15,8 @@
 //
 // That velocity is the *desired* twist. The reference itself is a double integrator that
 // follows it with a first-order lag: xi_ddot_ref = (desired - xi_dot_ref) / (tau + dt),
-// norm-limited (a start or a re-anchoring would otherwise ask for the desired twist in one
-// tick), held over the tick, and xi_ref, xi_dot_ref are integrated with it: the translation
+// norm-limited and jerk-limited (a start or a re-anchoring would otherwise ask for the
+// desired twist in one tick, a step of the feed-forward M_x xi_ddot_ref), held over the tick, and xi_ref, xi_dot_ref are integrated with it: the translation
 // exactly; the rotation, exp(dt w + dt^2/2 alpha) R, exactly only when w and alpha are
 // parallel, otherwise off by about dt^3/12 |alpha x w| per tick (the Magnus series'
 // commutator term: 8e-9 rad at 1 kHz with |w| = 2 rad/s and |alpha| = 50 rad/s^2, test
@@ -41,6 +41,12 @@ struct ReferenceParams {
   double acceleration_time_constant = 0.0;    // tau, lag of xi_dot_ref behind the desired twist (s), >= 0
   double linear_acceleration_limit = 30.0;    // |xi_ddot_ref| linear part at most (m/s^2), > 0
   double angular_acceleration_limit = 100.0;  // |xi_ddot_ref| angular part at most (rad/s^2), > 0
+  // |d/dt xi_ddot_ref| at most (m/s^3, rad/s^3) after a restart from rest (the first tick,
+  // leaving the safe state or low impedance), > 0: the feed-forward Lambda xi_ddot_ref ramps
+  // in instead of stepping (at 100 m/s^3 the FR3's joint torques step by less than its
+  // 1,000 Nm/s rate limit allows in a 1 ms tick: unit.Controller RestartsRampTheFeedForward).
+  double linear_jerk_limit = 100.0;
+  double angular_jerk_limit = 1000.0;
 
   // The task keys `reference.<name>`, in order (visitTaskSections, controller_params.hpp).
   template <class Self, class Visitor>
@@ -53,6 +59,8 @@ struct ReferenceParams {
     key("acceleration_time_constant", p.acceleration_time_constant);
     key("linear_acceleration_limit", p.linear_acceleration_limit);
     key("angular_acceleration_limit", p.angular_acceleration_limit);
+    key("linear_jerk_limit", p.linear_jerk_limit);
+    key("angular_jerk_limit", p.angular_jerk_limit);
   }
 };
 
@@ -63,9 +71,16 @@ struct ReferenceState {
   Twist twist;                       // xi_dot_ref at this tick (continuous)
   Vec6 acceleration = Vec6::Zero();  // xi_ddot_ref
   bool primed = false;
+  bool ramping = false;  // after a restart from rest: xi_ddot_ref jerk-limited (updateAcceleration)
 };
 
-// Puts xi_ref on the measured pose with zero velocity and acceleration.
+// A restart from rest (the controller leaves low impedance): xi_ddot_ref ramps up from 0.
+inline void restartReference(ReferenceState& state) {
+  state.acceleration.setZero();
+  state.ramping = true;
+}
+
+// Puts xi_ref on the measured pose with zero velocity and acceleration; the reference ramps.
 void anchorReference(const Pose& measured, ReferenceState& state);
 
 // The desired twist for this tick from the motion generator's output and the pull terms,
@@ -76,8 +91,12 @@ Twist referenceTwist(const ReferenceParams& p, const Vec6& e, double alpha_h, co
 Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, const Pose& measured,
                      double alpha_h, const Vec3& xdot_generated, const Vec3& omega_generated);
 
-// xi_ddot_ref for this tick: (desired - xi_dot_ref) / (tau + dt), each part norm-limited;
-// with tau = 0 and within the limits xi_dot_ref reaches the desired twist at the next tick.
+// xi_ddot_ref for this tick, each part (linear, angular) on its own: (desired - xi_dot_ref) /
+// (tau + dt), norm-limited; with tau = 0 and within the limits xi_dot_ref reaches the desired
+// twist at the next tick. While the reference ramps (after anchorReference or
+// restartReference) the acceleration is also no larger than a stop at the jerk limit j
+// allows, j (sqrt(dt^2 + 2 |desired - xi_dot_ref| / j) - dt) (no overshoot), and changes by
+// at most j dt a tick; the ramp ends once the deadbeat law is within j dt of it and of zero.
 void updateAcceleration(const ReferenceParams& p, double dt, const Twist& desired, ReferenceState& state);
 
 // Integrates over the tick with xi_ddot_ref held: x += dt v + dt^2/2 a,
