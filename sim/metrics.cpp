@@ -149,6 +149,22 @@ std::vector<Vec3> placedDemonstration(const TaskSetup& task) {
   return out;
 }
 
+namespace {
+
+// Ticks where the nearest sample jumps back by more than the default window (16 samples)
+// while no human acts and alpha_h <= 0.05: the press replayed, the symptom of a cycle.
+int backwardIndexJumps(const RunResult& run) {
+  int jumps = 0;
+  for (std::size_t i = 1; i < run.ticks.size(); ++i) {
+    const TickRecord& r = run.ticks[i];
+    const std::int32_t before = run.ticks[i - 1].i_min;
+    if (!r.human_active && r.alpha_h <= 0.05 && before >= 0 && r.i_min >= 0 && before - r.i_min > 16) ++jumps;
+  }
+  return jumps;
+}
+
+}  // namespace
+
 nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   nlohmann::json j;
   const Button button = sc.button.value_or(Button{});
@@ -191,7 +207,7 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   nlohmann::json per_press = nlohmann::json::array();
   j["steady_state_force_error_N"] = nullptr;
   bool steady_taken = false;
-  Largest ideal, holding_all;
+  Largest ideal, holding_all, hold_range;
   for (std::size_t press_index = 0; press_index < presses.size(); ++press_index) {
     const double t_press = presses[press_index];
     // Holding: after the force production period, while the contact lasts (producing force;
@@ -199,6 +215,9 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
     const double hold_end = press_index + 1 < presses.size() ? presses[press_index + 1] : INFINITY;
     bool holding_on = true;
     Largest window, holding;
+    // The contact force's range over the hold from the end of the steady state on (3 s after
+    // the press): a limit cycle on the stop swings it by newtons; noise, a few tenths at most.
+    double hold_low = INFINITY, hold_high = -INFINITY;
     double sum = 0.0;
     int n = 0;
     for (const TickRecord& r : run.ticks) {
@@ -211,7 +230,13 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
       }
       if (holding_on && r.t >= t_press + kProductionPeriod && r.t < hold_end) {
         holding_on = producingForce(r);
-        if (holding_on) holding.add(std::abs(r.f_ref.z() - r.f_s.z()), r.t);
+        if (holding_on) {
+          holding.add(std::abs(r.f_ref.z() - r.f_s.z()), r.t);
+          if (r.t >= t_press + kSteadyStateEnd) {  // the range: once the steady state is measured
+            hold_low = std::min(hold_low, -r.f_s.z());
+            hold_high = std::max(hold_high, -r.f_s.z());
+          }
+        }
       }
     }
     const bool interrupted = human_between(t_press, t_press + kSteadyStateEnd);
@@ -223,7 +248,10 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
     press["steady_state_force_error_N"] = !interrupted && n > 0 ? nlohmann::json(sum / n) : nlohmann::json();
     press["holding_force_error_N"] = holding.at_s >= 0.0 ? nlohmann::json(holding.value) : nlohmann::json();
     press["holding_force_error_at_s"] = holding.at();
+    const bool ranged = hold_high >= hold_low;
+    press["holding_force_range_N"] = ranged ? nlohmann::json(hold_high - hold_low) : nlohmann::json();
     if (holding.at_s >= 0.0) holding_all.add(holding.value, holding.at_s);
+    if (ranged) hold_range.add(hold_high - hold_low, holding.at_s);
     // Beside ours: an ideal force source on the same button from the same state, and the
     // snap's floor, |f_ref| - f_snap at the press (the button's force on the latch travel
     // without its damper: what no push of the reference force can avoid).
@@ -247,6 +275,8 @@ nlohmann::json buttonMetrics(const Scenario& sc, const RunResult& run) {
   j["force_production_error_paper_N"] = 1.313;
   j["holding_force_error_N"] = holding_all.at_s >= 0.0 ? nlohmann::json(holding_all.value) : nlohmann::json();
   j["holding_force_error_at_s"] = holding_all.at();
+  j["holding_force_range_N"] = hold_range.at_s >= 0.0 ? nlohmann::json(hold_range.value) : nlohmann::json();
+  j["backward_index_jumps"] = backwardIndexJumps(run);
   j["ideal_force_source_error_N"] = ideal.value;
   j["ideal_force_source_error_at_s"] = ideal.at();
   j["ideal_force_source_mass_kg"] = mass;
@@ -273,6 +303,23 @@ nlohmann::json obstacleMetrics(const TaskSetup& task, const RunResult& run, cons
   j["goal_reached_at_s"] = t_goal >= 0.0 ? nlohmann::json(t_goal) : nlohmann::json(nullptr);
   j["smallest_distance_to_sphere_surface_m"] = clearance;
   j["path_length_m"] = pathLength(run);
+  // After the goal (the button pressed there): releases (alpha_h rising through 0.05), the
+  // largest alpha_h, and the force error |f_ref,z - f_s,z| over the last 4 s.
+  double alpha_after = 0.0, error_last = 0.0;
+  int releases = 0;
+  const double t_end = run.ticks.back().t;
+  for (std::size_t i = 1; i < run.ticks.size(); ++i) {
+    const TickRecord& r = run.ticks[i];
+    if (t_goal >= 0.0 && r.t >= t_goal) {
+      alpha_after = std::max(alpha_after, r.alpha_h);
+      if (r.alpha_h > 0.05 && run.ticks[i - 1].alpha_h <= 0.05) ++releases;
+    }
+    if (r.t >= t_end - 4.0) error_last = std::max(error_last, std::abs(r.f_ref.z() - r.f_s.z()));
+  }
+  j["largest_alpha_h_after_goal"] = alpha_after;
+  j["releases_after_goal"] = releases;
+  j["force_error_last_4s_N"] = error_last;
+  j["backward_index_jumps"] = backwardIndexJumps(run);
   if (unobstructed) {
     j["unobstructed_path_length_m"] = pathLength(*unobstructed);
     j["path_length_ratio"] = pathLength(run) / pathLength(*unobstructed);

@@ -24,6 +24,7 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib  # the firmware
   qemu-system-arm           # runs the firmware image (mps2-an500)
   python3-scapy             # an independent decoder of the frames on the emulated Ethernet
+  python3-yaml              # the teaching family writes its scenario variants (sim/teaching_family.py)
   libsundials-dev           # CVODE: the passivity suite's task-space plant
   libz3-dev                 # SMT proofs of the tank and authority bounds
   libnlopt-cxx-dev libnlopt-dev  # SEDS and LPV-DS learning (LASA benchmark)

@@ -15,12 +15,18 @@ add_test(NAME sim.ButtonMetrics COMMAND tandem_sim_tests -sg ButtonMetrics)
 add_test(NAME sim.Teaching COMMAND tandem_sim_tests -sg Teaching)
 add_test(NAME sim.ReplayPageAssembly COMMAND tandem_sim_tests -sg ReplayPage)
 
-# Fig. 5: the sphere is passed (clearance > 0), the goal reached, the path a little longer.
+# Fig. 5: the sphere is passed (clearance > 0), the goal reached, the path a little longer;
+# at the goal (the button) the arm presses without cycling: no release after the goal
+# (alpha_h <= 0.05), the last 4 s within 1 N of the reference, no backward index jump.
 add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
   --check metrics.goal_reached == true
   --check metrics.smallest_distance_to_sphere_surface_m ">" 0.0
   --check metrics.path_length_ratio ">" 1.01
   --check metrics.path_length_ratio "<" 1.5
+  --check metrics.releases_after_goal == 0
+  --check metrics.largest_alpha_h_after_goal "<=" 0.05
+  --check metrics.force_error_last_4s_N "<=" 1.0
+  --check metrics.backward_index_jumps == 0
   -- --scenario ${scenarios}/obstacle_avoidance.yaml)
 
 # Figs. 6-7, the whole 60 s, as the paper made them: the demonstration is taught first
@@ -29,9 +35,10 @@ add_test(NAME sim.ObstacleAvoidance COMMAND ${check} --out ${out}/obstacle
 # again. The human takes authority within 150 ms of a touch (the first: 200 ms); at each release the reference
 # is on the robot (within 2 cm: no snap back) and the flange is slow; the button snaps (15 N
 # reached) after the last take-over on the flange and again after the push; force errors
-# (paper: 1.313 N in the production window, 0.142 N steady; issue 19's goals: 1.0 N, not met
-# (2.79 N, sim/README.md), and 0.1 N, met); the hold after each window stays within 0.5 N
-# (no limit cycle on the hard stop).
+# (paper: 1.313 N in the production window, 0.142 N steady; goals 1.0 N and 0.1 N); the hold
+# after each window within 0.5 N of the reference, its force within a 0.3 N range and no
+# backward jump of the nearest sample (no limit cycle on the hard stop); after each release
+# the flange stays slow (0.2 m/s).
 set(take_over_checks --check metrics.take_overs.0.alpha_h_rise_delay_s "<=" 0.2)  # the goal 0.15 s: 0.165 s
 foreach(k 0 1 2 3)
   if(k GREATER 0)
@@ -39,17 +46,19 @@ foreach(k 0 1 2 3)
   endif()
   list(APPEND take_over_checks
     --check metrics.take_overs.${k}.reference_to_flange_at_release_m "<=" 0.02
-    --check metrics.take_overs.${k}.peak_speed_after_release_m_s "<=" 0.35)
+    --check metrics.take_overs.${k}.peak_speed_after_release_m_s "<=" 0.2)
 endforeach()
 set(button_checks
   --check metrics.pressed == true
   --check metrics.peak_button_force_N ">=" 15.0
   --check metrics.presses.0.press_s ">" 16.5
   --check metrics.presses.1.press_s ">" 46.0
-  --check metrics.force_production_error_N "<=" 3.0
-  --check metrics.largest_force_error_N "<=" 3.0
+  --check metrics.force_production_error_N "<=" 1.0
+  --check metrics.largest_force_error_N "<=" 1.0
   --check metrics.steady_state_force_error_N "<=" 0.1
   --check metrics.holding_force_error_N "<=" 0.5
+  --check metrics.holding_force_range_N "<=" 0.3
+  --check metrics.backward_index_jumps == 0
   ${take_over_checks})
 add_test(NAME sim.ButtonPress COMMAND ${check} --out ${out}/button ${button_checks}
   --check tank.account_residual_abs_J "<=" 1e-6
@@ -67,6 +76,12 @@ set(taught ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/taught/recorded_demonstration.c
 add_test(NAME sim.ButtonPressFirmware COMMAND ${check} --out ${out}/button_firmware ${button_checks}
   -- --scenario ${scenarios}/button_press.yaml --controller firmware
      --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware-taught.elf --demonstration ${taught})
+
+# The button task over a family of teachings (the hand's final depth -2 .. +2 mm, a sideways
+# drift, the sensors' seeds; sim/teaching_family.py): each presses twice, within 1.0 N in the
+# paper's window, its hold within a 0.3 N range, without a backward jump of the nearest sample.
+add_test(NAME sim.TeachingFamily COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/sim/teaching_family.py
+  --sim $<TARGET_FILE:tandem-sim> --out ${out}/teaching_family --check)
 
 # Figs. 8-9, the whole 120 s: the closed contour is followed in contact (loops, path error),
 # the obstacle detected at 12 s is passed (clearance > 0); on the physical port the tank pays

@@ -171,13 +171,13 @@ TEST(Contact, OffThePathEq4Rules) {
 
 // The approach-speed bound by hand: in contact at sample 20 (5 N), |f_d| first exceeds
 // 5 + 3 N at sample 27 (8.5 N), 0.7 mm deeper and 0.7 mm aside: d = sqrt(0.7^2 + 0.7^2) mm
-// from a robot on sample 20, so |xdot_ref| <= 0.008 + 5 d.
+// from a robot on sample 20, so |xdot_ref| <= 0.008 + 12 d.
 TEST(Contact, TheApproachSpeedIsBoundedBeforeADemonstratedImpact) {
   auto press = pressDemonstration();
   const Demonstration& d = press->demonstration();
   MotionParams p;
   const double dist = std::sqrt(0.7e-3 * 0.7e-3 + 0.7e-3 * 0.7e-3);
-  DOUBLES_EQUAL(0.008 + 5.0 * dist, approachSpeedLimit(p, d, test::identityPlacement(d), 20, sample(d, 20)),
+  DOUBLES_EQUAL(0.008 + 12.0 * dist, approachSpeedLimit(p, d, test::identityPlacement(d), 20, sample(d, 20)),
                 1e-12);
   DOUBLES_EQUAL(p.v_th, approachSpeedLimit(p, d, test::identityPlacement(d), 5, sample(d, 5)), 0.0);  // free
   DOUBLES_EQUAL(p.v_th, approachSpeedLimit(p, d, test::identityPlacement(d), 45, sample(d, 45)), 0.0);  // no rise

@@ -64,8 +64,11 @@ std::int32_t windowedNearest(const MotionParams& p, const Demonstration& demo, s
     const double* x = demo.position[j];
     const double d[3] = {x[0] - query[0], x[1] - query[1], x[2] - query[2]};
     const double squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    const double along = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
-    const double metric = (1.0 - lateral) * along * along + lateral * squared;
+    double metric = squared;
+    if (contact) {
+      const double along = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+      metric = (1.0 - lateral) * along * along + lateral * squared;
+    }
     if (best < 0 || metric < best_metric) {
       best = j;
       best_offset = k;
@@ -81,18 +84,19 @@ std::int32_t windowedNearest(const MotionParams& p, const Demonstration& demo, s
 
 double approachSpeedLimit(const MotionParams& p, const Demonstration& demo, const Placement& placement,
                           std::int32_t i, const Vec3& x) {
-  auto force = [&demo](std::int32_t j) {
+  auto squared_force = [&demo](std::int32_t j) {  // compared squared: no root per sample
     const double* f = demo.wrench[j];
-    return std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    return f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
   };
-  if (!(force(i) > p.contact_force)) return p.v_th;  // the first touch is the demonstration's own
-  const double rise_at = force(i) + p.impact_rise;
+  const double force = std::sqrt(squared_force(i));
+  if (!(force > p.contact_force)) return p.v_th;  // the first touch is the demonstration's own
+  const double rise_at = (force + p.impact_rise) * (force + p.impact_rise);
   const std::int32_t ahead = demo.count - 1 - (demo.closed ? 0 : i);
   const std::int32_t span = p.window < ahead ? p.window : ahead;
   for (std::int32_t k = 1; k <= span; ++k) {
     std::int32_t j = i + k;
     if (j >= demo.count) j -= demo.count;
-    if (force(j) > rise_at) {
+    if (squared_force(j) > rise_at) {
       const double* xd = demo.position[j];
       const double d = (placement.toWorld(Vec3(xd[0], xd[1], xd[2])) - x).norm();
       return std::min(p.v_th, p.impact_speed + p.impact_braking * d);

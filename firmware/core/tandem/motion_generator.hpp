@@ -30,7 +30,7 @@ struct MotionParams {
   // that sample's demonstrated force exceeds contact_force; eq (4) over the whole
   // demonstration where the window's best is farther than window_distance, at its far end,
   // or alpha_h exceeds window_authority.
-  int window = 40;                // samples ahead searched (wrapping on a closed loop); 0: eq (4) alone, >= 0
+  int window = 16;                // samples ahead searched (wrapping on a closed loop); 0: eq (4) alone, >= 0
   double window_distance = 0.01;  // (m) in the world, > 0
   double window_authority = 0.3;  // in [0, 1]
   double contact_force = 1.0;     // |f_d| (N) above which the contact metric applies, > 0
@@ -41,7 +41,7 @@ struct MotionParams {
   // impact_speed + impact_braking * (distance to where it rises), so the arm arrives slowly.
   double impact_rise = 3.0;      // (N), > 0
   double impact_speed = 0.008;   // (m/s), > 0
-  double impact_braking = 5.0;   // (1/s), > 0
+  double impact_braking = 12.0;  // (1/s), > 0
   int search_leaf_budget = 0;     // kd-tree leaves per search at most; 0: exact, >= 0
   int search_node_budget = 0;     // kd-tree nodes per search at most; 0: no bound, else >= kKdStackSize
   // eq (15)'s W_d in the placed frame, (R f_d, R tau_d) (task key motion.rotate_wrench).
