@@ -49,9 +49,12 @@ TEST(ReferenceIntegrator, ARestartRampsAtTheJerkLimit) {
   updateAcceleration(p, 0.001, t, s);  // the deadbeat law now
   DOUBLES_EQUAL((0.1 - s.twist.linear.x()) / 0.001, s.acceleration[0], 1e-9);
   CHECK(std::abs(s.acceleration[0] - previous) <= p.linear_jerk_limit * 0.001 + 1e-12);
-  restartReference(s);
+  Twist moving;
+  moving.linear = Vec3(0.0, 0.2, 0.0);
+  restartReference(moving, s);  // from the arm's own twist
   CHECK(s.ramping);
   DOUBLES_EQUAL(0.0, s.acceleration.norm(), 0.0);
+  DOUBLES_EQUAL(0.2, s.twist.linear.y(), 0.0);
 }
 
 TEST(ReferenceIntegrator, FollowsTheGeneratorWithoutHumanAuthority) {

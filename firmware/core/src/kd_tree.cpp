@@ -182,7 +182,7 @@ KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start
     best.squared_distance = kdSquaredDistance(start.point, query);
   }
   int leaves = 0;
-  int nodes = 0;
+  int nodes_left = max_nodes > 0 ? max_nodes : 2147483647;  // a countdown: one test a node
   // Pending far sides, with the squared distance to their side of the split (a cheap
   // first bound, checked before the box).
   struct Pending {
@@ -198,7 +198,7 @@ KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start
     std::int32_t k = p.node;
     for (;;) {  // descend, nearer side first; the farther one waits on the stack
       const KdNode& n = tree.node[k];
-      if (max_nodes > 0 && nodes++ == max_nodes) {
+      if (--nodes_left < 0) {
         best.exact = false;
         return best;
       }

@@ -21,8 +21,8 @@ double pullFactor(const ReferenceParams& p, double alpha_h, double error_norm, d
 // error's deadbeat acceleration, but no more than the largest a from which a stop at the jerk
 // limit j (this tick's a dt, then a^2 / 2j) still ends at the desired twist,
 // j (sqrt(dt^2 + 2 |error| / j) - dt), reached from the last tick's at the jerk limit.
-// `settled`: the deadbeat law is within one jerk step of the last tick's acceleration and of
-// zero, so the ramp may end without a step.
+// `settled`: the deadbeat law is within one jerk step of the last tick's acceleration, so the
+// ramp may end without a step.
 Vec3 rampedAcceleration(const Vec3& error, const Vec3& previous, double lag, double limit, double jerk,
                         double dt, bool& settled) {
   const double e = error.norm();
@@ -30,7 +30,7 @@ Vec3 rampedAcceleration(const Vec3& error, const Vec3& previous, double lag, dou
   const double stop = jerk * (std::sqrt(dt * dt + 2.0 * e / jerk) - dt);
   const Vec3 direction = e > 0.0 ? Vec3(error / e) : Vec3::Zero();
   const double step = jerk * dt;
-  settled = settled && deadbeat <= step && (deadbeat * direction - previous).norm() <= step;
+  settled = settled && (deadbeat * direction - previous).norm() <= step;
   return previous + limitNorm(std::min(deadbeat, stop) * direction - previous, step);
 }
 

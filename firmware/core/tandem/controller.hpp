@@ -289,8 +289,10 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   // A numerical fault below enters the safe state, which re-anchors xi_ref when it ends: the
   // reference may be worked on in place; everything else is committed at the end.
   ReferenceState& reference = s.reference;
+  const Twist measured_twist{xi_dot.head<3>(), xi_dot.tail<3>()};
   if (!reference.primed) {
     anchorReference(pose, reference);
+    restartReference(measured_twist, reference);
     // Start from gravity compensation rather than ramping up to it.
     if (p.gravity_in_command && first_valid) s.tau_previous = terms.gravity;
   }
@@ -350,7 +352,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
     // The normal mode: the reference follows the generator; eqs (21)-(22) with zeta = 1 if
     // the tank can pay all it draws this tick.
     const Twist desired = referenceTwist(p.reference, e, s.alpha_h, motion.xdot_ref, motion.omega_ref);
-    if (s.low_impedance) restartReference(reference);  // leaving low impedance: from rest
+    if (s.low_impedance) restartReference(measured_twist, reference);  // leaving low impedance
     updateAcceleration(p.reference, p.dt, desired, reference);
     in.xi_dot_ref = asVector(reference.twist);  // xi_dot_ref now; it moves towards the desired twist
     computeImpedanceTerms(p.impedance, p.tank.port, in, integral, it, flows);

@@ -74,8 +74,11 @@ struct ReferenceState {
   bool ramping = false;  // after a restart from rest: xi_ddot_ref jerk-limited (updateAcceleration)
 };
 
-// A restart from rest (the controller leaves low impedance): xi_ddot_ref ramps up from 0.
-inline void restartReference(ReferenceState& state) {
+// A restart (the first tick, leaving the safe state or low impedance): xi_dot_ref starts at
+// the arm's measured twist (a coasting arm is not braked by the damper towards a reference
+// at rest), xi_ddot_ref at 0, and ramps from there.
+inline void restartReference(const Twist& measured, ReferenceState& state) {
+  state.twist = measured;
   state.acceleration.setZero();
   state.ramping = true;
 }
@@ -96,7 +99,7 @@ Twist referenceTwist(const ReferenceParams& p, const ReferenceState& state, cons
 // twist at the next tick. While the reference ramps (after anchorReference or
 // restartReference) the acceleration is also no larger than a stop at the jerk limit j
 // allows, j (sqrt(dt^2 + 2 |desired - xi_dot_ref| / j) - dt) (no overshoot), and changes by
-// at most j dt a tick; the ramp ends once the deadbeat law is within j dt of it and of zero.
+// at most j dt a tick; the ramp ends once the deadbeat law is within j dt of it.
 void updateAcceleration(const ReferenceParams& p, double dt, const Twist& desired, ReferenceState& state);
 
 // Integrates over the tick with xi_ddot_ref held: x += dt v + dt^2/2 a,
