@@ -42,7 +42,9 @@ std::unique_ptr<codegen::TaskTables> pressDemonstration(int hold = 30) {
   return std::make_unique<codegen::TaskTables>(std::move(r), false);
 }
 
-Vec3 sample(const Demonstration& d, int i) { return Vec3(d.position[i][0], d.position[i][1], d.position[i][2]); }
+Vec3 sample(const Demonstration& d, int i) {
+  return Vec3(d.position[i][0], d.position[i][1], d.position[i][2]);
+}
 Vec3 force(const Demonstration& d, int i) { return Vec3(d.wrench[i][0], d.wrench[i][1], d.wrench[i][2]); }
 
 // The window's definition, written out on its own: the samples last .. last + window (wrapped
@@ -180,14 +182,17 @@ TEST(Contact, TheApproachSpeedIsBoundedBeforeADemonstratedImpact) {
   DOUBLES_EQUAL(0.008 + 12.0 * dist, approachSpeedLimit(p, d, test::identityPlacement(d), 20, sample(d, 20)),
                 1e-12);
   DOUBLES_EQUAL(p.v_th, approachSpeedLimit(p, d, test::identityPlacement(d), 5, sample(d, 5)), 0.0);  // free
-  DOUBLES_EQUAL(p.v_th, approachSpeedLimit(p, d, test::identityPlacement(d), 45, sample(d, 45)), 0.0);  // no rise
+  DOUBLES_EQUAL(p.v_th, approachSpeedLimit(p, d, test::identityPlacement(d), 45, sample(d, 45)),
+                0.0);  // no rise
   MotionOutput out;
   out.i_min = 20;
-  evaluateMotion(p, d, test::identityPlacement(d), at(sample(d, 20) + Vec3(0, 0, 0.01)), 0.0, nullptr, 0, out);
+  evaluateMotion(p, d, test::identityPlacement(d), at(sample(d, 20) + Vec3(0, 0, 0.01)), 0.0, nullptr, 0,
+                 out);
   CHECK(out.windowed);
   CHECK(out.xdot_ref.norm() <= out.speed_limit * (1 + 1e-12));
-  DOUBLES_EQUAL(approachSpeedLimit(p, d, test::identityPlacement(d), out.i_min, sample(d, 20) + Vec3(0, 0, 0.01)),
-                out.speed_limit, 0.0);
+  DOUBLES_EQUAL(
+      approachSpeedLimit(p, d, test::identityPlacement(d), out.i_min, sample(d, 20) + Vec3(0, 0, 0.01)),
+      out.speed_limit, 0.0);
   CHECK(out.speed_limit < p.v_th);
 }
 
@@ -226,7 +231,8 @@ TEST(Contact, TheToolSideLowPassHasItsClosedForm) {
   p.tool_time_constant = 0.0;
   DOUBLES_EQUAL(7.0, filterToolSide(p, dt, 0.3, 7.0), 0.0);
   ArbitratorParams q;
-  DOUBLES_EQUAL(q.c1 * 3.0, humanSideDifference(q, Vec6::Constant(1.0), Vec6::Constant(1.0) + 3.0 * Vec6::Unit(2)),
+  DOUBLES_EQUAL(q.c1 * 3.0,
+                humanSideDifference(q, Vec6::Constant(1.0), Vec6::Constant(1.0) + 3.0 * Vec6::Unit(2)),
                 1e-12);
 }
 
@@ -289,7 +295,7 @@ TEST(Contact, RestartsRampTheFeedForward) {
     tick(model, s, m, cmd);
     CHECK(cmd.status & kStatusSafeState);
     m.q[0] = p.null_space.posture[0];
-    run(70, 1);  // recovery, then leaving the safe state
+    run(70, 1);              // recovery, then leaving the safe state
     s.low_impedance = true;  // low impedance until psi is back at psi_resume
     s.psi = p.tank.psi_resume - 1.0;
     for (int k = 0; k < 20; ++k) {
