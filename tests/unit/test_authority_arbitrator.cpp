@@ -14,8 +14,9 @@ TEST(AuthorityArbitrator, WrenchDifferenceByHand) {
   w_s[0] = 3.0;
   w_est[1] = 4.0;  // |w_s - w_est| = 5
   w_ref[0] = 3.0;
-  w_ref[5] = 2.0;                                                                 // |w_ref - w_s| = 2
-  DOUBLES_EQUAL(5.0 + 0.5 * 2.0, wrenchDifference(p, w_s, w_est, w_ref), 1e-15);  // eq (17)
+  w_ref[5] = 2.0;                                                      // |w_ref - w_s| = 2
+  DOUBLES_EQUAL(5.0, humanSideDifference(p, w_s, w_est), 1e-15);       // eq (17), c1 = 1
+  DOUBLES_EQUAL(0.5 * 2.0, toolSideDifference(p, w_s, w_ref), 1e-15);  // c2 = 0.5
 }
 
 TEST(AuthorityArbitrator, TransitionFunctionByHand) {

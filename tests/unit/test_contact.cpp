@@ -190,9 +190,10 @@ TEST(Contact, TheApproachSpeedIsBoundedBeforeADemonstratedImpact) {
                  out);
   CHECK(out.windowed);
   CHECK(out.xdot_ref.norm() <= out.speed_limit * (1 + 1e-12));
-  DOUBLES_EQUAL(
-      approachSpeedLimit(p, d, test::identityPlacement(d), out.i_min, sample(d, 20) + Vec3(0, 0, 0.01)),
-      out.speed_limit, 0.0);
+  // By hand: the index stays at sample 20 (1 cm above it; sample 21 is 0.1 mm deeper), so the
+  // bound is 0.008 + 12 |x_27 - x|, x_27 = (0.7, 0, -0.7) mm, x = (0, 0, 10) mm.
+  LONGS_EQUAL(20, out.i_min);
+  DOUBLES_EQUAL(0.008 + 12.0 * std::sqrt(0.7e-3 * 0.7e-3 + 10.7e-3 * 10.7e-3), out.speed_limit, 1e-12);
   CHECK(out.speed_limit < p.v_th);
 }
 

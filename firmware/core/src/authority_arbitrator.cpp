@@ -36,10 +36,6 @@ double filterToolSide(const ArbitratorParams& p, double dt, double filtered_prev
   return filtered_previous + gain * (tool - filtered_previous);
 }
 
-double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est, const Vec6& w_ref) {
-  return humanSideDifference(p, w_s, w_est) + toolSideDifference(p, w_s, w_ref);  // eq (17)
-}
-
 double authorityTarget(const ArbitratorParams& p, double w_diff) {
   return 0.5 * (1.0 + tanhDeterministic(3.0 / p.a * (w_diff - p.a - p.b)));  // eq (17)
 }

@@ -39,6 +39,23 @@ std::int32_t feedForwardIndex(const Demonstration& demo, std::int32_t i_min) {
   return (demo.closed && i_min == demo.count - 1) ? 0 : i_min;
 }
 
+namespace {
+
+// How many samples after `i` a window of `reach` covers: wrapping on a closed loop (at most
+// once round), clipped at an open demonstration's end.
+std::int32_t windowSpan(const Demonstration& demo, std::int32_t i, std::int32_t reach) {
+  const std::int32_t ahead = demo.count - 1 - (demo.closed ? 0 : i);
+  return reach < ahead ? reach : ahead;
+}
+
+// The k-th sample after `i` (k <= windowSpan): a closed loop goes on from the first sample.
+std::int32_t windowSample(const Demonstration& demo, std::int32_t i, std::int32_t k) {
+  const std::int32_t j = i + k;
+  return j >= demo.count ? j - demo.count : j;
+}
+
+}  // namespace
+
 std::int32_t windowedNearest(const MotionParams& p, const Demonstration& demo, std::int32_t last,
                              const double query[3], double scale) {
   if (p.window <= 0 || last < 0 || last >= demo.count) return -1;
@@ -51,16 +68,13 @@ std::int32_t windowedNearest(const MotionParams& p, const Demonstration& demo, s
   const double lateral = contact ? p.lateral_weight : 1.0;
   const double n[3] = {contact ? f[0] / f_norm : 0.0, contact ? f[1] / f_norm : 0.0,
                        contact ? f[2] / f_norm : 0.0};
-  const std::int32_t ahead = demo.count - 1 - (demo.closed ? 0 : last);  // an open demonstration ends
   // In contact the index advances at most contact_step samples a tick: a demonstrated force
   // rise at one depth (an impact) is replayed as a ramp, not skipped in one step.
-  const std::int32_t reach = contact ? p.contact_step : p.window;
-  const std::int32_t span = reach < ahead ? reach : ahead;
+  const std::int32_t span = windowSpan(demo, last, contact ? p.contact_step : p.window);
   std::int32_t best = -1, best_offset = 0;
   double best_metric = 0.0, best_squared = 0.0;
   for (std::int32_t k = 0; k <= span; ++k) {
-    std::int32_t j = last + k;
-    if (j >= demo.count) j -= demo.count;  // closed: the loop goes on from the first sample
+    const std::int32_t j = windowSample(demo, last, k);
     const double* x = demo.position[j];
     const double d[3] = {x[0] - query[0], x[1] - query[1], x[2] - query[2]};
     const double squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
@@ -91,11 +105,9 @@ double approachSpeedLimit(const MotionParams& p, const Demonstration& demo, cons
   const double force = std::sqrt(squared_force(i));
   if (!(force > p.contact_force)) return p.v_th;  // the first touch is the demonstration's own
   const double rise_at = (force + p.impact_rise) * (force + p.impact_rise);
-  const std::int32_t ahead = demo.count - 1 - (demo.closed ? 0 : i);
-  const std::int32_t span = p.window < ahead ? p.window : ahead;
+  const std::int32_t span = windowSpan(demo, i, p.window);
   for (std::int32_t k = 1; k <= span; ++k) {
-    std::int32_t j = i + k;
-    if (j >= demo.count) j -= demo.count;
+    const std::int32_t j = windowSample(demo, i, k);
     if (squared_force(j) > rise_at) {
       const double* xd = demo.position[j];
       const double d = (placement.toWorld(Vec3(xd[0], xd[1], xd[2])) - x).norm();

@@ -32,10 +32,7 @@ struct ArbitratorParams {
 
 Validation validate(const ArbitratorParams& p);
 
-// w_diff of eq (17) as written.
-double wrenchDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est, const Vec6& w_ref);
-
-// Eq (17)'s two terms: the human side c1 |w_s - w_est| (touches beyond the sensor) and the
+// Eq (17)'s two terms, w_diff their sum: the human side c1 |w_s - w_est| (touches beyond the sensor) and the
 // tool side c2 |w_ref - w_s|.
 double humanSideDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_est);
 double toolSideDifference(const ArbitratorParams& p, const Vec6& w_s, const Vec6& w_ref);

@@ -366,9 +366,9 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
       flows.feed_forward = -xi_dot.dot(feed_forward);
       flows.null_space = -(m.qdot.dot(tau_null) - xi_dot.dot(jbar_t_null));  // -qdot^T N^T tau_null
     }
-    terms_finite = feed_forward.allFinite() && jbar_t_null.allFinite() && std::isfinite(flows.inflow()) &&
-                   std::isfinite(flows.drawn());
     step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), flows.drawn());  // eqs (25)-(27)
+    // (a non-finite flow gives a NaN step, which low impedance would otherwise replace)
+    terms_finite = feed_forward.allFinite() && jbar_t_null.allFinite() && std::isfinite(step.psi_next);
     if (step.zeta == 1.0) {
       normal = true;
       impedance_wrench = it.passive + it.bracket + it.phi * in.w_ref;  // eqs (21)-(22)
