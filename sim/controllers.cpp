@@ -49,9 +49,12 @@ host::QemuOptions firmwareOptions(const std::string& image, std::uint32_t watchd
   o.settings = {"watchdog_ms=" + std::to_string(watchdog_ms)};
   return o;
 }
-// How long the host waits for an answer that can come: QEMU answers in about 0.1-0.3 ms;
-// a loaded machine may take longer, a lost answer is then a held command.
-constexpr double kReplyTimeoutS = 0.05;
+// How long the host waits for an answer that can come. A measurement the transport
+// delivered is always answered (QEMU takes about 0.1-0.3 ms), and the simulated robot's
+// time stands still while the host waits: so this is a liveness bound, long enough that a
+// loaded machine never turns a late answer into a held command. Measurements the fault
+// injector dropped or corrupted are not waited for (lastSendDelivered).
+constexpr double kReplyTimeoutS = 5.0;
 // Missed commands the interface bridges with the last one before it commands zero torque.
 constexpr std::uint64_t kHoldPeriods = 10;
 }  // namespace

@@ -138,7 +138,10 @@ add_test(NAME sim.CoreEqualsFirmwareSample COMMAND ${check} --out ${out}/both_sa
 # ticked is a gap in the sequence), exactly one answer per measurement ticked and none to a
 # stale one. Bursts longer than the watchdog trip it once each, the board sends heartbeats in
 # its safe state and recovers after recovery_ticks (10) valid measurements each time.
-set(link_run --scenario ${scenarios}/button_press.yaml --controller firmware --seconds 10 --watchdog-ms 250
+# The board's watchdog runs on the host's wall clock: the runs without bursts give it 2 s
+# and the burst run 0.5 s against 1.6 s bursts, so that a loaded machine's pauses between
+# measurements (far below these) never trip it or starve a burst's heartbeats.
+set(link_run --scenario ${scenarios}/button_press.yaml --controller firmware --seconds 10
     --task ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
     --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
 set(l firmware.link)
@@ -165,7 +168,8 @@ foreach(rates "1:0.01:0.001" "10:0.1:0.01")  # percent: drop rate, rate of the o
     --check ${l}.board.watchdog_trips == 0
     --check ${l}.injected.dropped ">" 0
     --check ${l}.injected.corrupted ">" 0
-    -- ${link_run} --link-faults drop=${drop},corrupt=${other},duplicate=${other},reorder=${other},delay=${other},seed=${loss})
+    -- ${link_run} --watchdog-ms 2000
+       --link-faults drop=${drop},corrupt=${other},duplicate=${other},reorder=${other},delay=${other},seed=${loss})
 endforeach()
 add_test(NAME sim.FirmwareLinkBursts COMMAND ${check} --out ${out}/link_bursts
   ${link_identities}
@@ -176,7 +180,7 @@ add_test(NAME sim.FirmwareLinkBursts COMMAND ${check} --out ${out}/link_bursts
   --sum ${l}.recovering_answers == 9*${l}.injected.bursts
   --check ${l}.last_status == 0
   --check metrics.pressed == true
-  -- ${link_run} --link-faults burst_every=3000,burst_length=200,burst_s=0.75,seed=4)
+  -- ${link_run} --watchdog-ms 500 --link-faults burst_every=3000,burst_length=200,burst_s=1.6,seed=4)
 
 # A bad scenario file: the error names the file, the line and the key.
 add_test(NAME sim.ScenarioErrorNamesLine COMMAND tandem-sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml
