@@ -3,9 +3,6 @@
 // answered once, every header the board receives is validated (and a bad one dropped and
 // counted by its reason), ARP and ICMP echo are answered, and the watchdog's safe state and
 // recovery. Needs the firmware build (TANDEM_FIRMWARE_IMAGE).
-#include <chrono>
-#include <thread>
-
 #include "ready_measurement.hpp"
 #include "tandem/host/firmware_link.hpp"
 #include "tandem/host/qemu_board.hpp"
@@ -25,8 +22,6 @@ std::size_t frame(std::uint32_t sequence, const Measurement<7>& m, std::uint8_t*
   return encodeFrame(FrameType::kMeasurement, sequence, payload, encodeMeasurement(m, payload), out,
                      kMaxFrame);
 }
-
-void sleepMs(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 
 host::QemuOptions options(const char* watchdog, const std::string& pcap = "") {
   host::QemuOptions o;
@@ -227,10 +222,11 @@ TEST(FirmwareLink, WatchdogHoldsTheSafeStateUntilMeasurementsReturn) {
   host::FirmwareLink<7> link(board);
   int k = 0;
   for (; k < 5; ++k) link.exchange(measurement(k));
-  sleepMs(1700);  // silence: the watchdog trips and sends heartbeats
+  // Silence: the watchdog trips and sends a heartbeat every 500 ms. Two are awaited with a
+  // bound far above their period, so that a loaded machine only makes the test slower.
   CommandMessage<7> beat;
   int heartbeats = 0;
-  while (link.receive(beat, 0.05)) {
+  while (heartbeats < 2 && link.receive(beat, 10.0)) {
     CHECK((beat.board_status & kBoardWatchdog) != 0);
     CHECK((beat.board_status & kBoardHeartbeat) != 0);
     CHECK((beat.command.status & kStatusSafeState) != 0);
