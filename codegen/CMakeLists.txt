@@ -23,6 +23,7 @@ find_package(OpenSSL REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 add_library(tandem_codegen STATIC
+  src/contact_expectation.cpp
   src/emit_robot.cpp
   src/emit_task.cpp
   src/lasa.cpp

@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
     }
     if (task_file.empty()) throw std::invalid_argument("give --task or --robot");
     const TaskModel task = readTaskFile(task_file, {demonstration});
+    for (const std::string& w : taskWarnings(task))
+      std::fprintf(stderr, "tandem-codegen: warning: %s\n", w.c_str());
     const EmittedTask emitted = emitTask(task, name);
     writeTask(emitted, name, out_dir);
     if (!quiet) {

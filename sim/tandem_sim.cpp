@@ -180,6 +180,10 @@ nlohmann::json simulate(const RunRequest& q, const std::string& out) {
   summary["scenario"] = sc.name;
   summary["scenario_file"] = q.scenario_file;
   summary["task"] = sc.task;
+  // What the task's contact needs of the demonstration and it lacks (codegen::taskWarnings).
+  summary["task_warnings"] = codegen::taskWarnings(task.model);
+  for (const std::string& w : codegen::taskWarnings(task.model))
+    std::fprintf(stderr, "tandem-sim: warning: %s\n", w.c_str());
   if (!taught.empty()) {
     summary["taught_demonstration"] = taught;
     summary["teaching"] = {{"scenario_file", sc.teaching}, {"metrics", teaching["metrics"]}};

@@ -158,6 +158,19 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path, const 
   limits.finish();
   if (const std::string key = invalidLimit(l); !key.empty()) limits.failKey(key.c_str(), "allowed: > 0");
 
+  Section contact = top.child("contact");
+  ContactExpectation& c = task.contact;
+  c.snap_force = contact.number("snap_force", c.snap_force);
+  c.holding_force = contact.number("holding_force", c.holding_force);
+  c.hold_s = contact.number("hold_s", c.hold_s);
+  contact.finish();
+  if (const std::string key = invalidExpectation(c); !key.empty()) {
+    contact.failKey(key.c_str(), key == "hold_s" ? "allowed: > 0 (s)"
+                                 : c.holding_force >= 0.0 && c.snap_force > 0.0 && key == "holding_force"
+                                     ? "allowed: >= 0 and below snap_force (N)"
+                                     : "allowed: >= 0 (N; 0: none)");
+  }
+
   TaskParams& p = task.params;
   p.dt = top.number("dt", p.dt);
   top.requireValid(validateCommon(p.dt, 0.0), "");
@@ -257,6 +270,12 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path, const 
   }
   task.recording = std::move(rec);
   return task;
+}
+
+std::vector<std::string> taskWarnings(const TaskModel& task) {
+  std::vector<std::string> out = contactWarnings(task.recording, task.contact);
+  for (auto& w : out) w = task.path + ": " + w;
+  return out;
 }
 
 Placement taskPlacement(const TaskModel& task) {

@@ -12,6 +12,7 @@
 #include "tandem/controller_params.hpp"
 #include "tandem/obstacle.hpp"
 #include "tandem/placement.hpp"
+#include "tandem_codegen/contact_expectation.hpp"
 #include "tandem_codegen/demonstration_csv.hpp"
 
 namespace tandem::codegen {
@@ -49,6 +50,7 @@ struct TaskModel {
   bool resample = false;            // resample to `capacity` samples when there are more
   double closure_tolerance = 1e-3;  // closed tasks: the largest |last - first| accepted (m)
   DemonstrationLimits limits;       // what every sample must keep (`limits:`)
+  ContactExpectation contact;       // what the contact needs of it (`contact:`; warnings only)
   TaskPlacement placement;
   TaskParams params;
   std::vector<Obstacle> obstacles;
@@ -63,6 +65,9 @@ struct TaskOverrides {
 };
 
 TaskModel readTaskFile(const std::string& path, const TaskOverrides& overrides = {});
+
+// The task's warnings: contactWarnings of its recording, each prefixed with the task file.
+std::vector<std::string> taskWarnings(const TaskModel& task);
 
 // The same from the file's text; `path` names it in messages and anchors relative paths.
 TaskModel parseTaskFile(const std::string& text, const std::string& path,

@@ -79,7 +79,8 @@ add_test(NAME sim.ButtonPressFirmware COMMAND ${check} --out ${out}/button_firmw
 
 # The button task over a family of teachings (the hand's final depth -2 .. +2 mm, a sideways
 # drift, the sensors' seeds; sim/teaching_family.py): each presses twice, within 1.0 N in the
-# paper's window, its hold within a 0.3 N range, without a backward jump of the nearest sample.
+# paper's window, its hold within a 0.3 N range, without a backward jump of the nearest sample;
+# a teaching that never snaps the button is named by the generator's warning instead.
 add_test(NAME sim.TeachingFamily COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/sim/teaching_family.py
   --sim $<TARGET_FILE:tandem-sim> --out ${out}/teaching_family --check)
 
@@ -201,7 +202,8 @@ file(MAKE_DIRECTORY ${out}/kinesthetic/generated)
 add_test(NAME sim.TaughtDemonstrationGenerates COMMAND tandem-codegen
   --task ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
   --demonstration ${out}/kinesthetic/recorded_demonstration.csv --name taught --out ${out}/kinesthetic/generated)
-set_tests_properties(sim.TaughtDemonstrationGenerates PROPERTIES FIXTURES_REQUIRED taught)
+# The taught press meets the button task's contact expectations: no warning.
+set_tests_properties(sim.TaughtDemonstrationGenerates PROPERTIES FIXTURES_REQUIRED taught FAIL_REGULAR_EXPRESSION "warning")
 
 # The scenarios run in the release build (label `release`; toolchain/test.sh): 50 times
 # faster than under coverage instrumentation, and the unit tests alone give the core's coverage.

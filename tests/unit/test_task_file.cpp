@@ -205,6 +205,57 @@ TEST(TaskFile, ClosesAClosedDemonstrationWithinTolerance) {
   CHECK((p.toWorld(Vec3(0.0, 0.1, 0.2)) - Vec3(-0.2, -0.2, 0.2) - Vec3(0.1, 0, 0)).norm() < 1e-9);
 }
 
+// A press of 21 samples, 50 ms apart, along -z (1 mm a sample; with `retract` 5 mm back up
+// after sample 10): |f| rises by peak / 10 per sample to `peak` at sample 10 (t = 0.5 s), is `dip`
+// at samples 11-12 and `hold` from sample 13 on.
+std::string pressCsv(double peak, double dip, double hold, bool retract = false) {
+  std::string csv = "t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n";
+  for (int i = 0; i <= 20; ++i) {
+    const double f = i <= 10 ? peak * i / 10.0 : i <= 12 ? dip : hold;
+    const int depth = retract && i > 10 ? 10 - (i - 10) / 2 : i;
+    csv += std::to_string(0.05 * i) + ",0.5,0," + std::to_string(0.3 - 0.001 * depth) + ",1,0,0,0,0,0," +
+           std::to_string(-f) + ",0,0,0\n";
+  }
+  return csv;
+}
+
+std::vector<std::string> warningsOf(const std::string& yaml, const std::string& csv) {
+  Files f;
+  std::ofstream(f.task) << yaml;
+  std::ofstream(f.demo) << csv;
+  return codegen::taskWarnings(codegen::readTaskFile(f.task));
+}
+
+// The hand-worked figures of pressCsv with a contact that snaps at 15 N and holds with 11 N
+// (midpoint 13 N): the largest |f| is the peak at sample 10 (t = 0.5 s); the last 0.25 s
+// are samples 15-20, all at the hold.
+TEST(TaskFile, AContactTheTeachingCannotPressIsNamedInAWarning) {
+  const std::string contact = kOpen + "contact: {snap_force: 15, holding_force: 11}\n";
+  const std::vector<std::string> weak = warningsOf(contact, pressCsv(12.0, 9.0, 9.0));
+  LONGS_EQUAL(2, weak.size());
+  CHECK(contains(weak[0],
+                 "task_file_test.yaml: contact.snap_force: the demonstration's largest force is 12 N "
+                 "(sample 10, t = 0.5 s), below the contact's snap force 15 N"));
+  CHECK(contains(weak[1],
+                 "task_file_test.yaml: contact.holding_force: the demonstration holds with 9 N (the "
+                 "median |f| of its last 0.25 s), no stronger than the contact's own holding force 11 N"));
+  // Gives way (14.5 N, then 11.5 N deeper in: below the data sheet's 15 N, as a filtered
+  // wrist signal shows a snap) but holds with 11 N, the contact's own: the hold is named.
+  const std::vector<std::string> soft = warningsOf(contact, pressCsv(14.5, 11.5, 11.0));
+  LONGS_EQUAL(1, soft.size());
+  CHECK(contains(soft[0], "contact.holding_force: the demonstration holds with 11 N"));
+  CHECK(warningsOf(contact, pressCsv(14.5, 11.5, 14.0)).empty());
+  CHECK(warningsOf(contact, pressCsv(15.0, 15.0, 15.0)).empty());  // reaching the snap force is enough
+  // 14.5 N and no give (13.5 N stays above the midpoint), or a fall while lifting off: no snap.
+  LONGS_EQUAL(1, warningsOf(contact, pressCsv(14.5, 13.5, 14.0)).size());
+  const std::vector<std::string> lift = warningsOf(contact, pressCsv(14.5, 0.0, 12.0, true));
+  LONGS_EQUAL(1, lift.size());
+  CHECK(contains(lift[0], "contact.snap_force: the demonstration's largest force is 14.5 N"));
+  // A longer hold_s reaches back into the dip: the median of samples 10-20 is still the hold.
+  CHECK(warningsOf(kOpen + "contact: {holding_force: 11, hold_s: 0.5}\n", pressCsv(16.0, 9.0, 11.5)).empty());
+  CHECK(warningsOf(kOpen, pressCsv(12.0, 9.0, 9.0)).empty());  // no contact given: nothing expected
+}
+
 TEST(TaskFile, EveryErrorNamesTheFileLineKeyAndWhatIsAllowed) {
   CHECK(contains(errorOf("closed: false\n"), "task_file_test.yaml:1: demonstration: missing (required)"));
   CHECK(contains(errorOf(kOpen + "speed: 3\n"), "task_file_test.yaml:2: speed: unknown key"));
@@ -235,6 +286,12 @@ TEST(TaskFile, EveryErrorNamesTheFileLineKeyAndWhatIsAllowed) {
                  "capacity: the demonstration has 20 samples, more than the capacity 5 (set resample: true"));
   CHECK(contains(errorOf(kOpen + "closed: maybe\n"), ":2: closed: found 'maybe', allowed: true or false"));
   CHECK(contains(errorOf(kOpen + "closure_tolerance: 0\n"), "closure_tolerance: allowed: > 0 (m)"));
+  CHECK(contains(errorOf(kOpen + "contact: {snap_force: -1}\n"),
+                 ":2: contact.snap_force: allowed: >= 0 (N; 0: none)"));
+  CHECK(contains(errorOf(kOpen + "contact: {hold_s: 0}\n"), ":2: contact.hold_s: allowed: > 0 (s)"));
+  CHECK(contains(errorOf(kOpen + "contact: {snap_force: 10, holding_force: 11}\n"),
+                 ":2: contact.holding_force: allowed: >= 0 and below snap_force (N)"));
+  CHECK(contains(errorOf(kOpen + "contact:\n  hold: 1\n"), ":3: contact.hold: unknown key"));
   CHECK(contains(errorOf(kClosed, demonstrationCsv(50, true, 0.01)),
                  "closed: the demonstration does not close: its last point is 0.010000 m from its first"));
   CHECK(contains(
