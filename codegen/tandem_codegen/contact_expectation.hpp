@@ -1,12 +1,12 @@
 // What the contact a task is taught on must see in its demonstration, from the contact's
 // data sheet (task key `contact:`, model/README.md). A snap-through contact (a button)
-// gives way at its snap force and then pushes back with its holding force; a demonstration
+// gives way at its snap force and then pushes back with its holding force. A demonstration
 // that never snaps it (its force never reaches the snap force, and the contact never gives
-// way in it), or holds with no more than the holding force, cannot
-// be reproduced: the reproduction stays on the contact's spring, or the contact pushes the
-// arm back along the path, the nearest sample falls back to the approach and the press
-// starts again (a limit cycle). The code generator checks both and warns, naming the reason;
-// the tables it writes are the same.
+// way in it) or holds with no more than the holding force cannot be reproduced: the
+// reproduction stays on the contact's spring, or the contact pushes the arm back along the
+// path, the nearest sample falls back to the approach and the press starts again (a limit
+// cycle). The code generator checks both and warns, naming the reason; the tables it writes
+// are the same.
 #pragma once
 
 #include <string>
