@@ -50,7 +50,7 @@ extern "C" int firmware_main() {
   firmware::configureForFr3(params);
   if (!initialize(robot, params, task::demonstration, task::placement(), model, state).ok()) return 2;
   m.q = params.null_space.posture;
-  std::uint32_t worst[11] = {};
+  std::uint32_t worst[14] = {};
   const std::uint32_t empty = measure([] {});
   std::uint32_t iterations = 200, only_tick = 0;  // only_tick=1: ticks alone (for traces)
   board::semihostingSetting("iterations", iterations);
@@ -78,7 +78,7 @@ extern "C" int firmware_main() {
     TankFlows flows;
     ReferenceState reference = state.reference;
     Vec6 e = Vec6::Zero();
-    const std::uint32_t c[11] = {
+    const std::uint32_t c[14] = {
         measure([&] { robot.computeTerms(m.q, m.qdot, terms); }),
         measure([&] { computeTaskSpace(terms, params.task_regularization, ts); }),
         measure([&] {
@@ -104,11 +104,25 @@ extern "C" int firmware_main() {
           updateAcceleration(params.reference, params.dt, d, reference);
         }),
         measure([&] { e = poseError(terms.flange, reference.pose); }),
+        // The windowed search over a whole free-motion window (from the first sample), and
+        // the speed bound's scan of a window in contact (near the end of the press).
+        measure([&] {
+          const Vec3 x = state.placement.toDemo(terms.flange.position);
+          const double q[3] = {x.x(), x.y(), x.z()};
+          motion.i_min = windowedNearest(params.motion, task::demonstration, 0, q, 1.0);
+        }),
+        measure([&] {
+          motion.speed_limit = approachSpeedLimit(params.motion, task::demonstration, state.placement,
+                                                  task::demonstration.count - 20, terms.flange.position);
+        }),
+        measure(
+            [&] { motion.i_min = windowedNearest(params.motion, task::demonstration, -1, nullptr, 1.0); }),
     };
     volatile double sink = ts.k(0, 0) + motion.omega_fb[0] + motion.i_min + coriolis[0] + tau[0] +
-                           impedance.bracket[0] + flows.spring + reference.acceleration[0] + e[0];
+                           impedance.bracket[0] + flows.spring + reference.acceleration[0] + e[0] +
+                           motion.speed_limit;
     (void)sink;
-    for (int i = 0; i < 11; ++i) worst[i] = c[i] - empty > worst[i] ? c[i] - empty : worst[i];
+    for (int i = 0; i < 14; ++i) worst[i] = c[i] - empty > worst[i] ? c[i] - empty : worst[i];
   }
   // The tick that enters low impedance (the normal mode computed, then refused by the tank:
   // the most work one tick does) and the next, latched in it: from the state above with the
@@ -140,6 +154,9 @@ extern "C" int firmware_main() {
   print("computeImpedanceTerms: ", worst[8]);
   print("referenceTwist + updateAcceleration: ", worst[9]);
   print("poseError: ", worst[10]);
+  print("windowedNearest (a free-motion window): ", worst[11]);
+  print("approachSpeedLimit (a window in contact): ", worst[12]);
+  print("windowedNearest (no last sample: the call alone): ", worst[13]);
   print("tick entering low impedance: ", entry);
   print("tick in low impedance (latched): ", latched);
   board::semihostingWriteNumber("motions of 14 that entered low impedance: ", entered);

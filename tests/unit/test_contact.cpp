@@ -165,10 +165,35 @@ TEST(Contact, OffThePathEq4Rules) {
   LONGS_EQUAL(bruteGlobal(d, x), out.i_min);
   // On a closed loop the window wraps: from the last sample on to the first ones.
   out.i_min = 198;
+  out.x_nearest = sample(d, 198);
   const Vec3 past_seam = sample(d, 2) + Vec3(0, 0, 0.001);
   evaluateMotion(p, d, test::identityPlacement(d), at(past_seam), 0.0, nullptr, 0, out);
   CHECK(out.windowed);
   LONGS_EQUAL(2, out.i_min);
+}
+
+// Joining the path from afar (the last nearest sample was eq (4)'s and lies more than twice
+// window_distance from the robot) the window is not scanned, even where it would hold the
+// robot; within that distance it is.
+TEST(Contact, TheWindowWaitsUntilTheRobotIsNearTheLastNearestSample) {
+  auto circle = test::circleDemonstration(201, 0.1);
+  const Demonstration& d = circle->demonstration();
+  MotionParams p;
+  p.contact_force = 5.0;  // free motion
+  const Vec3 x = sample(d, 12) + Vec3(0, 0, 0.001);
+  MotionOutput out;
+  out.i_min = 10;
+  out.x_nearest = x + Vec3(0, 0, 2.0 * p.window_distance + 1e-4);
+  evaluateMotion(p, d, test::identityPlacement(d), at(x), 0.0, nullptr, 0, out);
+  CHECK(!out.windowed);
+  LONGS_EQUAL(12, out.i_min);  // eq (4): the brute-force nearest
+  LONGS_EQUAL(bruteGlobal(d, x), out.i_min);
+  out.i_min = 10;
+  out.windowed = false;
+  out.x_nearest = x + Vec3(0, 0, 2.0 * p.window_distance - 1e-4);
+  evaluateMotion(p, d, test::identityPlacement(d), at(x), 0.0, nullptr, 0, out);
+  CHECK(out.windowed);
+  LONGS_EQUAL(12, out.i_min);
 }
 
 // The approach-speed bound by hand: in contact at sample 20 (5 N), |f_d| first exceeds

@@ -219,7 +219,8 @@ KdNearest kdNearest(const KdTreeView& tree, const double query[3], KdStart start
         }
         for (std::int32_t i = n.lo; i < n.hi; ++i) {
           const double d2 = kdSquaredDistance(tree.point[i], query);
-          if (d2 < best.squared_distance || (d2 == best.squared_distance && tree.index[i] < best.index)) {
+          if (!(d2 <= best.squared_distance)) continue;  // most points: one comparison (NaN too)
+          if (d2 < best.squared_distance || tree.index[i] < best.index) {
             best.squared_distance = d2;
             best.index = tree.index[i];
           }

@@ -65,33 +65,51 @@ std::int32_t windowedNearest(const MotionParams& p, const Demonstration& demo, s
   const double* f = demo.wrench[last];
   const double f_norm = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
   const bool contact = f_norm > p.contact_force;
-  const double lateral = contact ? p.lateral_weight : 1.0;
-  const double n[3] = {contact ? f[0] / f_norm : 0.0, contact ? f[1] / f_norm : 0.0,
-                       contact ? f[2] / f_norm : 0.0};
   // In contact the index advances at most contact_step samples a tick: a demonstrated force
   // rise at one depth (an impact) is replayed as a ramp, not skipped in one step.
   const std::int32_t span = windowSpan(demo, last, contact ? p.contact_step : p.window);
-  std::int32_t best = -1, best_offset = 0;
-  double best_metric = 0.0, best_squared = 0.0;
-  for (std::int32_t k = 0; k <= span; ++k) {
-    const std::int32_t j = windowSample(demo, last, k);
-    const double* x = demo.position[j];
-    const double d[3] = {x[0] - query[0], x[1] - query[1], x[2] - query[2]};
-    const double squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    double metric = squared;
-    if (contact) {
+  std::int32_t best = last;
+  double best_squared = 0.0;
+  if (contact) {
+    const double lateral = p.lateral_weight;
+    const double n[3] = {f[0] / f_norm, f[1] / f_norm, f[2] / f_norm};
+    double best_metric = 0.0;
+    for (std::int32_t k = 0; k <= span; ++k) {
+      const std::int32_t j = windowSample(demo, last, k);
+      const double* x = demo.position[j];
+      const double d[3] = {x[0] - query[0], x[1] - query[1], x[2] - query[2]};
+      const double squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double along = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
-      metric = (1.0 - lateral) * along * along + lateral * squared;
+      const double metric = (1.0 - lateral) * along * along + lateral * squared;
+      if (k == 0 || metric < best_metric) {
+        best = j;
+        best_metric = metric;
+        best_squared = squared;
+      }
     }
-    if (best < 0 || metric < best_metric) {
-      best = j;
-      best_offset = k;
-      best_metric = metric;
-      best_squared = squared;
+  } else {
+    // Free motion: the squared distance, over the window's one or two contiguous runs.
+    best_squared = kdSquaredDistance(demo.position[last], query);
+    const std::int32_t end = last + span;  // beyond count - 1 on a closed loop: wraps
+    const std::int32_t first_end = end < demo.count ? end : demo.count - 1;
+    for (std::int32_t j = last + 1; j <= first_end; ++j) {
+      const double squared = kdSquaredDistance(demo.position[j], query);
+      if (squared < best_squared) {
+        best_squared = squared;
+        best = j;
+      }
     }
+    for (std::int32_t j = 0; j <= end - demo.count; ++j) {
+      const double squared = kdSquaredDistance(demo.position[j], query);
+      if (squared < best_squared) {
+        best_squared = squared;
+        best = j;
+      }
+    }
+    // The robot outran the window: eq (4) decides.
+    if (span == p.window && best == windowSample(demo, last, span)) return -1;
   }
-  // The robot outran the window, or left the path: eq (4) decides.
-  if (!contact && span == p.window && best_offset == span) return -1;
+  // The robot left the path: eq (4) decides.
   if (!(std::sqrt(best_squared) * scale <= p.window_distance)) return -1;
   return best;
 }
@@ -136,7 +154,13 @@ std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, c
   out.nearest_exact = true;
   out.windowed = false;
   if (query.allFinite()) {  // a NaN query would keep the warm start's index and look valid
-    if (alpha_h <= p.window_authority) i = windowedNearest(p, demo, out.i_min, q, placement.scale);
+    // The window is tried where it can hold the robot: its last sample came from the window,
+    // or lies within twice window_distance of the robot (joining the path from afar, eq 4
+    // alone decides and the window's scan is not paid).
+    const bool near_path = out.windowed || (last_valid && (out.x_nearest - x).squaredNorm() <=
+                                                              4.0 * p.window_distance * p.window_distance);
+    if (alpha_h <= p.window_authority && near_path)
+      i = windowedNearest(p, demo, out.i_min, q, placement.scale);
     out.windowed = i >= 0;
     if (i < 0) {
       KdStart start;

@@ -19,17 +19,18 @@ struct MotionParams {
   double v_th = 0.25;                         // norm limit of xdot_ref (m/s), eq (14), > 0
   double omega_th = 0.5;                      // norm limit of omega_ref (rad/s), > 0
   double w_th = 0.02;                         // wrench gate threshold, eq (16) (m + rad), >= 0
-  double w_th_margin = 0.005;  // eq (16) with hysteresis: an open gate closes above w_th + this, >= 0
-  double k_obs = 1.0;                         // repulsion gain of eq (9) (m^2/s), >= 0
-  double rho = 1e300;                         // influence distance of eq (9) (m), > 0; huge = paper's form
-  double clearance_min = 1e-3;                // d - r is clamped to at least this (m), > 0
-  Vec3 v_dir = Vec3::Zero();   // guidance direction of eq (11) (dimensionless: added to a unit vector)
-  double v_ff_min = 1e-6;      // |v_ff| below this has no direction, eq (11) guard (m/s)
+  double w_th_margin = 0.005;   // eq (16) with hysteresis: an open gate closes above w_th + this, >= 0
+  double k_obs = 1.0;           // repulsion gain of eq (9) (m^2/s), >= 0
+  double rho = 1e300;           // influence distance of eq (9) (m), > 0; huge = paper's form
+  double clearance_min = 1e-3;  // d - r is clamped to at least this (m), > 0
+  Vec3 v_dir = Vec3::Zero();    // guidance direction of eq (11) (dimensionless: added to a unit vector)
+  double v_ff_min = 1e-6;       // |v_ff| below this has no direction, eq (11) guard (m/s)
   // The progress-aware nearest sample (firmware/core/README.md, "Nearest point"): eq (4)
   // within the `window` samples ahead of the last nearest one, in the contact metric where
   // that sample's demonstrated force exceeds contact_force; eq (4) over the whole
   // demonstration where the window's best is farther than window_distance, at its far end,
-  // or alpha_h exceeds window_authority.
+  // or alpha_h exceeds window_authority. Joining the path (the last nearest sample eq 4's, and
+  // more than 2 window_distance from the robot) the window is not scanned.
   int window = 16;                // samples ahead searched (wrapping on a closed loop); 0: eq (4) alone, >= 0
   double window_distance = 0.01;  // (m) in the world, > 0
   double window_authority = 0.3;  // in [0, 1]
@@ -42,8 +43,8 @@ struct MotionParams {
   double impact_rise = 3.0;      // (N), > 0
   double impact_speed = 0.008;   // (m/s), > 0
   double impact_braking = 12.0;  // (1/s), > 0
-  int search_leaf_budget = 0;     // kd-tree leaves per search at most; 0: exact, >= 0
-  int search_node_budget = 0;     // kd-tree nodes per search at most; 0: no bound, else >= kKdStackSize
+  int search_leaf_budget = 0;    // kd-tree leaves per search at most; 0: exact, >= 0
+  int search_node_budget = 0;    // kd-tree nodes per search at most; 0: no bound, else >= kKdStackSize
   // eq (15)'s W_d in the placed frame, (R f_d, R tau_d) (task key motion.rotate_wrench).
   // The paper names orientations and angular velocities as untransformed and leaves wrenches
   // unstated: false (the default) keeps them as demonstrated.
@@ -93,8 +94,8 @@ struct MotionOutput {
   double speed_limit = 0.0;                     // eq (14)'s bound: v_th, or less before an impact
   Vec3 omega_ref = Vec3::Zero();                // angular reference, scaled and limited
   double beta = 0.0;                            // eq (16)
-  bool gate_open = false;                       // eq (16)'s gate (with its hysteresis), kept for the next tick
-  Vec6 w_ref = Vec6::Zero();                    // eq (15)
+  bool gate_open = false;     // eq (16)'s gate (with its hysteresis), kept for the next tick
+  Vec6 w_ref = Vec6::Zero();  // eq (15)
 };
 
 // Repulsion gain of eq (9) with influence distance and clamped clearance.
