@@ -7,6 +7,7 @@
 #include <random>
 
 #include "tandem/elementary.hpp"
+#include "tandem/types.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -80,4 +81,22 @@ TEST(Elementary, TanhWithinSixUlpOfTheLibrary) {
   DOUBLES_EQUAL(-1.0, tanhDeterministic(-50.0), 0.0);
   DOUBLES_EQUAL(0.0, tanhDeterministic(0.0), 0.0);
   CHECK(std::isnan(tanhDeterministic(NAN)));
+}
+
+// allFinite (types.hpp) equals Eigen's coefficient test, also where the sum it starts with
+// overflows (finite coefficients near the largest double) or cancels infinities.
+TEST(Elementary, AllFiniteEqualsTheCoefficientTest) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double big = std::numeric_limits<double>::max();
+  const double cases[][3] = {{1, 2, 3},      {big, big, 0}, {-big, -big, big}, {inf, 0, 0},
+                             {inf, -inf, 0}, {0, nan, 0},   {big, big, nan},   {0, 0, -inf}};
+  for (const auto& c : cases) {
+    const Vec3 v(c[0], c[1], c[2]);
+    CHECK(v.allFinite() == allFinite(v));
+  }
+  CHECK(allFinite(Vec3(big, big, 0)));  // the sum overflows; every coefficient is finite
+  Vec6 w = Vec6::Ones();
+  w[4] = nan;
+  CHECK(!allFinite(w));
 }

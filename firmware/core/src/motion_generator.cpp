@@ -153,7 +153,7 @@ std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, c
   std::int32_t i = -1;
   out.nearest_exact = true;
   out.windowed = false;
-  if (query.allFinite()) {  // a NaN query would keep the warm start's index and look valid
+  if (allFinite(query)) {  // a NaN query would keep the warm start's index and look valid
     // The window is tried where it can hold the robot: its last sample came from the window,
     // or lies within twice window_distance of the robot (joining the path from afar, eq 4
     // alone decides and the window's scan is not paid).

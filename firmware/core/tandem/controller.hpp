@@ -102,18 +102,18 @@ std::uint32_t measurementFaults(const ControllerParams<N>& p, const RobotLimits<
                                 const Measurement<N>& m, const ControllerState<N>& s) {
   std::uint32_t status = 0;
   if (s.have_counter && m.counter == s.last_counter) status |= kStatusInputStale;
-  bool finite = m.q.allFinite() && m.qdot.allFinite() && m.w_est.allFinite() && m.w_s.allFinite();
+  bool finite = allFinite(m.q) && allFinite(m.qdot) && allFinite(m.w_est) && allFinite(m.w_s);
   const bool count_ok = m.obstacle_count >= 0 && m.obstacle_count <= kMaxObstacles;
   if (!count_ok) status |= kStatusInputOutOfRange;
   bool in_range = true;
   const double pmax = p.input.position_max;
   for (int k = 0; count_ok && k < m.obstacle_count; ++k) {
     const Obstacle& o = m.obstacles[k];
-    finite = finite && o.center.allFinite() && std::isfinite(o.radius);
+    finite = finite && allFinite(o.center) && std::isfinite(o.radius);
     in_range = in_range && o.radius >= 0.0 && o.center.cwiseAbs().maxCoeff() <= pmax;
   }
   if (m.has_start_goal) {
-    finite = finite && m.x_start.allFinite() && m.x_goal.allFinite();
+    finite = finite && allFinite(m.x_start) && allFinite(m.x_goal);
     in_range = in_range && m.x_start.cwiseAbs().maxCoeff() <= pmax && m.x_goal.cwiseAbs().maxCoeff() <= pmax;
   }
   if (!finite) return status | kStatusInputNonFinite;
@@ -368,7 +368,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
     }
     step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), flows.drawn());  // eqs (25)-(27)
     // (a non-finite flow gives a NaN step, which low impedance would otherwise replace)
-    terms_finite = feed_forward.allFinite() && jbar_t_null.allFinite() && std::isfinite(step.psi_next);
+    terms_finite = allFinite(feed_forward) && allFinite(jbar_t_null) && std::isfinite(step.psi_next);
     if (step.zeta == 1.0) {
       normal = true;
       impedance_wrench = it.passive + it.bracket + it.phi * in.w_ref;  // eqs (21)-(22)
@@ -407,7 +407,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   // A tick that faults commits nothing: the placement is restored, the generator's output
   // cleared (at rest), the reference re-anchored when the safe state ends; the rest is
   // committed below.
-  if (!terms_finite || !tau.allFinite() || !std::isfinite(step.psi_next) || !std::isfinite(alpha_target) ||
+  if (!terms_finite || !allFinite(tau) || !std::isfinite(step.psi_next) || !std::isfinite(alpha_target) ||
       motion_status != 0) {
     if (m.has_start_goal) s.placement = placement_before;
     s.motion = MotionOutput{};

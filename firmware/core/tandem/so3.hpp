@@ -16,10 +16,4 @@ Quat expMap(const Vec3& phi);
 // Rotation vector of the unit quaternion `q`, angle in [0, pi] (shortest rotation).
 Vec3 logMap(const Quat& q);
 
-// Returns true if every coefficient is finite.
-template <class Derived>
-bool allFinite(const Eigen::MatrixBase<Derived>& m) {
-  return m.allFinite();
-}
-
 }  // namespace tandem

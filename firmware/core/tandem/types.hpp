@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstdint>
 
 namespace tandem {
@@ -12,6 +13,14 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat3 = Eigen::Matrix<double, 3, 3>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Quat = Eigen::Quaternion<double>;
+
+// Whether every coefficient is finite (Eigen's allFinite) for one sum where it holds, as in
+// every tick: a NaN or an infinity in any coefficient makes the sum non-finite, and a sum
+// that overflows is decided coefficient by coefficient.
+template <class Derived>
+bool allFinite(const Eigen::MatrixBase<Derived>& v) {
+  return std::isfinite(v.sum()) || v.allFinite();
+}
 
 // Compile-time capacities. Override with -DTANDEM_MAX_OBSTACLES=<n>.
 #ifndef TANDEM_MAX_OBSTACLES
