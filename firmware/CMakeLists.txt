@@ -13,7 +13,7 @@ tandem_add_task(${TANDEM_FIRMWARE_TASK} ${PROJECT_SOURCE_DIR}/model/tasks/${TAND
 tandem_add_robot(Fr3 ${PROJECT_SOURCE_DIR}/model/robots/fr3.urdf ARMATURE 0.1)
 
 add_library(tandem_board STATIC board/mps2_an500/startup.cpp board/mps2_an500/semihosting.cpp
-            board/mps2_an500/lan9118.cpp board/mps2_an500/clock.cpp)
+            board/mps2_an500/lan9118.cpp board/mps2_an500/clock.cpp board/mps2_an500/fpu_mode.cpp)
 target_include_directories(tandem_board PUBLIC board/mps2_an500)
 target_link_libraries(tandem_board PUBLIC tandem_net)
 
@@ -73,6 +73,12 @@ add_executable(tandem-self-check app/self_check_main.cpp)
 target_link_libraries(tandem-self-check PRIVATE tandem_board tandem_self_check tandem_task_button_press tandem_robot_Fr3)
 target_link_options(tandem-self-check PRIVATE ${board_link_options})
 set_target_properties(tandem-self-check PROPERTIES SUFFIX .elf)
+
+# The FPU-mode check's negative test (toolchain/firmware.sh runs it in each mode).
+add_executable(tandem-fpu-mode-probe app/fpu_mode_probe.cpp)
+target_link_libraries(tandem-fpu-mode-probe PRIVATE tandem_board)
+target_link_options(tandem-fpu-mode-probe PRIVATE ${board_link_options})
+set_target_properties(tandem-fpu-mode-probe PROPERTIES SUFFIX .elf)
 
 # The negative test: the same link rules on a program that allocates must fail.
 add_executable(tandem-firmware-heap-probe EXCLUDE_FROM_ALL app/heap_probe.cpp)

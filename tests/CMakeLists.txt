@@ -131,7 +131,7 @@ add_test(NAME firmware.Record COMMAND tandem-record --seconds 10 --out ${CMAKE_C
 set_tests_properties(firmware.Record PROPERTIES FIXTURES_SETUP recording)
 add_test(NAME firmware.ReplayEqualsHostCore
          COMMAND tandem-replay --image ${firmware_image} --recording ${CMAKE_CURRENT_BINARY_DIR}/button_press_10s.tlog
-                 --ticks 2000 --tolerance 1e-12 --pcap ${CMAKE_CURRENT_BINARY_DIR}/replay.pcap)
+                 --ticks 2000 --tolerance 0 --pcap ${CMAKE_CURRENT_BINARY_DIR}/replay.pcap)
 set_tests_properties(firmware.ReplayEqualsHostCore PROPERTIES FIXTURES_REQUIRED recording FIXTURES_SETUP pcap
                      TIMEOUT 600)
 # Its frames on the wire, decoded by scapy (Debian's python3-scapy, hence Debian's python3):

@@ -4,8 +4,10 @@
 # tandem-firmware-taught on the demonstration the build teaches in simulation (a host
 # tandem-sim runs sim/scenarios/kinesthetic_button.yaml; TANDEM_SIM names it, default the
 # host build's); checks that a program that allocates cannot link; prints the image's
-# sizes and its static worst-case stack (the build fails above the budgets); runs the
-# self-check under QEMU against the same check built for the host.
+# sizes and its static worst-case stack (the build fails above the budgets); checks that
+# the board refuses an FPU mode other than round-to-nearest without flush-to-zero and that
+# no image computes with fused multiply-adds (toolchain/scan_fused_multiply_add.py); runs
+# the self-check under QEMU against the same check built for the host.
 # With --cost: also replays a recorded 10-second button_press run to the image under
 # `-icount` and writes the executed instructions per tick (median, maximum; CSV, JSON, PNG)
 # and the parts of a tick (tandem-cost.elf) to build/firmware/figures/; and, without -icount,
@@ -36,6 +38,34 @@ if cmake --build --preset firmware --target tandem-firmware-heap-probe > build/f
   exit 1
 fi
 grep -m1 -E "__wrap_malloc|must not use a heap" build/firmware/heap_probe.log
+
+echo "== the FPU's mode, checked at reset: a probe left in each other mode must stop (exit 4):"
+run_probe() {
+  timeout 60 qemu-system-arm -M mps2-an500 -display none -monitor none -serial none \
+    -chardev stdio,id=semi -semihosting-config enable=on,target=native,chardev=semi \
+    -kernel build/firmware/firmware/tandem-fpu-mode-probe.elf -append "$1" > build/firmware/fpu_mode_probe.log 2>&1
+}
+run_probe "" || { cat build/firmware/fpu_mode_probe.log >&2; echo "firmware: the probe failed in the default mode" >&2; exit 1; }
+for mode in flush_to_zero=1 rounding=1 rounding=2 rounding=3; do
+  status=0
+  run_probe "$mode" || status=$?
+  if [ "$status" != 4 ]; then
+    cat build/firmware/fpu_mode_probe.log >&2
+    echo "firmware: the FPU-mode check let '$mode' through (exit $status, expected 4)" >&2
+    exit 1
+  fi
+  echo "$mode: stopped ($(grep -m1 FPSCR build/firmware/fpu_mode_probe.log | tr -d '\r'))"
+done
+
+echo "== no fused multiply-add (the core is built without contraction; a core source built with it must be seen):"
+arm-none-eabi-g++ -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb -fno-exceptions -fno-rtti -O3 \
+  -std=c++17 -ffp-contract=fast -I firmware/core -I /usr/include/eigen3 -c firmware/core/src/spatial_spring.cpp \
+  -o build/firmware/spatial_spring_contracted.o
+python3 toolchain/scan_fused_multiply_add.py \
+  --whole "$image" --whole build/firmware/firmware/tandem-firmware-taught.elf \
+  --whole build/firmware/firmware/tandem-cost.elf \
+  --core build/firmware/firmware/tandem-self-check.elf --core build/firmware/tests/target/tandem-target-tests.elf \
+  --expect-fused build/firmware/spatial_spring_contracted.o
 
 echo "== self-check under QEMU:"
 target_out=$(timeout 300 qemu-system-arm -M mps2-an500 -display none -monitor none -serial none \

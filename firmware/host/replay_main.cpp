@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   std::string image, recording, csv, summary, pcap;
   std::vector<std::string> settings = {"watchdog_ms=10000"};
   bool count = false;
-  double tolerance = 1e-12;
+  double tolerance = 0.0;
   int limit = 0;
   CLI::App app{"Replay a recorded run to the firmware under QEMU and compare with the host core"};
   app.add_option("--image", image, "firmware image (.elf)")->required()->check(CLI::ExistingFile);

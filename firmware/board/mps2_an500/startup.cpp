@@ -1,8 +1,9 @@
 // Reset and vector table of the mps2-an500 (Cortex-M7): enable the FPU before any float
-// code, copy .data, clear .bss, run static constructors, then firmware_main(); its return value
-// becomes QEMU's exit code through semihosting.
+// code, copy .data, clear .bss, run static constructors, check the FPU's mode (fpu_mode.hpp),
+// then firmware_main(); its return value becomes QEMU's exit code through semihosting.
 #include <cstdint>
 
+#include "fpu_mode.hpp"
 #include "semihosting.hpp"
 
 extern "C" {
@@ -77,5 +78,6 @@ extern "C" __attribute__((optimize("no-tree-loop-distribute-patterns"))) void Re
   for (std::uint32_t *src = &__data_load, *dst = &__data_start; dst < &__data_end;) *dst++ = *src++;
   for (std::uint32_t* dst = &__bss_start; dst < &__bss_end;) *dst++ = 0;
   for (void (**f)() = __init_array_start; f < __init_array_end; ++f) (*f)();
+  tandem::board::checkFpuMode();
   tandem::board::semihostingExit(firmware_main());
 }

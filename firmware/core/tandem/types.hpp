@@ -3,10 +3,19 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace tandem {
+
+// The arithmetic the host's core and the board's agree on bit for bit: IEEE 754 binary64,
+// every operation rounded to double (no wider intermediates); -ffp-contract=off (no fused
+// multiply-add: toolchain/scan_fused_multiply_add.py) and round-to-nearest without
+// flush-to-zero (the board checks its FPU at reset) complete it.
+static_assert(std::numeric_limits<double>::is_iec559 && sizeof(double) == 8, "the core computes in binary64");
+static_assert(FLT_EVAL_METHOD == 0, "each operation rounds to its own type");
 
 using Vec3 = Eigen::Matrix<double, 3, 1>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
