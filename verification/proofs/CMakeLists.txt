@@ -11,3 +11,10 @@ foreach(proof tank-bounds tank-tick-bounds latch-holds tank-inflow-sign authorit
   add_test(NAME verification.proof.${proof} COMMAND tandem-prove --proof ${proof})
 endforeach()
 add_test(NAME verification.proof.models-match-code COMMAND tandem-prove --cross-check 2000)
+
+# The tank step's rounding bound (verification/rounding_bounds.hpp) by Gappa, and not half of it.
+find_program(GAPPA_EXECUTABLE gappa REQUIRED)
+set(rounding ${CMAKE_CURRENT_SOURCE_DIR}/tank_step_rounding.sh ${GAPPA_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/tank_step_rounding.g ${PROJECT_SOURCE_DIR}/verification/rounding_bounds.hpp)
+add_test(NAME verification.proof.tank-step-rounding COMMAND sh ${rounding})
+add_test(NAME verification.proof.tank-step-rounding-not-halved COMMAND sh ${rounding} halve)
