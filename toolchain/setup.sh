@@ -28,6 +28,7 @@ packages=(
   libsundials-dev           # CVODE: the passivity suite's task-space plant
   libz3-dev                 # SMT proofs of the tank and authority bounds
   gappa                     # the proof of the tank step's rounding bound (verification/proofs)
+  cvc5                      # the second solver of the SMT proofs
   libnlopt-cxx-dev libnlopt-dev  # SEDS and LPV-DS learning (LASA benchmark)
   libdsdp-dev               # the semidefinite programs of LPV-DS (LASA benchmark)
   chromium                  # the replay page's tests in a real browser (headless)

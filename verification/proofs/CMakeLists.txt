@@ -11,6 +11,16 @@ foreach(proof tank-bounds tank-tick-bounds latch-holds tank-inflow-sign authorit
   add_test(NAME verification.proof.${proof} COMMAND tandem-prove --proof ${proof})
 endforeach()
 add_test(NAME verification.proof.models-match-code COMMAND tandem-prove --cross-check 2000)
+# Every obligation again by a second solver, cvc5, on z3's SMT-LIB 2 export of it.
+find_program(CVC5_EXECUTABLE cvc5 REQUIRED)
+foreach(proof tank-bounds tank-tick-bounds latch-holds tank-inflow-sign authority-bounds authority-filter-real)
+  add_test(NAME verification.proof.cvc5.${proof}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/second_solver.sh $<TARGET_FILE:tandem-prove> ${CVC5_EXECUTABLE}
+                   ${proof} ${CMAKE_CURRENT_BINARY_DIR}/smt2/${proof})
+endforeach()
+add_test(NAME verification.proof.cvc5.tank-bounds-continuous-rule
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/second_solver.sh $<TARGET_FILE:tandem-prove> ${CVC5_EXECUTABLE}
+                 tank-bounds-continuous-rule ${CMAKE_CURRENT_BINARY_DIR}/smt2/tank-bounds-continuous-rule counterexample)
 
 # The tank step's rounding bound (verification/rounding_bounds.hpp) by Gappa, and not half of it.
 find_program(GAPPA_EXECUTABLE gappa REQUIRED)

@@ -180,6 +180,31 @@ void printModel(const z3::model& model) {
   }
 }
 
+// Each obligation of `p` as an SMT-LIB 2 benchmark (hypotheses and the negated goal, then
+// check-sat), DIR/<proof>.<k>.smt2, for a second solver (toolchain: cvc5).
+int writeSmt2(const Proof& p, const std::string& folder) {
+  z3::context c;
+  int index = 0;
+  for (const Obligation& o : p.build(c)) {
+    z3::solver s(c);
+    s.add(o.hypotheses && !o.goal);
+    const std::string path = folder + "/" + p.name + "." + std::to_string(++index) + ".smt2";
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) {
+      std::fprintf(stderr, "tandem-prove: cannot write %s\n", path.c_str());
+      return 2;
+    }
+    const std::string text = "(set-logic ALL)\n" + s.to_smt2();
+    const bool written = std::fputs(text.c_str(), f) >= 0;
+    if (std::fclose(f) != 0 || !written) {
+      std::fprintf(stderr, "tandem-prove: cannot write %s\n", path.c_str());
+      return 2;
+    }
+    std::printf("%s\n", path.c_str());
+  }
+  return 0;
+}
+
 int prove(const Proof& p) {
   std::printf("%s: %s\n", p.name, p.statement);
   const auto start = std::chrono::steady_clock::now();
@@ -279,6 +304,8 @@ int main(int argc, char** argv) {
   app.add_option("--proof", name, "the proof to run (all: every proof)");
   app.add_option("--cross-check", cross, "compare the z3 models with the C++ on N random inputs");
   app.add_flag("--list", list, "list the proofs");
+  std::string smt2;
+  app.add_option("--smt2", smt2, "write the proof's obligations as SMT-LIB 2 files into this folder instead");
   CLI11_PARSE(app, argc, argv);
   if (list) {
     for (const Proof& p : proofs()) std::printf("%-28s %s\n", p.name, p.statement);
@@ -290,7 +317,7 @@ int main(int argc, char** argv) {
   for (const Proof& p : proofs()) {
     if (name != "all" && name != p.name) continue;
     found = true;
-    status |= prove(p);
+    status |= smt2.empty() ? prove(p) : writeSmt2(p, smt2);
   }
   if (!found) {
     std::fprintf(stderr, "tandem-prove: no proof named '%s' (see --list)\n", name.c_str());
