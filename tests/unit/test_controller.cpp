@@ -1,3 +1,4 @@
+#include <limits>
 #include <utility>
 
 #include "support/fixtures.hpp"
@@ -482,9 +483,17 @@ TEST(Controller, TheTankPaysTheLimitersWork) {
   DOUBLES_EQUAL(200.0, flow, 0.0);
   DOUBLES_EQUAL(-150.0, cap, 1e-9);  // 0.2 J offered, 0.05 J taken
   DOUBLES_EQUAL(3.0, pay(3.0, 0.0).first, 0.0);
-  // Not-a-number work is neither drawn nor credited: psi stays as it was, in its bounds.
-  DOUBLES_EQUAL(3.0, pay(3.0, NAN).first, 0.0);
-  DOUBLES_EQUAL(0.0, flow, 0.0);
+  // Work that is not a number or infinite is neither drawn nor credited: psi stays as it
+  // was, in its bounds, and all of it is returned unpaid (flagged). A credit of -inf would
+  // have made psi NaN (the proof tank-tick-bounds on the core's tank kernel found it).
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double unknown : {std::numeric_limits<double>::quiet_NaN(), inf, -inf}) {
+    const auto [psi, unpaid] = pay(3.0, unknown);
+    DOUBLES_EQUAL(3.0, psi, 0.0);
+    CHECK(unpaid == inf);
+    DOUBLES_EQUAL(0.0, flow, 0.0);
+    DOUBLES_EQUAL(0.0, cap, 0.0);
+  }
 }
 
 // The limits' work against a twin: the same tick on a copy of the state with a robot whose

@@ -49,13 +49,17 @@ std::vector<Obligation> tankBounds(z3::context& c, bool discrete) {
   const TankTerms t = tankTerms(m);
   const z3::expr next = discrete ? discreteTankNext(m, t) : continuousRuleTankNext(m, t);
   const z3::expr bounded = next >= t.psi_low && next <= t.psi_high;
-  if (!discrete) return {{admittedTank(m, t) && t.power_in >= m.val(0.0), bounded}};
-  // A NaN never becomes a full tank: a NaN psi or inflow gives a NaN psi_next (the tick's
-  // finiteness check makes it a fault).
+  const z3::expr finite_powers = m.finite(t.power_in) && m.finite(t.power_u);
+  // The negative control on finite powers only: its counterexample is the rule's undershoot,
+  // not the non-finite guard's NaN.
+  if (!discrete) return {{admittedTank(m, t) && t.power_in >= m.val(0.0) && finite_powers, bounded}};
+  // A NaN never becomes a full tank: a NaN psi or a non-finite power gives a NaN psi_next
+  // (the tick's finiteness check makes it a fault).
   TankTerms nan_psi = t;
   nan_psi.psi = m.var("psi_nan");
   return {
-      {admittedTank(m, t) && t.power_in >= m.val(0.0), bounded},
+      {admittedTank(m, t) && t.power_in >= m.val(0.0) && finite_powers, bounded},
+      {admittedTank(m, t) && !finite_powers, m.nan(next)},
       {admittedTank(m, t) && m.nan(t.power_in), m.nan(next)},
       {admittedTank(m, t) && m.nan(nan_psi.psi), m.nan(discreteTankNext(m, nan_psi))},
   };
@@ -85,7 +89,9 @@ std::vector<Obligation> latchHolds(z3::context& c) {
   return {
       {low && (psi < psi_resume || m.nan(psi)), lowAtStart(low, psi, psi_resume)},
       {!low, !lowAtStart(low, psi, psi_resume)},
-      {admittedTank(m, t) && t.power_in >= m.val(0.0) && t.power_u <= m.val(0.0), after_low_tick >= t.psi},
+      {admittedTank(m, t) && t.power_in >= m.val(0.0) && t.power_u <= m.val(0.0) && m.finite(t.power_in) &&
+           m.finite(t.power_u),
+       after_low_tick >= t.psi},
   };
 }
 
@@ -132,9 +138,9 @@ std::vector<Obligation> authorityFilterReal(z3::context& c) {
 const std::vector<Proof>& proofs() {
   static const std::vector<Proof> all = {
       {"tank-bounds",
-       "stepTank keeps psi_low <= psi <= psi_high for every binary64 input that validation admits, "
-       "any power_u (NaN, inf included) and power_in >= 0; a NaN power_in or psi gives a NaN psi "
-       "(a fault), never a full tank",
+       "stepTank (the core's kernel on binary64 terms) keeps psi_low <= psi <= psi_high for every input "
+       "that validation admits, any finite power_u and finite power_in >= 0; a non-finite power or a NaN "
+       "psi gives a NaN psi (a fault), never a full tank",
        false, [](z3::context& c) { return tankBounds(c, true); }},
       {"tank-inflow-sign",
        "edot^T Dbar edot - phi edot^T w_ref is >= 0 or NaN in binary64 (Dbar > 0), term by term, in any "

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "tandem/controller_model.hpp"
 #include "tandem/controller_params.hpp"
@@ -132,10 +133,13 @@ std::uint32_t measurementFaults(const ControllerParams<N>& p, const RobotLimits<
 // as the tank accounts the rest. Work put in is drawn from the tank as far as it holds it
 // above psi_low: all of it, or what it holds (psi ends at psi_low) and the rest (J) is
 // returned, to be flagged: the torque has already gone out, so that energy is made. Work
-// taken away flows in, up to psi_high. psi_low <= psi <= psi_high holds (tank-tick-bounds).
-// `flow` and `cap` are the tank_flows.hpp terms it books into.
+// taken away flows in, up to psi_high. Work that is not a number or infinite is not known:
+// nothing is booked and all of it (+inf) is returned, to be flagged (a credit of -inf
+// would make psi NaN). psi_low <= psi <= psi_high holds (tank-tick-bounds). `flow` and
+// `cap` are the tank_flows.hpp terms it books into.
 inline double payWork(const TankParams& tank, double dt, double power, double& psi, double& flow,
                       double& cap) {
+  if (!std::isfinite(power)) return std::numeric_limits<double>::infinity();
   if (power > 0.0) {
     const TankStep t = stepTank(tank, psi, dt, 0.0, power);
     if (t.zeta == 0.0) {  // pay what the tank holds, flag the rest
