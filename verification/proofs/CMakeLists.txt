@@ -11,6 +11,10 @@ foreach(proof tank-bounds tank-tick-bounds latch-holds tank-inflow-sign authorit
   add_test(NAME verification.proof.${proof} COMMAND tandem-prove --proof ${proof})
 endforeach()
 add_test(NAME verification.proof.models-match-code COMMAND tandem-prove --cross-check 2000)
+# Mutation tests: the tank kernel with a planted defect (tank_step.hpp) must be refuted.
+add_test(NAME verification.proof.mutation.zeta-decided-apart COMMAND tandem-prove --proof tank-bounds --mutation 1)
+add_test(NAME verification.proof.mutation.no-cap COMMAND tandem-prove --proof tank-bounds --mutation 2)
+
 # Every obligation again by a second solver, cvc5, on z3's SMT-LIB 2 export of it.
 find_program(CVC5_EXECUTABLE cvc5 REQUIRED)
 foreach(proof tank-bounds tank-tick-bounds latch-holds tank-inflow-sign authority-bounds authority-filter-real)

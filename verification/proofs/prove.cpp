@@ -3,6 +3,8 @@
 //   tandem-prove --list
 //   tandem-prove --proof NAME        exit 0 iff the result is the expected one
 //   tandem-prove --cross-check N     the z3 models against the C++ on N random inputs
+//   tandem-prove --proof NAME --mutation K   on the tank kernel's planted defect K: exit 0
+//                                    iff a counterexample refutes it
 //
 // A proof asks z3 for an input that satisfies the hypotheses and violates the goal:
 // "unsat" proves the goal for every input; "sat" gives a counterexample. The negative
@@ -235,7 +237,8 @@ int prove(const Proof& p) {
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const bool as_expected = any_counterexample == p.expect_counterexample;
+  // A planted defect must be refuted, whatever the proof expects of the code that runs.
+  const bool as_expected = any_counterexample == (p.expect_counterexample || tankMutation() != 0);
   std::printf("%s: %s (%s), %.1f s\n", p.name, any_counterexample ? "COUNTEREXAMPLE" : "PROVED",
               as_expected ? "as expected" : "NOT as expected", seconds);
   return as_expected ? 0 : 1;
@@ -310,6 +313,10 @@ int main(int argc, char** argv) {
   app.add_option("--proof", name, "the proof to run (all: every proof)");
   app.add_option("--cross-check", cross, "compare the z3 models with the C++ on N random inputs");
   app.add_flag("--list", list, "list the proofs");
+  int mutation = 0;
+  app.add_option("--mutation", mutation,
+                 "prove on the tank kernel with a planted defect (1, 2: tank_step.hpp); exit 0 iff refuted")
+      ->check(CLI::Range(0, 2));
   std::string smt2;
   app.add_option("--smt2", smt2, "write the proof's obligations as SMT-LIB 2 files into this folder instead");
   CLI11_PARSE(app, argc, argv);
@@ -318,6 +325,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cross > 0) return crossCheck(cross);
+  tankMutation() = mutation;
   int status = 0;
   bool found = false;
   for (const Proof& p : proofs()) {

@@ -13,8 +13,20 @@ struct TankTerms {
 };
 
 // psi_k+1 of stepTank: the core's own kernel (tank_step.hpp) on z3's binary64 terms.
+// `mutation` (--mutation): the kernel with one of its planted defects (tank_step.hpp).
+inline int& tankMutation() {
+  static int mutation = 0;
+  return mutation;
+}
 inline z3::expr tankNext(const FpModel& m, const TankTerms& t, TankRule rule = TankRule::kDiscrete) {
-  return tankStep(m, rule, t.psi_low, t.psi_high, t.psi, t.dt, t.power_in, t.power_u).psi_next;
+  switch (tankMutation()) {
+    case 1:
+      return tankStep<1>(m, rule, t.psi_low, t.psi_high, t.psi, t.dt, t.power_in, t.power_u).psi_next;
+    case 2:
+      return tankStep<2>(m, rule, t.psi_low, t.psi_high, t.psi, t.dt, t.power_in, t.power_u).psi_next;
+    default:
+      return tankStep(m, rule, t.psi_low, t.psi_high, t.psi, t.dt, t.power_in, t.power_u).psi_next;
+  }
 }
 inline z3::expr discreteTankNext(const FpModel& m, const TankTerms& t) { return tankNext(m, t); }
 

@@ -4,6 +4,9 @@
 //   a.constant(v), a.select(c, x, y) (c ? x : y), a.finite(x), a.nan()
 // with the scalar's own + - * and comparisons. Every branch is a select, so the proofs see
 // all of it; the rule is a parameter (each instantiation runs or proves one rule).
+// `Mutation` is 0 in the code that runs; 1 and 2 are the proofs' planted defects, which
+// tandem-prove --mutation must refute with a counterexample: 1 decides zeta on
+// (psi + inflow) - dt P_u but commits psi + (inflow - dt P_u), 2 drops the cap at psi_high.
 #pragma once
 
 #include <cmath>
@@ -18,7 +21,7 @@ struct TankStepOf {
   S zeta, gamma, psi_next, discarded;
 };
 
-template <class A, class S = typename A::Scalar>
+template <int Mutation = 0, class A, class S = typename A::Scalar>
 TankStepOf<S> tankStep(const A& a, TankRule rule, const S& psi_low, const S& psi_high, const S& psi,
                        const S& dt, const S& power_in, const S& power_u) {
   const S one = a.constant(1.0), zero = a.constant(0.0);
@@ -27,13 +30,14 @@ TankStepOf<S> tankStep(const A& a, TankRule rule, const S& psi_low, const S& psi
   const auto finite = a.finite(psi) && a.finite(power_in) && a.finite(power_u);
   const S gamma = a.select(psi <= psi_high, one, zero);  // eq (26)
   const S inflow = dt * (gamma * power_in);
-  const S candidate = psi + (inflow - dt * power_u);   // eq (25)
-  S zeta = a.select(candidate >= psi_low, one, zero);  // eq (27), discrete
+  const S candidate = psi + (inflow - dt * power_u);  // eq (25)
+  const S decided_on = Mutation == 1 ? S((psi + inflow) - dt * power_u) : candidate;
+  S zeta = a.select(decided_on >= psi_low, one, zero);  // eq (27), discrete
   if (rule == TankRule::kSampledContinuous) zeta = a.select(psi >= psi_low, one, zero);
   if (rule == TankRule::kDisabled) zeta = one;
   const S next = a.select(zeta == one, candidate, psi + inflow);
   // A comparison, not std::min, which turns a NaN into psi_high (a full tank).
-  const S capped = a.select(next > psi_high, psi_high, next);
+  const S capped = Mutation == 2 ? next : a.select(next > psi_high, psi_high, next);
   TankStepOf<S> t{a.select(finite, zeta, zero), a.select(finite, gamma, zero),
                   a.select(finite, capped, a.nan()),
                   a.select(finite, (next - capped) + (dt * power_in - inflow), zero)};
