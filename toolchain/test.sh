@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
-# The test command: set-up; coverage build; the firmware images (heap-free link, stack
-# budget, self-check under QEMU equal to the host); all tests, the host's and those that run
-# the image under QEMU (the core's unit tests on the target, the link, the replay of a
-# recorded run) in the coverage build, but for the passivity campaigns and the simulation
-# scenarios (CTest label `release`), which run in a release build of their programs; the
-# unit tests again under ASan and UBSan (build/host-sanitize); the coverage report and its gate; the instructions per tick on the
-# emulated M7 over a 10 s recorded run; the libFuzzer targets for 30 s each.
-# Fails if firmware/core line coverage is below 95 % or branch coverage below 85 %, if the
-# image links a heap, exceeds its stack budget or disagrees with the host, or if fuzzing
-# finds a failing input, or if a sanitizer reports.
+# The test command: set-up; the format check (clang-format, .clang-format); coverage build;
+# the firmware images (heap-free link, stack budget, FPU mode, no fused multiply-add,
+# self-check under QEMU equal to the host); all tests, the host's and those that run the
+# image under QEMU (the core's unit tests on the target, the link, the replay of a recorded
+# run) in the coverage build, but for the passivity campaigns and the simulation scenarios
+# (CTest label `release`), which run in a release build of their programs; the unit tests
+# again under ASan and UBSan (build/host-sanitize); the coverage report and its gate; the
+# instructions per tick on the emulated M7 over a 10 s recorded run; the libFuzzer targets
+# for 30 s each.
+# Fails if a C++ file is not formatted as .clang-format says, if firmware/core line
+# coverage is below 95 % or branch coverage below 85 %, if the image links a heap, exceeds
+# its stack budget, computes in another FPU mode or with fused multiply-adds, or disagrees
+# with the host, if fuzzing finds a failing input, or if a sanitizer reports.
 # Usage: toolchain/test.sh    (report: build/host-coverage/coverage/index.html)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,6 +20,13 @@ stage() { echo "== test.sh at $((SECONDS / 60)) min $((SECONDS % 60)) s: $*"; }
 
 toolchain/setup.sh
 jobs=$(nproc)
+stage "format check: every C++ source and header as .clang-format has it (clang-format -i to fix)"
+if git rev-parse --is-inside-work-tree > /dev/null 2>&1; then
+  git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run --Werror
+else
+  find . -path ./build -prune -o -path '*/node_modules' -prune -o \( -name '*.cpp' -o -name '*.hpp' \) -print0 |
+    xargs -0 clang-format --dry-run --Werror
+fi
 stage "coverage build (the programs of the tests CTest runs there)"
 cmake --preset host-coverage > /dev/null
 cmake --build --preset host-coverage -j "$jobs" --target tandem_unit_tests tandem_tick_allocations \

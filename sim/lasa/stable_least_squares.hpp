@@ -17,12 +17,12 @@
 namespace tandem::lasa {
 
 struct StableLeastSquares {
-  std::vector<Mat2> a;  // A_k, satisfying the constraints
-  double mse = 0.0;     // the objective at a
-  int iterations = 0;   // DSDP's
+  std::vector<Mat2> a;     // A_k, satisfying the constraints
+  double mse = 0.0;        // the objective at a
+  int iterations = 0;      // DSDP's
   bool converged = false;  // DSDP converged, or stopped with the duality gap closed
-  int stop_reason = 0;  // DSDP's DSDPTerminationReason (1: converged)
-  double gap = 0.0;     // DSDP's duality gap at the end
+  int stop_reason = 0;     // DSDP's DSDPTerminationReason (1: converged)
+  double gap = 0.0;        // DSDP's duality gap at the end
 };
 
 // x: the samples relative to x*; v: their velocities; h: each sample's K posteriors.

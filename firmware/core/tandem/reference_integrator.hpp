@@ -16,10 +16,10 @@
 // That velocity is the *desired* twist. The reference itself is a double integrator that
 // follows it with a first-order lag: xi_ddot_ref = (desired - xi_dot_ref) / (tau + dt),
 // norm-limited and jerk-limited (a start or a re-anchoring would otherwise ask for the
-// desired twist in one tick, a step of the feed-forward M_x xi_ddot_ref), held over the tick, and xi_ref, xi_dot_ref are integrated with it: the translation
-// exactly; the rotation, exp(dt w + dt^2/2 alpha) R, exactly only when w and alpha are
-// parallel, otherwise off by about dt^3/12 |alpha x w| per tick (the Magnus series'
-// commutator term: 8e-9 rad at 1 kHz with |w| = 2 rad/s and |alpha| = 50 rad/s^2, test
+// desired twist in one tick, a step of the feed-forward M_x xi_ddot_ref), held over the tick, and xi_ref,
+// xi_dot_ref are integrated with it: the translation exactly; the rotation, exp(dt w + dt^2/2 alpha) R,
+// exactly only when w and alpha are parallel, otherwise off by about dt^3/12 |alpha x w| per tick (the Magnus
+// series' commutator term: 8e-9 rad at 1 kHz with |w| = 2 rad/s and |alpha| = 50 rad/s^2, test
 // ReferenceIntegrator.RotationUpdateIsExactOnlyForParallelAcceleration). So xi_dot_ref is
 // continuous in time, and the feed-forward M_x xi_ddot_ref of eq (21) is the reference's
 // true acceleration. The error dynamics of eq (21) then hold between samples up to the
