@@ -2,7 +2,7 @@
 // functions, the task keys of model/README.md) over many runs of each sweep: a key must vary
 // across the draws, or be one of the keys the campaign keeps fixed (kFixedKeys, with the
 // reason), and a key said fixed must not vary. A parameter added to a table fails this
-// check until the campaign draws it or says why not (issue 18, item 3).
+// check until the campaign draws it or says why not.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// The button scenario's force-error metrics (issue 19, item 2) on a hand-made run whose
+// The button scenario's force-error metrics on a hand-made run whose
 // answers are worked out by hand: when each error happens and which window holds it.
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Teaching in simulation (issue 19, item 1): the demonstrator's hand that passes its
+// Teaching in simulation: the demonstrator's hand that passes its
 // waypoints without stopping, guiding mode with the rotations locked, and the scenario
 // keys that make a scenario reproduce what a teaching recorded.
 #include <cmath>

@@ -1,4 +1,4 @@
-// Issue 16, item 8: the kd search with the board's leaf budget (4, fr3_setup.hpp), started
+// The kd search with the board's leaf budget (4, fr3_setup.hpp), started
 // from the last tick's nearest point as the motion generator starts it, against a brute-force
 // scan, on the flashed tasks' generated tables. The claim that it is exact near the path is
 // true on the path only: 0.5-2 cm off it, moving along it, a few ticks in a thousand return

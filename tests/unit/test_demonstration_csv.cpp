@@ -123,7 +123,7 @@ TEST(DemonstrationCsv, ErrorsNameTheFileLineAndField) {
   }
 }
 
-// Issue 16, item 6: finite but absurd samples (a cell at 1e308 m, speeds and wrenches the
+// Finite but absurd samples (a cell at 1e308 m, speeds and wrenches the
 // arm cannot have) are errors naming the line and the columns, against the limits given.
 TEST(DemonstrationCsv, RejectsSamplesBeyondTheLimits) {
   const std::string row = "0,0,0,0,1,0,0,0,0,0,0,0,0,0\n";

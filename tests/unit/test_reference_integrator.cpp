@@ -172,7 +172,7 @@ TEST(ReferenceIntegrator, ValidationNamesTheField) {
   }
 }
 
-// Issue 16, item 10: the rotation update R <- exp(dt w + dt^2/2 alpha) R over one tick
+// The rotation update R <- exp(dt w + dt^2/2 alpha) R over one tick
 // against an independent integration of R' = [w(t)]x R, w(t) = w + t alpha (RK4 on the
 // rotation matrix, 10^4 substeps, re-orthonormalized): exact to rounding when w and alpha are
 // parallel, otherwise off by the Magnus series' commutator term dt^3/12 |alpha x w|.

@@ -112,7 +112,7 @@ TEST(TaskFile, AnAbsoluteDemonstrationPathIsTakenAsIs) {
   CHECK(contains(errorOf("demonstration: /nonexistent/demo.csv\n"), "/nonexistent/demo.csv"));
 }
 
-// Issue 19: a taught demonstration replaces the file's (which need not exist), at its own
+// A taught demonstration replaces the file's (which need not exist), at its own
 // start and goal: the file's placement is not applied, its parameters are.
 TEST(TaskFile, ATaughtDemonstrationReplacesTheFilesAtItsOwnStartAndGoal) {
   Files f;
@@ -139,7 +139,7 @@ TEST(TaskFile, ATaughtDemonstrationReplacesTheFilesAtItsOwnStartAndGoal) {
   }
 }
 
-// Issue 16, item 6: a task's `limits:` bound its demonstration's samples; the generator
+// A task's `limits:` bound its demonstration's samples; the generator
 // checks the velocities it differentiates (the straight line moves 0.5 m in 1 s).
 TEST(TaskFile, LimitsBoundTheDemonstration) {
   CHECK(contains(errorOf(kOpen + "limits: {position_m: 0}\n"), ":2: limits.position_m: allowed: > 0"));
@@ -339,7 +339,7 @@ TEST(TaskFile, EveryErrorNamesTheFileLineKeyAndWhatIsAllowed) {
   }
 }
 
-// Issue 18, item 3: one table per parameter struct (the core's visit functions).
+// One table per parameter struct (the core's visit functions).
 namespace {
 
 // "section.key" of every entry of the parameter tables, in their order.
