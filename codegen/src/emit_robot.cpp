@@ -131,6 +131,7 @@ void emitTerms(std::ostringstream& o, const RobotDescription& robot) {
     }
     o << "    }\n";
   }
+  o << "    t.gravity_potential = -g0.dot(hc);  // P(q) of all links, g = dP/dq (0 at z = 0)\n";
   o << "    // The flange.\n"
     << "    const Vec3 pf = " << p_prev << " + " << r_prev << " * " << vec(robot.flange_position) << ";\n"
     << "    ch.flange = pf;\n"

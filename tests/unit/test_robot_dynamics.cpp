@@ -10,6 +10,7 @@
 #include "support/fixtures.hpp"
 #include "support/kdl_chain.hpp"
 #include "support/relative_error.hpp"
+#include "tandem/plants/gantry.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -112,4 +113,43 @@ TEST(RobotDynamics, CoriolisMatrixMakesMdotMinusTwoCSkew) {
     const JointMatrix<N> s = mdot - 2.0 * coriolis;
     CHECK((s + s.transpose()).cwiseAbs().maxCoeff() < 1e-7 * (1.0 + mdot.cwiseAbs().maxCoeff()));
   }
+}
+
+// The gravity potential P that the tank's books use (held_work.hpp): its central finite
+// differences are g, which equals KDL's above; the gantry's too (its constant does not
+// matter: the books take differences).
+TEST(RobotDynamics, TheGravityPotentialsGradientIsGravity) {
+  const robots::Fr3 fr3;
+  const plants::Gantry<7> gantry;
+  std::mt19937 rng(17);
+  double worst = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    JointVector<N> q;
+    for (int i = 0; i < N; ++i) {
+      q[i] = std::uniform_real_distribution<double>(fr3.limits().q_lower[i], fr3.limits().q_upper[i])(rng);
+    }
+    const auto check = [&](const auto& robot, const JointVector<N>& at) {
+      RobotTerms<N> t;
+      robot.computeTerms(at, JointVector<N>::Zero(), t);
+      JointVector<N> fd;
+      const double h = 1e-6;
+      for (int i = 0; i < N; ++i) {
+        RobotTerms<N> plus, minus;
+        JointVector<N> qp = at, qm = at;
+        qp[i] += h;
+        qm[i] -= h;
+        robot.computeTerms(qp, JointVector<N>::Zero(), plus);
+        robot.computeTerms(qm, JointVector<N>::Zero(), minus);
+        fd[i] = (plus.gravity_potential - minus.gravity_potential) / (2.0 * h);
+      }
+      const double error = (fd - t.gravity).norm() / (1.0 + t.gravity.norm());
+      worst = std::max(worst, error);
+      CHECK(error < 1e-7);
+    };
+    check(fr3, q);
+    JointVector<N> qg = q;
+    qg.head<3>() *= 0.2;  // the gantry's carriages in their travel
+    check(gantry, qg);
+  }
+  std::printf("\ngravity potential: largest relative error of its gradient against g %.2e\n", worst);
 }

@@ -6,7 +6,9 @@
 //   void computeTerms(const JointVector<N>& q, const JointVector<N>& qdot,
 //                     RobotTerms<N>& terms) const;   // every field of RobotTerms
 // It is a template parameter of the tick (no virtual calls). Generated robot dynamics
-// and vendor libraries plug in behind it.
+// and vendor libraries plug in behind it. On the tank's physical port the limits' qdot_max
+// must be finite (the tank's reserve, held_work.hpp) and a robot whose command carries
+// gravity must give its potential (gravity_potential: the tank books its change).
 #pragma once
 
 #include "tandem/spatial_chain.hpp"
@@ -27,6 +29,7 @@ struct RobotTerms {
   TaskJacobian<N> jacobian = TaskJacobian<N>::Zero();   // geometric J: [v; omega] = J qdot
   JointMatrix<N> inertia = JointMatrix<N>::Identity();  // M(q)
   JointVector<N> gravity = JointVector<N>::Zero();      // g(q)
+  double gravity_potential = 0.0;                       // P(q) with g = dP/dq (J; any constant)
   // The chain at (q, qdot): C(q, qdot) v and Jdot v for any v (chainProducts), with
   // Mdot - 2C skew-symmetric. Robots whose M is not that of their links (drive inertia)
   // leave the link inertias zero and keep Mdot = 0.

@@ -146,6 +146,8 @@ class Gantry {
     t.inertia.setZero();
     t.gravity.setZero();
     const Vec3 g(0, 0, -kGravity);
+    t.gravity_potential = 0.0;  // P(q), g = dP/dq (0 at z = 0)
+    for (int k = 0; k < N; ++k) t.gravity_potential -= g.dot(ch.first_moment[k]);
     for (int k = 0; k < N; ++k) {
       const double m = ch.mass[k];
       const Vec3& h = ch.first_moment[k];
