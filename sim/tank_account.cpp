@@ -10,13 +10,13 @@ namespace {
 // The core's terms (tank_flows.hpp), in its order; the cap last.
 constexpr const char* kTerms[] = {"dissipation", "phi",       "feed_forward", "reference", "spring",
                                   "damper",      "w_ref",     "k_w",          "k_i",       "null_space",
-                                  "limiter",     "safe_ramp", "cap"};
+                                  "limiter",     "safe_ramp", "sampling",     "unpaid",    "cap"};
 constexpr double TankFlows::*kMembers[] = {
     &TankFlows::dissipation, &TankFlows::phi,        &TankFlows::feed_forward, &TankFlows::reference,
     &TankFlows::spring,      &TankFlows::damper,     &TankFlows::w_ref,        &TankFlows::k_w,
     &TankFlows::k_i,         &TankFlows::null_space, &TankFlows::limiter,      &TankFlows::safe_ramp,
-    &TankFlows::cap};
-constexpr int kTermCount = 13;
+    &TankFlows::sampling,    &TankFlows::unpaid,     &TankFlows::cap};
+constexpr int kTermCount = 15;
 
 // The run's energies from its start, tick by tick.
 struct Cumulative {

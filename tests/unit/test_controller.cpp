@@ -316,7 +316,8 @@ TEST(Controller, TorqueAndRateLimits) {
 }
 
 TEST(Controller, TankDepletionLatchesLowImpedance) {
-  params.tank.psi_initial = params.tank.psi_low;
+  // Nearly empty: enough for the first tick's reserve at rest, not for a spring at work.
+  params.tank.psi_initial = params.tank.psi_low + 0.02;
   params.reference.linear_acceleration_limit = 1e-12;  // no feed-forward to speak of
   params.reference.angular_acceleration_limit = 1e-12;
   CHECK(initialize(robot, params, line->demonstration(), test::identityPlacement(line->demonstration()),
@@ -325,7 +326,8 @@ TEST(Controller, TankDepletionLatchesLowImpedance) {
   step();
   LONGS_EQUAL(0, cmd.status & kStatusTankDepleted);
   // Moving towards a displaced reference: the variable spring would put in 800 N/m * 0.04 m
-  // * 0.1 m/s = 3.2 W, more than the dampers take in, and the empty tank cannot pay for it.
+  // * 0.1 m/s = 3.2 W, more than the dampers take in, and the empty tank cannot pay for it
+  // (nor the worst work its 32 N can do in a period at the gantry's 3 m/s, ~0.1 J).
   m.qdot[0] = -0.1;
   state.reference.pose.position.x() -= 0.04;
   const Vec3 x_ref = state.reference.pose.position;
@@ -382,7 +384,9 @@ TEST(Controller, NumericalFaultGivesTheSafeState) {
 TEST(Controller, AFaultedTickCommitsNothing) {
   // A tick that faults leaves the placement, alpha_h, psi and the impedance wrench as the
   // last good tick left them and clears the generator's output (the safe state's: at rest);
-  // the placement and the output were committed before the check.
+  // the placement and the output were committed before the check. On the physical port psi
+  // is the last good tick's less the period that ended at the faulted tick's measurement,
+  // which a tick that does not fault books the same (the twin below).
   FaultyRobot faulty;
   const Demonstration& demo = line->demonstration();
   ControllerModel<FaultyRobot> faulty_model;  // the same parameters and tables on the faulty robot
@@ -397,8 +401,12 @@ TEST(Controller, AFaultedTickCommitsNothing) {
   m.has_start_goal = true;
   m.x_start = Vec3(0.1, 0.0, 0.0);
   m.x_goal = Vec3(0.1, 0.8, 0.0);  // a new placement, rotated
-  faulty.fault = true;
+  ControllerState<N> twin = state;
+  Command<N> twin_cmd;
   m.counter = ++counter;
+  tick(faulty_model, twin, m, twin_cmd);
+  LONGS_EQUAL(0, twin_cmd.status & kStatusSafeState);
+  faulty.fault = true;
   tick(faulty_model, state, m, cmd);
   CHECK(cmd.status & kStatusNumericalFault);
   CHECK(before.motion.i_min >= 0 && before.motion.xdot_ref.norm() > 0.0);
@@ -408,7 +416,8 @@ TEST(Controller, AFaultedTickCommitsNothing) {
     DOUBLES_EQUAL(before.placement.world_origin[k], state.placement.world_origin[k], 0.0);
   CHECK((before.placement.rotation - state.placement.rotation).norm() == 0.0);
   DOUBLES_EQUAL(before.alpha_h, state.alpha_h, 0.0);
-  DOUBLES_EQUAL(before.psi, state.psi, 0.0);
+  DOUBLES_EQUAL(twin.psi, state.psi, 0.0);
+  CHECK(twin.psi != before.psi);  // the booking is not vacuous
   DOUBLES_EQUAL(before.impedance.wrench.norm(), state.impedance.wrench.norm(), 0.0);
   // The restore is not vacuous: that start and goal give another placement (computed apart).
   Placement moved;
@@ -541,6 +550,15 @@ TEST(Controller, RateLimitedTicksChargeTheTankForTheDifference) {
                 .inverse();
         const Eigen::Matrix<double, N, 6> jbar = m_inv * t.jacobian.transpose() * lambda;
         power = twin.impedance.e_dot.dot(jbar.transpose() * difference);
+      }
+      if (port == TankPort::kPhysical) {
+        // The held command's books: the tick pays the period that ended (the same for both),
+        // and samples the difference's power, whose work the next sample books with the
+        // command's (TankPort.ThePhysicalTankBooksTheHeldCommandsWork).
+        DOUBLES_EQUAL(twin.psi, state.psi, 0.0);
+        DOUBLES_EQUAL(-power, state.planned_flows.limiter, 1e-6 * (1.0 + std::fabs(power)));
+        CHECK(state.held.open && state.held.tau == cmd.tau);
+        continue;
       }
       DOUBLES_EQUAL(std::min(params.tank.psi_high, twin.psi - params.dt * power), state.psi, 1e-9);
       DOUBLES_EQUAL(-power, state.tank_flows.limiter, 1e-6 * (1.0 + std::fabs(power)));

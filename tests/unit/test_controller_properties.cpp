@@ -60,7 +60,8 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
   const plants::Gantry<N> robot;
   auto line = test::lineDemonstration(50, 0.4, 0.5);
   auto circle = test::circleDemonstration(120, 0.15);
-  int ticks = 0, depleted = 0, human = 0;
+  int ticks = 0, depleted = 0, human = 0, low_overdrawn = 0;
+  double low_unpaid = 0.0;
   for (int run = 0; run < 100; ++run) {
     const ControllerParams<N> p = randomParams(rng);
     const Demonstration& demo = (run % 2 ? circle : line)->demonstration();
@@ -97,10 +98,21 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
       const double psi_before = s.psi;
       tick(model, s, m, cmd);
       ++ticks;
-      // The latch: low impedance never ends below psi_resume.
-      if (was_low && psi_before < p.tank.psi_resume) CHECK(cmd.status & kStatusTankDepleted);
+      // The latch: low impedance never ends below psi_resume, on the tank that decides (held
+      // work: after the period's booking, which is the command's psi; sampled: before).
+      const double deciding = p.tank.port == TankPort::kPhysical ? cmd.tank_energy : psi_before;
+      if (was_low && deciding < p.tank.psi_resume) CHECK(cmd.status & kStatusTankDepleted);
       CHECK(cmd.tau.allFinite());
       CHECK(cmd.tank_energy >= p.tank.psi_low && cmd.tank_energy <= p.tank.psi_high);
+      // Admission: a period of an admitted command within the velocity bound never overdraws
+      // the tank. Low impedance is not admitted (it is the floor): on this white-noise motion
+      // its held dampers can do work (counted).
+      LONGS_EQUAL(0, cmd.status & kStatusWorkUnknown);
+      if (p.tank.port == TankPort::kPhysical && !was_low) LONGS_EQUAL(0, cmd.status & kStatusWorkUnpaid);
+      if ((cmd.status & kStatusWorkUnpaid) != 0) {
+        ++low_overdrawn;
+        low_unpaid += s.unpaid_work;
+      }
       CHECK(cmd.alpha_h >= 0.0 && cmd.alpha_h <= 1.0);
       CHECK(s.motion.xdot_ref.norm() <= p.motion.v_th * (1.0 + 1e-12));
       CHECK(s.motion.omega_ref.norm() <= p.motion.omega_th * (1.0 + 1e-12));
@@ -109,6 +121,8 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
       human += cmd.alpha_h > 0.5;
     }
   }
+  std::printf("\nheld work: %d low-impedance periods overdrew the tank on white noise, by %.3g J in all\n",
+              low_overdrawn, low_unpaid);
   CHECK(ticks >= 100000);
   CHECK(depleted > 0);  // the sweep did reach the tank's lower threshold
   CHECK(human > 0);     // and human authority

@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "tandem/energy_tank.hpp"
+#include "tandem/held_work.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -103,4 +104,48 @@ TEST(EnergyTank, ANaNNeverFillsTheTank) {
   const TankStep nan_u = stepTank(p, 50.0, 0.001, 100.0, NAN);
   DOUBLES_EQUAL(0.0, nan_u.zeta, 0.0);
   CHECK(std::isnan(nan_u.psi_next));
+}
+
+// The held command's books by hand (held_work.hpp), psi in [10, 100].
+TEST(EnergyTank, TheHeldWorkIsBookedCappedAndFloored) {
+  const DoubleArithmetic a;
+  BookingOf<double> b = bookWork(a, 10.0, 100.0, 50.0, 2.5);  // the command did 2.5 J
+  DOUBLES_EQUAL(47.5, b.psi_next, 0.0);
+  DOUBLES_EQUAL(0.0, b.discarded + b.unpaid, 0.0);
+  b = bookWork(a, 10.0, 100.0, 99.0, -3.0);  // the dampers took 3 J: 2 J above psi_high go
+  DOUBLES_EQUAL(100.0, b.psi_next, 0.0);
+  DOUBLES_EQUAL(2.0, b.discarded, 0.0);
+  b = bookWork(a, 10.0, 100.0, 11.0, 1.5);  // 0.5 J more than the tank held: flagged
+  DOUBLES_EQUAL(10.0, b.psi_next, 0.0);
+  DOUBLES_EQUAL(0.5, b.unpaid, 0.0);
+  for (double unknown : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {  // not known: psi kept, all of it unpaid
+    b = bookWork(a, 10.0, 100.0, 30.0, unknown);
+    DOUBLES_EQUAL(30.0, b.psi_next, 0.0);
+    CHECK(std::isinf(b.unpaid));
+  }
+  CHECK(admits(a, 10.0, 10.5, 0.5));
+  CHECK(!admits(a, 10.0, 10.5, 0.5000001));
+  CHECK(!admits(a, 10.0, 50.0, std::nan("")));
+  TankParams sampled = p;
+  sampled.booking = TankBooking::kSampledPower;
+  STRCMP_EQUAL("tank.booking", validate(sampled).field);
+}
+
+// The reserve by hand: one joint, 2 Nm beyond gravity and the spring, 3 rad/s, 1 ms, a unit
+// Jacobian column and no spring: 6 mJ.
+TEST(EnergyTank, TheReserveIsTheWorstWorkOfOnePeriod) {
+  JointVector<1> tau_nc, v_max;
+  tau_nc << -2.0;
+  v_max << 3.0;
+  TaskJacobian<1> j = TaskJacobian<1>::Zero();
+  j(0, 0) = 1.0;
+  DOUBLES_EQUAL(0.006, periodReserve(0.001, tau_nc, v_max, j, Vec6::Zero(), Vec6::Zero(), Vec6::Zero()),
+                1e-15);
+  // A 1000 N/m spring at 4 N with the reference moving away at 0.5 m/s: + 2 mJ first order,
+  // + 1/2 (1 ms)^2 1000 (3 + 0.5)^2 = 6.125 mJ second order.
+  Vec6 k = Vec6::Zero(), s = Vec6::Zero(), v = Vec6::Zero();
+  k[0] = 1000.0;
+  s[0] = 4.0;
+  v[0] = 0.5;
+  DOUBLES_EQUAL(0.006 + 0.002 + 0.006125, periodReserve(0.001, tau_nc, v_max, j, k, s, v), 1e-15);
 }

@@ -1,5 +1,7 @@
 #include "tandem/authority_arbitrator.hpp"
 
+#include "tandem/authority_step.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,13 +43,8 @@ double authorityTarget(const ArbitratorParams& p, double w_diff) {
 }
 
 double updateAuthority(const ArbitratorParams& p, double alpha_previous, double alpha_target) {
-  // NaN or +-Inf never hands the authority to the robot (-Inf would give 0 in one step).
-  if (!std::isfinite(alpha_previous) || !std::isfinite(alpha_target)) return 1.0;
-  const double rest = 1.0 - alpha_previous;
-  const double g = alpha_target > alpha_previous ? p.g_plus : p.g_minus + p.g_minus * rest * rest;  // eq (19)
-  const double alpha = alpha_previous + g * (alpha_target - alpha_previous);                        // eq (18)
-  if (std::isnan(alpha)) return 1.0;  // a NaN never hands the authority to the robot
-  return std::min(1.0, std::max(0.0, alpha));
+  return authorityStep(DoubleArithmetic{}, p.g_plus, p.g_minus, alpha_previous,
+                       alpha_target);  // eqs (18)-(19)
 }
 
 }  // namespace tandem

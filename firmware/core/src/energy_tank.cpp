@@ -27,6 +27,10 @@ Validation validate(const TankParams& p) {
   if (p.rule != TankRule::kDiscrete) {
     return fail("tank.rule", "only the discrete rule may run a robot (the others are negative controls)");
   }
+  if (p.booking != TankBooking::kHeldWork) {
+    return fail("tank.booking",
+                "only the held command's work may run a robot (sampled power is a negative control)");
+  }
   return Validation{};
 }
 

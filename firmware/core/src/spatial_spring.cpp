@@ -50,7 +50,10 @@ void springWrenches(const Vec6& k_a, const Vec6& k_b, const PoseDifference& d, V
 }
 
 double springEnergy(const Vec6& stiffness, const Pose& pose, const Pose& reference) {
-  const PoseDifference d = poseDifference(pose, reference);
+  return springEnergy(stiffness, poseDifference(pose, reference));
+}
+
+double springEnergy(const Vec6& stiffness, const PoseDifference& d) {
   const Vec3& dx = d.dx;
   const Vec3 eps = d.relative.vec();
   return 0.5 * dx.dot(stiffness.head<3>().cwiseProduct(dx)) +

@@ -19,9 +19,11 @@
 #include "tandem/controller_model.hpp"
 #include "tandem/controller_params.hpp"
 #include "tandem/demonstration.hpp"
+#include "tandem/held_work.hpp"
 #include "tandem/placement.hpp"
 #include "tandem/robot_model.hpp"
 #include "tandem/spatial_spring.hpp"
+#include "tandem/tank_step.hpp"
 #include "tandem/task_space.hpp"
 
 namespace tandem {
@@ -75,7 +77,12 @@ struct ControllerState {
   Vec6 task_wrench = Vec6::Zero();
   TankFlows tank_flows;                // the tank's account of this tick, by term (tank_flows.hpp)
   Vec6 limiter_wrench = Vec6::Zero();  // error port: Jbar^T (tau applied - tau computed), the limits' share
-  double unpaid_work = 0.0;  // J: work over the next period the tank could not pay (limits, safe ramp)
+  // J the tank could not pay: held work, the last period's (kStatusWorkUnpaid); sampled power,
+  // the next period's (limits, safe ramp: kStatusLimiterUnpaid, kStatusSafeRampUnpaid).
+  double unpaid_work = 0.0;
+  // The held command's books (held_work.hpp): the period under way, and its terms as sampled.
+  HeldCommand<N> held;
+  TankFlows planned_flows;
 };
 
 namespace detail {
@@ -128,35 +135,19 @@ std::uint32_t measurementFaults(const ControllerParams<N>& p, const RobotLimits<
   return status;
 }
 
-// Work that goes out after the tank decided (the torque limits' difference, the safe
-// command's ramp): `power` (W) into the robot over the coming period, by the rectangle rule
-// as the tank accounts the rest. Work put in is drawn from the tank as far as it holds it
-// above psi_low: all of it, or what it holds (psi ends at psi_low) and the rest (J) is
-// returned, to be flagged: the torque has already gone out, so that energy is made. Work
-// taken away flows in, up to psi_high. Work that is not a number or infinite is not known:
-// nothing is booked and all of it (+inf) is returned, to be flagged (a credit of -inf
-// would make psi NaN). psi_low <= psi <= psi_high holds (tank-tick-bounds). `flow` and
-// `cap` are the tank_flows.hpp terms it books into.
+// The sampled-power books (the error port, and the physical port's negative control): work
+// that goes out after the tank decided (the torque limits' difference, the safe command's
+// ramp), paid at the sample by payWorkStep (tank_step.hpp). Returns the J it could not pay
+// (+inf if not known), to be flagged; psi_low <= psi <= psi_high holds (tank-tick-bounds).
+// `flow` and `cap` are the tank_flows.hpp terms it books into.
 inline double payWork(const TankParams& tank, double dt, double power, double& psi, double& flow,
                       double& cap) {
-  if (!std::isfinite(power)) return std::numeric_limits<double>::infinity();
-  if (power > 0.0) {
-    const TankStep t = stepTank(tank, psi, dt, 0.0, power);
-    if (t.zeta == 0.0) {  // pay what the tank holds, flag the rest
-      const double held = psi - tank.psi_low;
-      psi = tank.psi_low;
-      flow -= held / dt;
-      return std::max(0.0, dt * power - held);
-    }
-    psi = t.psi_next;
-    flow -= power;
-  } else if (power < 0.0) {
-    const TankStep t = stepTank(tank, psi, dt, -power, 0.0);
-    psi = t.psi_next;
-    flow -= power;
-    cap -= t.discarded / dt;
-  }
-  return 0.0;
+  const PaymentOf<double> pay =
+      payWorkStep(DoubleArithmetic{}, tank.rule, tank.psi_low, tank.psi_high, psi, dt, power);
+  psi = pay.psi_next;
+  flow += pay.flow;
+  cap += pay.cap;
+  return pay.unpaid;
 }
 
 // Torque and torque-rate limits; sets the status flags of what was clipped.
@@ -169,6 +160,53 @@ JointVector<N> limitTorque(const RobotLimits<N>& limits, double dt, const JointV
   JointVector<N> limited = out.cwiseMax(previous - step).cwiseMin(previous + step);
   if ((limited.array() != out.array()).any()) status |= kStatusRateLimited;
   return limited;
+}
+
+// Whether the tick books the held command's work (held_work.hpp) rather than sampled powers.
+template <int N>
+bool booksHeldWork(const ControllerParams<N>& p) {
+  return p.tank.port == TankPort::kPhysical && p.tank.booking == TankBooking::kHeldWork;
+}
+
+// The held command's books, at a measurement: the period that ends here, its work paid and
+// its account in s.tank_flows (the caller cleared both). `known`: a finite, fresh
+// measurement q at which `terms` are the model's; without one the work is not known
+// (kStatusWorkUnknown). Once per period: a second call is a no-op.
+template <int N>
+void bookPeriod(const ControllerParams<N>& p, ControllerState<N>& s, bool known, const JointVector<N>& q,
+                const RobotTerms<N>& terms, std::uint32_t& status) {
+  if (!s.held.open) return;
+  s.held.open = false;
+  if (known) {
+    const double potential = p.gravity_in_command ? terms.gravity_potential : 0.0;
+    const double spring =
+        s.held.spring_on ? springEnergy(p.impedance.k_bar, terms.flange, s.reference.pose) : 0.0;
+    const double work = heldWork(s.held, q, potential, spring);
+    const BookingOf<double> b = bookWork(DoubleArithmetic{}, p.tank.psi_low, p.tank.psi_high, s.psi, work);
+    if (std::isfinite(b.unpaid)) {
+      s.psi = b.psi_next;
+      s.tank_flows = s.planned_flows;
+      s.tank_flows.sampling = -work / p.dt - s.planned_flows.sum();
+      s.tank_flows.cap = -b.discarded / p.dt;
+      s.tank_flows.unpaid = b.unpaid / p.dt;
+      s.unpaid_work = b.unpaid;
+      if (b.unpaid > 0.0) status |= kStatusWorkUnpaid;
+      return;
+    }
+  }
+  status |= kStatusWorkUnknown;
+}
+
+// The period that starts with the command `tau` going out at the measurement q (above).
+template <int N>
+void openPeriod(const ControllerParams<N>& p, ControllerState<N>& s, const JointVector<N>& tau,
+                const JointVector<N>& q, const RobotTerms<N>& terms, bool spring_on, double spring_energy) {
+  s.held.open = true;
+  s.held.tau = tau;
+  s.held.q = q;
+  s.held.gravity_potential = p.gravity_in_command ? terms.gravity_potential : 0.0;
+  s.held.spring_on = spring_on;
+  s.held.spring_energy = spring_on ? spring_energy : 0.0;
 }
 
 // The command's reports (cmd.tau is set by its caller): the state after the tick, its status,
@@ -199,7 +237,14 @@ template <class Robot>
 Validation initialize(const Robot& robot, const ControllerParams<Robot::kJoints>& params,
                       const Demonstration& demo, const Placement& placement, ControllerModel<Robot>& model,
                       ControllerState<Robot::kJoints>& state) {
-  const Validation c = detail::initializeState(params, demo, placement, state);
+  Validation c = detail::initializeState(params, demo, placement, state);
+  if (c.ok() && params.tank.port == TankPort::kPhysical && params.tank.booking == TankBooking::kHeldWork) {
+    const auto& v = robot.limits().qdot_max;
+    if (!allFinite(v) || !(v.minCoeff() > 0.0) || !(v.maxCoeff() < 1e100)) {
+      c = fail("robot.qdot_max",
+               "must be finite and > 0 on the physical port (the tank's reserve, held_work.hpp)");
+    }
+  }
   model.robot_ = &robot;
   model.params_ = params;
   model.demonstration_ = &demo;
@@ -207,47 +252,90 @@ Validation initialize(const Robot& robot, const ControllerParams<Robot::kJoints>
   return c;
 }
 
+namespace detail {
+
+// The safe command's target: gravity at the last valid configuration if the command carries
+// it (and it is finite), else zero. `terms` is a workspace.
+template <class Robot>
+JointVector<Robot::kJoints> safeTarget(const ControllerModel<Robot>& model,
+                                       const ControllerState<Robot::kJoints>& s,
+                                       RobotTerms<Robot::kJoints>& terms) {
+  constexpr int N = Robot::kJoints;
+  if (!model.params().gravity_in_command || !s.have_valid_q) return JointVector<N>::Zero();
+  model.robot().computeTerms(s.q_last_valid, JointVector<N>::Zero(), terms);
+  return terms.gravity.allFinite() ? JointVector<N>(terms.gravity) : JointVector<N>::Zero();
+}
+
+// The safe command's output (safeCommand, below) after the period was booked, towards
+// `target` (safeTarget). `terms` are the model's at m->q where `known` (a finite
+// measurement; held work: also fresh).
+template <class Robot>
+void safeOutput(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& s,
+                const Measurement<Robot::kJoints>* m, bool known, const RobotTerms<Robot::kJoints>& terms,
+                const JointVector<Robot::kJoints>& target, std::uint32_t status,
+                Command<Robot::kJoints>& cmd) {
+  constexpr int N = Robot::kJoints;
+  const Robot& robot = model.robot();
+  const ControllerParams<N>& p = model.params();
+  status |= kStatusSafeState;
+  cmd.tau = limitTorque(robot.limits(), p.dt, target, s.tau_previous, status);
+  s.tau_previous = cmd.tau;
+  s.limiter_wrench.setZero();
+  if (p.tank.port == TankPort::kPhysical) {
+    const JointVector<N> gravity = p.gravity_in_command && known ? terms.gravity : JointVector<N>::Zero();
+    const double power = known ? m->qdot.dot(JointVector<N>(cmd.tau - gravity)) : 0.0;
+    if (booksHeldWork(p)) {
+      s.planned_flows = TankFlows{};
+      s.planned_flows.safe_ramp = std::isfinite(power) ? -power : 0.0;
+      if (known) {
+        openPeriod(p, s, cmd.tau, m->q, terms, false, 0.0);
+      } else {
+        s.held.open = false;
+      }
+    } else {
+      if (known && std::isfinite(power)) {
+        s.unpaid_work = payWork(p.tank, p.dt, power, s.psi, s.tank_flows.safe_ramp, s.tank_flows.cap);
+      }
+      if (!known || !std::isfinite(power) || s.unpaid_work > 0.0) status |= kStatusSafeRampUnpaid;
+    }
+  }
+  if (!s.safe) s.valid_streak = 0;  // entering: a full run of valid measurements to leave it
+  s.safe = true;
+  fillCommand(s, status, -1, Vec6::Zero(), cmd);
+}
+
+}  // namespace detail
+
 // The safe command: gravity compensation at the last valid configuration (if the command
 // carries gravity), otherwise zero; no impedance, no force feed-forward; rate-limited. On the
-// physical port the tank pays its ramp, qdot^T (tau - g(q)), at a finite measurement `m`
-// (without one, m = nullptr as on a watchdog's heartbeat, or a non-finite one, it cannot be
-// known, and kStatusSafeRampUnpaid says so).
+// physical port the tank books its work like any command's (held_work.hpp) at a finite, fresh
+// measurement `m`; without one (m = nullptr as on a watchdog's heartbeat, a non-finite or a
+// stale one) the work cannot be known, and kStatusWorkUnknown says so. Under the sampled
+// negative control it pays the ramp, qdot^T (tau - g(q)), at the sample instead
+// (kStatusSafeRampUnpaid if it cannot, or cannot know it).
 template <class Robot>
 void safeCommand(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& s,
                  const Measurement<Robot::kJoints>* m, std::uint32_t status, Command<Robot::kJoints>& cmd) {
   constexpr int N = Robot::kJoints;
-  const Robot& robot = model.robot();
   const ControllerParams<N>& p = model.params();
-  JointVector<N> target = JointVector<N>::Zero();
-  if (p.gravity_in_command && s.have_valid_q) {
-    RobotTerms<N> terms;
-    robot.computeTerms(s.q_last_valid, JointVector<N>::Zero(), terms);
-    if (terms.gravity.allFinite()) target = terms.gravity;
-  }
-  status |= kStatusSafeState;
-  cmd.tau = detail::limitTorque(robot.limits(), p.dt, target, s.tau_previous, status);
-  s.tau_previous = cmd.tau;
-  s.limiter_wrench.setZero();
   s.tank_flows = TankFlows{};
   s.unpaid_work = 0.0;
-  if (p.tank.port == TankPort::kPhysical) {
-    JointVector<N> gravity = JointVector<N>::Zero();
-    bool known = m != nullptr && m->q.allFinite() && m->qdot.allFinite();
-    if (known && p.gravity_in_command) {
-      RobotTerms<N> terms;
-      robot.computeTerms(m->q, JointVector<N>::Zero(), terms);
-      gravity = terms.gravity;
-      known = gravity.allFinite();
+  bool known = m != nullptr && m->q.allFinite() && m->qdot.allFinite();
+  RobotTerms<N> terms;  // one workspace: at the last valid q, then at the measurement's
+  const JointVector<N> target = detail::safeTarget(model, s, terms);
+  if (detail::booksHeldWork(p)) {
+    known = known && (status & kStatusInputStale) == 0;
+    if (known) {
+      model.robot().computeTerms(m->q, JointVector<N>::Zero(), terms);
+      known = terms.gravity.allFinite() && std::isfinite(terms.gravity_potential) &&
+              terms.flange.position.allFinite() && terms.flange.orientation.coeffs().allFinite();
     }
-    const double power = known ? m->qdot.dot(JointVector<N>(cmd.tau - gravity)) : 0.0;
-    if (known && std::isfinite(power)) {
-      s.unpaid_work = detail::payWork(p.tank, p.dt, power, s.psi, s.tank_flows.safe_ramp, s.tank_flows.cap);
-    }
-    if (!known || !std::isfinite(power) || s.unpaid_work > 0.0) status |= kStatusSafeRampUnpaid;
+    detail::bookPeriod(p, s, known, known ? m->q : s.held.q, terms, status);
+  } else if (known && p.tank.port == TankPort::kPhysical && p.gravity_in_command) {
+    model.robot().computeTerms(m->q, JointVector<N>::Zero(), terms);
+    known = terms.gravity.allFinite();
   }
-  if (!s.safe) s.valid_streak = 0;  // entering: a full run of valid measurements to leave it
-  s.safe = true;
-  detail::fillCommand(s, status, -1, Vec6::Zero(), cmd);
+  detail::safeOutput(model, s, m, known, terms, target, status, cmd);
 }
 
 template <class Robot>
@@ -279,10 +367,30 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   ImpedanceInput in;  // xi_dot, the pose difference and e computed once for every user below
   in.xi_dot = terms.jacobian * m.qdot;
   const Vec6& xi_dot = in.xi_dot;
+  const bool physical = p.tank.port == TankPort::kPhysical;
+  const bool held = detail::booksHeldWork(p);
+  if (held) {  // the period that ended here: its work, paid (held_work.hpp)
+    s.tank_flows = TankFlows{};
+    s.unpaid_work = 0.0;
+    const bool known = std::isfinite(terms.gravity_potential) && pose.position.allFinite() &&
+                       pose.orientation.coeffs().allFinite();
+    detail::bookPeriod(p, s, known, m.q, terms, status);
+  }
+  // The safe command from here on: the period is booked (held work), the terms are at m.q,
+  // which is the last valid q (gravity does not depend on qdot).
+  const auto safe_here = [&](std::uint32_t why) {
+    if (held) {
+      const JointVector<N> target =
+          p.gravity_in_command && terms.gravity.allFinite() ? terms.gravity : JointVector<N>::Zero();
+      detail::safeOutput(model, s, &m, true, terms, target, why, cmd);
+    } else {
+      safeCommand(model, s, &m, why, cmd);
+    }
+  };
 
   if (s.safe) {  // leave the safe state only after a run of valid measurements
     if (++s.valid_streak < p.input.recovery_ticks) {
-      safeCommand(model, s, &m, kStatusRecovering, cmd);
+      safe_here(status | kStatusRecovering);
       return;
     }
     s.safe = false;
@@ -332,8 +440,8 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
 
   TaskSpace<N> ts;
   computeTaskSpace(terms, p.task_regularization, ts);
-  const bool physical = p.tank.port == TankPort::kPhysical;
   const auto& ns = p.null_space;
+  const JointVector<N> gravity = p.gravity_in_command ? terms.gravity : JointVector<N>::Zero();
 
   in.difference = poseDifference(pose, reference.pose);
   in.w_ref = motion.w_ref;
@@ -341,7 +449,9 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   in.alpha_h = alpha_h;
   in.beta = motion.beta;
   ImpedanceTerms it;
-  TankFlows& flows = s.tank_flows;  // this tick's account (the safe command clears it on a fault)
+  // This tick's terms: the tick's account under sampled power; under the held command's
+  // books, the terms as sampled, which the next sample's account starts from.
+  TankFlows& flows = held ? s.planned_flows : s.tank_flows;
   flows = TankFlows{};
   TankStep step;
   Vec6 wrench, impedance_wrench;
@@ -349,34 +459,57 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   Vec6 jbar_t_null;  // Jbar^T tau_null
   Vec6 integral = s.force_integral;
   bool normal = false;
-  bool terms_finite = true;  // the normal mode's draw: a NaN in it must fault, not read as an empty tank
+  bool terms_finite = true;     // the normal mode's draw: a NaN in it must fault, not read as an empty tank
+  JointVector<N> tau, tau_out;  // the command, and the command the limits let out
+  std::uint32_t limit_status = 0;
+  Vec6 v_ref = Vec6::Zero();  // the reference's velocity over the coming period
 
   const Vec6 e = poseError(in.difference);
   if (!lowImpedanceAtStart(p.tank, s.low_impedance, s.psi)) {
     // The normal mode: the reference follows the generator; eqs (21)-(22) with zeta = 1 if
-    // the tank can pay all it draws this tick.
+    // the tank can pay all it draws this tick (held work: the worst of the coming period).
     const Twist desired = referenceTwist(p.reference, e, s.alpha_h, motion.xdot_ref, motion.omega_ref);
-    if (s.low_impedance) restartReference(measured_twist, reference);  // leaving low impedance
-    updateAcceleration(p.reference, p.dt, desired, reference);
-    in.xi_dot_ref = asVector(reference.twist);  // xi_dot_ref now; it moves towards the desired twist
+    ReferenceState moving = reference;
+    if (s.low_impedance) restartReference(measured_twist, moving);  // leaving low impedance
+    updateAcceleration(p.reference, p.dt, desired, moving);
+    in.xi_dot_ref = asVector(moving.twist);  // xi_dot_ref now; it moves towards the desired twist
     computeImpedanceTerms(p.impedance, p.tank.port, in, integral, it, flows);
     // Model terms of eq (21): M_x xi_ddot_ref + C_x xi_dot_ref with the null-space coupling
     // (taskCoriolisFeedForward); gravity is added in joint space.
     const Vec6 feed_forward =
-        applyLambda(ts, reference.acceleration) + taskCoriolisFeedForward(terms, ts, m.qdot, it.e_dot);
+        applyLambda(ts, moving.acceleration) + taskCoriolisFeedForward(terms, ts, m.qdot, it.e_dot);
     tau_null = ns.stiffness.cwiseProduct(ns.posture - m.q) - ns.damping.cwiseProduct(m.qdot);
     jbar_t_null = applyJbarTransposed(ts, tau_null);
     if (physical) {
       flows.feed_forward = -xi_dot.dot(feed_forward);
       flows.null_space = -(m.qdot.dot(tau_null) - xi_dot.dot(jbar_t_null));  // -qdot^T N^T tau_null
     }
-    step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), flows.drawn());  // eqs (25)-(27)
-    // (a non-finite flow gives a NaN step, which low impedance would otherwise replace)
-    terms_finite = allFinite(feed_forward) && allFinite(jbar_t_null) && std::isfinite(step.psi_next);
-    if (step.zeta == 1.0) {
-      normal = true;
-      impedance_wrench = it.passive + it.bracket + it.phi * in.w_ref;  // eqs (21)-(22)
-      wrench = feed_forward + impedance_wrench;
+    const Vec6 candidate = feed_forward + it.passive + it.bracket + it.phi * in.w_ref;  // eqs (21)-(22)
+    terms_finite = allFinite(feed_forward) && allFinite(jbar_t_null);
+    if (held) {
+      tau = jointTorque(terms, candidate, tau_null, jbar_t_null) + gravity;
+      tau_out = detail::limitTorque(robot.limits(), p.dt, tau, s.tau_previous, limit_status);
+      // The torque that is neither gravity nor the Kbar spring (the command applies -s_bar).
+      const JointVector<N> tau_nc = tau_out - gravity + terms.jacobian.transpose() * it.spring_bar;
+      const double reserve =
+          periodReserve(p.dt, tau_nc, JointVector<N>(p.input.velocity_factor * robot.limits().qdot_max),
+                        terms.jacobian, p.impedance.k_bar, it.spring_bar, in.xi_dot_ref);
+      terms_finite = terms_finite && allFinite(tau_out) && std::isfinite(reserve);
+      normal = terms_finite && admits(DoubleArithmetic{}, p.tank.psi_low, s.psi, reserve);
+      step.zeta = normal ? 1.0 : 0.0;
+      step.gamma = s.psi <= p.tank.psi_high ? 1.0 : 0.0;
+      step.psi_next = s.psi;
+    } else {
+      step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), flows.drawn());  // eqs (25)-(27)
+      // (a non-finite flow gives a NaN step, which low impedance would otherwise replace)
+      terms_finite = terms_finite && std::isfinite(step.psi_next);
+      normal = step.zeta == 1.0;
+    }
+    if (normal) {
+      reference = moving;
+      impedance_wrench = it.passive + it.bracket + it.phi * in.w_ref;
+      wrench = candidate;
+      v_ref = in.xi_dot_ref;
       if (in.beta > 0.0) integrateForce(p.impedance, p.dt, it.e_w, integral);
     }
   }
@@ -394,19 +527,29 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
     flows.dissipation -= v_n.dot(tau_null);
     // The pull relaxes the Kbar spring: pull^T s_bar >= 0 flows in (drawn only through rounding).
     flows.reference = pull.linear.dot(it.spring_bar.head<3>()) + pull.angular.dot(it.spring_bar.tail<3>());
-    step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), -flows.reference);
-    if (step.zeta == 0.0) {  // the tank cannot even pay rounding: the reference stands still
-      pull = Twist{};
-      flows.reference = 0.0;
-      step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), 0.0);
+    if (held) {  // its work is booked at the next sample like any command's
+      step = TankStep{};
+      step.gamma = s.psi <= p.tank.psi_high ? 1.0 : 0.0;
+      step.psi_next = s.psi;
+    } else {
+      step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), -flows.reference);
+      if (step.zeta == 0.0) {  // the tank cannot even pay rounding: the reference stands still
+        pull = Twist{};
+        flows.reference = 0.0;
+        step = stepTank(p.tank, s.psi, p.dt, flows.inflow(), 0.0);
+      }
     }
     reference.twist = pull;
     reference.acceleration.setZero();
+    v_ref << pull.linear, pull.angular;
+    tau = jointTorque(terms, wrench, tau_null, jbar_t_null) + gravity;
+    limit_status = 0;
+    if (held) tau_out = detail::limitTorque(robot.limits(), p.dt, tau, s.tau_previous, limit_status);
     status |= kStatusTankDepleted;
+  } else if (!held) {
+    tau = jointTorque(terms, wrench, tau_null, jbar_t_null) + gravity;
   }
-  flows.cap = -step.discarded / p.dt;
-  JointVector<N> tau = jointTorque(terms, wrench, tau_null, jbar_t_null);
-  if (p.gravity_in_command) tau += terms.gravity;
+  if (!held) flows.cap = -step.discarded / p.dt;
 
   // A tick that faults commits nothing: the placement is restored, the generator's output
   // cleared (at rest), the reference re-anchored when the safe state ends; the rest is
@@ -415,7 +558,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
       motion_status != 0) {
     if (m.has_start_goal) s.placement = placement_before;
     s.motion = MotionOutput{};
-    safeCommand(model, s, &m, status | motion_status | kStatusNumericalFault, cmd);
+    safe_here(status | motion_status | kStatusNumericalFault);
     return;
   }
 
@@ -434,11 +577,15 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   s.impedance.zeta = normal ? 1.0 : 0.0;
   s.impedance.gamma = step.gamma;
   s.impedance.psi_next = step.psi_next;
-  cmd.tau = detail::limitTorque(robot.limits(), p.dt, tau, s.tau_previous, status);
+  if (!held) {
+    tau_out = detail::limitTorque(robot.limits(), p.dt, tau, s.tau_previous, limit_status);
+  }
+  status |= limit_status;
+  cmd.tau = tau_out;
   s.tau_previous = cmd.tau;
   s.limiter_wrench.setZero();
-  s.unpaid_work = 0.0;
-  if ((status & (kStatusTorqueLimited | kStatusRateLimited)) != 0) {  // the limits changed tau
+  if (!held) s.unpaid_work = 0.0;
+  if (limit_status != 0) {  // the limits changed tau
     const JointVector<N> difference = cmd.tau - tau;
     double power = 0.0;
     if (physical) {
@@ -447,9 +594,15 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
       s.limiter_wrench = applyJbarTransposed(ts, difference);
       power = it.e_dot.dot(s.limiter_wrench);
     }
-    s.unpaid_work = detail::payWork(p.tank, p.dt, power, s.psi, flows.limiter, flows.cap);
-    if (s.unpaid_work > 0.0) status |= kStatusLimiterUnpaid;
+    if (held) {
+      flows.limiter = -power;  // as sampled; its work is booked with the command's
+    } else {
+      s.unpaid_work = detail::payWork(p.tank, p.dt, power, s.psi, flows.limiter, flows.cap);
+      if (s.unpaid_work > 0.0) status |= kStatusLimiterUnpaid;
+    }
   }
+  if (held)
+    detail::openPeriod(p, s, cmd.tau, m.q, terms, true, springEnergy(p.impedance.k_bar, in.difference));
   advanceReference(p.dt, reference);
   detail::fillCommand(s, status, s.motion.i_min, s.motion.w_ref, cmd);
 }

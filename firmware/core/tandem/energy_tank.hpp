@@ -11,6 +11,9 @@
 // keeps psi >= psi_low exactly, every tick; the min() discards (dissipates) energy above
 // psi_high, which passivity allows.
 //
+// On the physical port this rule decides the sampled negative control only: the tick books
+// the held command's work instead (held_work.hpp). The error port runs it as written.
+//
 // Low impedance is latched (lowImpedanceAtStart): once zeta = 0, the controller stays in it
 // until psi has been refilled to psi_resume (interpretation.md, "The tank's port").
 #pragma once
@@ -34,6 +37,14 @@ enum class TankPort {
   kError,     // (e_dot, w_env): eq (25) as the paper writes it (comparison, negative control)
 };
 
+// What the tank books on the physical port (interpretation.md, "The tank's books").
+enum class TankBooking {
+  kHeldWork,      // the held command's exact work at the next sample (held_work.hpp); on the
+                  // error port eq (25) as the paper writes it (the only port it is defined on)
+  kSampledPower,  // physical port: dt times the power at the sample, blind to what the held
+                  // torque does between samples (the passivity suite's negative control)
+};
+
 struct TankParams {
   double psi_low = 10.0;      // lower threshold of eq (27) (J), > 0
   double psi_high = 100.0;    // upper threshold of eq (26) (J), > psi_low
@@ -41,9 +52,10 @@ struct TankParams {
   double psi_resume = 20.0;   // low impedance ends once psi >= psi_resume (J), in (psi_low, psi_high]
   TankPort port = TankPort::kPhysical;
   TankRule rule = TankRule::kDiscrete;
+  TankBooking booking = TankBooking::kHeldWork;
 
   // The task keys `tank.<name>`, in order (visitTaskSections, controller_params.hpp).
-  // Not in it: rule, the negative controls' seam (negative_controls.hpp).
+  // Not in it: rule and booking, the negative controls' seam (negative_controls.hpp).
   template <class Self, class Visitor>
   static void visit(Self& p, Visitor&& key) {
     key("psi_low", p.psi_low);
@@ -71,8 +83,13 @@ TankStep stepTank(const TankParams& p, double psi, double dt, double power_in, d
 
 // Whether a tick starts in low impedance: the last tick ended in it and psi has not yet
 // been refilled to psi_resume (a NaN psi keeps it).
+// Written once for any scalar (the proofs instantiate it on the solver's terms).
+template <class B, class S>
+auto lowAtStart(const B& low_impedance, const S& psi, const S& psi_resume) {
+  return low_impedance && !(psi >= psi_resume);
+}
 inline bool lowImpedanceAtStart(const TankParams& p, bool low_impedance, double psi) {
-  return low_impedance && !(psi >= p.psi_resume);
+  return lowAtStart(low_impedance, psi, p.psi_resume);
 }
 
 }  // namespace tandem

@@ -34,6 +34,7 @@ Vec6 springWrench(const Vec6& stiffness, const Pose& pose, const Pose& reference
 void springWrenches(const Vec6& k_a, const Vec6& k_b, const PoseDifference& d, Vec6& a, Vec6& b);
 
 // Its potential energy U_t + U_r (J).
+double springEnergy(const Vec6& stiffness, const PoseDifference& d);
 double springEnergy(const Vec6& stiffness, const Pose& pose, const Pose& reference);
 
 }  // namespace tandem

@@ -30,6 +30,10 @@ struct TankFlows {
   double limiter = 0.0;       // -(the torque limits' power): paid, or credited
   double safe_ramp = 0.0;     // -(the safe command's power, qdot^T (tau - g))                   physical
   double cap = 0.0;           // -(what gamma and the psi_high cap let go) / dt (<= 0)
+  // The held command's books (held_work.hpp): the account of a tick is then that of the
+  // period that ended at it, the terms above as sampled when its command went out, and
+  double sampling = 0.0;  // -W / dt less their sum: what the held torque did between samples
+  double unpaid = 0.0;    // the work the tank could not pay below psi_low / dt (>= 0, flagged)
 
   // What the tank takes in (>= 0) and what the normal mode's parts draw from it.
   double inflow() const { return dissipation + phi; }
@@ -38,7 +42,7 @@ struct TankFlows {
   }
   double sum() const {
     return dissipation + phi + feed_forward + reference + spring + damper + w_ref + k_w + k_i + null_space +
-           limiter + safe_ramp + cap;
+           limiter + safe_ramp + cap + sampling + unpaid;
   }
 };
 

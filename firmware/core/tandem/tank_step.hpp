@@ -1,17 +1,14 @@
-// The tank step of eqs (25)-(27) (energy_tank.hpp) written once for any scalar: `double` on
-// the board (stepTank), the solver's binary64 terms in the proofs (verification/proofs), so
-// that what is proven is the code that runs. `A` is the arithmetic: A::Scalar, and
-//   a.constant(v), a.select(c, x, y) (c ? x : y), a.finite(x), a.nan()
-// with the scalar's own + - * and comparisons. Every branch is a select, so the proofs see
-// all of it; the rule is a parameter (each instantiation runs or proves one rule).
+// The tank step of eqs (25)-(27) (energy_tank.hpp) and the payment of work after it
+// (payWorkStep), written once for any arithmetic `A` (double_arithmetic.hpp): `double` on
+// the board (stepTank, payWork), the solver's binary64 terms in the proofs. Every branch is
+// a select, so the proofs see all of it; the rule is a parameter (each instantiation runs or
+// proves one rule).
 // `Mutation` is 0 in the code that runs; 1 and 2 are the proofs' planted defects, which
 // tandem-prove --mutation must refute with a counterexample: 1 decides zeta on
 // (psi + inflow) - dt P_u but commits psi + (inflow - dt P_u), 2 drops the cap at psi_high.
 #pragma once
 
-#include <cmath>
-#include <limits>
-
+#include "tandem/double_arithmetic.hpp"
 #include "tandem/energy_tank.hpp"
 
 namespace tandem {
@@ -44,13 +41,37 @@ TankStepOf<S> tankStep(const A& a, TankRule rule, const S& psi_low, const S& psi
   return t;
 }
 
-// The arithmetic of the board: IEEE binary64 (types.hpp pins it).
-struct DoubleArithmetic {
-  using Scalar = double;
-  static double constant(double v) { return v; }
-  static double select(bool c, double x, double y) { return c ? x : y; }
-  static bool finite(double x) { return std::isfinite(x); }
-  static double nan() { return std::numeric_limits<double>::quiet_NaN(); }
+template <class S>
+struct PaymentOf {
+  S psi_next;
+  S flow;    // W into the tank: -power, or -(what it held) / dt where it could not pay
+  S cap;     // W the psi_high cap let go, as the tank_flows.hpp term (<= 0)
+  S unpaid;  // J it could not pay (>= 0), +inf if the power is not a number
 };
+
+// Work that goes out after the tank decided, `power` (W) into the robot over the period by
+// the rectangle rule (controller.hpp: payWork): drawn if the tank holds it above psi_low,
+// else all it holds (psi ends at psi_low) and the rest unpaid; taken away, it flows in up to
+// psi_high. A power that is not finite is not known: nothing booked, all of it unpaid.
+template <class A, class S = typename A::Scalar>
+PaymentOf<S> payWorkStep(const A& a, TankRule rule, const S& psi_low, const S& psi_high, const S& psi,
+                         const S& dt, const S& power) {
+  const S zero = a.constant(0.0);
+  const auto finite = a.finite(power);
+  const S p = a.select(finite, power, zero);  // no arithmetic on a non-finite power
+  const auto positive = p > zero, negative = p < zero;
+  const TankStepOf<S> draw = tankStep(a, rule, psi_low, psi_high, psi, dt, zero, a.select(positive, p, zero));
+  const TankStepOf<S> credit =
+      tankStep(a, rule, psi_low, psi_high, psi, dt, a.select(negative, -p, zero), zero);
+  const S held = psi - psi_low;
+  const auto refused = positive && draw.zeta == zero;
+  const S short_by = dt * p - held;
+  const S psi_paid = a.select(refused, psi_low, draw.psi_next);
+  return PaymentOf<S>{
+      a.select(positive, psi_paid, a.select(negative, credit.psi_next, psi)),
+      a.select(positive, a.select(refused, -(held / dt), -p), a.select(negative, -p, zero)),
+      a.select(negative, -(credit.discarded / dt), zero),
+      a.select(finite, a.select(refused, a.select(zero < short_by, short_by, zero), zero), a.infinity())};
+}
 
 }  // namespace tandem

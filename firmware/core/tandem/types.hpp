@@ -74,6 +74,8 @@ enum Status : std::uint32_t {
   kStatusSafeRampUnpaid =
       1u << 12,  // physical port: the tank could not pay (or know) the safe command's ramp
   kStatusNearestInexact = 1u << 13,  // the kd search's leaf budget ran out (MotionOutput::nearest_exact)
+  kStatusWorkUnpaid = 1u << 14,      // physical port: the held command's work exceeded psi - psi_low
+  kStatusWorkUnknown = 1u << 15,     // physical port: the last period's work is not known (no fresh q)
 };
 
 }  // namespace tandem

@@ -7,6 +7,8 @@
 
 struct CartesianRobot {
   static constexpr int kJoints = 6;
+  // Velocity limits are required on the physical port: the tank's reserve is sized on them.
+  CartesianRobot() { limits_.qdot_max.setConstant(2.0); }
   tandem::RobotLimits<6> limits_;
   const tandem::RobotLimits<6>& limits() const { return limits_; }
   void computeTerms(const tandem::JointVector<6>& q, const tandem::JointVector<6>&,
