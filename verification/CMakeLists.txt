@@ -63,7 +63,7 @@ add_test(NAME verification.simbody.error-port
                  --out ${campaign}/simbody_error.jsonl)
 # Negative controls. The error port's tank checked on the physical port, and no tank, on the
 # polishing sweep; no tank on the error port and the sampled continuous rule on the depleting
-# sweep.
+# sweep; the sampled-power books on the standard sweep.
 add_test(NAME verification.negative-control.error-port-on-physical
          COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep polishing --port error --check-port physical
                  --check all --expect violations --min-violating 0.5
@@ -79,15 +79,21 @@ add_test(NAME verification.negative-control.sampled-continuous
          COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep depleting --tank sampled-continuous
                  --check all --expect violations --min-violating 0.5
                  --out ${campaign}/negative_sampled-continuous.jsonl)
+# The physical port's books by the sampled power (the rule before the held command's work),
+# with no allowance for what the held torque does between samples.
+add_test(NAME verification.negative-control.sampled-power
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --booking sampled-power --check storage
+                 --expect violations --min-violating 0.5 --out ${campaign}/negative_sampled-power.jsonl)
 set(campaign_tests verification.cvode.shard0 verification.cvode.shard1 verification.cvode.polishing
     verification.cvode.depleting verification.cvode.error-port verification.cvode.error-port.depleting
     verification.simbody verification.simbody.polishing verification.simbody.flashed verification.simbody.error-port
     verification.negative-control.error-port-on-physical verification.negative-control.disabled
-    verification.negative-control.disabled.error-port verification.negative-control.sampled-continuous)
+    verification.negative-control.disabled.error-port verification.negative-control.sampled-continuous
+    verification.negative-control.sampled-power)
 set(campaign_files "")
 foreach(t IN ITEMS cvode_0 cvode_1 cvode_polishing cvode_depleting cvode_error cvode_error_depleting simbody
         simbody_polishing simbody_flashed simbody_error negative_error_port_on_physical negative_disabled
-        negative_disabled_error_port negative_sampled-continuous)
+        negative_disabled_error_port negative_sampled-continuous negative_sampled-power)
   list(APPEND campaign_files ${campaign}/${t}.jsonl)
 endforeach()
 add_test(NAME verification.report

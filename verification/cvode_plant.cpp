@@ -13,8 +13,8 @@
 namespace tandem::verification {
 
 namespace {
-constexpr int kStates = 19;  // q (6), qdot (6); error port: supplied, |environment|, |controller|;
-                             // physical port: the same three; the work of gravity, int qdot^T g
+constexpr int kStates = 18;  // q (6), qdot (6); error port: supplied, |environment|, |controller|;
+                             // physical port: the same three
 }
 
 struct CvodePlant::Impl {
@@ -37,6 +37,13 @@ struct CvodePlant::Impl {
     RobotTerms<6> terms;
     robot.computeTerms(q, qdot, terms);
     return 0.5 * qdot.dot(terms.inertia * qdot);
+  }
+  // The gravity potential P(q) (g = dP/dq), evaluated, not integrated.
+  double potential() const {
+    const Eigen::Map<const JointVector<6>> q(N_VGetArrayPointer(y));
+    RobotTerms<6> terms;
+    robot.computeTerms(q, JointVector<6>::Zero(), terms);
+    return terms.gravity_potential;
   }
 
   Impl(const plants::Gantry<6>& r, const Environment& e) : robot(r), environment(e) {}
@@ -77,7 +84,6 @@ struct CvodePlant::Impl {
     ds[15] = p_physical;
     ds[16] = std::fabs(p_physical);
     ds[17] = std::fabs(qdot.dot(input.tau - terms.gravity));
-    ds[18] = qdot.dot(terms.gravity);  // dP/dt: the gravity potential's change
   }
 };
 
@@ -143,12 +149,12 @@ void CvodePlant::advance(double dt, const HeldInput& input) {
   require(CVodeSetStopTime(m.cvode, t_end), "CVodeSetStopTime");
   const double* s = N_VGetArrayPointer(m.y);
   const JointVector<6> q0 = q();
-  const double kinetic0 = m.kinetic(), gravity0 = s[18], supplied0 = s[15];
+  const double kinetic0 = m.kinetic(), gravity0 = m.potential(), supplied0 = s[15];
   double t = t_;
   require(CVode(m.cvode, t_end, m.y, &t, CV_NORMAL), "CVode");
   t_ = t_end;
-  m.residual +=
-      std::fabs(m.kinetic() - kinetic0 - input.tau.dot(q() - q0) + (s[18] - gravity0) - (s[15] - supplied0));
+  m.residual += std::fabs(m.kinetic() - kinetic0 - input.tau.dot(q() - q0) + (m.potential() - gravity0) -
+                          (s[15] - supplied0));
 }
 
 JointVector<6> CvodePlant::q() const {
@@ -159,7 +165,7 @@ JointVector<6> CvodePlant::qdot() const {
 }
 PlantEnergy CvodePlant::energy() const {
   const double* s = N_VGetArrayPointer(impl_->y);
-  return {s[12], s[13], s[14], s[15], s[16], s[17], s[18], impl_->residual};
+  return {s[12], s[13], s[14], s[15], s[16], s[17], impl_->potential(), impl_->residual};
 }
 long CvodePlant::rhsEvaluations() const { return impl_->rhs; }
 

@@ -38,11 +38,12 @@ struct PlantEnergy {
   double physical_supplied = 0.0;              // int qdot^T J^T w_env dt          (the physical port)
   double physical_environment_absolute = 0.0;  // int |qdot^T J^T w_env| dt
   double physical_controller_absolute = 0.0;   // int |qdot^T (tau - g(q))| dt
-  double gravity_work = 0.0;                   // int qdot^T g(q) dt = P(q) - P(q_0)
+  double gravity_potential = 0.0;              // P(q) at the state (g = dP/dq), evaluated
   // The integrator's energy error, summed over the intervals: each interval's residual of
   // the arm's energy balance d/dt 1/2 qdot^T M qdot = qdot^T (tau + J^T w_env - g), i.e.
-  // |dT - tau^T dq + dP - dS_physical| with tau held (0 for an exact integrator, whatever
-  // the controller does; a posteriori, so the check's allowance need not guess it).
+  // |dT - tau^T dq + dP - dS_physical| with tau held and P evaluated at the states (0 for an
+  // exact integrator, whatever the controller does; a posteriori, so the check's allowance
+  // need not guess it).
   double integration_residual = 0.0;
 };
 

@@ -116,6 +116,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   const Validation init = initialize(robot, drawn, demo, setup.placement, model, state);
   if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
   NegativeControls::setTankRule(model, options.rule);  // the negative controls' rules (test seam)
+  NegativeControls::setTankBooking(model, options.booking);
   const ControllerParams<6>& params = model.params();
 
   CvodePlant plant(robot, setup.environment, CvodeTolerances{});
@@ -171,7 +172,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
         out.q = m.q;
         out.qdot = m.qdot;
         out.gravity = terms.gravity;
-        out.gravity_potential = energy.gravity_work;
+        out.gravity_potential = energy.gravity_potential;
         out.integration_bound = energy.integration_residual;
       } else {
         out.supplied = energy.supplied;
@@ -189,7 +190,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
     }
   };
 
-  StorageAccount<6> account(options.tolerance, options.check_port);
+  StorageAccount<6> account(options.tolerance, options.check_port, options.booking);
   TraceFile trace(options.trace_file);
   RunResult result;
   CvodeSide side{c,

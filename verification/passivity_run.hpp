@@ -31,8 +31,9 @@ class DemonstrationLibrary {
 
 struct RunOptions {
   TankRule rule = TankRule::kDiscrete;
-  TankPort port = TankPort::kPhysical;        // the controller's (tank.port)
-  TankPort check_port = TankPort::kPhysical;  // the port the storage is checked on
+  TankBooking booking = TankBooking::kHeldWork;  // kSampledPower: the physical port's negative control
+  TankPort port = TankPort::kPhysical;           // the controller's (tank.port)
+  TankPort check_port = TankPort::kPhysical;     // the port the storage is checked on
   CheckTolerance tolerance;
   std::string trace_file;     // per-tick CSV of the storage account, if not empty
   bool torque_limits = true;  // Simbody FR3: its torque and torque-rate limits in the loop
@@ -53,8 +54,8 @@ struct RunResult {
   double wall_seconds = 0.0;
   long plant_evaluations = 0;        // right-hand sides (CVODE) or RK stages (Simbody)
   double friction_dissipated = 0.0;  // J the plant's joint friction took (Simbody FR3)
-  double sampling_error = 0.0;       // J the sampling made (physical port, storage_account.hpp)
-  double integration_error = 0.0;    // J the plant's integrator allowed (CVODE: its energy residual)
+  double sampling_error = 0.0;  // J the sampled-power books would miss (physical port, storage_account.hpp)
+  double integration_error = 0.0;  // J the plant's integrator allowed (CVODE: its energy residual)
 };
 
 // The CVODE task-space plant (cvode_plant.hpp).

@@ -49,6 +49,10 @@ def load(paths, where=None):
                     sys.exit(f"{path}:{number}: not JSON: {e}")
                 for k, v in {**DEFAULTS, **DEFAULTS_LATER}.items():
                     r.setdefault(k, v)
+                # The physical port's sampled-power books are a rule of their own (a negative
+                # control); records before the held command's books had no such field.
+                if r.get("tank_booking") == "sampled-power":
+                    r["tank_rule"] = r["tank_rule"] + "+sampled-power"
                 key = tuple(r.get(k) for k in KEYS)
                 if None in key:
                     sys.exit(f"{path}:{number}: missing one of {KEYS}")
@@ -88,7 +92,7 @@ def summarize(runs):
             # A negative control's detection rate: the share of its runs with any violation.
             "violating_fraction": sum(r["violations"] > 0 for r in rs) / len(rs),
             "friction_dissipated_J": sum(r.get("friction_dissipated", 0.0) for r in rs),
-            # Physical port: the energy the sampling made (+) or took (-) against the continuous plant.
+            # Physical port: what the sampled-power books would miss (+ made, - taken) on the runs.
             "sampling_error_J": sum(r.get("sampling_error", 0.0) for r in rs),
             "largest_run_sampling_error_J": max((r.get("sampling_error", 0.0) for r in rs), default=0.0),
             # CVODE: the integrator's energy residual, allowed interval by interval (cvode_plant.hpp).
@@ -273,7 +277,8 @@ def main():
                      f"{fmt(s['worst_cumulative_margin'])} | {fmt(s['smallest_psi'])} | "
                      f"{fmt(s['smallest_psi_over_psi_low'])} | {s['runs_depleting']} | {s['runs_with_safe_state']} | "
                      f"{s['unpaid_intervals']}, {fmt(s['unpaid_J'])} | {fmt(s['runs_per_second'])} |")
-    lines += ["", "Sampling error on the physical port (J, sum over the runs; the largest run's):"]
+    lines += ["", "Sampling error on the physical port, what the sampled-power books would have to be allowed "
+                  "(J, sum over the runs; the largest run's; the check allows none of it):"]
     lines += [f"- {s['plant']} {s['tank_rule']} {s['port']}/{s['check_port']} {s['sweep']}: "
               f"{s['sampling_error_J']:.4g} ({s['largest_run_sampling_error_J']:.4g}); integration error "
               f"{s['integration_error_J']:.3g}; joint friction "

@@ -113,6 +113,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   const Validation init = initialize(robot, params, tables.demonstration(), placement, model, state);
   if (!init.ok()) throw std::runtime_error(std::string("run parameters: ") + init.field + ": " + init.reason);
   NegativeControls::setTankRule(model, options.rule);  // the negative controls' rules (test seam)
+  NegativeControls::setTankBooking(model, options.booking);
   params = model.params();
 
   const Environment environment = [&] {
@@ -225,7 +226,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
     }
   };
 
-  StorageAccount<7> account(options.tolerance, options.check_port);
+  StorageAccount<7> account(options.tolerance, options.check_port, options.booking);
   TraceFile trace(options.trace_file);
   RunResult result;
   const double dt = params.dt;

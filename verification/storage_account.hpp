@@ -7,12 +7,17 @@
 // impedance (which stops the reference: e_dot is redefined), are not checked.
 // Physical port (interpretation.md, "The tank's port"): H = 1/2 qdot^T M qdot (the plant's M,
 // rotor inertia included) + U(Kbar) + psi against the supply on (qdot, tau_ext), every
-// interval, the safe state included (its ramp is paid; the spring is off in it, so U = 0).
+// interval, the safe state included (the spring is off in it, so U = 0), with no allowance
+// for the sampling: the tank books the held command's work (held_work.hpp), so H changes by
+// the supply up to the plant's integration bound and rounding alone. A period whose work the
+// core reports not known (kStatusWorkUnknown) restarts the account.
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 #include "passivity_run.hpp"
+#include "rounding_bounds.hpp"
 #include "tandem/controller.hpp"
 
 namespace tandem::verification {
@@ -30,16 +35,16 @@ struct PlantSample {
   double integration_bound = 0.0;  // cumulative bound of the error of the plant's supply integral (J)
 };
 
-// The physical port's sampling error over one interval, exactly: the tank charges each
-// period dt times the power at the sample, the plant does the integral over the period. With
-// the held torque tau_c (the command less the gravity it compensates), the held gravity
-// compensation g_k, the plant's gravity potential P and the Kbar spring's energy U:
+// What the sampled-power books (the negative control) would miss over one interval, exactly:
+// they charge each period dt times the power at the sample, the plant does the integral over
+// the period. With the held torque tau_c (the command less the gravity it compensates), the
+// held gravity compensation g_k, the plant's gravity potential P and the Kbar spring's
+// energy U:
 //   E = tau_c,k^T (q_k+1 - q_k) - dt qdot_k^T tau_c,k            the held torque on qdot(t)
 //     + g_k^T (q_k+1 - q_k) - (P_k+1 - P_k)                       held against real gravity
 //     + U(xi_k+1, xi_ref,k+1) - U_k - dt e_dot_U,k^T s_bar,k       the spring's rate at the sample
-// (e_dot_U = xi_dot - the reference's velocity). These are what a sampled controller makes or
-// loses against the continuous plant; O(dt^2) per interval. The check allows an interval
-// max(E, 0) (storage_check.hpp: hold) and the run reports the sum of E.
+// (e_dot_U = xi_dot - the reference's velocity); O(dt^2) per interval. The check allows none
+// of it; the run reports the sum of E (the allowance that rule would need).
 template <int N>
 struct PhysicalSample {
   JointVector<N> q = JointVector<N>::Zero(), qdot = JointVector<N>::Zero(), tau_c = JointVector<N>::Zero(),
@@ -54,13 +59,16 @@ struct PhysicalSample {
 template <int N>
 class StorageAccount {
  public:
-  StorageAccount(const CheckTolerance& tolerance, TankPort port) : check_(tolerance), port_(port) {}
+  StorageAccount(const CheckTolerance& tolerance, TankPort port, TankBooking booking)
+      : check_(tolerance),
+        port_(port),
+        held_(port == TankPort::kPhysical && booking == TankBooking::kHeldWork) {}
 
   void beforeTick(const ControllerState<N>& s) {
     primed_ = s.reference.primed && !s.safe;
     reference_ = s.reference.pose;
     psi_ = s.psi;
-    unpaid_ = s.unpaid_work;  // of the command the plant ran since the last sample
+    unpaid_ = s.unpaid_work;  // sampled power: of the command the plant ran since the last sample
   }
 
   // `terms` at the tick's measurement (the controller's model).
@@ -77,10 +85,18 @@ class StorageAccount {
     // The first tick (or the first after a safe state) anchors xi_ref on the measured pose.
     const Pose& reference = primed_ ? reference_ : terms.flange;
     StorageSample sample;
-    sample.psi = std::max(psi_, 0.0);  // 1/2 s^2 of eq (23) is never negative (a negative control's psi is)
+    // The tank after the interval: sampled power pays it in advance (psi before this tick),
+    // the held command's books at this tick (psi after it). 1/2 s^2 of eq (23) is never
+    // negative (a negative control's psi is).
+    sample.psi = std::max(held_ ? s.psi : psi_, 0.0);
     sample.supplied = plant.supplied;
     sample.throughput = plant.throughput;
-    sample.unpaid = unpaid_;
+    // Held work: the tick books the period that ended at it, and reports what it could not pay.
+    sample.unpaid = held_ ? s.unpaid_work : unpaid_;
+    if (held_ && (cmd.status & kStatusWorkUnknown) != 0) {
+      check_.restart();
+      have_previous_ = false;
+    }
     if (port_ == TankPort::kPhysical) {
       physicalSample(p, terms, s, cmd, plant, reference, safe, sample);
     } else {
@@ -142,6 +158,12 @@ class StorageAccount {
       now.spring_velocity = twist - v_ref;
     }
     sample.integration = std::max(0.0, plant.integration_bound - integration_bound_);
+    // The rounding floor, on the magnitudes at both ends (the gravity potential's too: the
+    // tank books its change).
+    const double magnitude = std::fabs(plant.kinetic) + std::fabs(sample.potential) + std::fabs(sample.psi) +
+                             std::fabs(plant.supplied) + std::fabs(plant.gravity_potential);
+    if (have_previous_) sample.rounding = storageRoundingFloor(magnitude + previous_magnitude_);
+    previous_magnitude_ = magnitude;
     integration_bound_ = plant.integration_bound;
     if (have_previous_) {
       const PhysicalSample<N>& k = previous_;
@@ -149,7 +171,6 @@ class StorageAccount {
       double error = k.tau_c.dot(dq) - p.dt * k.qdot.dot(k.tau_c) + k.gravity.dot(dq) -
                      (now.gravity_potential - k.gravity_potential);
       if (k.spring_on) error += spring_energy - k.spring_energy - p.dt * k.spring_velocity.dot(k.spring);
-      sample.hold = std::max(error, 0.0);
       sampling_error_ += error;
     }
     previous_ = now;
@@ -157,12 +178,13 @@ class StorageAccount {
   }
 
  public:
-  // The sum of the physical port's sampling errors E over the run (J; above).
+  // The sum of E over the run (J; above): what the sampled-power books would need allowed.
   double samplingError() const { return sampling_error_; }
 
  private:
   StorageCheck check_;
   TankPort port_;
+  bool held_;  // the physical port's books are the held command's work
   bool primed_ = false;
   Pose reference_;
   double psi_ = 0.0;
@@ -174,6 +196,7 @@ class StorageAccount {
   PhysicalSample<N> previous_;
   double sampling_error_ = 0.0;
   double integration_bound_ = 0.0;
+  double previous_magnitude_ = 0.0;  // |T| + |U| + |psi| + |S| + |P| at the last sample
   StorageSample last_;
 };
 

@@ -14,13 +14,14 @@
 //   hold = dt/2 (|e_dot_k+1 - e_dot_k| sum_p |w_p,k| + |e_dot_k| sum_p |w_p,k+1 - w_p,k|)
 // (Cauchy-Schwarz; O(dt^2) per interval, it vanishes with the sample time), taken part by
 // part p (holdBound), so that parts which cancel in the sum do not hide their errors.
-// `unpaid` is the work of the torque limits that the core could not draw from a tank at
-// psi_low and reported (ControllerState::unpaid_work, kStatusLimiterUnpaid): the robot's
-// limits, not the controller, did it; it is allowed only as much as the core reported, and
-// the summary gives it.
-// On the physical port (storage_account.hpp) `hold` is instead the sampling error computed
-// exactly from the samples and the plant's potentials (its positive part), and the relative
-// term only covers the plant's integration error.
+// `unpaid` is the work the core could not draw from a tank at psi_low and reported
+// (ControllerState::unpaid_work: kStatusWorkUnpaid, kStatusLimiterUnpaid): the torque has
+// gone out, so that energy is made; it is allowed only as much as the core reported, and the
+// summary gives it.
+// On the physical port (storage_account.hpp) there is no `hold`, no relative term and no
+// `absolute`: the tank books the held command's exact work, and what remains is the plant's
+// own bound on its integration error (`integration`) and a rounding floor derived from the
+// arithmetic (`rounding`, rounding_bounds.hpp).
 // Margin of an interval: 1 - excess / allowance with excess = dV - dS (1: lossless, > 1:
 // dissipative, < 0: a violation).
 #pragma once
@@ -34,7 +35,7 @@
 namespace tandem::verification {
 
 struct CheckTolerance {
-  double absolute = 1e-9;  // J per interval (the integrator's accuracy)
+  double absolute = 1e-9;  // J per interval (the error port; 0 on the physical port, which derives its floor)
   double relative = 0.02;  // of the interval's energy throughput (tandem-verify: 1e-6 on the physical port)
 };
 
@@ -47,6 +48,7 @@ struct StorageSample {
   double hold = 0.0;         // the rectangle rule's error bound for the interval ending here
   double unpaid = 0.0;       // the torque limits' work over that interval the core reported unpaid (J, >= 0)
   double integration = 0.0;  // the plant's bound on its supply integral's error over that interval (J, >= 0)
+  double rounding = 0.0;     // the rounding floor of that interval (J, >= 0; physical port)
   double storage() const { return kinetic + potential + psi; }
 };
 
@@ -117,9 +119,9 @@ class StorageCheck {
     }
     r.excess = (s.storage() - previous_.storage()) - (s.supplied - previous_.supplied);
     const double throughput = s.throughput - previous_.throughput + std::abs(s.psi - previous_.psi);
-    r.allowance = tol_.absolute + tol_.relative * throughput + s.hold + s.unpaid + s.integration;
+    r.allowance = tol_.absolute + tol_.relative * throughput + s.hold + s.unpaid + s.integration + s.rounding;
     path_throughput_ += throughput;
-    path_hold_ += s.hold + s.integration;
+    path_hold_ += s.hold + s.integration + s.rounding;
     path_unpaid_ += s.unpaid;
     if (s.unpaid != 0.0) {
       ++summary_.unpaid_intervals;

@@ -39,6 +39,8 @@ const char* ruleName(TankRule r) {
   return "?";
 }
 
+const char* bookingName(TankBooking b) { return b == TankBooking::kHeldWork ? "held-work" : "sampled-power"; }
+
 const char* portName(TankPort p) { return p == TankPort::kPhysical ? "physical" : "error"; }
 
 // What every run of a campaign records alike (the merge of its shards checks them:
@@ -49,6 +51,7 @@ nlohmann::json campaignFields(const std::string& plant, std::uint64_t campaign, 
           {"campaign_seed", campaign},
           {"campaign_runs", campaign_runs},
           {"tank_rule", ruleName(options.rule)},
+          {"tank_booking", bookingName(options.booking)},
           {"port", portName(options.port)},
           {"check_port", portName(options.check_port)},
           {"relative_tolerance", options.tolerance.relative},
@@ -101,8 +104,8 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long cam
       "tandem-verify --plant " + std::string(simbody ? "simbody" : "cvode") +
       (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
       std::to_string(campaign) + " --runs " + std::to_string(campaign_runs) + " --run " +
-      std::to_string(index) + " --tank " + ruleName(rule) + " --port " + portName(options.port) +
-      " --check-port " + portName(options.check_port) +
+      std::to_string(index) + " --tank " + ruleName(rule) + " --booking " + bookingName(options.booking) +
+      " --port " + portName(options.port) + " --check-port " + portName(options.check_port) +
       (sweep == "standard" ? std::string() : " --sweep " + sweep) +
       (options.search_leaf_budget > 0 ? " --leaf-budget " + std::to_string(options.search_leaf_budget)
                                       : std::string()) +
@@ -159,10 +162,18 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "the campaign's seed");
   app.add_option("--shard", shard, "i/k: this process runs the indices equal to i modulo k");
   app.add_option("--run", only, "run only this index (reproduces a run of the campaign)");
+  long first = 0;
+  app.add_option(
+      "--first", first,
+      "skip the indices below this one (resumes a stopped campaign; its records so far stay theirs)");
   app.add_option("--out", out, "JSON lines, one per run");
   app.add_option("--trace", trace, "per-tick CSV of the storage account (with --run)");
   app.add_option("--tank", tank, "the tank rule")
       ->check(CLI::IsMember({"discrete", "sampled-continuous", "disabled"}));
+  std::string booking = "held-work";
+  app.add_option("--booking", booking,
+                 "the physical port's books: held-work (the core's) or sampled-power (the negative control)")
+      ->check(CLI::IsMember({"held-work", "sampled-power"}));
   app.add_option("--expect", expect, "pass: no violation; violations: at least one (negative controls)")
       ->check(CLI::IsMember({"pass", "violations"}));
   app.add_option("--check", counted, "what the exit status counts: tank (bounds), storage (eq 23), all")
@@ -201,6 +212,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "tandem-verify: --trace needs --run\n");
     return 2;
   }
+  if (first < 0 || first >= runs) {
+    std::fprintf(stderr, "tandem-verify: --first %ld: expected 0 <= first < runs\n", first);
+    return 2;
+  }
   long shard_index = 0, shard_count = 1;
   if (std::sscanf(shard.c_str(), "%ld/%ld", &shard_index, &shard_count) != 2 || shard_count < 1 ||
       shard_index < 0 || shard_index >= shard_count) {
@@ -211,6 +226,7 @@ int main(int argc, char** argv) {
   options.rule = tank == "discrete"   ? TankRule::kDiscrete
                  : tank == "disabled" ? TankRule::kDisabled
                                       : TankRule::kSampledContinuous;
+  options.booking = booking == "sampled-power" ? TankBooking::kSampledPower : TankBooking::kHeldWork;
   options.port = port == "error" ? TankPort::kError : TankPort::kPhysical;
   options.check_port =
       (check_port.empty() ? port : check_port) == "error" ? TankPort::kError : TankPort::kPhysical;
@@ -221,6 +237,8 @@ int main(int argc, char** argv) {
   options.tolerance.relative = relative >= 0.0                             ? relative
                                : options.check_port == TankPort::kPhysical ? 0.0
                                                                            : 0.02;
+  // And no tuned floor: the physical port's is derived (rounding_bounds.hpp).
+  if (options.check_port == TankPort::kPhysical) options.tolerance.absolute = 0.0;
   options.torque_limits = !no_limits;
   options.search_leaf_budget = leaf_budget;
   const Sweep sweep = sweep_name == "depleting"   ? Sweep::kDepleting
@@ -260,7 +278,9 @@ int main(int argc, char** argv) {
   if (only >= 0) {
     indices.push_back(only);
   } else {
-    for (long i = shard_index; i < runs; i += shard_count) indices.push_back(i);
+    for (long i = shard_index; i < runs; i += shard_count) {
+      if (i >= first) indices.push_back(i);
+    }
   }
   planned = static_cast<long>(indices.size());
   const auto start = std::chrono::steady_clock::now();

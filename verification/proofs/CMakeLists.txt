@@ -7,17 +7,20 @@ add_executable(tandem-prove prove.cpp)
 target_include_directories(tandem-prove SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
 target_link_libraries(tandem-prove PRIVATE tandem_core ${Z3_LIBRARY} CLI11::CLI11)
 
-foreach(proof tank-bounds tank-tick-bounds latch-holds tank-inflow-sign authority-bounds authority-filter-real tank-bounds-continuous-rule)
+foreach(proof tank-bounds tank-tick-bounds held-work-books held-work-admission-real latch-holds tank-inflow-sign
+              authority-bounds authority-filter-real tank-bounds-continuous-rule)
   add_test(NAME verification.proof.${proof} COMMAND tandem-prove --proof ${proof})
 endforeach()
 add_test(NAME verification.proof.models-match-code COMMAND tandem-prove --cross-check 2000)
-# Mutation tests: the tank kernel with a planted defect (tank_step.hpp) must be refuted.
+# Mutation tests: a kernel with a planted defect (tank_step.hpp, held_work.hpp) must be refuted.
 add_test(NAME verification.proof.mutation.zeta-decided-apart COMMAND tandem-prove --proof tank-bounds --mutation 1)
 add_test(NAME verification.proof.mutation.no-cap COMMAND tandem-prove --proof tank-bounds --mutation 2)
+add_test(NAME verification.proof.mutation.admitted-apart COMMAND tandem-prove --proof held-work-books --mutation 3)
 
 # Every obligation again by a second solver, cvc5, on z3's SMT-LIB 2 export of it.
 find_program(CVC5_EXECUTABLE cvc5 REQUIRED)
-foreach(proof tank-bounds tank-tick-bounds latch-holds tank-inflow-sign authority-bounds authority-filter-real)
+foreach(proof tank-bounds tank-tick-bounds held-work-books held-work-admission-real latch-holds tank-inflow-sign
+              authority-bounds authority-filter-real)
   add_test(NAME verification.proof.cvc5.${proof}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/second_solver.sh $<TARGET_FILE:tandem-prove> ${CVC5_EXECUTABLE}
                    ${proof} ${CMAKE_CURRENT_BINARY_DIR}/smt2/${proof})

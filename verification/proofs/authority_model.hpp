@@ -1,8 +1,9 @@
-// The authority filter of firmware/core/src/authority_arbitrator.cpp (updateAuthority),
-// eqs (18)-(19), as z3 floating-point terms, and its unclamped form over the reals.
+// The authority filter's terms for the proofs: the core's kernel (authority_step.hpp) on
+// z3's binary64 terms, and its unclamped step on z3's reals.
 #pragma once
 
 #include "fp_model.hpp"
+#include "tandem/authority_step.hpp"
 
 namespace tandem::proofs {
 
@@ -10,19 +11,22 @@ struct AuthorityTerms {
   z3::expr g_plus, g_minus, alpha_previous, alpha_target;
 };
 
-// The filter step without the final clamp, in the sort of the terms (FP or Real).
-inline z3::expr unclampedAuthority(const AuthorityTerms& t, const z3::expr& one) {
-  const z3::expr rest = one - t.alpha_previous;
-  const z3::expr g =
-      z3::ite(t.alpha_target > t.alpha_previous, t.g_plus, t.g_minus + t.g_minus * rest * rest);  // eq (19)
-  return t.alpha_previous + g * (t.alpha_target - t.alpha_previous);                              // eq (18)
+// The reals as a kernel's arithmetic (double_arithmetic.hpp): exact + - *, no rounding.
+struct RealModel {
+  using Scalar = z3::expr;
+  z3::context& ctx;
+  z3::expr constant(double v) const { return ctx.real_val(std::to_string(v).c_str()); }
+  static z3::expr select(const z3::expr& c, const z3::expr& a, const z3::expr& b) { return z3::ite(c, a, b); }
+};
+
+// The filter step without the final clamp (authorityFilter) over the reals.
+inline z3::expr unclampedAuthority(z3::context& c, const AuthorityTerms& t) {
+  return authorityFilter(RealModel{c}, t.g_plus, t.g_minus, t.alpha_previous, t.alpha_target);
 }
 
-// updateAuthority: the step, 1 if it is NaN, else std::min(1, std::max(0, alpha)).
+// updateAuthority: the core's authorityStep.
 inline z3::expr authorityNext(const FpModel& m, const AuthorityTerms& t) {
-  const z3::expr alpha = unclampedAuthority(t, m.val(1.0));
-  return FpModel::select(m.nan(alpha), m.val(1.0),
-                         FpModel::stdMin(m.val(1.0), FpModel::stdMax(m.val(0.0), alpha)));
+  return authorityStep(m, t.g_plus, t.g_minus, t.alpha_previous, t.alpha_target);
 }
 
 // The gains validation admits: g_plus in (0, 1], g_minus in (0, 0.5].

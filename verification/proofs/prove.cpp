@@ -2,10 +2,13 @@
 //
 //   tandem-prove --list
 //   tandem-prove --proof NAME        exit 0 iff the result is the expected one
-//   tandem-prove --cross-check N     the z3 models against the C++ on N random inputs
-//   tandem-prove --proof NAME --mutation K   on the tank kernel's planted defect K: exit 0
+//   tandem-prove --cross-check N     the kernels on z3's terms against the C++ on N random inputs
+//   tandem-prove --proof NAME --mutation K   on a kernel's planted defect K: exit 0
 //                                    iff a counterexample refutes it
 //
+// The proofs instantiate the core's own kernels (tank_step.hpp, held_work.hpp,
+// authority_step.hpp, the latch of energy_tank.hpp) on z3's binary64 terms (fp_model.hpp);
+// the cross-check confirms that those terms evaluate as the C++ does, bit for bit.
 // A proof asks z3 for an input that satisfies the hypotheses and violates the goal:
 // "unsat" proves the goal for every input; "sat" gives a counterexample. The negative
 // control (the continuous switching rule) must give a counterexample.
@@ -111,6 +114,41 @@ std::vector<Obligation> tankInflowSign(z3::context& c) {
   };
 }
 
+// The held command's books (held_work.hpp): bookWork keeps psi_low <= psi <= psi_high for
+// any binary64 work (a non-finite one is not known: psi kept, all of it unpaid); an admitted
+// command's period is paid in full if its work is the reserve (admission decides on the
+// expression that is booked); a work that stays in the bounds is booked exactly (psi - W,
+// nothing discarded or unpaid). A work below the reserve books at least as much, because a
+// correctly rounded subtraction is monotone (IEEE 754-2019, 4.3): fl(psi - W) >= fl(psi - R)
+// for W <= R. Neither z3 nor cvc5 decides that for every binary64 pair within 500 s, so it
+// rests on the standard and on heldWorkBooksReal below.
+
+std::vector<Obligation> heldWorkBooks(z3::context& c) {
+  const FpModel m(c);
+  const z3::expr psi_low = m.var("psi_low"), psi_high = m.var("psi_high"), psi = m.var("psi");
+  const z3::expr work = m.var("work"), reserve = m.var("reserve"), zero = m.val(0.0);
+  const z3::expr tank = m.finite(psi_low) && psi_low > zero && m.finite(psi_high) && psi_high > psi_low &&
+                        psi >= psi_low && psi <= psi_high;
+  const BookingOf<z3::expr> b = bookWork(m, psi_low, psi_high, psi, work);
+  const BookingOf<z3::expr> at_reserve = bookWork(m, psi_low, psi_high, psi, reserve);
+  const z3::expr booked = psi - work;
+  return {
+      {tank, b.psi_next >= psi_low && b.psi_next <= psi_high && b.discarded >= zero && b.unpaid >= zero},
+      {tank && !m.finite(work), b.psi_next == psi && b.unpaid.mk_is_inf()},
+      {tank && m.finite(reserve) && heldAdmits(m, psi_low, psi, reserve), at_reserve.unpaid == zero},
+      {tank && m.finite(work) && booked >= psi_low && booked <= psi_high,
+       b.psi_next == booked && b.discarded == zero && b.unpaid == zero},
+  };
+}
+
+// Over the reals the admission's rule is sound: W <= R and psi - R >= psi_low give
+// psi - W >= psi_low.
+std::vector<Obligation> heldWorkAdmissionReal(z3::context& c) {
+  const z3::expr psi_low = c.real_const("psi_low"), psi = c.real_const("psi");
+  const z3::expr work = c.real_const("work"), reserve = c.real_const("reserve");
+  return {{work <= reserve && psi - reserve >= psi_low, psi - work >= psi_low}};
+}
+
 AuthorityTerms authorityTerms(const FpModel& m) {
   return {m.var("g_plus"), m.var("g_minus"), m.var("alpha_previous"), m.var("alpha_target")};
 }
@@ -131,7 +169,7 @@ std::vector<Obligation> authorityFilterReal(z3::context& c) {
   const z3::expr zero = c.real_val(0), one = c.real_val(1), half = c.real_val(1, 2);
   const AuthorityTerms t{c.real_const("g_plus"), c.real_const("g_minus"), c.real_const("alpha_previous"),
                          c.real_const("alpha_target")};
-  const z3::expr next = unclampedAuthority(t, one);
+  const z3::expr next = unclampedAuthority(c, t);
   const z3::expr in_unit =
       t.alpha_previous >= zero && t.alpha_previous <= one && t.alpha_target >= zero && t.alpha_target <= one;
   return {{admittedGains(t, zero, one, half) && in_unit, next >= zero && next <= one}};
@@ -153,6 +191,15 @@ const std::vector<Proof>& proofs() {
        "step keeps psi_low <= psi <= psi_high for any binary64 power; with tank-bounds and "
        "tank-inflow-sign, the whole tick's tank does",
        false, tickTankBounds},
+      {"held-work-books",
+       "the held command's books (bookWork, admits: the core's kernels on binary64 terms) keep psi_low <= "
+       "psi <= psi_high for any work, pay an admitted command's period in full when its work is the "
+       "reserve, and book a work that stays in the bounds exactly",
+       false, heldWorkBooks},
+      {"held-work-admission-real",
+       "over the reals, a period whose work is at most the reserve of an admitted command leaves psi >= "
+       "psi_low",
+       false, heldWorkAdmissionReal},
       {"latch-holds",
        "low impedance cannot end below psi_resume (or at a NaN psi), and a low-impedance tick never "
        "lowers psi",
@@ -280,6 +327,14 @@ int crossCheck(int n) {
     if (!sameDouble(c, payWorkNext(m, t, m.val(power)), paid)) ++mismatches;
     if (sameDouble(c, payWorkNext(m, t, m.val(power)), std::nextafter(paid, 1e300))) ++mismatches;
 
+    // The held command's books on the same tank.
+    const double work = i % 9 == 0 ? std::nan("") : wide();
+    const double booked = bookWork(DoubleArithmetic{}, p.psi_low, p.psi_high, psi, work).psi_next;
+    const z3::expr booked_term =
+        bookWork(m, m.val(p.psi_low), m.val(p.psi_high), m.val(psi), m.val(work)).psi_next;
+    if (!sameDouble(c, booked_term, booked)) ++mismatches;
+    if (sameDouble(c, booked_term, std::nextafter(booked, 1e300))) ++mismatches;
+
     p.psi_resume = p.psi_low + (p.psi_high - p.psi_low) * unit(rng);
     const bool low = i % 2 == 0;
     const z3::expr latch = lowAtStart(c.bool_val(low), m.val(psi), m.val(p.psi_resume)).simplify();
@@ -315,8 +370,8 @@ int main(int argc, char** argv) {
   app.add_flag("--list", list, "list the proofs");
   int mutation = 0;
   app.add_option("--mutation", mutation,
-                 "prove on the tank kernel with a planted defect (1, 2: tank_step.hpp); exit 0 iff refuted")
-      ->check(CLI::Range(0, 2));
+                 "prove with a planted defect (1, 2: tank_step.hpp; 3: held_work.hpp); exit 0 iff refuted")
+      ->check(CLI::Range(0, 3));
   std::string smt2;
   app.add_option("--smt2", smt2, "write the proof's obligations as SMT-LIB 2 files into this folder instead");
   CLI11_PARSE(app, argc, argv);

@@ -1,9 +1,10 @@
-// The tank's terms for the proofs: stepTank is the core's kernel itself (tank_step.hpp)
-// instantiated on z3's binary64 terms, the negative control its sampled-continuous rule;
-// payWork and the latch are still modelled here by hand (cross-checked against the C++).
+// The tank's terms for the proofs: the core's kernels themselves (tank_step.hpp,
+// held_work.hpp, energy_tank.hpp's latch) instantiated on z3's binary64 terms, the negative
+// control the tank step's sampled-continuous rule. Nothing here models the code by hand.
 #pragma once
 
 #include "fp_model.hpp"
+#include "tandem/held_work.hpp"
 #include "tandem/tank_step.hpp"
 
 namespace tandem::proofs {
@@ -13,7 +14,8 @@ struct TankTerms {
 };
 
 // psi_k+1 of stepTank: the core's own kernel (tank_step.hpp) on z3's binary64 terms.
-// `mutation` (--mutation): the kernel with one of its planted defects (tank_step.hpp).
+// `mutation` (--mutation): the kernel with one of its planted defects (tank_step.hpp: 1, 2;
+// held_work.hpp: 3).
 inline int& tankMutation() {
   static int mutation = 0;
   return mutation;
@@ -30,29 +32,15 @@ inline z3::expr tankNext(const FpModel& m, const TankTerms& t, TankRule rule = T
 }
 inline z3::expr discreteTankNext(const FpModel& m, const TankTerms& t) { return tankNext(m, t); }
 
-// payWork (controller.hpp): after the normal mode's or low impedance's tank step, the work
-// of the torque limits (or the safe ramp) at `power`: drawn if the tank holds it above
-// psi_low, else what it holds (psi ends at psi_low); credited if negative; nothing if zero
-// or not finite (nothing booked, all of it flagged).
+// payWork (controller.hpp) on the tank after its step: the core's payWorkStep.
 inline z3::expr payWorkNext(const FpModel& m, const TankTerms& t, const z3::expr& power) {
-  const z3::expr zero = m.val(0.0);
-  auto step = [&](const z3::expr& in, const z3::expr& u) {
-    TankTerms s = t;
-    s.power_in = in;
-    s.power_u = u;
-    return discreteTankNext(m, s);
-  };
-  const z3::expr gamma = FpModel::select(t.psi <= t.psi_high, m.val(1.0), zero);
-  const z3::expr affordable = t.psi + (t.dt * (gamma * zero) - t.dt * power) >= t.psi_low;
-  const z3::expr drawn = FpModel::select(affordable, step(zero, power), t.psi_low);
-  return FpModel::select(
-      m.finite(power),
-      FpModel::select(power > zero, drawn, FpModel::select(power < zero, step(-power, zero), t.psi)), t.psi);
+  return payWorkStep(m, TankRule::kDiscrete, t.psi_low, t.psi_high, t.psi, t.dt, power).psi_next;
 }
 
-// lowImpedanceAtStart (energy_tank.hpp).
-inline z3::expr lowAtStart(const z3::expr& low, const z3::expr& psi, const z3::expr& psi_resume) {
-  return low && !(psi >= psi_resume);
+// admits (held_work.hpp), with the planted defect 3 under --mutation 3.
+inline z3::expr heldAdmits(const FpModel& m, const z3::expr& psi_low, const z3::expr& psi,
+                           const z3::expr& reserve) {
+  return tankMutation() == 3 ? admits<3>(m, psi_low, psi, reserve) : admits(m, psi_low, psi, reserve);
 }
 
 // The continuous rule sampled (zeta = 1 iff psi_k >= psi_low): the kernel's negative-control
