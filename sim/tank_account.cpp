@@ -46,7 +46,7 @@ nlohmann::json tankAccount(double psi_low, const RunResult& run) {
   for (std::size_t k = 0; k < run.ticks.size(); ++k) {
     const TickRecord& r = run.ticks[k];
     c.add(r, dt);
-    if (reached < 0.0 && r.psi <= psi_low) reached = r.t;
+    if (reached < 0.0 && (r.status & kStatusTankDepleted) != 0) reached = r.t;  // it could not pay
     psi_min = std::min(psi_min, r.psi);
     if (k > 0) mode_changes += ((r.status ^ run.ticks[k - 1].status) & kStatusTankDepleted) != 0;
   }
@@ -75,7 +75,7 @@ nlohmann::json tankAccount(double psi_low, const RunResult& run) {
   j["psi_min_J"] = psi_min;
   j["spent_J"] = run.ticks.front().psi - run.ticks.back().psi;
   j["mode_changes"] = mode_changes;
-  j["psi_low_reached_at_s"] = reached >= 0.0 ? nlohmann::json(reached) : nlohmann::json(nullptr);
+  j["low_impedance_from_s"] = reached >= 0.0 ? nlohmann::json(reached) : nlohmann::json(nullptr);
   return j;
 }
 
