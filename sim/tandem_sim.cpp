@@ -232,7 +232,7 @@ nlohmann::json simulate(const RunRequest& q, const std::string& out) {
   summary["torque_effort_limited_ticks"] = run.effort_limited;
   summary["metrics"] = metricsOf(sc, task, run, sc.compare_unobstructed ? &free_run : nullptr);
   if (q.controller == "both") summary["agreement"] = agreement(core_run, firmware_run);
-  const nlohmann::json tank = tankAccount(task.params.tank.psi_low, run);
+  const nlohmann::json tank = tankAccount(run);
   if (!tank.empty()) summary["tank"] = tank;
 
   codegen::writeAtomically(out + "/trajectory.csv", trajectoryCsv(run));

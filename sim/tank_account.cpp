@@ -37,7 +37,7 @@ double tickLength(const RunResult& run) {
 
 }  // namespace
 
-nlohmann::json tankAccount(double psi_low, const RunResult& run) {
+nlohmann::json tankAccount(const RunResult& run) {
   if (!hasFlows(run)) return nlohmann::json::object();
   const double dt = tickLength(run);
   Cumulative c;

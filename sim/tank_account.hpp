@@ -11,7 +11,7 @@
 namespace tandem::sim {
 
 // {} when the run has no tank flows (the firmware controller).
-nlohmann::json tankAccount(double psi_low, const RunResult& run);
+nlohmann::json tankAccount(const RunResult& run);
 // t, psi, the cumulative energy of each term and the losses, every 10 ms.
 std::string tankAccountCsv(const RunResult& run);
 
