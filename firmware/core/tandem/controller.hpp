@@ -182,7 +182,8 @@ void bookPeriod(const ControllerParams<N>& p, ControllerState<N>& s, bool known,
     const double spring =
         s.held.spring_on ? springEnergy(p.impedance.k_bar, terms.flange, s.reference.pose) : 0.0;
     const double work = heldWork(s.held, q, potential, spring);
-    const BookingOf<double> b = bookWork(DoubleArithmetic{}, p.tank.psi_low, p.tank.psi_high, s.psi, work);
+    const BookingOf<double> b =
+        bookWork(DoubleArithmetic{}, p.tank.psi_low, p.tank.psi_high, s.psi, work, p.tank.rule);
     if (std::isfinite(b.unpaid)) {
       s.psi = b.psi_next;
       s.tank_flows = s.planned_flows;
@@ -495,7 +496,11 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
           periodReserve(p.dt, tau_nc, JointVector<N>(p.input.velocity_factor * robot.limits().qdot_max),
                         terms.jacobian, p.impedance.k_bar, it.spring_bar, in.xi_dot_ref);
       terms_finite = terms_finite && allFinite(tau_out) && std::isfinite(reserve);
-      normal = terms_finite && admits(DoubleArithmetic{}, p.tank.psi_low, s.psi, reserve);
+      // The negative controls' rules: eq (27) sampled (psi_k alone), or no tank at all.
+      const bool admitted = p.tank.rule == TankRule::kDiscrete
+                                ? admits(DoubleArithmetic{}, p.tank.psi_low, s.psi, reserve)
+                                : p.tank.rule == TankRule::kDisabled || s.psi >= p.tank.psi_low;
+      normal = terms_finite && admitted;
       step.zeta = normal ? 1.0 : 0.0;
       step.gamma = s.psi <= p.tank.psi_high ? 1.0 : 0.0;
       step.psi_next = s.psi;

@@ -21,6 +21,7 @@
 #include <cmath>
 
 #include "tandem/double_arithmetic.hpp"
+#include "tandem/energy_tank.hpp"
 #include "tandem/robot_model.hpp"
 
 namespace tandem {
@@ -33,14 +34,16 @@ struct BookingOf {
 };
 
 // psi_k+1 from psi_k and the period's work (above). A work that is not a finite number is
-// not known: psi is kept and all of it (+inf) is unpaid, to be flagged.
+// not known: psi is kept and all of it (+inf) is unpaid, to be flagged. Under the negative
+// controls' rules (`rule` other than kDiscrete) the tank only keeps account: no floor.
 template <class A, class S = typename A::Scalar>
-BookingOf<S> bookWork(const A& a, const S& psi_low, const S& psi_high, const S& psi, const S& work) {
+BookingOf<S> bookWork(const A& a, const S& psi_low, const S& psi_high, const S& psi, const S& work,
+                      TankRule rule = TankRule::kDiscrete) {
   const S zero = a.constant(0.0);
   const auto known = a.finite(work) && a.finite(psi);
   const S booked = psi - work;
   const S capped = a.select(booked > psi_high, psi_high, booked);
-  const S kept = a.select(capped < psi_low, psi_low, capped);
+  const S kept = rule == TankRule::kDiscrete ? a.select(capped < psi_low, psi_low, capped) : capped;
   return BookingOf<S>{a.select(known, kept, psi), a.select(known, booked - capped, zero),
                       a.select(known, kept - capped, a.infinity())};
 }
