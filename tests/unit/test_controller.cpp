@@ -2,6 +2,7 @@
 #include <utility>
 
 #include "support/fixtures.hpp"
+#include "tandem/negative_controls.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -590,4 +591,51 @@ TEST(Controller, TheLimitersWorkATankAtPsiLowCannotPayIsReported) {
     CHECK(state.psi >= params.tank.psi_low);
   }
   CHECK(unpaid_ticks > 0);
+}
+
+// The held command's books under the negative controls' seams and at the safe state's edges:
+// each rule admits as named and books with no floor; the sampled-power books pay at the
+// sample; a heartbeat and a stale measurement leave the period's work unknown.
+TEST(Controller, TheHeldBooksUnderEveryRuleAndAtTheSafeStatesEdges) {
+  for (int variant = 0; variant < 4; ++variant) {
+    ControllerParams<N> p = params;
+    p.tank.port = TankPort::kPhysical;
+    p.tank.psi_initial = p.tank.psi_low;  // empty: the reserve is never there
+    ControllerModel<Robot> m_model;
+    ControllerState<N> s;
+    CHECK(initialize(robot, p, line->demonstration(), test::identityPlacement(line->demonstration()), m_model,
+                     s)
+              .ok());
+    if (variant == 1) NegativeControls::setTankRule(m_model, TankRule::kDisabled);
+    if (variant == 2) NegativeControls::setTankRule(m_model, TankRule::kSampledContinuous);
+    if (variant == 3) NegativeControls::setTankBooking(m_model, TankBooking::kSampledPower);
+    Measurement<N> mm = m;
+    Command<N> c;
+    std::uint32_t k = 0;
+    for (int i = 0; i < 30; ++i) {
+      mm.counter = ++k;
+      mm.qdot[0] = i % 2 ? 0.3 : -0.3;
+      mm.q[0] += p.dt * mm.qdot[0];
+      s.reference.pose.position.x() += 0.01;  // a stretched spring to pay for
+      tick(m_model, s, mm, c);
+      CHECK(c.tau.allFinite());
+    }
+    const bool low = (c.status & kStatusTankDepleted) != 0;
+    if (variant == 0) CHECK(low && s.psi >= p.tank.psi_low);  // the discrete rule refuses
+    if (variant == 1) CHECK(!low);                            // no tank: always admitted
+    // A stale measurement: the safe state, and under the held books the work is not known.
+    tick(m_model, s, mm, c);
+    CHECK(c.status & kStatusSafeState);
+    if (variant != 3) CHECK(c.status & kStatusWorkUnknown);
+    // A heartbeat after a fresh measurement: the period under way cannot be booked.
+    mm.counter = ++k;
+    tick(m_model, s, mm, c);
+    safeCommand(m_model, s, nullptr, kStatusOk, c);
+    CHECK(c.status & kStatusSafeState);
+    if (variant != 3) CHECK(c.status & kStatusWorkUnknown);
+    if (variant == 3) CHECK(c.status & kStatusSafeRampUnpaid);
+    mm.counter = ++k;
+    tick(m_model, s, mm, c);
+    CHECK(c.tau.allFinite());
+  }
 }
