@@ -639,3 +639,35 @@ TEST(Controller, TheHeldBooksUnderEveryRuleAndAtTheSafeStatesEdges) {
     CHECK(c.tau.allFinite());
   }
 }
+
+// Every input check, one bad field at a time: each gives the safe state with its flag.
+TEST(Controller, EachBadFieldOfAMeasurementIsFlagged) {
+  CHECK(initialize(robot, params, line->demonstration(), test::identityPlacement(line->demonstration()),
+                   model, state)
+            .ok());
+  step();
+  const Measurement<N> good = m;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int bad = 0; bad < 12; ++bad) {
+    m = good;
+    m.obstacle_count = bad < 4 ? 1 : 0;
+    m.obstacles[0] = Obstacle{Vec3::Zero(), 0.1, true};
+    if (bad == 0) m.obstacles[0].center.x() = nan;
+    if (bad == 1) m.obstacles[0].radius = nan;
+    if (bad == 2) m.obstacles[0].radius = -1.0;
+    if (bad == 3) m.obstacles[0].center.x() = 1e9;
+    m.has_start_goal = bad >= 4 && bad < 8;
+    if (bad == 4) m.x_start.x() = nan;
+    if (bad == 5) m.x_goal.x() = nan;
+    if (bad == 6) m.x_start.x() = 1e9;
+    if (bad == 7) m.x_goal.x() = 1e9;
+    if (bad == 8) m.obstacle_count = -1;
+    if (bad == 9) m.q[0] = 1e9;
+    if (bad == 10) m.w_s[0] = 1e9;
+    if (bad == 11) m.qdot[0] = 1e9;
+    step();
+    CHECK(cmd.status & kStatusSafeState);
+    const bool non_finite = bad == 0 || bad == 1 || bad == 4 || bad == 5;
+    CHECK((cmd.status & (non_finite ? kStatusInputNonFinite : kStatusInputOutOfRange)) != 0);
+  }
+}
