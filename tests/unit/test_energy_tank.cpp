@@ -123,6 +123,10 @@ TEST(EnergyTank, TheHeldWorkIsBookedCappedAndFloored) {
     DOUBLES_EQUAL(30.0, b.psi_next, 0.0);
     CHECK(std::isinf(b.unpaid));
   }
+  // The negative controls' rules keep account only: no floor at psi_low.
+  b = bookWork(a, 10.0, 100.0, 11.0, 1.5, TankRule::kDisabled);
+  DOUBLES_EQUAL(9.5, b.psi_next, 0.0);
+  DOUBLES_EQUAL(0.0, b.unpaid, 0.0);
   CHECK(admits(a, 10.0, 10.5, 0.5));
   CHECK(!admits(a, 10.0, 10.5, 0.5000001));
   CHECK(!admits(a, 10.0, 50.0, std::nan("")));
