@@ -45,7 +45,7 @@ find_package(PkgConfig REQUIRED)
 
 enable_testing()
 
-option(TANDEM_FUZZ "Build only the parsers and their libFuzzer targets (clang)" OFF)
+option(TANDEM_FUZZ "Build only the libFuzzer targets and what they test (clang)" OFF)
 if(TANDEM_FUZZ)
   # The libraries under test are instrumented too.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
@@ -55,6 +55,7 @@ if(TANDEM_FUZZ)
   add_subdirectory(firmware/protocol)
   add_subdirectory(firmware/app)
   add_subdirectory(codegen)
+  add_subdirectory(model)  # the tick's target runs the FR3 on the button task
   add_subdirectory(sim/plants)
   add_subdirectory(tests/fuzz)
   return()

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Builds the parsers', the link's and the network stack's libFuzzer targets (clang, ASan, UBSan) and runs each for a while on
-# the corpus in tests/fuzz/corpus. Fails if any input crashes or trips a sanitizer.
+# Builds the libFuzzer targets of the parsers, the link, the network stack and the tick (clang,
+# ASan, UBSan; the tick's, the link's and the tables' under floating-point traps) and runs each
+# for a while on the corpus in tests/fuzz/corpus. Fails if any input crashes, traps or trips a
+# sanitizer.
 # Usage: toolchain/fuzz.sh [seconds per target, default 30]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,7 +11,7 @@ cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz -j "$(nproc)"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for target in fuzz_task_file:task fuzz_demonstration_csv:csv fuzz_link:link fuzz_net:net; do
+for target in fuzz_task_file:task fuzz_demonstration_csv:csv fuzz_link:link fuzz_net:net fuzz_tick:tick; do
   IFS=: read -r name seeds <<< "$target"
   mkdir -p "$work/$name"
   echo "== $name for ${seconds}s"

@@ -35,7 +35,8 @@ cmake --build --preset host-coverage -j "$jobs" --target tandem_unit_tests tande
 
 stage "release build of the passivity campaigns and the scenarios (label release; its tandem-sim teaches the firmware build)"
 cmake --preset host-release > /dev/null
-cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-sim tandem-codegen tandem_sim_tests
+cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-fp-trap-probe tandem-sim tandem-codegen \
+  tandem_sim_tests
 
 stage "firmware images (the QEMU tests in CTest run them)"
 TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-coverage

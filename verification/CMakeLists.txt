@@ -8,7 +8,7 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 add_library(tandem_verification STATIC environment.cpp run_config.cpp draw_coverage.cpp passivity_run.cpp
-                                       simbody_run.cpp cvode_plant.cpp)
+                                       simbody_run.cpp cvode_plant.cpp fp_traps.cpp)
 target_include_directories(tandem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The plants it shares with the simulation (not the simulation itself), the board's set-up.
 # SUNDIALS first: Simbody's SimTKmath exports CVODE symbols of its own (an older copy), and
@@ -21,45 +21,65 @@ target_compile_definitions(tandem_verification PRIVATE TANDEM_SOURCE_DIR="${PROJ
 add_executable(tandem-verify tandem_verify.cpp)
 target_link_libraries(tandem-verify PRIVATE tandem_verification nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(tandem-verify PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Its functions in the dynamic symbol table: a floating-point trap's report names the function.
+set_target_properties(tandem-verify PROPERTIES ENABLE_EXPORTS ON)
+# The traps' own check: each exception reported under TrappedController, none outside it.
+add_executable(tandem-fp-trap-probe fp_trap_probe.cpp)
+target_link_libraries(tandem-fp-trap-probe PRIVATE tandem_verification)
+set_target_properties(tandem-fp-trap-probe PROPERTIES ENABLE_EXPORTS ON)
+foreach(fault invalid overflow divide)
+  add_test(NAME verification.fp-traps.${fault} COMMAND tandem-fp-trap-probe ${fault} trapped)
+  add_test(NAME verification.fp-traps.${fault}.untrapped COMMAND tandem-fp-trap-probe ${fault} untrapped)
+  set_tests_properties(verification.fp-traps.${fault}.untrapped PROPERTIES PASS_REGULAR_EXPRESSION "no trap"
+                       LABELS release)
+endforeach()
+set_tests_properties(verification.fp-traps.invalid PROPERTIES
+                     PASS_REGULAR_EXPRESSION "floating-point trap in run 7: invalid operation .* at .*tandem-fp-trap-probe\\+0x"
+                     LABELS release)
+set_tests_properties(verification.fp-traps.overflow PROPERTIES
+                     PASS_REGULAR_EXPRESSION "floating-point trap in run 7: overflow at" LABELS release)
+set_tests_properties(verification.fp-traps.divide PROPERTIES
+                     PASS_REGULAR_EXPRESSION "floating-point trap in run 7: division by zero at" LABELS release)
 
 # The campaign in CTest (the README has the full campaigns and their commands). On the
 # physical port (the default): 500 randomized CVODE runs (two shards in parallel), 200 of the
 # polishing sweep and 100 of the depleting sweep (most reach zeta = 0), 20 Simbody FR3 runs,
 # 6 of its polishing sweep and 10 in the flashed configuration (leaf budget 4) must pass every check (storage per interval and cumulatively,
 # tank bounds); a smaller error-port campaign likewise on its own port. The negative controls
-# must fail, each in at least the share of its runs given (its detection rate).
+# must fail, each in at least the share of its runs given (its detection rate). Every campaign
+# but the negative controls runs the tick under floating-point traps (--fp-traps).
 set(campaign ${CMAKE_CURRENT_BINARY_DIR}/campaign)
 # The draws cover the parameter tables (every key varies or is said fixed, with the reason).
 add_test(NAME verification.draws COMMAND tandem-verify --draws 300)
 foreach(shard 0 1)
   add_test(NAME verification.cvode.shard${shard}
-           COMMAND tandem-verify --plant cvode --runs 500 --seed 1 --shard ${shard}/2 --check all
+           COMMAND tandem-verify --plant cvode --runs 500 --seed 1 --shard ${shard}/2 --check all --fp-traps
                    --out ${campaign}/cvode_${shard}.jsonl)
 endforeach()
 add_test(NAME verification.cvode.polishing
-         COMMAND tandem-verify --plant cvode --runs 200 --seed 5 --sweep polishing --check all --min-depleted 0.5
+         COMMAND tandem-verify --plant cvode --runs 200 --seed 5 --sweep polishing --check all --fp-traps --min-depleted 0.5
                  --out ${campaign}/cvode_polishing.jsonl)
 add_test(NAME verification.cvode.depleting
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --sweep depleting --check all --min-depleted 0.5
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --sweep depleting --check all --fp-traps --min-depleted 0.5
                  --out ${campaign}/cvode_depleting.jsonl)
 add_test(NAME verification.cvode.error-port
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 1 --port error --check all
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 1 --port error --check all --fp-traps
                  --out ${campaign}/cvode_error.jsonl)
 add_test(NAME verification.cvode.error-port.depleting
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --port error --sweep depleting --check all
+         COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --port error --sweep depleting --check all --fp-traps
                  --min-depleted 0.5 --out ${campaign}/cvode_error_depleting.jsonl)
-add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check all
+add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check all --fp-traps
                                            --out ${campaign}/simbody.jsonl)
 add_test(NAME verification.simbody.polishing
-         COMMAND tandem-verify --plant simbody --runs 6 --seed 5 --sweep polishing --check all
+         COMMAND tandem-verify --plant simbody --runs 6 --seed 5 --sweep polishing --check all --fp-traps
                  --out ${campaign}/simbody_polishing.jsonl)
 # The flashed configuration: the FR3 set up as the board sets it up (fr3_setup.hpp), with the
 # kd search's leaf budget of 4 (the other campaigns search exactly).
 add_test(NAME verification.simbody.flashed
-         COMMAND tandem-verify --plant simbody --runs 10 --seed 21 --leaf-budget 4 --check all
+         COMMAND tandem-verify --plant simbody --runs 10 --seed 21 --leaf-budget 4 --check all --fp-traps
                  --out ${campaign}/simbody_flashed.jsonl)
 add_test(NAME verification.simbody.error-port
-         COMMAND tandem-verify --plant simbody --runs 10 --seed 1 --port error --check all
+         COMMAND tandem-verify --plant simbody --runs 10 --seed 1 --port error --check all --fp-traps
                  --out ${campaign}/simbody_error.jsonl)
 # Negative controls. The error port's tank checked on the physical port, and no tank, on the
 # polishing sweep; no tank on the error port and the sampled continuous rule on the depleting

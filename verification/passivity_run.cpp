@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "cvode_plant.hpp"
+#include "fp_traps.hpp"
 #include "storage_observer.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/negative_controls.hpp"
@@ -203,8 +204,13 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   plants::InProcessController<ControllerModel<plants::Gantry<6>>, ControllerState<6>> controller{model,
                                                                                                  state};
   StorageObserver<6, CvodeSide> storage{account, trace, params, state, side, result};
-  plants::runClosedLoop<6>(static_cast<long>(std::lround(c.duration / c.dt)), c.dt, side, controller,
-                           storage);
+  const long ticks = std::lround(c.duration / c.dt);
+  if (options.fp_traps) {
+    TrappedController<decltype(controller)> trapped{controller};
+    plants::runClosedLoop<6>(ticks, c.dt, side, trapped, storage);
+  } else {
+    plants::runClosedLoop<6>(ticks, c.dt, side, controller, storage);
+  }
   trace.finish();
   result.check = account.summary();
   result.sampling_error = account.samplingError();

@@ -40,6 +40,7 @@ struct RunOptions {
   // The kd search's leaf budget (motion.search_leaf_budget): 0 searches exactly; 4 is the
   // flashed configuration (firmware/app/fr3_setup.hpp).
   int search_leaf_budget = 0;
+  bool fp_traps = false;  // the tick under floating-point traps (fp_traps.hpp)
 };
 
 struct RunResult {

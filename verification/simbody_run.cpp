@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "Fr3_dynamics.hpp"
+#include "fp_traps.hpp"
 #include "fr3_setup.hpp"
 #include "storage_observer.hpp"
 #include "tandem/controller.hpp"
@@ -235,7 +236,12 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
                    state, physical, {c.sensor_bias, c.sensor_noise, std::mt19937_64(c.seed ^ 0x5EED5EEDULL)}};
   plants::InProcessController<ControllerModel<Fr3Model>, ControllerState<7>> controller{model, state};
   StorageObserver<7, SimbodySide> storage{account, trace, params, state, side, result};
-  plants::runClosedLoop<7>(ticks, dt, side, controller, storage);
+  if (options.fp_traps) {
+    TrappedController<decltype(controller)> trapped{controller};
+    plants::runClosedLoop<7>(ticks, dt, side, trapped, storage);
+  } else {
+    plants::runClosedLoop<7>(ticks, dt, side, controller, storage);
+  }
   trace.finish();
   result.check = account.summary();
   result.friction_dissipated = side.friction;

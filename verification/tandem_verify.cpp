@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "draw_coverage.hpp"
+#include "fp_traps.hpp"
 #include "passivity_run.hpp"
 #include "simbody_run.hpp"
 
@@ -109,7 +110,7 @@ nlohmann::json record(const std::string& plant, std::uint64_t campaign, long cam
       (sweep == "standard" ? std::string() : " --sweep " + sweep) +
       (options.search_leaf_budget > 0 ? " --leaf-budget " + std::to_string(options.search_leaf_budget)
                                       : std::string()) +
-      " --trace run" + std::to_string(index) + ".csv";
+      (options.fp_traps ? " --fp-traps" : "") + " --trace run" + std::to_string(index) + ".csv";
   return j;
 }
 
@@ -190,10 +191,13 @@ int main(int argc, char** argv) {
   app.add_option("--min-depleted", min_depleted,
                  "fail unless at least this fraction of runs reaches zeta = 0 (the sweep exercises the tank)")
       ->check(CLI::Range(0.0, 1.0));
-  bool no_limits = false;
+  bool no_limits = false, fp_traps = false;
   app.add_option("--leaf-budget", leaf_budget,
                  "kd search leaves per tick (0: exact, the default; 4: the flashed configuration)")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--fp-traps", fp_traps,
+               "the tick under floating-point traps (invalid, overflow, division by zero): a NaN or an "
+               "infinity born in it stops the campaign with the run and the instruction named (exit 3)");
   app.add_flag("--no-torque-limits", no_limits, "Simbody FR3: without its torque and torque-rate limits");
   long draws = 0;
   app.add_option(
@@ -240,6 +244,8 @@ int main(int argc, char** argv) {
   // And no tuned floor: the physical port's is derived (rounding_bounds.hpp).
   if (options.check_port == TankPort::kPhysical) options.tolerance.absolute = 0.0;
   options.torque_limits = !no_limits;
+  options.fp_traps = fp_traps;
+  if (fp_traps) installTrapReport();
   options.search_leaf_budget = leaf_budget;
   const Sweep sweep = sweep_name == "depleting"   ? Sweep::kDepleting
                       : sweep_name == "polishing" ? Sweep::kPolishing
@@ -288,6 +294,7 @@ int main(int argc, char** argv) {
     const RunConfig config =
         drawRun(runSeed(seed, static_cast<std::uint64_t>(i)), library.lasaShapes(), sweep);
     if (only >= 0) options.trace_file = trace;
+    setTrapRun(i);
     RunResult r;
     try {
       r = plant == "cvode" ? runOnCvode(config, options, library) : runOnSimbody(config, options, library);

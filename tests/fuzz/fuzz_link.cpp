@@ -2,11 +2,14 @@
 // FrameParser, the measurement decoder and the controller on a gantry robot). Checks that
 // every delivered frame is intact and newer than the last, and that every command the
 // board sends is finite and decodes (the controller never outputs NaN). Two bytes 0xFF in
-// a row end a datagram and advance the board's clock by 10 ms (the watchdog's paths).
+// a row end a datagram and advance the board's clock by 10 ms (the watchdog's paths). Runs
+// under floating-point traps (fp_traps.hpp): the controller must not compute a NaN or an
+// infinity from whatever the link delivers.
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
 
+#include "fp_traps.hpp"
 #include "link_server.hpp"
 #include "tandem/plants/gantry.hpp"
 #include "tandem/protocol/crc32.hpp"
@@ -51,6 +54,11 @@ std::unique_ptr<codegen::TaskTables> line() {
 }
 
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  fuzz::trapFloatingPointFaults();
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::unique_ptr<codegen::TaskTables> tables = line();

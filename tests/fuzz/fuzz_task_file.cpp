@@ -1,10 +1,13 @@
 // libFuzzer target: the task file parser must reject bad input with an error, never crash.
 // The task's demonstration is read relative to TANDEM_FUZZ_CORPUS (demonstration.csv there).
+// The placement is computed under floating-point traps (fp_traps.hpp): what the parser
+// accepts must not make it compute a NaN or an infinity.
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 
+#include "fp_traps.hpp"
 #include "tandem_codegen/task_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -12,8 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const tandem::codegen::TaskModel task =
         tandem::codegen::parseTaskFile(text, std::string(TANDEM_FUZZ_CORPUS) + "/task.yaml");
+    tandem::fuzz::trapFloatingPointFaults();
     (void)tandem::codegen::taskPlacement(task);
   } catch (const std::exception&) {
   }
+  tandem::fuzz::releaseFloatingPointTraps();
   return 0;
 }

@@ -640,6 +640,62 @@ TEST(Controller, TheHeldBooksUnderEveryRuleAndAtTheSafeStatesEdges) {
   }
 }
 
+// The held books at an encoder glitch: a q beyond the joint limits' margin leaves unknown the
+// period that ends at it and the one that begins there, psi untouched; a velocity beyond the
+// screen's bound (a fast arm, not a glitch) is still booked. The work by hand: the held
+// torque times the displacement, less the rise of the model's gravity potential.
+TEST(Controller, AnEncoderGlitchLeavesItsTwoPeriodsUnknownAndAFastArmIsBooked) {
+  params.tank.port = TankPort::kPhysical;
+  CHECK(initialize(robot, params, line->demonstration(), test::identityPlacement(line->demonstration()),
+                   model, state)
+            .ok());
+  for (int i = 0; i < 5; ++i) {
+    state.reference.pose.position.x() += 0.1;  // a stretched spring: a torque the safe ramp takes down
+    step();
+  }
+  CHECK(std::fabs(cmd.tau[0]) > 3.0 * params.dt * robot.limits().dtau_max[0]);  // still ramping below
+  const double psi_before = state.psi;
+  const Measurement<N> good = m;
+  m.q[0] = robot.limits().q_upper[0] + 2.0 * params.input.joint_margin;
+  step();
+  CHECK(cmd.status & kStatusSafeState);
+  CHECK(cmd.status & kStatusInputOutOfRange);
+  CHECK(cmd.status & kStatusWorkUnknown);
+  DOUBLES_EQUAL(psi_before, state.psi, 0.0);
+  m = good;
+  step();
+  CHECK(cmd.status & kStatusWorkUnknown);  // the period began at the glitch
+  DOUBLES_EQUAL(psi_before, state.psi, 0.0);
+
+  const auto bookedByHand = [&](const JointVector<N>& tau, const JointVector<N>& q0, double psi0) {
+    RobotTerms<N> t0, t1;
+    robot.computeTerms(q0, JointVector<N>::Zero(), t0);
+    robot.computeTerms(m.q, JointVector<N>::Zero(), t1);
+    const double rise = params.gravity_in_command ? t1.gravity_potential - t0.gravity_potential : 0.0;
+    const double work = tau.dot(m.q - q0) - rise;
+    return std::min(params.tank.psi_high, std::max(params.tank.psi_low, psi0 - work));
+  };
+  JointVector<N> tau = cmd.tau, q0 = m.q;
+  double psi0 = state.psi;
+  m.q[0] += 0.002;
+  m.q[2] += 0.003;
+  step();
+  LONGS_EQUAL(0, cmd.status & kStatusWorkUnknown);
+  DOUBLES_EQUAL(bookedByHand(tau, q0, psi0), state.psi, 1e-12);
+  CHECK(state.psi != psi0);
+  // A fast arm: out of range, the safe state, and its work booked.
+  tau = cmd.tau;
+  q0 = m.q;
+  psi0 = state.psi;
+  m.qdot[0] = -2.0 * params.input.velocity_factor * robot.limits().qdot_max[0];
+  m.q[0] += params.dt * m.qdot[0];
+  step();
+  CHECK(cmd.status & kStatusInputOutOfRange);
+  LONGS_EQUAL(0, cmd.status & kStatusWorkUnknown);
+  DOUBLES_EQUAL(bookedByHand(tau, q0, psi0), state.psi, 1e-12);
+  CHECK(state.psi != psi0);
+}
+
 // Every input check, one bad field at a time: each gives the safe state with its flag.
 TEST(Controller, EachBadFieldOfAMeasurementIsFlagged) {
   CHECK(initialize(robot, params, line->demonstration(), test::identityPlacement(line->demonstration()),

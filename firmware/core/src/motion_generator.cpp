@@ -200,7 +200,7 @@ std::uint32_t evaluateMotion(const MotionParams& p, const Demonstration& demo, c
   for (int k = 0; k < obstacle_count; ++k) {
     const Obstacle& o = obstacles[k];
     if (!o.active) continue;
-    if (!o.center.allFinite() || !(o.radius >= 0.0 && o.radius <= 1e300)) {
+    if (!allFinite(o.center) || !(o.radius >= 0.0 && o.radius <= 1e300)) {
       status |= kStatusInputOutOfRange;
       continue;
     }

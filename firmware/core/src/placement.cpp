@@ -45,7 +45,7 @@ Mat3 alignRotation(const Vec3& from, const Vec3& to) {
 
 PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_last, const Vec3& x_start,
                                       const Vec3& x_goal, Placement& out) {
-  if (!demo_first.allFinite() || !demo_last.allFinite() || !x_start.allFinite() || !x_goal.allFinite()) {
+  if (!allFinite(demo_first) || !allFinite(demo_last) || !allFinite(x_start) || !allFinite(x_goal)) {
     return PlacementError::kNonFinite;
   }
   const Vec3 d_demo = demo_last - demo_first;
@@ -66,7 +66,7 @@ PlacementError placementFromStartGoal(const Vec3& demo_first, const Vec3& demo_l
 
 PlacementError explicitPlacement(const Vec3& demo_first, double scale, const Mat3& rotation,
                                  const Vec3& translation, Placement& out) {
-  if (!demo_first.allFinite() || !std::isfinite(scale) || !rotation.allFinite() || !translation.allFinite()) {
+  if (!allFinite(demo_first) || !std::isfinite(scale) || !allFinite(rotation) || !allFinite(translation)) {
     return PlacementError::kNonFinite;
   }
   const bool orthonormal =

@@ -95,14 +95,30 @@ Validation initializeState(const ControllerParams<N>& params, const Demonstratio
   const Validation c = validate(params);
   if (!c.ok()) return c;
   if (const char* wrong = demonstrationError(demo)) return fail("demonstration", wrong);
-  if (!std::isfinite(placement.scale) || !(placement.scale > 0.0) || !placement.rotation.allFinite() ||
-      !placement.world_origin.allFinite() || !placement.demo_origin.allFinite()) {
+  if (!std::isfinite(placement.scale) || !(placement.scale > 0.0) || !allFinite(placement.rotation) ||
+      !allFinite(placement.world_origin) || !allFinite(placement.demo_origin)) {
     return fail("placement", "scale must be > 0 and all entries finite");
   }
   state.placement = placement;
   state.psi = params.tank.psi_initial;
   state.initialized = true;
   return Validation{};
+}
+
+// The screen's bounds on a finite joint state: q within the joint limits and their margin
+// (beyond them is not a place the arm can be), |qdot| within velocity_factor * qdot_max.
+template <int N>
+bool positionWithinBounds(const ControllerParams<N>& p, const RobotLimits<N>& limits,
+                          const JointVector<N>& q) {
+  const double margin = p.input.joint_margin;
+  return (q.array() >= limits.q_lower.array() - margin).all() &&
+         (q.array() <= limits.q_upper.array() + margin).all();
+}
+
+template <int N>
+bool velocityWithinBounds(const ControllerParams<N>& p, const RobotLimits<N>& limits,
+                          const JointVector<N>& qdot) {
+  return (qdot.cwiseAbs().array() <= p.input.velocity_factor * limits.qdot_max.array()).all();
 }
 
 template <int N>
@@ -113,24 +129,24 @@ std::uint32_t measurementFaults(const ControllerParams<N>& p, const RobotLimits<
   bool finite = allFinite(m.q) && allFinite(m.qdot) && allFinite(m.w_est) && allFinite(m.w_s);
   const bool count_ok = m.obstacle_count >= 0 && m.obstacle_count <= kMaxObstacles;
   if (!count_ok) status |= kStatusInputOutOfRange;
-  bool in_range = true;
+  const int obstacles = count_ok ? m.obstacle_count : 0;
+  for (int k = 0; k < obstacles; ++k) {
+    finite = finite && allFinite(m.obstacles[k].center) && isFinite(m.obstacles[k].radius);
+  }
+  if (m.has_start_goal) finite = finite && allFinite(m.x_start) && allFinite(m.x_goal);
+  if (!finite) return status | kStatusInputNonFinite;
+  // Compared only once finite: an ordered comparison with a NaN raises an invalid operation.
   const double pmax = p.input.position_max;
-  for (int k = 0; count_ok && k < m.obstacle_count; ++k) {
+  bool in_range = positionWithinBounds(p, limits, m.q) && velocityWithinBounds(p, limits, m.qdot) &&
+                  m.w_est.cwiseAbs().maxCoeff() <= p.input.wrench_max &&
+                  m.w_s.cwiseAbs().maxCoeff() <= p.input.wrench_max;
+  for (int k = 0; k < obstacles; ++k) {
     const Obstacle& o = m.obstacles[k];
-    finite = finite && allFinite(o.center) && std::isfinite(o.radius);
     in_range = in_range && o.radius >= 0.0 && o.center.cwiseAbs().maxCoeff() <= pmax;
   }
   if (m.has_start_goal) {
-    finite = finite && allFinite(m.x_start) && allFinite(m.x_goal);
     in_range = in_range && m.x_start.cwiseAbs().maxCoeff() <= pmax && m.x_goal.cwiseAbs().maxCoeff() <= pmax;
   }
-  if (!finite) return status | kStatusInputNonFinite;
-  const double margin = p.input.joint_margin;
-  in_range = in_range && (m.q.array() >= limits.q_lower.array() - margin).all() &&
-             (m.q.array() <= limits.q_upper.array() + margin).all() &&
-             (m.qdot.cwiseAbs().array() <= p.input.velocity_factor * limits.qdot_max.array()).all() &&
-             m.w_est.cwiseAbs().maxCoeff() <= p.input.wrench_max &&
-             m.w_s.cwiseAbs().maxCoeff() <= p.input.wrench_max;
   if (!in_range) status |= kStatusInputOutOfRange;
   return status;
 }
@@ -170,14 +186,15 @@ bool booksHeldWork(const ControllerParams<N>& p) {
 
 // The held command's books, at a measurement: the period that ends here, its work paid and
 // its account in s.tank_flows (the caller cleared both). `known`: a finite, fresh
-// measurement q at which `terms` are the model's; without one the work is not known
-// (kStatusWorkUnknown). Once per period: a second call is a no-op.
+// measurement q within the joint limits' margin, at which `terms` are the model's; without
+// one, or if the period began without one, the work is not known (kStatusWorkUnknown).
+// Once per period: a second call is a no-op.
 template <int N>
 void bookPeriod(const ControllerParams<N>& p, ControllerState<N>& s, bool known, const JointVector<N>& q,
                 const RobotTerms<N>& terms, std::uint32_t& status) {
   if (!s.held.open) return;
   s.held.open = false;
-  if (known) {
+  if (known && s.held.from_known) {
     const double potential = p.gravity_in_command ? terms.gravity_potential : 0.0;
     const double spring =
         s.held.spring_on ? springEnergy(p.impedance.k_bar, terms.flange, s.reference.pose) : 0.0;
@@ -203,6 +220,7 @@ template <int N>
 void openPeriod(const ControllerParams<N>& p, ControllerState<N>& s, const JointVector<N>& tau,
                 const JointVector<N>& q, const RobotTerms<N>& terms, bool spring_on, double spring_energy) {
   s.held.open = true;
+  s.held.from_known = true;
   s.held.tau = tau;
   s.held.q = q;
   s.held.gravity_potential = p.gravity_in_command ? terms.gravity_potential : 0.0;
@@ -264,7 +282,7 @@ JointVector<Robot::kJoints> safeTarget(const ControllerModel<Robot>& model,
   constexpr int N = Robot::kJoints;
   if (!model.params().gravity_in_command || !s.have_valid_q) return JointVector<N>::Zero();
   model.robot().computeTerms(s.q_last_valid, JointVector<N>::Zero(), terms);
-  return terms.gravity.allFinite() ? JointVector<N>(terms.gravity) : JointVector<N>::Zero();
+  return allFinite(terms.gravity) ? JointVector<N>(terms.gravity) : JointVector<N>::Zero();
 }
 
 // The safe command's output (safeCommand, below) after the period was booked, towards
@@ -284,20 +302,23 @@ void safeOutput(const ControllerModel<Robot>& model, ControllerState<Robot::kJoi
   s.limiter_wrench.setZero();
   if (p.tank.port == TankPort::kPhysical) {
     const JointVector<N> gravity = p.gravity_in_command && known ? terms.gravity : JointVector<N>::Zero();
-    const double power = known ? m->qdot.dot(JointVector<N>(cmd.tau - gravity)) : 0.0;
+    // Its power at the sample, at a velocity the screen bounds (else it is not known).
+    const bool power_known = known && velocityWithinBounds(p, robot.limits(), m->qdot);
+    const double power = power_known ? m->qdot.dot(JointVector<N>(cmd.tau - gravity)) : 0.0;
     if (booksHeldWork(p)) {
       s.planned_flows = TankFlows{};
       s.planned_flows.safe_ramp = std::isfinite(power) ? -power : 0.0;
       if (known) {
         openPeriod(p, s, cmd.tau, m->q, terms, false, 0.0);
-      } else {
-        s.held.open = false;
+      } else {  // its work will not be known: the next sample says so (kStatusWorkUnknown)
+        s.held.open = true;
+        s.held.from_known = false;
       }
     } else {
-      if (known && std::isfinite(power)) {
+      if (power_known && std::isfinite(power)) {
         s.unpaid_work = payWork(p.tank, p.dt, power, s.psi, s.tank_flows.safe_ramp, s.tank_flows.cap);
       }
-      if (!known || !std::isfinite(power) || s.unpaid_work > 0.0) status |= kStatusSafeRampUnpaid;
+      if (!power_known || !std::isfinite(power) || s.unpaid_work > 0.0) status |= kStatusSafeRampUnpaid;
     }
   }
   if (!s.safe) s.valid_streak = 0;  // entering: a full run of valid measurements to leave it
@@ -310,10 +331,10 @@ void safeOutput(const ControllerModel<Robot>& model, ControllerState<Robot::kJoi
 // The safe command: gravity compensation at the last valid configuration (if the command
 // carries gravity), otherwise zero; no impedance, no force feed-forward; rate-limited. On the
 // physical port the tank books its work like any command's (held_work.hpp) at a finite, fresh
-// measurement `m`; without one (m = nullptr as on a watchdog's heartbeat, a non-finite or a
-// stale one) the work cannot be known, and kStatusWorkUnknown says so. Under the sampled
-// negative control it pays the ramp, qdot^T (tau - g(q)), at the sample instead
-// (kStatusSafeRampUnpaid if it cannot, or cannot know it).
+// measurement `m` whose joint state is in range (jointStateInRange); without one (m = nullptr
+// as on a watchdog's heartbeat, a stale one, one out of range or not finite) the work cannot
+// be known, and kStatusWorkUnknown says so. Under the sampled negative control it pays the ramp, qdot^T (tau
+// - g(q)), at the sample instead (kStatusSafeRampUnpaid if it cannot, or cannot know it).
 template <class Robot>
 void safeCommand(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& s,
                  const Measurement<Robot::kJoints>* m, std::uint32_t status, Command<Robot::kJoints>& cmd) {
@@ -321,20 +342,21 @@ void safeCommand(const ControllerModel<Robot>& model, ControllerState<Robot::kJo
   const ControllerParams<N>& p = model.params();
   s.tank_flows = TankFlows{};
   s.unpaid_work = 0.0;
-  bool known = m != nullptr && m->q.allFinite() && m->qdot.allFinite();
+  bool known = m != nullptr && allFinite(m->q) && allFinite(m->qdot) &&
+               detail::positionWithinBounds(p, model.robot().limits(), m->q);
   RobotTerms<N> terms;  // one workspace: at the last valid q, then at the measurement's
   const JointVector<N> target = detail::safeTarget(model, s, terms);
   if (detail::booksHeldWork(p)) {
     known = known && (status & kStatusInputStale) == 0;
     if (known) {
       model.robot().computeTerms(m->q, JointVector<N>::Zero(), terms);
-      known = terms.gravity.allFinite() && std::isfinite(terms.gravity_potential) &&
-              terms.flange.position.allFinite() && terms.flange.orientation.coeffs().allFinite();
+      known = allFinite(terms.gravity) && std::isfinite(terms.gravity_potential) &&
+              allFinite(terms.flange.position) && allFinite(terms.flange.orientation.coeffs());
     }
     detail::bookPeriod(p, s, known, known ? m->q : s.held.q, terms, status);
   } else if (known && p.tank.port == TankPort::kPhysical && p.gravity_in_command) {
     model.robot().computeTerms(m->q, JointVector<N>::Zero(), terms);
-    known = terms.gravity.allFinite();
+    known = allFinite(terms.gravity);
   }
   detail::safeOutput(model, s, m, known, terms, target, status, cmd);
 }
@@ -373,8 +395,8 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   if (held) {  // the period that ended here: its work, paid (held_work.hpp)
     s.tank_flows = TankFlows{};
     s.unpaid_work = 0.0;
-    const bool known = std::isfinite(terms.gravity_potential) && pose.position.allFinite() &&
-                       pose.orientation.coeffs().allFinite();
+    const bool known = std::isfinite(terms.gravity_potential) && allFinite(pose.position) &&
+                       allFinite(pose.orientation.coeffs());
     detail::bookPeriod(p, s, known, m.q, terms, status);
   }
   // The safe command from here on: the period is booked (held work), the terms are at m.q,
@@ -382,7 +404,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   const auto safe_here = [&](std::uint32_t why) {
     if (held) {
       const JointVector<N> target =
-          p.gravity_in_command && terms.gravity.allFinite() ? terms.gravity : JointVector<N>::Zero();
+          p.gravity_in_command && allFinite(terms.gravity) ? terms.gravity : JointVector<N>::Zero();
       detail::safeOutput(model, s, &m, true, terms, target, why, cmd);
     } else {
       safeCommand(model, s, &m, why, cmd);
@@ -460,8 +482,9 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
   Vec6 jbar_t_null;  // Jbar^T tau_null
   Vec6 integral = s.force_integral;
   bool normal = false;
-  bool terms_finite = true;     // the normal mode's draw: a NaN in it must fault, not read as an empty tank
-  JointVector<N> tau, tau_out;  // the command, and the command the limits let out
+  bool terms_finite = true;  // the normal mode's draw: a NaN in it must fault, not read as an empty tank
+  JointVector<N> tau = JointVector<N>::Zero();      // the command
+  JointVector<N> tau_out = JointVector<N>::Zero();  // the command the limits let out
   std::uint32_t limit_status = 0;
   Vec6 v_ref = Vec6::Zero();  // the reference's velocity over the coming period
 

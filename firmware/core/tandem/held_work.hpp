@@ -63,7 +63,8 @@ auto admits(const A&, const S& psi_low, const S& psi, const S& reserve) {
 // The period's start, as the tick recorded it when the command went out.
 template <int N>
 struct HeldCommand {
-  bool open = false;  // a command went out at a known sample and its work is not booked yet
+  bool open = false;        // a command went out and its work is not booked yet
+  bool from_known = false;  // it went out at a known sample: q, P and U below are that sample's
   JointVector<N> tau = JointVector<N>::Zero();
   JointVector<N> q = JointVector<N>::Zero();
   double gravity_potential = 0.0;  // P(q) if the command carries gravity, else 0

@@ -6,6 +6,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace tandem {
@@ -23,12 +24,26 @@ using Mat3 = Eigen::Matrix<double, 3, 3>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Quat = Eigen::Quaternion<double>;
 
-// Whether every coefficient is finite (Eigen's allFinite) for one sum where it holds, as in
-// every tick: a NaN or an infinity in any coefficient makes the sum non-finite, and a sum
-// that overflows is decided coefficient by coefficient.
+// Whether x is finite, decided on its bits (the exponent is not all ones): no floating-point
+// operation, so no exception is raised even for a signaling NaN. Inputs are screened with it
+// where floating-point traps are on (the fuzz targets, `tandem-verify --fp-traps`), so that
+// only a NaN or an infinity the tick computes traps.
+inline bool isFinite(double x) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  constexpr std::uint64_t kExponent = 0x7FF0000000000000ULL;
+  return (bits & kExponent) != kExponent;
+}
+
+// Whether every coefficient is finite, each decided by isFinite.
 template <class Derived>
 bool allFinite(const Eigen::MatrixBase<Derived>& v) {
-  return std::isfinite(v.sum()) || v.allFinite();
+  for (Eigen::Index c = 0; c < v.cols(); ++c) {
+    for (Eigen::Index r = 0; r < v.rows(); ++r) {
+      if (!isFinite(v.coeff(r, c))) return false;
+    }
+  }
+  return true;
 }
 
 // Compile-time capacities. Override with -DTANDEM_MAX_OBSTACLES=<n>.
