@@ -8,7 +8,7 @@ target_include_directories(tandem-prove SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
 target_link_libraries(tandem-prove PRIVATE tandem_core ${Z3_LIBRARY} CLI11::CLI11)
 
 foreach(proof tank-bounds tank-tick-bounds held-work-books held-work-admission-real latch-holds tank-inflow-sign
-              authority-bounds authority-filter-real tank-bounds-continuous-rule)
+              authority-bounds authority-filter-real tank-bounds-continuous-rule held-admission-sampled-rule)
   add_test(NAME verification.proof.${proof} COMMAND tandem-prove --proof ${proof})
 endforeach()
 add_test(NAME verification.proof.models-match-code COMMAND tandem-prove --cross-check 2000)
@@ -25,9 +25,11 @@ foreach(proof tank-bounds tank-tick-bounds held-work-books held-work-admission-r
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/second_solver.sh $<TARGET_FILE:tandem-prove> ${CVC5_EXECUTABLE}
                    ${proof} ${CMAKE_CURRENT_BINARY_DIR}/smt2/${proof})
 endforeach()
-add_test(NAME verification.proof.cvc5.tank-bounds-continuous-rule
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/second_solver.sh $<TARGET_FILE:tandem-prove> ${CVC5_EXECUTABLE}
-                 tank-bounds-continuous-rule ${CMAKE_CURRENT_BINARY_DIR}/smt2/tank-bounds-continuous-rule counterexample)
+foreach(proof tank-bounds-continuous-rule held-admission-sampled-rule)
+  add_test(NAME verification.proof.cvc5.${proof}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/second_solver.sh $<TARGET_FILE:tandem-prove> ${CVC5_EXECUTABLE}
+                   ${proof} ${CMAKE_CURRENT_BINARY_DIR}/smt2/${proof} counterexample)
+endforeach()
 
 # The tank step's rounding bound (verification/rounding_bounds.hpp) by Gappa, and not half of it.
 find_program(GAPPA_EXECUTABLE gappa REQUIRED)

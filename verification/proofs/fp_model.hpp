@@ -12,7 +12,7 @@
 namespace tandem::proofs {
 
 // Also the arithmetic of the core's scalar-generic kernels (tank_step.hpp): Scalar,
-// constant, select, finite, nan, infinity.
+// constant, truth, select, finite, nan, infinity.
 struct FpModel {
   using Scalar = z3::expr;
   z3::context& ctx;
@@ -20,6 +20,7 @@ struct FpModel {
 
   explicit FpModel(z3::context& c) : ctx(c), f64(c.fpa_sort<64>()) { ctx.set_rounding_mode(z3::RNE); }
   z3::expr constant(double v) const { return ctx.fpa_val(v); }
+  z3::expr truth(bool b) const { return ctx.bool_val(b); }
   z3::expr nan() const { return ctx.fpa_nan(f64); }
   z3::expr infinity() const { return ctx.fpa_inf(f64, false); }
 

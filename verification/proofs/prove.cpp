@@ -141,6 +141,21 @@ std::vector<Obligation> heldWorkBooks(z3::context& c) {
   };
 }
 
+// Negative control: the sampled-continuous rule's branch of the tick's admission (psi >=
+// psi_low, the reserve ignored) admits a command whose period, at its reserve, the books
+// (that rule's: no floor) take below psi_low.
+std::vector<Obligation> heldAdmissionSampledRule(z3::context& c) {
+  const FpModel m(c);
+  const z3::expr psi_low = m.var("psi_low"), psi_high = m.var("psi_high"), psi = m.var("psi");
+  const z3::expr reserve = m.var("reserve"), zero = m.val(0.0);
+  const z3::expr tank = m.finite(psi_low) && psi_low > zero && m.finite(psi_high) && psi_high > psi_low &&
+                        psi >= psi_low && psi <= psi_high;
+  const TankRule rule = TankRule::kSampledContinuous;
+  const BookingOf<z3::expr> at_reserve = bookWork(m, psi_low, psi_high, psi, reserve, rule);
+  return {{tank && m.finite(reserve) && reserve >= zero && heldAdmits(m, psi_low, psi, reserve, rule),
+           at_reserve.psi_next >= psi_low}};
+}
+
 // Over the reals the admission's rule is sound: W <= R and psi - R >= psi_low give
 // psi - W >= psi_low.
 std::vector<Obligation> heldWorkAdmissionReal(z3::context& c) {
@@ -210,6 +225,10 @@ const std::vector<Proof>& proofs() {
       {"authority-filter-real",
        "over the reals, eqs (18)-(19) map alpha_h, alpha_target in [0, 1] into [0, 1] without the clamp",
        false, authorityFilterReal},
+      {"held-admission-sampled-rule",
+       "negative control: the tick's admission under the sampled-continuous rule (psi >= psi_low, the "
+       "reserve ignored) admits a period whose work, at the reserve, takes psi below psi_low",
+       true, heldAdmissionSampledRule},
       {"tank-bounds-continuous-rule",
        "negative control: deciding zeta on psi_k >= psi_low alone (eq 27 sampled) lets psi fall below "
        "psi_low",
@@ -334,6 +353,13 @@ int crossCheck(int n) {
         bookWork(m, m.val(p.psi_low), m.val(p.psi_high), m.val(psi), m.val(work)).psi_next;
     if (!sameDouble(c, booked_term, booked)) ++mismatches;
     if (sameDouble(c, booked_term, std::nextafter(booked, 1e300))) ++mismatches;
+    // The tick's admission under each rule, the reserve at the edge of what psi can pay.
+    const double reserve = i % 3 == 0 ? psi - p.psi_low : std::abs(wide());
+    for (const TankRule rule : {TankRule::kDiscrete, TankRule::kDisabled, TankRule::kSampledContinuous}) {
+      const bool admitted = admitsUnder(DoubleArithmetic{}, rule, p.psi_low, psi, reserve);
+      const z3::expr decided = admitsUnder(m, rule, m.val(p.psi_low), m.val(psi), m.val(reserve)).simplify();
+      if (decided.is_true() != admitted || decided.is_false() == admitted) ++mismatches;
+    }
 
     p.psi_resume = p.psi_low + (p.psi_high - p.psi_low) * unit(rng);
     const bool low = i % 2 == 0;

@@ -37,10 +37,12 @@ inline z3::expr payWorkNext(const FpModel& m, const TankTerms& t, const z3::expr
   return payWorkStep(m, TankRule::kDiscrete, t.psi_low, t.psi_high, t.psi, t.dt, power).psi_next;
 }
 
-// admits (held_work.hpp), with the planted defect 3 under --mutation 3.
+// admitsUnder (held_work.hpp), the tick's admission, with the planted defect 3 under
+// --mutation 3.
 inline z3::expr heldAdmits(const FpModel& m, const z3::expr& psi_low, const z3::expr& psi,
-                           const z3::expr& reserve) {
-  return tankMutation() == 3 ? admits<3>(m, psi_low, psi, reserve) : admits(m, psi_low, psi, reserve);
+                           const z3::expr& reserve, TankRule rule = TankRule::kDiscrete) {
+  return tankMutation() == 3 ? admitsUnder<3>(m, rule, psi_low, psi, reserve)
+                             : admitsUnder(m, rule, psi_low, psi, reserve);
 }
 
 // The continuous rule sampled (zeta = 1 iff psi_k >= psi_low): the kernel's negative-control

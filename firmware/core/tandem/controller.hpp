@@ -520,9 +520,7 @@ void tick(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& 
                         terms.jacobian, p.impedance.k_bar, it.spring_bar, in.xi_dot_ref);
       terms_finite = terms_finite && allFinite(tau_out) && std::isfinite(reserve);
       // The negative controls' rules: eq (27) sampled (psi_k alone), or no tank at all.
-      const bool admitted = p.tank.rule == TankRule::kDiscrete
-                                ? admits(DoubleArithmetic{}, p.tank.psi_low, s.psi, reserve)
-                                : p.tank.rule == TankRule::kDisabled || s.psi >= p.tank.psi_low;
+      const bool admitted = admitsUnder(DoubleArithmetic{}, p.tank.rule, p.tank.psi_low, s.psi, reserve);
       normal = terms_finite && admitted;
       step.zeta = normal ? 1.0 : 0.0;
       step.gamma = s.psi <= p.tank.psi_high ? 1.0 : 0.0;

@@ -60,6 +60,19 @@ auto admits(const A&, const S& psi_low, const S& psi, const S& reserve) {
   }
 }
 
+// Whether the normal mode goes out under the tank's rule: kDiscrete admits (above); the
+// negative controls' rules admit as named, kDisabled always (no tank), kSampledContinuous on
+// psi_k >= psi_low alone (eq 27 sampled, the reserve ignored). The tick decides with this;
+// the proofs instantiate it on both branches (held-work-books, and the negative control
+// held-admission-sampled-rule, which must find the overdraw).
+template <int Mutation = 0, class A, class S = typename A::Scalar>
+auto admitsUnder(const A& a, TankRule rule, const S& psi_low, const S& psi, const S& reserve) {
+  using Decision = decltype(admits<Mutation>(a, psi_low, psi, reserve));
+  if (rule == TankRule::kDiscrete) return admits<Mutation>(a, psi_low, psi, reserve);
+  if (rule == TankRule::kDisabled) return Decision(a.truth(true));
+  return Decision(psi >= psi_low);
+}
+
 // The period's start, as the tick recorded it when the command went out.
 template <int N>
 struct HeldCommand {
