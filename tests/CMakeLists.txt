@@ -9,9 +9,10 @@ set(unit_groups
   Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties Contact
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
-  RobotDescription Protocol LinkServer Net Elementary)
+  RobotDescription Protocol SipHash SipHashOpenSsl LinkServer Net Elementary)
 
 find_package(orocos_kdl REQUIRED)
+find_package(OpenSSL REQUIRED)  # an independent SipHash (unit.SipHashOpenSsl)
 find_package(Simbody REQUIRED)
 
 add_executable(tandem_unit_tests
@@ -37,6 +38,8 @@ add_executable(tandem_unit_tests
   unit/test_generated_task.cpp
   unit/test_lasa.cpp
   unit/test_protocol.cpp
+  unit/test_siphash.cpp
+  unit/test_siphash_openssl.cpp
   unit/test_link_server.cpp
   unit/test_net.cpp
   unit/test_elementary.cpp
@@ -50,7 +53,7 @@ target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_
                                                 tandem_simbody_arm yaml-cpp
                                                 PkgConfig::CPPUTEST)
 target_link_libraries(tandem_unit_tests PRIVATE tandem_link_server tandem_board_setup)
-target_link_libraries(tandem_unit_tests PRIVATE tandem_protocol)
+target_link_libraries(tandem_unit_tests PRIVATE tandem_protocol OpenSSL::Crypto)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${PROJECT_BINARY_DIR}/model/tandem_tasks")
 # The core is exception-free; its tests are too (only the file-format tests catch errors),
 # so that coverage measures the core's own branches, not exception landing pads.

@@ -74,6 +74,7 @@ void countCheck();
     if (e_ != a_) ::harness::failLongs(__FILE__, __LINE__, e_, a_);                                     \
   } while (0)
 #define UNSIGNED_LONGS_EQUAL(expected, actual) LONGS_EQUAL(expected, actual)
+#define UNSIGNED_LONGLONGS_EQUAL(expected, actual) LONGS_EQUAL(expected, actual)  // compared modulo 2^64
 #define DOUBLES_EQUAL(expected, actual, tolerance)                                                      \
   do {                                                                                                  \
     ::harness::countCheck();                                                                            \

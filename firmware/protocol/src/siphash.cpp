@@ -1,0 +1,86 @@
+#include "tandem/protocol/siphash.hpp"
+
+namespace tandem::protocol {
+namespace {
+
+std::uint64_t rotateLeft(std::uint64_t x, int bits) { return (x << bits) | (x >> (64 - bits)); }
+
+std::uint64_t littleEndian64(const std::uint8_t* b) {
+  std::uint64_t x = 0;
+  for (int i = 7; i >= 0; --i) x = (x << 8) | b[i];
+  return x;
+}
+
+// SipRound: the paper's ARX network on the four state words.
+void sipRound(std::uint64_t& v0, std::uint64_t& v1, std::uint64_t& v2, std::uint64_t& v3) {
+  v0 += v1;
+  v1 = rotateLeft(v1, 13);
+  v1 ^= v0;
+  v0 = rotateLeft(v0, 32);
+  v2 += v3;
+  v3 = rotateLeft(v3, 16);
+  v3 ^= v2;
+  v0 += v3;
+  v3 = rotateLeft(v3, 21);
+  v3 ^= v0;
+  v2 += v1;
+  v1 = rotateLeft(v1, 17);
+  v1 ^= v2;
+  v2 = rotateLeft(v2, 32);
+}
+
+}  // namespace
+
+// Initialization: the key's two little-endian words against the constants
+// "somepseudorandomlygeneratedbytes".
+SipHash24::SipHash24(const SipHashKey& key) {
+  const std::uint64_t k0 = littleEndian64(key.bytes), k1 = littleEndian64(key.bytes + 8);
+  v0_ = k0 ^ 0x736f6d6570736575ULL;
+  v1_ = k1 ^ 0x646f72616e646f6dULL;
+  v2_ = k0 ^ 0x6c7967656e657261ULL;
+  v3_ = k1 ^ 0x7465646279746573ULL;
+}
+
+// Compression of one message word: c = 2 rounds.
+void SipHash24::compress(std::uint64_t word) {
+  v3_ ^= word;
+  sipRound(v0_, v1_, v2_, v3_);
+  sipRound(v0_, v1_, v2_, v3_);
+  v0_ ^= word;
+}
+
+void SipHash24::update(const std::uint8_t* data, std::size_t size) {
+  length_ += size;
+  std::size_t i = 0;
+  while (i < size) {
+    if (pending_size_ == 0 && size - i >= 8) {  // a whole word in place
+      compress(littleEndian64(data + i));
+      i += 8;
+      continue;
+    }
+    pending_[pending_size_ % 8] = data[i++];
+    if (++pending_size_ == 8) {
+      compress(littleEndian64(pending_));
+      pending_size_ = 0;
+    }
+  }
+}
+
+// The last word: the remaining bytes and the length's low byte in the top byte; then
+// finalization, d = 4 rounds after v2 ^= 0xff.
+std::uint64_t SipHash24::finish() {
+  std::uint64_t last = static_cast<std::uint64_t>(length_ & 0xFFu) << 56;
+  for (std::size_t i = 0; i < pending_size_; ++i) last |= static_cast<std::uint64_t>(pending_[i]) << (8 * i);
+  compress(last);
+  v2_ ^= 0xFFu;
+  for (int r = 0; r < 4; ++r) sipRound(v0_, v1_, v2_, v3_);
+  return v0_ ^ v1_ ^ v2_ ^ v3_;
+}
+
+std::uint64_t sipHash24(const SipHashKey& key, const std::uint8_t* data, std::size_t size) {
+  SipHash24 h(key);
+  h.update(data, size);
+  return h.finish();
+}
+
+}  // namespace tandem::protocol
