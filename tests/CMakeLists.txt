@@ -9,7 +9,7 @@ set(unit_groups
   Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties Contact
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
-  RobotDescription Protocol SipHash SipHashOpenSsl LinkServer Net Elementary)
+  RobotDescription Protocol SipHash SipHashOpenSsl AuthenticatedFrame LinkServer Net Elementary)
 
 find_package(orocos_kdl REQUIRED)
 find_package(OpenSSL REQUIRED)  # an independent SipHash (unit.SipHashOpenSsl)
@@ -40,6 +40,7 @@ add_executable(tandem_unit_tests
   unit/test_protocol.cpp
   unit/test_siphash.cpp
   unit/test_siphash_openssl.cpp
+  unit/test_authenticated_frame.cpp
   unit/test_link_server.cpp
   unit/test_net.cpp
   unit/test_elementary.cpp
