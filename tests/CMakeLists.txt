@@ -9,7 +9,7 @@ set(unit_groups
   Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties Contact
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
-  RobotDescription Protocol SipHash SipHashOpenSsl AuthenticatedFrame LinkServer Net Elementary)
+  RobotDescription Protocol SipHash SipHashOpenSsl AuthenticatedFrame Session KeyFile LinkSettings LinkServer Net Elementary)
 
 find_package(orocos_kdl REQUIRED)
 find_package(OpenSSL REQUIRED)  # an independent SipHash (unit.SipHashOpenSsl)
@@ -41,6 +41,9 @@ add_executable(tandem_unit_tests
   unit/test_siphash.cpp
   unit/test_siphash_openssl.cpp
   unit/test_authenticated_frame.cpp
+  unit/test_session.cpp
+  unit/test_key_file.cpp
+  unit/test_link_settings.cpp
   unit/test_link_server.cpp
   unit/test_net.cpp
   unit/test_elementary.cpp
@@ -54,7 +57,7 @@ target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_
                                                 tandem_simbody_arm yaml-cpp
                                                 PkgConfig::CPPUTEST)
 target_link_libraries(tandem_unit_tests PRIVATE tandem_link_server tandem_board_setup)
-target_link_libraries(tandem_unit_tests PRIVATE tandem_protocol OpenSSL::Crypto)
+target_link_libraries(tandem_unit_tests PRIVATE tandem_protocol tandem_firmware_host OpenSSL::Crypto)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${PROJECT_BINARY_DIR}/model/tandem_tasks")
 # The core is exception-free; its tests are too (only the file-format tests catch errors),
 # so that coverage measures the core's own branches, not exception landing pads.

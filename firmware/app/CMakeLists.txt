@@ -5,7 +5,7 @@ add_library(tandem_board_setup INTERFACE)  # fr3_setup.hpp
 target_include_directories(tandem_board_setup INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tandem_board_setup INTERFACE tandem_core)
 
-add_library(tandem_link_server INTERFACE)  # link_server.hpp
+add_library(tandem_link_server INTERFACE)  # link_server.hpp, link_settings.hpp
 target_include_directories(tandem_link_server INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tandem_link_server INTERFACE tandem_protocol)
 

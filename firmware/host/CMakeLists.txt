@@ -1,7 +1,7 @@
 # The host's side of the link to a board: QEMU running the image with its Ethernet on a
 # datagram socket, a plain UDP socket for a board on a network, a fault injector.
 add_library(tandem_firmware_host STATIC src/qemu_board.cpp src/udp_socket.cpp src/fault_injector.cpp
-            src/recording.cpp)
+            src/recording.cpp src/key_file.cpp)
 target_include_directories(tandem_firmware_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tandem_firmware_host PUBLIC tandem_protocol tandem_net)
 

@@ -5,6 +5,7 @@
 // by direction and by nonce. Runs on the host and on the target.
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 
 #include "tandem/protocol/authenticated_frame.hpp"
 

@@ -26,6 +26,8 @@ constexpr std::size_t kMaxFrame = kHeaderSize + kMaxPayload + kCrcSize;
 enum class FrameType : std::uint8_t {
   kMeasurement = 1,  // host -> board
   kCommand = 2,      // board -> host
+  kHello = 3,        // host -> board: a session's first frame (session.hpp)
+  kWelcome = 4,      // board -> host: the answer to a hello
 };
 
 // A received frame: its payload points into the parser's buffer (valid until the next byte).

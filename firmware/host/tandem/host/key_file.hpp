@@ -1,0 +1,30 @@
+// The host's provisioned key: the 128-bit key its sessions with the board are derived from
+// (firmware/protocol/session.hpp) and its id, read from a key file, never from a command
+// line (a process's arguments are readable by every local user).
+//
+// The file: one line, `tandem-key <id> <32 hex digits>` (id 1 .. 255; a `#` line is a
+// comment). It must be a regular file that only its owner may read or write (mode 0600 or
+// 0400), or it is refused.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "tandem/protocol/siphash.hpp"
+
+namespace tandem::host {
+
+struct ProvisionedKey {
+  std::uint8_t id = 0;
+  protocol::SipHashKey key;
+};
+
+struct KeyFileResult {
+  bool ok = false;
+  ProvisionedKey key;
+  std::string error;  // names the file and, where it applies, the line and what is wrong
+};
+
+KeyFileResult readKeyFile(const std::string& path);
+
+}  // namespace tandem::host
