@@ -31,7 +31,7 @@ run() {  # which build
       --expect violations --out "$o/negative_$rule.jsonl" > /dev/null 2>&1
   done
   echo "== $o: gantry demonstrations"
-  mkdir -p "$o/demo/reach" "$o/demo/loop"  # (before issue 18 tandem-demo did not create --out)
+  mkdir -p "$o/demo/reach" "$o/demo/loop"  # (an older tandem-demo does not create --out)
   "$b/sim/tandem-demo" --demo "$src/model/tasks/sample_reach/demonstration.csv" --out "$o/demo/reach" \
     --duration 10 > /dev/null 2>&1
   "$b/sim/tandem-demo" --demo "$src/model/tasks/sample_loop/demonstration.csv" --closed --out "$o/demo/loop" \

@@ -7,7 +7,7 @@ set(out ${CMAKE_CURRENT_BINARY_DIR})
 
 # The button's force-error metrics on a hand-made run (the paper's window, the steady state,
 # holding, the whole contact), and teaching (the smooth hand, locked rotations, the
-# scenario keys); issue 19.
+# scenario keys).
 add_executable(tandem_sim_tests main.cpp test_button_metrics.cpp test_teaching.cpp test_replay_page.cpp)
 target_link_libraries(tandem_sim_tests PRIVATE tandem_sim tandem_test_support PkgConfig::CPPUTEST)
 target_compile_definitions(tandem_sim_tests PRIVATE TANDEM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")

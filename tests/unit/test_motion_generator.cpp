@@ -108,7 +108,7 @@ TEST(MotionGenerator, WrenchGate) {
   DOUBLES_EQUAL(-5.0, out.w_ref[2], 0.0);
 }
 
-// motion.rotate_wrench (task key placement.rotate_wrench before issue 18). The line along
+// motion.rotate_wrench (the task key; placement.rotate_wrench is refused). The line along
 // +x placed from (0, 0, 0) to (0, 0, -1): R = Ry(90 deg) takes x to -z, so the demonstrated press (fz = -5)
 // and a torque (tx = 0.1) become R f = (-5, 0, 0) and R tau = (0, 0, -0.1) (by hand); without the option the
 // wrench is as demonstrated.

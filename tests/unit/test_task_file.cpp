@@ -168,7 +168,7 @@ TEST(TaskFile, LimitsBoundTheDemonstration) {
 }
 
 // motion.rotate_wrench is read, defaults to false, and reaches the generated parameters; the
-// key it had before issue 18 (placement.rotate_wrench) is refused.
+// key it used to have (placement.rotate_wrench) is refused.
 TEST(TaskFile, RotateWrenchIsATaskOption) {
   Files f;
   std::ofstream(f.demo) << demonstrationCsv(20, false);
