@@ -331,10 +331,12 @@ void safeOutput(const ControllerModel<Robot>& model, ControllerState<Robot::kJoi
 // The safe command: gravity compensation at the last valid configuration (if the command
 // carries gravity), otherwise zero; no impedance, no force feed-forward; rate-limited. On the
 // physical port the tank books its work like any command's (held_work.hpp) at a finite, fresh
-// measurement `m` whose joint state is in range (jointStateInRange); without one (m = nullptr
-// as on a watchdog's heartbeat, a stale one, one out of range or not finite) the work cannot
-// be known, and kStatusWorkUnknown says so. Under the sampled negative control it pays the ramp, qdot^T (tau
-// - g(q)), at the sample instead (kStatusSafeRampUnpaid if it cannot, or cannot know it).
+// measurement `m` whose q lies within the joint limits' margin (positionWithinBounds);
+// without one (m = nullptr as on a watchdog's heartbeat, a stale one, a non-finite one, an
+// encoder glitch) the work cannot be known, and kStatusWorkUnknown says so. Under the
+// sampled negative control it pays the ramp, qdot^T (tau - g(q)), at the sample instead
+// (kStatusSafeRampUnpaid if it cannot, or cannot know it: also at a velocity beyond the
+// screen's bound).
 template <class Robot>
 void safeCommand(const ControllerModel<Robot>& model, ControllerState<Robot::kJoints>& s,
                  const Measurement<Robot::kJoints>* m, std::uint32_t status, Command<Robot::kJoints>& cmd) {
