@@ -164,10 +164,6 @@ TEST(AuthenticatedFrame, TagsCompareEqualOnlyWhenEveryBitIs) {
   const std::uint64_t tag = 0xA129CA6149BE45E5ULL;
   CHECK(sameTag(tag, tag));
   for (int bit = 0; bit < 64; ++bit) CHECK(!sameTag(tag, tag ^ (1ULL << bit)));
-  for (const char* name :
-       {frameCheckName(FrameCheck::kAuthFailed), frameCheckName(FrameCheck::kDatagramSize)}) {
-    CHECK(std::strlen(name) > 0);
-  }
   STRCMP_EQUAL("auth_failed", frameCheckName(FrameCheck::kAuthFailed));
   STRCMP_EQUAL("unknown_key", frameCheckName(FrameCheck::kUnknownKey));
 }

@@ -3,15 +3,6 @@
 namespace tandem::protocol {
 namespace {
 
-void putU64(std::uint8_t* p, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-std::uint64_t getU64(const std::uint8_t* p) {
-  std::uint64_t v = 0;
-  for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
-  return v;
-}
-
 // One 64-bit half of a derived key: SipHash-2-4 under `master` of
 // "tandem" || direction (1: host to board, 2: board to host) || half || host nonce || board nonce.
 std::uint64_t derivedHalf(const SipHashKey& master, std::uint8_t direction, std::uint8_t half,

@@ -3,15 +3,6 @@
 namespace tandem::protocol {
 namespace {
 
-void putU64(std::uint8_t* p, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-std::uint64_t getU64(const std::uint8_t* p) {
-  std::uint64_t v = 0;
-  for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
-  return v;
-}
-
 // The session id field of a datagram long enough to have one (else 0, which no session has:
 // the frame is then checked as a handshake frame and fails there).
 std::uint64_t sessionField(const std::uint8_t* datagram, std::size_t size) {

@@ -1,15 +1,11 @@
 #include "tandem/protocol/siphash.hpp"
 
+#include "tandem/protocol/frame.hpp"  // getU64
+
 namespace tandem::protocol {
 namespace {
 
 std::uint64_t rotateLeft(std::uint64_t x, int bits) { return (x << bits) | (x >> (64 - bits)); }
-
-std::uint64_t littleEndian64(const std::uint8_t* b) {
-  std::uint64_t x = 0;
-  for (int i = 7; i >= 0; --i) x = (x << 8) | b[i];
-  return x;
-}
 
 // SipRound: the paper's ARX network on the four state words.
 void sipRound(std::uint64_t& v0, std::uint64_t& v1, std::uint64_t& v2, std::uint64_t& v3) {
@@ -34,7 +30,7 @@ void sipRound(std::uint64_t& v0, std::uint64_t& v1, std::uint64_t& v2, std::uint
 // Initialization: the key's two little-endian words against the constants
 // "somepseudorandomlygeneratedbytes".
 SipHash24::SipHash24(const SipHashKey& key) {
-  const std::uint64_t k0 = littleEndian64(key.bytes), k1 = littleEndian64(key.bytes + 8);
+  const std::uint64_t k0 = getU64(key.bytes), k1 = getU64(key.bytes + 8);
   v0_ = k0 ^ 0x736f6d6570736575ULL;
   v1_ = k1 ^ 0x646f72616e646f6dULL;
   v2_ = k0 ^ 0x6c7967656e657261ULL;
@@ -54,13 +50,13 @@ void SipHash24::update(const std::uint8_t* data, std::size_t size) {
   std::size_t i = 0;
   while (i < size) {
     if (pending_size_ == 0 && size - i >= 8) {  // a whole word in place
-      compress(littleEndian64(data + i));
+      compress(getU64(data + i));
       i += 8;
       continue;
     }
     pending_[pending_size_ % 8] = data[i++];
     if (++pending_size_ == 8) {
-      compress(littleEndian64(pending_));
+      compress(getU64(pending_));
       pending_size_ = 0;
     }
   }

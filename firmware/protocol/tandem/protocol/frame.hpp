@@ -57,5 +57,13 @@ inline std::uint32_t getU32(const std::uint8_t* p) {
   for (int i = 3; i >= 0; --i) v = (v << 8) | p[i];
   return v;
 }
+inline void putU64(std::uint8_t* p, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+inline std::uint64_t getU64(const std::uint8_t* p) {
+  std::uint64_t v = 0;
+  for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
+  return v;
+}
 
 }  // namespace tandem::protocol

@@ -52,7 +52,7 @@ class SessionLink {
   // Checks a session frame under `receive_key`; counts and returns false if it is not one.
   bool acceptSessionFrame(const SipHashKey& receive_key, const std::uint8_t* datagram, std::size_t size,
                           AuthenticatedFrame& frame);
-  // Checks a handshake frame (session 0) under `key`.
+  // Checks a handshake frame (session id 0) under `key`.
   bool acceptHandshakeFrame(const SipHashKey& key, const std::uint8_t* datagram, std::size_t size,
                             AuthenticatedFrame& frame);
   std::size_t sealWith(const SipHashKey& key, FrameType type, const std::uint8_t* payload, std::size_t length,
@@ -65,7 +65,7 @@ class SessionLink {
   std::uint8_t key_id_;
   bool live_ = false;
   std::uint64_t id_ = 0;
-  std::uint32_t sent_ = 0;      // the last sequence number sent in this session
+  std::uint32_t sent_ = 0;      // the last sequence number sent under keys_
   std::uint32_t received_ = 0;  // the last accepted
   bool have_received_ = false;
   std::uint32_t handshake_sent_ = 0;  // sequence numbers of the handshake's own frames
