@@ -36,9 +36,14 @@ set(heap_wraps malloc calloc realloc free _malloc_r _calloc_r _realloc_r _free_r
 list(TRANSFORM heap_wraps PREPEND "-Wl,--wrap=")
 set(board_link_options -T${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an500/mps2_an500.ld ${heap_wraps})
 
-# An image: the link server and the controller on a generated task and FR3.
+# An image: the link server and the controller on a generated task and FR3. A RELEASE image
+# has no unauthenticated link and no test key (TANDEM_RELEASE_IMAGE; app/main.cpp).
 function(tandem_add_image target task)
+  cmake_parse_arguments(PARSE_ARGV 2 image "RELEASE" "" "")
   add_executable(${target} app/main.cpp)
+  if(image_RELEASE)
+    target_compile_definitions(${target} PRIVATE TANDEM_RELEASE_IMAGE)
+  endif()
   target_compile_definitions(${target} PRIVATE TANDEM_TASK_NAME=${task} TANDEM_TASK_HEADER="${task}_task.hpp"
                              TANDEM_WATCHDOG_MS=${TANDEM_WATCHDOG_MS} "TANDEM_BOARD_MAC=${TANDEM_BOARD_MAC}"
                              "TANDEM_BOARD_IP=${board_ip}" "TANDEM_HOST_IP=${host_ip}" TANDEM_BOARD_PORT=${TANDEM_BOARD_PORT})
@@ -48,6 +53,13 @@ function(tandem_add_image target task)
   set_target_properties(${target} PROPERTIES SUFFIX .elf)
 endfunction()
 tandem_add_image(tandem-firmware ${TANDEM_FIRMWARE_TASK})
+tandem_add_image(tandem-firmware-release ${TANDEM_FIRMWARE_TASK} RELEASE)
+
+# The negative test: a release build that includes the test key must not compile.
+add_executable(tandem-release-key-probe EXCLUDE_FROM_ALL app/release_key_probe.cpp)
+target_compile_definitions(tandem-release-key-probe PRIVATE TANDEM_RELEASE_IMAGE)
+target_link_libraries(tandem-release-key-probe PRIVATE tandem_board tandem_protocol)
+target_link_options(tandem-release-key-probe PRIVATE ${board_link_options})
 
 # The button task as the paper made it, taught kinesthetically: with a host build's tandem-sim
 # (TANDEM_SIM_EXECUTABLE) the build runs the teaching scenario (seeded, deterministic), and

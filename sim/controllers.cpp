@@ -65,8 +65,13 @@ FirmwareController::FirmwareController(const std::string& image, const std::stri
       injector_(faults.empty()
                     ? nullptr
                     : std::make_unique<host::FaultInjector>(board_, host::parseFaultRates(faults))),
-      link_(injector_ ? static_cast<host::Transport&>(*injector_) : board_) {
+      link_(injector_ ? static_cast<host::Transport&>(*injector_) : board_, board_.key()) {
   held_.tau.setZero();
+  // The session opens past the injector: its faults are the run's measurements'.
+  if (injector_) injector_->setActive(false);
+  if (!link_.handshake(kReplyTimeoutS))
+    throw std::runtime_error("no session with the board (no welcome to the hello); " + board_.diagnostics());
+  if (injector_) injector_->setActive(true);
 }
 
 void FirmwareController::exchange(const Measurement<7>& m, Command<7>& cmd) {
@@ -103,6 +108,7 @@ LinkReport FirmwareController::finish() {
   r.answers = link_.answers() - r.closing_answer;
   r.stale_answers = link_.staleAnswers();
   r.heartbeats = link_.heartbeats();
+  r.handshakes = link_.handshakes();
   r.recovering = recovering_;
   r.safe = safe_;
   r.last_status = held_.status;

@@ -81,6 +81,7 @@ struct LinkReport {
   std::uint64_t answers = 0;         // answers to the measurement just sent
   std::uint64_t stale_answers = 0;   // answers to an earlier measurement (a stale frame that acted)
   std::uint64_t heartbeats = 0;      // heartbeats received (board in its safe state)
+  std::uint64_t handshakes = 0;      // sessions the host opened
   std::uint64_t recovering = 0;      // answers with kStatusRecovering
   std::uint64_t safe = 0;            // answers with kStatusSafeState
   std::uint32_t last_status = 0;     // the last answer's controller status

@@ -100,11 +100,9 @@ nlohmann::json metricsOf(const Scenario& sc, const TaskSetup& task, const RunRes
 
 nlohmann::json linkReportJson(const LinkReport& r) {
   nlohmann::json board;
-  const char* names[] = {"frames",          "corrupted",    "truncated",     "oversized",
-                         "bad_version",     "out_of_order", "replayed",      "lost",
-                         "discarded_bytes", "malformed",    "watchdog_trips"};
-  int i = 0;
-  for (const std::uint32_t* v : protocol::linkCounterFields(r.board)) board[names[i++]] = *v;
+  std::size_t i = 0;
+  for (const std::uint32_t* v : protocol::linkCounterFields(r.board))
+    board[protocol::kLinkCounterNames[i++]] = *v;
   const net::EndpointCounters& e = r.board_net.endpoint;
   const net::NicCounters& n = r.board_net.nic;
   return {{"exchanges", r.exchanges},
@@ -112,6 +110,7 @@ nlohmann::json linkReportJson(const LinkReport& r) {
           {"answers", r.answers},
           {"stale_answers", r.stale_answers},
           {"heartbeats", r.heartbeats},
+          {"handshakes", r.handshakes},
           {"recovering_answers", r.recovering},
           {"safe_answers", r.safe},
           {"last_status", r.last_status},
@@ -131,7 +130,7 @@ nlohmann::json linkReportJson(const LinkReport& r) {
             {"delivered", e.delivered},
             {"dropped", e.frame_size + e.mac_address + e.ethertype + e.arp + e.ip_header + e.ip_checksum +
                             e.ip_fragment + e.ip_address + e.ip_protocol + e.udp_header + e.udp_checksum +
-                            e.udp_port + e.icmp + e.source},
+                            e.udp_port + e.icmp + e.icmp_limited + e.source},
             {"rx_frames", n.rx_frames},
             {"rx_dropped", n.rx_dropped},
             {"rx_errors", n.rx_errors},

@@ -9,7 +9,7 @@ set(unit_groups
   Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties Contact
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
-  RobotDescription Protocol SipHash SipHashOpenSsl AuthenticatedFrame Session KeyFile LinkSettings LinkServer Net Elementary)
+  RobotDescription Protocol SipHash SipHashOpenSsl AuthenticatedFrame Session KeyFile LinkSettings LinkServer AuthenticatedLink Net Elementary)
 
 find_package(orocos_kdl REQUIRED)
 find_package(OpenSSL REQUIRED)  # an independent SipHash (unit.SipHashOpenSsl)
@@ -45,6 +45,7 @@ add_executable(tandem_unit_tests
   unit/test_key_file.cpp
   unit/test_link_settings.cpp
   unit/test_link_server.cpp
+  unit/test_authenticated_link.cpp
   unit/test_net.cpp
   unit/test_elementary.cpp
   support/fr3_terms.cpp
@@ -122,11 +123,19 @@ echo \"$out\"; [ $code -eq 2 ] && echo \"$out\" | grep -q 'Errors (2 failures, 3
 add_test(NAME firmware.SelfCheckEqualsHost
          COMMAND sh -c "target=$(${qemu_line} ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-self-check.elf | tr -d '\\r'); \
 host=$($<TARGET_FILE:tandem_host_self_check>); echo \"$target\"; [ -n \"$host\" ] && [ \"$target\" = \"$host\" ]")
+# The image itself refuses a setting out of its range (the host refuses them before QEMU
+# starts, so the image is started here directly): it names the setting and exits with 2.
+add_test(NAME firmware.ImageRefusesSettingsOutOfRange
+         COMMAND sh -c "for s in watchdog_ms=0 watchdog_ms=4294967295 watchdog_ms=1001 port=70000 port=0 min_tick_us=1001 max_age_us=x; do \
+out=$(timeout 60 ${qemu_line} ${firmware_image} -append \"tandem $s auth=off\" 2>&1); code=$?; \
+key=\${s%%=*}; echo \"$s: exit $code: $out\"; \
+[ $code -eq 2 ] && echo \"$out\" | grep -q \"setting $key out of range\" || exit 1; done")
 # Link, protocol, network and watchdog over QEMU's emulated Ethernet; the link server on a
 # loopback UDP socket.
 add_executable(tandem_firmware_tests firmware/main.cpp firmware/test_firmware_link.cpp firmware/test_loopback_link.cpp)
 target_link_libraries(tandem_firmware_tests PRIVATE tandem_board_setup)
 target_compile_definitions(tandem_firmware_tests PRIVATE TANDEM_FIRMWARE_IMAGE="${firmware_image}"
+                           TANDEM_FIRMWARE_RELEASE_IMAGE="${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware-release.elf"
                            TANDEM_LINK_SERVER="$<TARGET_FILE:tandem-link-server>")
 target_link_libraries(tandem_firmware_tests PRIVATE tandem_firmware_host PkgConfig::CPPUTEST)
 add_dependencies(tandem_firmware_tests tandem-link-server)

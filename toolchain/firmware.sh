@@ -27,8 +27,8 @@ cmake --preset firmware -DTANDEM_CODEGEN_EXECUTABLE="$PWD/$host/codegen/tandem-c
   -DTANDEM_SIM_EXECUTABLE="$sim" > /dev/null
 cmake --build --preset firmware -j "$(nproc)"
 image=build/firmware/firmware/tandem-firmware.elf
-echo "== images (bytes): task button_press on the sample demonstration, and on the taught one:"
-arm-none-eabi-size "$image" build/firmware/firmware/tandem-firmware-taught.elf
+echo "== images (bytes): task button_press on the sample demonstration, on the taught one, and the release image:"
+arm-none-eabi-size "$image" build/firmware/firmware/tandem-firmware-taught.elf build/firmware/firmware/tandem-firmware-release.elf
 echo "== static worst-case stack (build/firmware/firmware/stack_usage.txt):"
 cat build/firmware/firmware/stack_usage.txt
 
@@ -38,6 +38,13 @@ if cmake --build --preset firmware --target tandem-firmware-heap-probe > build/f
   exit 1
 fi
 grep -m1 -E "__wrap_malloc|must not use a heap" build/firmware/heap_probe.log
+
+echo "== a release image cannot take the test key (the build refuses it):"
+if cmake --build --preset firmware --target tandem-release-key-probe > build/firmware/release_key_probe.log 2>&1; then
+  echo "firmware: a release build compiled the test key in" >&2
+  exit 1
+fi
+grep -m1 -o "the test key is for development builds[^\"]*" build/firmware/release_key_probe.log
 
 echo "== the FPU's mode, checked at reset: a probe left in each other mode must stop (exit 4):"
 run_probe() {

@@ -4,6 +4,9 @@
 //   watchdog_ms  2 .. 1000   below 2 ms a 1 kHz host trips it by jitter alone; above 1 s
 //                            the arm holds a stale command too long
 //   port         1 .. 65535  the board's UDP port
+//   min_tick_us  0 .. 1000   a measurement sooner after the last ticked one is too_early
+//                            (0: no limit); a 1 kHz host's jitter needs well below 1000
+//   max_age_us   0 .. 1000000  a measurement served later after its arrival is late (0: no limit)
 #pragma once
 
 #include <cstdint>
@@ -19,6 +22,8 @@ struct SettingRange {
 };
 constexpr SettingRange kWatchdogSetting{"watchdog_ms", 2, 1000, "2 .. 1000"};
 constexpr SettingRange kPortSetting{"port", 1, 65535, "1 .. 65535"};
+constexpr SettingRange kMinTickSetting{"min_tick_us", 0, 1000, "0 .. 1000"};
+constexpr SettingRange kMaxAgeSetting{"max_age_us", 0, 1000000, "0 .. 1000000"};
 
 // `text` as the setting's value: true (and `value`) if it is 1 to 10 decimal digits whose
 // number lies in the range.
@@ -36,7 +41,7 @@ inline bool parseSetting(const char* text, const SettingRange& range, std::uint3
 
 // The range of a known `key=value` setting, or nullptr.
 inline const SettingRange* settingRange(const char* key, std::size_t key_length) {
-  for (const SettingRange* r : {&kWatchdogSetting, &kPortSetting}) {
+  for (const SettingRange* r : {&kWatchdogSetting, &kPortSetting, &kMinTickSetting, &kMaxAgeSetting}) {
     if (std::strlen(r->key) == key_length && std::strncmp(r->key, key, key_length) == 0) return r;
   }
   return nullptr;

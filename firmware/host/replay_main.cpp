@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     options.count_instructions = count;
     options.pcap = pcap;
     host::QemuBoard board(options);
-    host::FirmwareLink<7> link(board);  // UDP over QEMU's emulated Ethernet
+    host::FirmwareLink<7> link(board, board.key());  // UDP over QEMU's emulated Ethernet
 
     std::ostringstream rows;
     rows << "tick,status,board_status,alpha_h,tank_energy,difference,instructions,link_instructions,round_"

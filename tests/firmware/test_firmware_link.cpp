@@ -1,12 +1,21 @@
 // The firmware image under QEMU over its emulated Ethernet (UDP datagrams on QEMU's
-// socket): rejected frames are counted and never answered, every valid measurement is
-// answered once, every header the board receives is validated (and a bad one dropped and
-// counted by its reason), ARP and ICMP echo are answered, and the watchdog's safe state and
-// recovery. Needs the firmware build (TANDEM_FIRMWARE_IMAGE).
+// socket), on the authenticated link: rejected datagrams are counted by their reason and
+// never answered, every measurement of the session is answered once, a wrong key gets no
+// answer, every header the board receives is validated (and a bad one dropped and counted
+// by its reason), ARP and ICMP echo are answered, the watchdog's safe state and recovery;
+// the release image takes no test key and no unauthenticated link; the development link
+// (version 2) still runs. The watchdog is 1 s (its range's top): a verdict never depends on
+// whether it tripped on a loaded machine (heartbeats are skipped, sequence numbers live
+// across a trip). Needs the firmware build (TANDEM_FIRMWARE_IMAGE).
 #include "ready_measurement.hpp"
 #include "tandem/host/firmware_link.hpp"
+#include "tandem/host/key_file.hpp"
 #include "tandem/host/qemu_board.hpp"
 #include "tandem/net/internet_checksum.hpp"
+
+#include <unistd.h>
+
+#include <vector>
 
 #include <CppUTest/TestHarness.h>
 
@@ -23,12 +32,34 @@ std::size_t frame(std::uint32_t sequence, const Measurement<7>& m, std::uint8_t*
                      kMaxFrame);
 }
 
-host::QemuOptions options(const char* watchdog, const std::string& pcap = "") {
+host::QemuOptions options(const char* watchdog) {
   host::QemuOptions o;
   o.image = TANDEM_FIRMWARE_IMAGE;
   o.settings = {watchdog};
-  o.pcap = pcap;
   return o;
+}
+
+// Passes datagrams on and keeps a copy of the last one sent (to replay or alter it).
+class Capture : public host::Transport {
+ public:
+  explicit Capture(host::Transport& inner) : inner_(inner) {}
+  void send(const std::uint8_t* data, std::size_t size) override {
+    last.assign(data, data + size);
+    inner_.send(data, size);
+  }
+  std::size_t receive(std::uint8_t* data, std::size_t capacity, double timeout_s) override {
+    return inner_.receive(data, capacity, timeout_s);
+  }
+  std::vector<std::uint8_t> last;
+
+ private:
+  host::Transport& inner_;
+};
+
+// Commands that arrive within `seconds`: none may answer a measurement (heartbeats may come).
+void noAnswerWithin(host::FirmwareLink<7>& link, double seconds) {
+  CommandMessage<7> extra;
+  while (link.receive(extra, seconds)) CHECK((extra.board_status & kBoardHeartbeat) != 0);
 }
 
 // An Ethernet frame from the host to the board carrying measurement frame `sequence`.
@@ -58,52 +89,151 @@ void fixUdpChecksum(std::uint8_t* frame) {
 TEST_GROUP(FirmwareLink){};
 
 TEST(FirmwareLink, CountsAndDropsBadFramesAndAnswersEachValidOneOnce) {
-  host::QemuBoard board(options("watchdog_ms=10000"));
-  host::FirmwareLink<7> link(board);
+  host::QemuBoard board(options("watchdog_ms=1000"));
+  Capture wire(board);
+  host::FirmwareLink<7> link(wire, board.key());
   CommandMessage<7> reply = link.exchange(measurement(1));  // sequence 1
   LONGS_EQUAL(1, reply.measurement_sequence);
-  std::uint8_t f[kMaxFrame];
-  std::size_t n = frame(2, measurement(2), f);
-  f[20] ^= 0x40;  // corrupted payload
-  link.sendRaw(f, n);
-  n = frame(3, measurement(3), f);
-  link.sendRaw(f, n / 2);  // truncated: the datagram ends inside the frame
-  n = frame(4, measurement(4), f);
-  f[8] = 0xFF;  // oversized length field
-  f[9] = 0xFF;
-  link.sendRaw(f, n);
-  n = frame(1, measurement(5), f);  // replayed (sequence 1 again)
-  link.sendRaw(f, n);
-  reply = link.exchange(measurement(6));  // sequence 2: accepted (newer than 1)
-  LONGS_EQUAL(2, reply.measurement_sequence);
-  n = frame(1, measurement(7), f);  // out of order (older than 2)
-  link.sendRaw(f, n);
-  reply = link.exchange(measurement(8));  // sequence 3
+  const std::vector<std::uint8_t> first = wire.last;
+  reply = link.exchange(measurement(2));  // sequence 2
+  std::vector<std::uint8_t> d = wire.last;
+  d[40] ^= 0x40;  // a payload bit: the tag fails
+  board.send(d.data(), d.size());
+  d = wire.last;
+  d[d.size() - 1] ^= 0x01;  // a tag bit
+  board.send(d.data(), d.size());
+  board.send(wire.last.data(), wire.last.size() / 2);  // truncated
+  d = wire.last;
+  d.push_back(0);  // one byte too many: one frame per datagram, nothing after it
+  board.send(d.data(), d.size());
+  board.send(wire.last.data(), wire.last.size());  // replayed (sequence 2 again)
+  board.send(first.data(), first.size());          // older (sequence 1)
+  reply = link.exchange(measurement(3));           // sequence 3: accepted
   LONGS_EQUAL(3, reply.measurement_sequence);
-  LONGS_EQUAL(3, reply.counters.parser.frames);
-  LONGS_EQUAL(1, reply.counters.parser.corrupted);
-  LONGS_EQUAL(1, reply.counters.parser.truncated);
-  LONGS_EQUAL(1, reply.counters.parser.oversized);
-  LONGS_EQUAL(1, reply.counters.parser.replayed);
-  LONGS_EQUAL(1, reply.counters.parser.out_of_order);
-  LONGS_EQUAL(0, reply.counters.watchdog_trips);
-  CHECK((reply.command.status & kStatusSafeState) == 0);
+  const SessionCounters& s = reply.counters.session;
+  LONGS_EQUAL(3, s.accepted);
+  LONGS_EQUAL(2, s.auth_failed);
+  LONGS_EQUAL(2, s.datagram_size);
+  LONGS_EQUAL(1, s.replayed);
+  LONGS_EQUAL(1, s.out_of_order);
+  LONGS_EQUAL(0, reply.counters.parser.frames);  // the byte parser never ran
+  CHECK((reply.command.status & kStatusSafeState) == 0 || reply.counters.watchdog_trips > 0);
   CHECK(reply.command.tau.allFinite());
-  // The network saw 8 datagrams for the link and one ARP request; all delivered.
-  LONGS_EQUAL(8, reply.net.endpoint.delivered);
-  LONGS_EQUAL(1, reply.net.endpoint.arp_replies);
+  // Every datagram reached the link (one or more hellos, three exchanges, six attacks).
+  LONGS_EQUAL(s.handshakes + s.handshake_refused + 3 + 6, reply.net.endpoint.delivered);
   LONGS_EQUAL(1, reply.net.nic.link_up);
-  // Nothing else was sent: no answer to any rejected frame.
-  CommandMessage<7> extra;
-  CHECK_FALSE(link.receive(extra, 0.3));
-  LONGS_EQUAL(0, link.counters().corrupted);  // and what the board sent was clean
+  // No answer to any rejected datagram.
+  noAnswerWithin(link, 0.3);
+  LONGS_EQUAL(0, link.sessionCounters().auth_failed);  // and what the board sent verified
   LONGS_EQUAL(0, board.endpoint().counters().udp_checksum + board.endpoint().counters().ip_checksum);
+}
+
+TEST(FirmwareLink, AWrongKeyIsCountedAndNeverAnswered) {
+  host::QemuBoard board(options("watchdog_ms=1000"));
+  ProvisionedKey wrong = *board.key();
+  wrong.key.bytes[0] ^= 0x80;
+  HostSession stranger(wrong.key, wrong.id);
+  std::uint8_t hello[kMaxAuthenticatedFrame];
+  for (int k = 0; k < 10; ++k) {
+    const std::size_t n = stranger.hello(100 + static_cast<std::uint64_t>(k), hello, sizeof hello);
+    board.send(hello, n);
+  }
+  std::uint8_t in[2048];
+  LONGS_EQUAL(0, board.receive(in, sizeof in, 0.5));  // no welcome, no reply of any kind
+  host::FirmwareLink<7> link(board, board.key());
+  const CommandMessage<7> reply = link.exchange(measurement(1));
+  LONGS_EQUAL(10, reply.counters.session.auth_failed);
+  LONGS_EQUAL(1, reply.measurement_sequence);
+}
+
+TEST(FirmwareLink, FramesOfAnEarlierBoardAreRejectedAndAHandshakeBringsTheLinkBack) {
+  std::vector<std::uint8_t> recorded;
+  {
+    host::QemuBoard board(options("watchdog_ms=1000"));
+    Capture wire(board);
+    host::FirmwareLink<7> link(wire, board.key());
+    link.exchange(measurement(1));
+    recorded = wire.last;
+  }
+  host::QemuBoard rebooted(options("watchdog_ms=1000"));
+  rebooted.send(recorded.data(), recorded.size());  // another session's: dropped
+  std::uint8_t in[2048];
+  LONGS_EQUAL(0, rebooted.receive(in, sizeof in, 0.3));
+  host::FirmwareLink<7> link(rebooted, rebooted.key());
+  const CommandMessage<7> reply = link.exchange(measurement(2));
+  LONGS_EQUAL(1, reply.counters.session.wrong_session);
+  LONGS_EQUAL(1, reply.counters.session.accepted);
+}
+
+TEST(FirmwareLink, TheReleaseImageTakesNoTestKeyAndNoUnauthenticatedLink) {
+  auto refused = [](const host::QemuOptions& o, const char* reason) {
+    try {
+      host::QemuBoard board(o);
+      FAIL("the release image started");
+    } catch (const std::runtime_error& e) {
+      if (std::string(e.what()).find(reason) == std::string::npos)
+        FAIL(("expected \"" + std::string(reason) + "\" in: " + e.what()).c_str());
+    }
+  };
+  host::QemuOptions o;
+  o.image = TANDEM_FIRMWARE_RELEASE_IMAGE;
+  refused(o, "key id 255 is the test key's");  // QemuOptions gives the test key without a key file
+  o.authenticated = false;
+  refused(o, "no unauthenticated link");  // auth=off
+  // With its own key it runs the authenticated link.
+  char folder[] = "/tmp/tandem-release-XXXXXX";
+  CHECK(mkdtemp(folder) != nullptr);
+  const std::string path = std::string(folder) + "/bench.key";
+  ProvisionedKey key;
+  key.id = 3;
+  for (int i = 0; i < 16; ++i) key.key.bytes[i] = static_cast<std::uint8_t>(17 * i + 5);
+  host::writeKeyFile(path, key);
+  o.authenticated = true;
+  o.key_file = path;
+  {
+    host::QemuBoard board(o);
+    host::FirmwareLink<7> link(board, board.key());
+    LONGS_EQUAL(1, link.exchange(measurement(1)).measurement_sequence);
+    CHECK(board.console().find("ready (authenticated)") != std::string::npos);
+  }
+  unlink(path.c_str());
+  rmdir(folder);
+}
+
+TEST(FirmwareLink, TheDevelopmentLinkStillRuns) {
+  host::QemuOptions o = options("watchdog_ms=1000");
+  o.authenticated = false;
+  host::QemuBoard board(o);
+  host::FirmwareLink<7> link(board);
+  LONGS_EQUAL(1, link.exchange(measurement(1)).measurement_sequence);
+  std::uint8_t f[kMaxFrame];
+  const std::size_t n = frame(link.nextSequence(), measurement(2), f);
+  f[20] ^= 0x40;  // corrupted payload: the CRC catches it
+  link.sendRaw(f, n);
+  const CommandMessage<7> reply = link.exchange(measurement(3));
+  LONGS_EQUAL(1, reply.counters.parser.corrupted);
+  LONGS_EQUAL(2, reply.counters.parser.frames);
+  LONGS_EQUAL(0, reply.counters.session.accepted);
+}
+
+TEST(FirmwareLink, SettingsOutOfRangeAreRefusedBeforeQemuStarts) {
+  for (const char* setting : {"watchdog_ms=0", "watchdog_ms=4294967295", "watchdog_ms=1001", "port=70000",
+                              "port=0", "min_tick_us=2000"}) {
+    try {
+      host::QemuBoard board(options(setting));
+      FAIL(("started with " + std::string(setting)).c_str());
+    } catch (const std::runtime_error& e) {
+      const std::string key = std::string(setting).substr(0, std::string(setting).find('='));
+      CHECK(std::string(e.what()).find(key) != std::string::npos);
+      CHECK(std::string(e.what()).find("out of range") != std::string::npos);
+    }
+  }
 }
 
 // Each bad header is dropped and counted by its reason; none reaches the link.
 TEST(FirmwareLink, ValidatesEveryHeaderAndCountsWhatItDrops) {
-  host::QemuBoard board(options("watchdog_ms=10000"));
-  host::FirmwareLink<7> link(board);
+  host::QemuBoard board(options("watchdog_ms=1000"));
+  host::FirmwareLink<7> link(board, board.key());
   link.exchange(measurement(0));  // sequence 1
   std::uint8_t e[net::kMaxFrame];
   std::uint8_t* ip = e + net::kEthernetHeader;
@@ -170,14 +300,16 @@ TEST(FirmwareLink, ValidatesEveryHeaderAndCountsWhatItDrops) {
   LONGS_EQUAL(2, c.udp_header);  // the length beyond the packet, and the 24-byte header's (its
                                  // UDP header read 4 bytes late has a length that does not fit)
   LONGS_EQUAL(1, c.ip_header);
-  LONGS_EQUAL(2, c.delivered);  // only the two exchanges
-  LONGS_EQUAL(2, reply.counters.parser.frames);
-  LONGS_EQUAL(0, reply.counters.parser.corrupted);
+  // Only the two exchanges (and the handshake) reached the link.
+  const SessionCounters& s = reply.counters.session;
+  LONGS_EQUAL(s.handshakes + s.handshake_refused + 2, c.delivered);
+  LONGS_EQUAL(2, s.accepted);
+  LONGS_EQUAL(0, s.auth_failed + s.datagram_size);
 }
 
 // ARP and ICMP echo, as a host's own network stack would use them.
 TEST(FirmwareLink, AnswersEchoRequests) {
-  host::QemuBoard board(options("watchdog_ms=10000"));
+  host::QemuBoard board(options("watchdog_ms=1000"));
   std::uint8_t e[net::kMaxFrame] = {};
   const net::Address& host = board.endpoint().local();
   const net::Address& target = board.endpoint().peer();
@@ -219,7 +351,7 @@ TEST(FirmwareLink, AnswersEchoRequests) {
 
 TEST(FirmwareLink, WatchdogHoldsTheSafeStateUntilMeasurementsReturn) {
   host::QemuBoard board(options("watchdog_ms=500"));
-  host::FirmwareLink<7> link(board);
+  host::FirmwareLink<7> link(board, board.key());
   int k = 0;
   for (; k < 5; ++k) link.exchange(measurement(k));
   // Silence: the watchdog trips and sends a heartbeat every 500 ms. Two are awaited with a

@@ -2,7 +2,8 @@
 // host build of the board's link server (tandem-link-server) on a loopback address, a plain
 // UDP socket (host::UdpSocket). Every command equals the image's under QEMU on the same
 // measurements, bit for bit (x86-64 and Cortex-M7 builds of the same code; no core template
-// is instantiated here); the fault injector works on this transport too.
+// is instantiated here); the fault injector works on this transport too. Both links are
+// authenticated under the test key.
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -18,6 +19,7 @@
 #include "tandem/host/firmware_link.hpp"
 #include "tandem/host/qemu_board.hpp"
 #include "tandem/host/udp_socket.hpp"
+#include "tandem/protocol/test_key.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -31,7 +33,7 @@ namespace {
 class LinkServerProcess {
  public:
   explicit LinkServerProcess(const std::string& address) {
-    std::string program = TANDEM_LINK_SERVER, bind = "--bind", watchdog = "--watchdog-ms", ms = "10000";
+    std::string program = TANDEM_LINK_SERVER, bind = "--bind", watchdog = "--watchdog-ms", ms = "1000";
     std::string where = address;
     char* argv[] = {program.data(), bind.data(), where.data(), watchdog.data(), ms.data(), nullptr};
     if (posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv, environ) != 0)
@@ -49,10 +51,10 @@ class LinkServerProcess {
 
 Measurement<7> measurement(int k) { return test::readyMeasurement(k, 0.05); }
 
-// The first answer, retried while the server starts up.
+// The first answer, the handshake retried while the server starts up.
 protocol::CommandMessage<7> firstAnswer(host::FirmwareLink<7>& link, const Measurement<7>& m) {
   for (int attempt = 0; attempt < 200; ++attempt) {
-    if (auto c = link.tryExchange(m, 0.05)) return *c;
+    if (link.handshake(0.05)) return link.exchange(m, 10.0);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));  // not listening yet: refused at once
   }
   FAIL("tandem-link-server did not answer");
@@ -71,12 +73,12 @@ TEST(LoopbackLink, CommandsEqualTheImagesOverAPlainUdpSocket) {
   const std::string address = loopbackAddress();
   LinkServerProcess server(address);
   host::UdpSocket socket(address, "127.0.0.1:0");
-  host::FirmwareLink<7> link(socket);
+  host::FirmwareLink<7> link(socket, protocol::kTestKey);
   host::QemuOptions o;
   o.image = TANDEM_FIRMWARE_IMAGE;
-  o.settings = {"watchdog_ms=10000"};
+  o.settings = {"watchdog_ms=1000"};
   host::QemuBoard board(o);
-  host::FirmwareLink<7> image(board);
+  host::FirmwareLink<7> image(board, board.key());
   double worst = 0;
   for (int k = 0; k < 300; ++k) {
     const Measurement<7> m = measurement(k);
@@ -95,7 +97,7 @@ TEST(LoopbackLink, FaultsAreCountedByTheServer) {
   host::UdpSocket socket(address, "127.0.0.1:0");
   host::FaultRates rates = host::parseFaultRates("drop=0.1,duplicate=0.05,corrupt=0.05,reorder=0.05,seed=7");
   host::FaultInjector faults(socket, rates);
-  host::FirmwareLink<7> link(faults);
+  host::FirmwareLink<7> link(faults, protocol::kTestKey);
   faults.setActive(false);
   firstAnswer(link, measurement(0));
   faults.setActive(true);
@@ -104,11 +106,15 @@ TEST(LoopbackLink, FaultsAreCountedByTheServer) {
   const protocol::CommandMessage<7> last = link.exchange(measurement(401), 2.0);
   const host::FaultCounts& f = faults.counts();
   CHECK(f.dropped > 0 && f.duplicated > 0 && f.corrupted > 0 && f.reordered > 0);
-  LONGS_EQUAL(f.corrupted, last.counters.parser.corrupted);
-  LONGS_EQUAL(f.duplicated, last.counters.parser.replayed);
-  LONGS_EQUAL(f.reordered, last.counters.parser.out_of_order);
-  LONGS_EQUAL(f.dropped + f.corrupted + f.reordered, last.counters.parser.lost);
-  LONGS_EQUAL(400 - f.dropped - f.corrupted - f.reordered + 2, last.counters.parser.frames);
+  // Every corrupted frame fails its tag, every duplicate is a replay, every held-back one
+  // comes out of order; the rest is taken (with the two exchanges outside the faults). A
+  // watchdog trip on a loaded machine changes none of these counts: the sequence numbers
+  // live across it.
+  const protocol::SessionCounters& s = last.counters.session;
+  LONGS_EQUAL(f.corrupted, s.auth_failed);
+  LONGS_EQUAL(f.duplicated, s.replayed);
+  LONGS_EQUAL(f.reordered, s.out_of_order);
+  LONGS_EQUAL(400 - f.dropped - f.corrupted - f.reordered + 2, s.accepted);
   CHECK(link.staleAnswers() == 0);
 }
 

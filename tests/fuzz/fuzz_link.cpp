@@ -23,7 +23,9 @@ constexpr int N = 7;
 
 struct CheckingBoard {
   static protocol::FrameParser* parser;
-  static void send(const std::uint8_t* data, std::size_t size) {
+  static void acceptSender() {}
+  static std::uint64_t nonce() { return 1; }
+  static bool send(const std::uint8_t* data, std::size_t size) {
     for (std::size_t i = 0; i < size; ++i) {
       if (!parser->push(data[i])) continue;
       protocol::CommandMessage<N> c;
@@ -33,6 +35,7 @@ struct CheckingBoard {
         std::abort();  // the controller must never output NaN
       }
     }
+    return true;
   }
   static std::uint32_t counts() { return 0; }
   static std::uint32_t lock() { return 0; }

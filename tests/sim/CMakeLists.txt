@@ -133,27 +133,31 @@ add_test(NAME sim.CoreEqualsFirmwareSample COMMAND ${check} --out ${out}/both_sa
      --task ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
      --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
 
-# The image in the loop through the seeded fault injector (10 s of the button task each):
-# every fault the injector made is in the board's counters (a corrupted frame is caught by
-# its CRC, a duplicate is a replay, a reordered one arrives out of order, every datagram not
-# ticked is a gap in the sequence), exactly one answer per measurement ticked and none to a
-# stale one. Bursts longer than the watchdog trip it once each, the board sends heartbeats in
+# The image in the loop through the seeded fault injector (10 s of the button task each), on
+# the authenticated link: every fault the injector made is in the board's counters (a
+# corrupted frame fails its tag, a duplicate is a replay, a reordered one arrives out of
+# order, every datagram sent is either taken or one of these), exactly one answer per
+# measurement ticked and none to a stale one; one session for the whole run. Bursts longer than the watchdog trip it once each, the board sends heartbeats in
 # its safe state and recovers after recovery_ticks (10) valid measurements each time.
-# The board's watchdog runs on the host's wall clock: the runs without bursts give it 2 s
-# and the burst run 0.5 s against 1.6 s bursts, so that a loaded machine's pauses between
-# measurements (far below these) never trip it or starve a burst's heartbeats.
+# The board's watchdog runs on the host's wall clock: the runs without bursts give it 1 s
+# (its range's top) and the burst run 0.5 s against 1.6 s bursts. No verdict depends on
+# whether a loaded machine's pause tripped it: the sequence numbers live across a trip, and
+# each trip costs exactly its 9 recovering answers.
 set(link_run --scenario ${scenarios}/button_press.yaml --controller firmware --seconds 10
     --task ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
     --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
 set(l firmware.link)
 set(link_identities
-  --sum ${l}.board.corrupted == ${l}.injected.corrupted
-  --sum ${l}.board.replayed == ${l}.injected.duplicated
-  --sum ${l}.board.out_of_order == ${l}.injected.reordered
-  --sum ${l}.board.frames == ${l}.answers+${l}.closing_answer
+  --sum ${l}.board.auth_failed == ${l}.injected.corrupted
+  --sum ${l}.board.session_replayed == ${l}.injected.duplicated
+  --sum ${l}.board.session_out_of_order == ${l}.injected.reordered
+  --sum ${l}.board.session_accepted == ${l}.answers+${l}.closing_answer
   --sum ${l}.answers+${l}.missed == ${l}.exchanges
-  --sum ${l}.board.frames+${l}.injected.dropped+${l}.injected.corrupted+${l}.injected.reordered+${l}.injected.burst_dropped
+  --sum ${l}.board.session_accepted+${l}.injected.dropped+${l}.injected.corrupted+${l}.injected.reordered+${l}.injected.burst_dropped
         == ${l}.injected.sent+1
+  --check ${l}.handshakes == 1
+  --check ${l}.board.handshakes == 1
+  --check ${l}.board.frames == 0
   --check ${l}.stale_answers == 0
   --check ${l}.board.malformed == 0
   --check ${l}.board_network.dropped == 0
@@ -165,18 +169,16 @@ foreach(rates "1:0.01:0.001" "10:0.1:0.01")  # percent: drop rate, rate of the o
   list(GET rates 2 other)
   add_test(NAME sim.FirmwareLinkLoss${loss} COMMAND ${check} --out ${out}/link_loss${loss}
     ${link_identities}
-    --sum ${l}.board.lost == ${l}.injected.dropped+${l}.injected.corrupted+${l}.injected.reordered
-    --check ${l}.board.watchdog_trips == 0
+    --sum ${l}.recovering_answers == 9*${l}.board.watchdog_trips
     --check ${l}.injected.dropped ">" 0
     --check ${l}.injected.corrupted ">" 0
-    -- ${link_run} --watchdog-ms 2000
+    -- ${link_run} --watchdog-ms 1000
        --link-faults drop=${drop},corrupt=${other},duplicate=${other},reorder=${other},delay=${other},seed=${loss})
 endforeach()
 add_test(NAME sim.FirmwareLinkBursts COMMAND ${check} --out ${out}/link_bursts
   ${link_identities}
   --sum ${l}.board.watchdog_trips == ${l}.injected.bursts
   --check ${l}.injected.bursts == 3
-  --check ${l}.board.lost == 0
   --sum ${l}.heartbeats ">=" 2*${l}.injected.bursts
   --sum ${l}.recovering_answers == 9*${l}.injected.bursts
   --check ${l}.last_status == 0

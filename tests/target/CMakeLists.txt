@@ -6,7 +6,7 @@ set(target_test_sources
   ../unit/test_impedance_controller.cpp ../unit/test_reference_integrator.cpp ../unit/test_task_space.cpp
   ../unit/test_controller.cpp ../unit/test_controller_properties.cpp
   ../unit/test_protocol.cpp ../unit/test_siphash.cpp ../unit/test_authenticated_frame.cpp
-  ../unit/test_session.cpp ../unit/test_link_settings.cpp ../unit/test_link_server.cpp ../unit/test_net.cpp ../unit/test_elementary.cpp)
+  ../unit/test_session.cpp ../unit/test_link_settings.cpp ../unit/test_link_server.cpp ../unit/test_authenticated_link.cpp ../unit/test_net.cpp ../unit/test_elementary.cpp)
 add_executable(tandem-target-tests harness.cpp ${target_test_sources})
 # The harness's header first, so that <CppUTest/TestHarness.h> is this one.
 target_include_directories(tandem-target-tests BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

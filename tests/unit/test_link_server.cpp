@@ -20,11 +20,14 @@ struct FakeBoard {
   static CommandMessage<N> last;
   static int commands;
   static std::uint32_t counts_now;
-  static void send(const std::uint8_t* data, std::size_t size) {
+  static bool send(const std::uint8_t* data, std::size_t size) {
     for (std::size_t i = 0; i < size; ++i) {
       if (parser->push(data[i]) && decodeCommand(parser->frame(), last) == DecodeError::kNone) ++commands;
     }
+    return true;
   }
+  static void acceptSender() {}
+  static std::uint64_t nonce() { return 77; }
   static std::uint32_t counts() { return counts_now += 1000; }
   static std::uint32_t lock() { return 7; }
   static void unlock(std::uint32_t mask) { LONGS_EQUAL(7, mask); }

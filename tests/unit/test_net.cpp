@@ -114,6 +114,12 @@ TEST(Net, DeliversDatagramsAndDropsEveryBadHeader) {
   CHECK(board.receive(f, n) == Received::kDatagram);
   LONGS_EQUAL(sizeof payload, board.payloadSize());
   MEMCMP_EQUAL(payload, board.payload(), sizeof payload);
+  LONGS_EQUAL(7701, board.sender().port);
+  CHECK(board.sender().mac == host.local().mac);
+  // The sender is not the peer until the link above accepts what it sent.
+  CHECK_FALSE(board.hasPeer());
+  board.acceptSender();
+  CHECK(board.hasPeer());
   LONGS_EQUAL(7701, board.peer().port);
   CHECK(board.peer().mac == host.local().mac);
   // Checksum 0 means "none" in IPv4: accepted.
@@ -229,4 +235,32 @@ TEST(Net, AnswersEchoWithTheSameIdentifierSequenceAndData) {
   put16(icmp + 2, internetChecksum(icmp, sizeof request));
   CHECK(board.receive(f, kMinFrame) == Received::kNothing);
   LONGS_EQUAL(1, board.counters().icmp);
+}
+
+TEST(Net, RateLimitsEchoReplies) {
+  EndpointConfig c = config(2, ipv4(10, 0, 0, 2), 7700);
+  c.echo_interval_ms = 100;
+  UdpEndpoint board(c);
+  std::uint8_t f[kMaxFrame] = {};
+  putMac(f, board.local().mac);
+  putMac(f + 6, MacAddress{{2, 0, 0, 0, 0, 1}});
+  put16(f + 12, kEtherTypeIpv4);
+  std::uint8_t* ip = f + kEthernetHeader;
+  ip[0] = 0x45;
+  put16(ip + 2, 20 + 8);
+  ip[8] = 64;
+  ip[9] = kProtocolIcmp;
+  put32(ip + 12, ipv4(10, 0, 0, 1));
+  put32(ip + 16, ipv4(10, 0, 0, 2));
+  put16(ip + 10, internetChecksum(ip, 20));
+  std::uint8_t* icmp = ip + 20;
+  icmp[0] = 8;
+  put16(icmp + 2, internetChecksum(icmp, 8));
+  // A flood of 1,000 requests over 1 s (one per ms) is answered 10 times: one per 100 ms.
+  int replies = 0;
+  for (std::uint32_t ms = 5000; ms < 6000; ++ms)
+    replies += board.receive(f, kMinFrame, ms) == Received::kReply;
+  LONGS_EQUAL(10, replies);
+  LONGS_EQUAL(990, board.counters().icmp_limited);
+  LONGS_EQUAL(10, board.counters().echo_replies);
 }

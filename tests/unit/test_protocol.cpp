@@ -239,6 +239,8 @@ TEST(Protocol, CommandRoundTrips) {
   c.command.w_ref << 0, 0, -15, 0.5, 0, 0;
   c.counters.parser.corrupted = 3;
   c.counters.watchdog_trips = 2;
+  c.counters.session.auth_failed = 5;
+  c.counters.max_idle_gap_ms = 6;
   c.net.endpoint.received = 9;
   c.net.endpoint.source = 4;
   c.net.nic.link_up = 1;
@@ -257,16 +259,21 @@ TEST(Protocol, CommandRoundTrips) {
   LONGS_EQUAL(-1, d.command.i_min);
   CHECK(d.command.x_ref == c.command.x_ref);
   CHECK(d.command.w_ref == c.command.w_ref);
-  LONGS_EQUAL(212 + 4 * 25 + 4,
-              sizeof payload);  // the README's layout: 11 link, 25 network counters, link cost
+  // The README's layout: 24 bytes of head, 18 reals, 27 link and 26 network counters, the link cost.
+  constexpr std::size_t kCounters = 24 + 8 * 18;
+  LONGS_EQUAL(kCounters + 4 * 27 + 4 * 26 + 4, sizeof payload);
   LONGS_EQUAL(3, d.counters.parser.corrupted);
   LONGS_EQUAL(2, d.counters.watchdog_trips);
+  LONGS_EQUAL(5, d.counters.session.auth_failed);
+  LONGS_EQUAL(5, getU32(payload + kCounters + 4 * 18));  // the 19th link counter
+  LONGS_EQUAL(6, d.counters.max_idle_gap_ms);
+  LONGS_EQUAL(6, getU32(payload + kCounters + 4 * 26));  // the last link counter
   LONGS_EQUAL(9, d.net.endpoint.received);
   LONGS_EQUAL(4, d.net.endpoint.source);  // the last endpoint counter
   LONGS_EQUAL(1, d.net.nic.link_up);      // the last on the wire
-  LONGS_EQUAL(1, getU32(payload + 212 + 4 * 24));
+  LONGS_EQUAL(1, getU32(payload + kCounters + 4 * 27 + 4 * 25));
   LONGS_EQUAL(4321, d.link_cost);
-  LONGS_EQUAL(4321, getU32(payload + 212 + 4 * 25));
+  LONGS_EQUAL(4321, getU32(payload + kCounters + 4 * 27 + 4 * 26));
   CHECK(decodeCommand(Frame{FrameType::kMeasurement, 1, payload, sizeof payload}, d) == DecodeError::kType);
   CHECK(decodeCommand(Frame{FrameType::kCommand, 1, payload, sizeof payload - 4}, d) == DecodeError::kLength);
   payload[20] = 6;

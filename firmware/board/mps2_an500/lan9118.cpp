@@ -50,22 +50,38 @@ constexpr std::uint32_t kMacTxEnable = 1u << 3, kMacRxEnable = 1u << 2, kMacFull
 constexpr std::uint32_t kTxOn = 1u << 1;
 constexpr std::uint32_t kErrorSummary = 1u << 15;
 constexpr std::uint32_t kTxFirst = 1u << 13, kTxLast = 1u << 12;
-constexpr int kWait = 100000;  // bound on every wait for the chip
+// Every wait on the chip is bounded in time: a register access by 100 us, the soft reset by
+// 100 ms (the chip's data sheet allows it far less). The PHY's link status, a slow MII read,
+// is read at most every 100 ms.
+constexpr std::uint32_t kAccessWait = kSystemClockHz / 10000;
+constexpr std::uint32_t kResetWait = kSystemClockHz / 10;
+constexpr std::uint32_t kPhyStatusPeriodMs = 100;
+constexpr int kTxStatusWords = 32;  // the transmit status FIFO's depth (statuses collected per send)
 
 // Receive buffers: the interrupt fills them in order, the main loop empties them.
 constexpr std::uint32_t kSlots = 8;  // a power of two
 constexpr std::size_t kSlotSize = 1536;
 alignas(4) std::uint8_t g_slots[kSlots][kSlotSize];
 std::uint16_t g_sizes[kSlots];
+std::uint32_t g_arrivals[kSlots];   // timer counts when the interrupt took each frame
 volatile std::uint32_t g_head = 0;  // written by the interrupt
 volatile std::uint32_t g_tail = 0;  // written by the main loop
 net::NicCounters g_counters;
 volatile std::uint32_t g_interrupt_counts = 0;
+bool g_have_phy_status = false;
+std::uint32_t g_phy_status_ms = 0;
 
+// Polls `done` until it holds or `counts` timer counts passed.
+template <class Done>
+bool waitFor(std::uint32_t counts, Done done) {
+  const std::uint32_t start = timerCounts();
+  do {
+    if (done()) return true;
+  } while (timerCounts() - start < counts);
+  return done();
+}
 bool macWait() {
-  for (int i = 0; i < kWait; ++i)
-    if ((chip().mac_csr_cmd & (1u << 31)) == 0) return true;
-  return false;
+  return waitFor(kAccessWait, [] { return (chip().mac_csr_cmd & (1u << 31)) == 0; });
 }
 bool macWrite(std::uint32_t reg, std::uint32_t value) {
   if (!macWait()) return false;
@@ -83,12 +99,13 @@ bool macRead(std::uint32_t reg, std::uint32_t& value) {
 // Reads PHY register `reg` of the internal PHY (address 1) through the MII.
 bool phyRead(std::uint32_t reg, std::uint32_t& value) {
   if (!macWrite(kMacMiiAcc, (1u << 11) | (reg << 6) | 1u)) return false;
-  for (int i = 0; i < kWait; ++i) {
+  bool failed = false;
+  const bool done = waitFor(kAccessWait, [&failed] {
     std::uint32_t access = 0;
-    if (!macRead(kMacMiiAcc, access)) return false;
-    if ((access & 1u) == 0) return macRead(kMacMiiData, value);
-  }
-  return false;
+    failed = failed || !macRead(kMacMiiAcc, access);
+    return failed || (access & 1u) == 0;
+  });
+  return done && !failed && macRead(kMacMiiData, value);
 }
 
 }  // namespace
@@ -96,9 +113,8 @@ bool phyRead(std::uint32_t reg, std::uint32_t& value) {
 bool ethernetInit(const net::MacAddress& mac) {
   if (chip().byte_test != 0x87654321u) return false;
   chip().hw_cfg = 1u;  // soft reset
-  bool reset = false;
-  for (int i = 0; i < kWait && !reset; ++i) reset = (chip().hw_cfg & 1u) == 0 && (chip().pmt_ctrl & 1u) != 0;
-  if (!reset) return false;
+  if (!waitFor(kResetWait, [] { return (chip().hw_cfg & 1u) == 0 && (chip().pmt_ctrl & 1u) != 0; }))
+    return false;
   const std::uint8_t* m = mac.bytes;
   if (!macWrite(kMacAddrL, static_cast<std::uint32_t>(m[0] | m[1] << 8 | m[2] << 16 | m[3] << 24)) ||
       !macWrite(kMacAddrH, static_cast<std::uint32_t>(m[4] | m[5] << 8)) ||
@@ -114,11 +130,12 @@ bool ethernetInit(const net::MacAddress& mac) {
   return true;
 }
 
-const std::uint8_t* ethernetPeek(std::size_t& size) {
+const std::uint8_t* ethernetPeek(std::size_t& size, std::uint32_t& arrival) {
   const std::uint32_t tail = g_tail;
   if (tail == g_head) return nullptr;
   __asm volatile("dmb" ::: "memory");
   size = g_sizes[tail % kSlots];
+  arrival = g_arrivals[tail % kSlots];
   return g_slots[tail % kSlots];
 }
 
@@ -133,7 +150,7 @@ void ethernetRelease() {
 }
 
 bool ethernetSend(const std::uint8_t* frame, std::size_t size) {
-  while (((chip().tx_fifo_inf >> 16) & 0xFFu) != 0) {  // collect transmit statuses
+  for (int i = 0; i < kTxStatusWords && ((chip().tx_fifo_inf >> 16) & 0xFFu) != 0; ++i) {  // collect statuses
     if ((chip().tx_status & kErrorSummary) != 0) ++g_counters.tx_dropped;
   }
   const std::uint32_t words = static_cast<std::uint32_t>((size + 3) / 4);
@@ -167,8 +184,13 @@ std::uint32_t ethernetTakeInterruptCounts() {
 
 net::NicCounters ethernetCounters() {
   g_counters.rx_dropped += chip().rx_drop;  // clears on read
-  std::uint32_t status = 0;
-  g_counters.link_up = phyRead(1, status) && (status & (1u << 2)) != 0 ? 1u : 0u;
+  const std::uint32_t now = milliseconds();
+  if (!g_have_phy_status || now - g_phy_status_ms >= kPhyStatusPeriodMs) {
+    std::uint32_t status = 0;
+    g_counters.link_up = phyRead(1, status) && (status & (1u << 2)) != 0 ? 1u : 0u;
+    g_have_phy_status = true;
+    g_phy_status_ms = now;
+  }
   return g_counters;
 }
 
@@ -202,6 +224,7 @@ void drainReceiveFifo() {
       for (std::size_t b = 0; b < 4; ++b) slot[4 * w + b] = static_cast<std::uint8_t>(v >> (8 * b));
     }
     g_sizes[head % kSlots] = static_cast<std::uint16_t>(length - 4);
+    g_arrivals[head % kSlots] = timerCounts();
     ++g_counters.rx_frames;
     __asm volatile("dmb" ::: "memory");
     g_head = head + 1;

@@ -13,16 +13,17 @@ namespace tandem::board {
 
 // Soft reset, our MAC address (the controller then filters on it and on broadcast),
 // receive and transmit on, the receive interrupt enabled. False if the chip does not
-// answer (byte-order test, reset, MAC register access).
+// answer (byte-order test, reset, MAC register access). Call after clockInit(): the waits
+// on the chip are bounded by the timer.
 bool ethernetInit(const net::MacAddress& mac);
-// The oldest received frame (without its FCS), or nullptr; it stays valid until
-// ethernetRelease().
-const std::uint8_t* ethernetPeek(std::size_t& size);
+// The oldest received frame (without its FCS) and the timer count when the receive
+// interrupt took it, or nullptr; it stays valid until ethernetRelease().
+const std::uint8_t* ethernetPeek(std::size_t& size, std::uint32_t& arrival);
 void ethernetRelease();
 // Writes one frame (14 .. 1514 bytes) to the transmit FIFO; false (and counted) if there
 // is no room for it.
 bool ethernetSend(const std::uint8_t* frame, std::size_t size);
-// The counters, with the PHY's link status read now.
+// The counters; the PHY's link status as read at most 100 ms ago (call after clockInit()).
 net::NicCounters ethernetCounters();
 // Timer counts spent in the receive interrupt since the last call (call with interrupts masked).
 std::uint32_t ethernetTakeInterruptCounts();

@@ -61,6 +61,34 @@ const char* settingValue(const char* key, char* line, int capacity) {
 }
 }  // namespace
 
+bool semihostingText(const char* key, char* value, int capacity) {
+  char line[256];
+  const char* q = settingValue(key, line, sizeof line);
+  if (q == nullptr) return false;
+  int n = 0;
+  for (; q[n] != '\0'; ++n) {
+    if (n + 1 >= capacity) return false;
+    value[n] = q[n];
+  }
+  value[n] = '\0';
+  return true;
+}
+
+int semihostingReadFile(const char* path, std::uint8_t* data, int capacity) {
+  int length = 0;
+  while (path[length] != '\0') ++length;
+  const std::uint32_t open_block[3] = {reinterpret_cast<std::uint32_t>(path), 1u,  // mode "rb"
+                                       static_cast<std::uint32_t>(length)};
+  const std::uint32_t handle = call(0x01, open_block);  // SYS_OPEN
+  if (handle == 0xFFFFFFFFu) return -1;
+  const std::uint32_t read_block[3] = {handle, reinterpret_cast<std::uint32_t>(data),
+                                       static_cast<std::uint32_t>(capacity)};
+  const std::uint32_t left = call(0x06, read_block);  // SYS_READ: the bytes not read
+  call(0x02, &handle);                                // SYS_CLOSE
+  if (left > static_cast<std::uint32_t>(capacity)) return -1;
+  return capacity - static_cast<int>(left);
+}
+
 bool semihostingSetting(const char* key, std::uint32_t& value) {
   char line[256];
   const char* q = settingValue(key, line, sizeof line);

@@ -1,11 +1,17 @@
 #include "tandem/host/fault_injector.hpp"
 
+#include "tandem/protocol/authenticated_frame.hpp"
+
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
 namespace tandem::host {
+namespace {
+constexpr std::size_t kCorruptFrom =
+    protocol::kAuthenticatedHeaderSize;  // the first byte a corruption may hit
+}  // namespace
 
 FaultRates parseFaultRates(const std::string& text) {
   FaultRates r;
@@ -83,9 +89,11 @@ void FaultInjector::send(const std::uint8_t* data, std::size_t size) {
   // A copy only where the datagram is changed or kept: the untouched path sends it as it is.
   if (u_drop < rates_.drop) {
     ++counts_.dropped;
-  } else if (u_corrupt < rates_.corrupt && size > 10) {
+  } else if (u_corrupt < rates_.corrupt && size > kCorruptFrom) {
     std::vector<std::uint8_t> datagram(data, data + size);
-    const std::size_t at = 10 + static_cast<std::size_t>(bit % (8 * (size - 10))) / 8;  // payload or CRC
+    // A bit of the payload or of the CRC (version 2) or tag (version 3).
+    const std::size_t from = size > 2 && data[2] == protocol::kAuthenticatedVersion ? kCorruptFrom : 10;
+    const std::size_t at = from + static_cast<std::size_t>(bit % (8 * (size - from))) / 8;
     datagram[at] ^= static_cast<std::uint8_t>(1u << (bit % 8));
     inner_.send(datagram.data(), size);
     ++counts_.corrupted;

@@ -1,10 +1,17 @@
 #include "tandem/host/key_file.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
-#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
 #include <fstream>
-#include <sstream>
+#include <iterator>
+
+#include "tandem/protocol/key_text.hpp"
 
 namespace tandem::host {
 namespace {
@@ -13,13 +20,6 @@ KeyFileResult failure(const std::string& path, const std::string& what) {
   KeyFileResult r;
   r.error = path + ": " + what;
   return r;
-}
-
-int hexDigit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  const char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower >= 'a' && lower <= 'f') return lower - 'a' + 10;
-  return -1;
 }
 
 }  // namespace
@@ -31,44 +31,38 @@ KeyFileResult readKeyFile(const std::string& path) {
   if ((st.st_mode & (S_IRWXG | S_IRWXO)) != 0) {
     return failure(path, "the key file may be read or written by others (chmod 600 it)");
   }
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) return failure(path, "cannot read the key file");
-  std::string line;
-  int number = 0;
-  bool found = false;
-  KeyFileResult r;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::string where = "line " + std::to_string(number) + ": ";
-    std::istringstream fields(line);
-    std::string word, id, hex, rest;
-    if (!(fields >> word) || word[0] == '#') continue;
-    if (found) return failure(path, where + "a second key (one key per file)");
-    if (word != "tandem-key" || !(fields >> id >> hex) || (fields >> rest)) {
-      return failure(path, where + "expected `tandem-key <id> <32 hex digits>`");
-    }
-    int id_value = 0;
-    for (const char c : id) {
-      if (!std::isdigit(static_cast<unsigned char>(c)) || id_value > 255) {
-        return failure(path, where + "key id: expected 1 .. 255");
-      }
-      id_value = 10 * id_value + (c - '0');
-    }
-    if (id_value < 1 || id_value > 255) return failure(path, where + "key id: expected 1 .. 255");
-    if (hex.size() != 32)
-      return failure(path, where + "key: expected 32 hex digits, got " + std::to_string(hex.size()));
-    for (int i = 0; i < 16; ++i) {
-      const int high = hexDigit(hex[2 * i]), low = hexDigit(hex[2 * i + 1]);
-      if (high < 0 || low < 0)
-        return failure(path, where + "key: not a hex digit at " + std::to_string(2 * i + (high < 0 ? 1 : 2)));
-      r.key.key.bytes[i] = static_cast<std::uint8_t>(16 * high + low);
-    }
-    r.key.id = static_cast<std::uint8_t>(id_value);
-    found = true;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const protocol::KeyTextResult t = protocol::parseKeyText(text.data(), text.size());
+  if (t.error != protocol::KeyTextError::kNone) {
+    std::string what = protocol::keyTextErrorText(t.error);
+    if (t.error == protocol::KeyTextError::kKeyLength || t.error == protocol::KeyTextError::kHexDigit)
+      what += " " + std::to_string(t.count);
+    return failure(path, t.line > 0 ? "line " + std::to_string(t.line) + ": " + what : what);
   }
-  if (!found) return failure(path, "no `tandem-key` line");
+  KeyFileResult r;
   r.ok = true;
+  r.key = t.key;
   return r;
+}
+
+void writeKeyFile(const std::string& path, const ProvisionedKey& key) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string text = "tandem-key " + std::to_string(key.id) + " ";
+  for (const std::uint8_t b : key.key.bytes) {
+    text += kHex[b >> 4];
+    text += kHex[b & 15];
+  }
+  text += "\n";
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) throw std::runtime_error(path + ": cannot create the key file: " + std::strerror(errno));
+  const bool written = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  const bool closed = close(fd) == 0;
+  if (!written || !closed) {
+    unlink(path.c_str());
+    throw std::runtime_error(path + ": cannot write the key file");
+  }
 }
 
 }  // namespace tandem::host

@@ -19,6 +19,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "link_settings.hpp"
+#include "tandem/host/key_file.hpp"
+#include "tandem/protocol/test_key.hpp"
 #include "wait_readable.hpp"
 
 extern char** environ;
@@ -50,6 +53,23 @@ sockaddr_un unixAddress(const std::string& path) {
   return a;
 }
 
+// Refuses a setting out of its range (link_settings.hpp) or one that QemuOptions sets itself.
+void checkSetting(const std::string& setting) {
+  const std::size_t eq = setting.find('=');
+  if (eq == std::string::npos)
+    throw std::runtime_error("image setting '" + setting + "': expected key=value");
+  const std::string key = setting.substr(0, eq), value = setting.substr(eq + 1);
+  if (key == "key_file" || key == "auth")
+    throw std::runtime_error("image setting '" + setting + "': set QemuOptions::key_file or ::authenticated");
+  if (value.find_first_of(", ") != std::string::npos)
+    throw std::runtime_error("image setting '" + setting + "': a value has no comma or space");
+  if (const link::SettingRange* r = link::settingRange(key.data(), key.size())) {
+    std::uint32_t v = 0;
+    if (!link::parseSetting(value.c_str(), *r, v))
+      throw std::runtime_error("image setting " + key + "=" + value + ": out of range " + r->range);
+  }
+}
+
 using Clock = std::chrono::steady_clock;
 double secondsLeft(Clock::time_point deadline) {
   return std::chrono::duration<double>(deadline - Clock::now()).count();
@@ -65,6 +85,15 @@ QemuBoard::QemuBoard(const QemuOptions& options) : endpoint_(hostEndpoint()) {
     throw std::runtime_error("firmware image '" + options.image +
                              "' not found (build the firmware preset first: toolchain/firmware.sh)");
   }
+  for (const std::string& setting : options.settings) checkSetting(setting);
+  std::string key_file = options.key_file;
+  if (options.authenticated && !key_file.empty()) {
+    const KeyFileResult k = readKeyFile(key_file);
+    if (!k.ok) throw std::runtime_error(k.error);
+    if (key_file.find_first_of(", ") != std::string::npos)
+      throw std::runtime_error(key_file + ": a key file's path for QEMU has no comma or space");
+    key_ = k.key;
+  }
   char pattern[] = "/tmp/tandem-qemu-XXXXXX";
   if (mkdtemp(pattern) == nullptr) throw std::runtime_error("cannot create a directory in /tmp");
   directory_ = pattern;
@@ -76,8 +105,14 @@ QemuBoard::QemuBoard(const QemuOptions& options) : endpoint_(hostEndpoint()) {
     throw std::runtime_error("cannot bind the host's end of QEMU's socket " + host_path + ": " +
                              std::strerror(errno));
 
+  if (options.authenticated && key_file.empty()) {
+    key_file = directory_ + "/link.key";  // the folder is the user's alone (mkdtemp: 0700)
+    writeKeyFile(key_file, protocol::kTestKey);
+    key_ = protocol::kTestKey;
+  }
   std::string semihosting = "enable=on,target=native,chardev=semi,arg=tandem";
   for (const std::string& s : options.settings) semihosting += ",arg=" + s;
+  semihosting += options.authenticated ? ",arg=key_file=" + key_file : std::string(",arg=auth=off");
   std::vector<std::string> args = {
       options.qemu,
       "-M",
@@ -172,16 +207,20 @@ void QemuBoard::resolve(double timeout_s) {
 
 QemuBoard::~QemuBoard() {
   stop();
-  for (const char* name : {"/host.sock", "/board.sock", "/console.log", "/qemu.log"})
+  for (const char* name : {"/host.sock", "/board.sock", "/console.log", "/qemu.log", "/link.key"})
     std::remove((directory_ + name).c_str());
   rmdir(directory_.c_str());
 }
 
 void QemuBoard::sendFrame(const std::uint8_t* frame, std::size_t size) {
+  const auto deadline = after(kSendTimeout_s);
   for (;;) {
-    if (::send(socket_, frame, size, 0) == static_cast<ssize_t>(size)) return;
+    if (::send(socket_, frame, size, MSG_DONTWAIT) == static_cast<ssize_t>(size)) return;
     if (errno == EINTR) continue;
     if (errno == ENOBUFS || errno == EAGAIN) {  // the socket's queue is full: QEMU is busy
+      if (secondsLeft(deadline) < 0)
+        throw std::runtime_error("QEMU took no frame for " + std::to_string(kSendTimeout_s) + " s; " +
+                                 diagnostics());
       std::this_thread::sleep_for(std::chrono::microseconds(50));
       continue;
     }

@@ -4,8 +4,9 @@
 
 namespace tandem::net {
 
-Received UdpEndpoint::receive(const std::uint8_t* frame, std::size_t size) {
+Received UdpEndpoint::receive(const std::uint8_t* frame, std::size_t size, std::uint32_t now_ms) {
   ++counters_.received;
+  now_ms_ = now_ms;
   if (size < kEthernetHeader || size > kMaxFrame) return drop(counters_.frame_size);
   const MacAddress destination = getMac(frame);
   if (getMac(frame + 6).multicast()) return drop(counters_.mac_address);
@@ -68,10 +69,9 @@ Received UdpEndpoint::receiveIpv4(const std::uint8_t* frame, std::size_t size) {
   if ((config_.peer_ip != 0 && source != config_.peer_ip) ||
       (config_.peer_port != 0 && source_port != config_.peer_port))
     return drop(counters_.source);
-  peer_.mac = getMac(frame + 6);
-  peer_.ip = source;
-  peer_.port = source_port;
-  has_peer_ = true;
+  sender_.mac = getMac(frame + 6);
+  sender_.ip = source;
+  sender_.port = source_port;
   payload_ = udp + kUdpHeader;
   payload_size_ = length - kUdpHeader;
   ++counters_.delivered;
@@ -84,6 +84,10 @@ Received UdpEndpoint::receiveIcmp(const std::uint8_t* frame, const std::uint8_t*
   const std::size_t length = total - header;
   if (length < kIcmpHeader || icmp[0] != 8 || icmp[1] != 0 || internetChecksum(icmp, length) != 0)
     return drop(counters_.icmp);
+  if (config_.echo_interval_ms != 0 && have_echo_ && now_ms_ - last_echo_ms_ < config_.echo_interval_ms)
+    return drop(counters_.icmp_limited);
+  have_echo_ = true;
+  last_echo_ms_ = now_ms_;
   // The reply: addresses swapped, type 0, the identifier, sequence and data as received;
   // no IP options.
   const std::size_t size = kEthernetHeader + kIpv4Header + length;

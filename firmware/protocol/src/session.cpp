@@ -117,7 +117,6 @@ std::size_t HostSession::hello(std::uint64_t host_nonce, std::uint8_t* out, std:
                                             ++handshake_sent_, payload, sizeof payload, out, capacity);
   nonce_ = host_nonce;
   waiting_ = true;
-  live_ = false;
   return n;
 }
 

@@ -10,14 +10,11 @@
 #include <cstdint>
 #include <string>
 
-#include "tandem/protocol/siphash.hpp"
+#include "tandem/protocol/session.hpp"
 
 namespace tandem::host {
 
-struct ProvisionedKey {
-  std::uint8_t id = 0;
-  protocol::SipHashKey key;
-};
+using protocol::ProvisionedKey;
 
 struct KeyFileResult {
   bool ok = false;
@@ -26,5 +23,9 @@ struct KeyFileResult {
 };
 
 KeyFileResult readKeyFile(const std::string& path);
+
+// Writes `key` as a new key file of mode 0600 (for tests and commissioning tools); throws
+// std::runtime_error naming the file if it exists or cannot be written.
+void writeKeyFile(const std::string& path, const ProvisionedKey& key);
 
 }  // namespace tandem::host

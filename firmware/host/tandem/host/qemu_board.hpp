@@ -9,19 +9,27 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tandem/host/transport.hpp"
 #include "tandem/net/udp_endpoint.hpp"
+#include "tandem/protocol/session.hpp"
 
 namespace tandem::host {
 
 struct QemuOptions {
   std::string image;                  // the .elf to run
-  std::vector<std::string> settings;  // `key=value` for the image (semihosting arguments)
-  bool count_instructions = false;    // -icount shift=7: exact instruction counts in tick_cost
-  std::string pcap;                   // if set: every frame on the wire, as QEMU saw it (filter-dump)
+  std::vector<std::string> settings;  // `key=value` for the image (semihosting arguments), range-checked
+  // The link: authenticated under the key of `key_file` (mode 0600, read by the image
+  // through semihosting: never a key on QEMU's command line, which every local user can
+  // read) or, without one, under the test key (written to the run's private folder);
+  // `authenticated = false` runs the development images' unauthenticated link (auth=off).
+  bool authenticated = true;
+  std::string key_file;
+  bool count_instructions = false;  // -icount shift=7: exact instruction counts in tick_cost
+  std::string pcap;                 // if set: every frame on the wire, as QEMU saw it (filter-dump)
   std::string qemu = "qemu-system-arm";
   double start_timeout_s = 30.0;
 };
@@ -43,12 +51,16 @@ class QemuBoard : public Transport {
   std::size_t receive(std::uint8_t* data, std::size_t capacity, double timeout_s) override;
   std::string diagnostics() const override { return "console: " + console(); }
 
-  // One raw Ethernet frame out; the next frame in within `timeout_s` (0: none), whatever it is.
+  // One raw Ethernet frame out (throws if QEMU takes none for kSendTimeout_s); the next
+  // frame in within `timeout_s` (0: none), whatever it is.
+  static constexpr double kSendTimeout_s = 2.0;
   void sendFrame(const std::uint8_t* frame, std::size_t size);
   std::size_t receiveFrame(std::uint8_t* frame, std::size_t capacity, double timeout_s);
   // The image's semihosting output so far.
   std::string console() const;
   const net::UdpEndpoint& endpoint() const { return endpoint_; }
+  // The key the image was given (none: the unauthenticated link), for the host's FirmwareLink.
+  const std::optional<protocol::ProvisionedKey>& key() const { return key_; }
   // Stops QEMU; returns its exit status (-1 if it had to be killed).
   int stop();
 
@@ -56,6 +68,7 @@ class QemuBoard : public Transport {
   void resolve(double timeout_s);  // ARP for the board's MAC
 
   std::string directory_;
+  std::optional<protocol::ProvisionedKey> key_;
   int pid_ = -1;
   int socket_ = -1;
   net::UdpEndpoint endpoint_;

@@ -27,6 +27,7 @@ struct EndpointCounters {
   std::uint32_t udp_checksum = 0;  // checksum wrong
   std::uint32_t udp_port = 0;      // destination port not ours
   std::uint32_t icmp = 0;          // malformed, checksum wrong, or not an echo request
+  std::uint32_t icmp_limited = 0;  // an echo request sooner than the echo limit allows
   std::uint32_t source = 0;        // not from the configured host
 };
 
@@ -46,7 +47,7 @@ struct NetCounters {
   EndpointCounters endpoint;
   NicCounters nic;
 };
-constexpr int kNetCounterCount = 25;
+constexpr int kNetCounterCount = 26;
 static_assert(sizeof(NetCounters) == 4 * kNetCounterCount, "every counter is on the wire (netCounterFields)");
 
 // The counters in their order on the wire (const or not).
@@ -56,11 +57,11 @@ auto netCounterFields(Counters& k) {
   auto& e = k.endpoint;
   auto& n = k.nic;
   const std::array<Field, kNetCounterCount> fields = {
-      &e.received,     &e.delivered,   &e.arp_replies, &e.echo_replies, &e.sent,
-      &e.frame_size,   &e.mac_address, &e.ethertype,   &e.arp,          &e.ip_header,
-      &e.ip_checksum,  &e.ip_fragment, &e.ip_address,  &e.ip_protocol,  &e.udp_header,
-      &e.udp_checksum, &e.udp_port,    &e.icmp,        &e.source,       &n.rx_frames,
-      &n.rx_dropped,   &n.rx_errors,   &n.tx_frames,   &n.tx_dropped,   &n.link_up};
+      &e.received,     &e.delivered,   &e.arp_replies, &e.echo_replies, &e.sent,        &e.frame_size,
+      &e.mac_address,  &e.ethertype,   &e.arp,         &e.ip_header,    &e.ip_checksum, &e.ip_fragment,
+      &e.ip_address,   &e.ip_protocol, &e.udp_header,  &e.udp_checksum, &e.udp_port,    &e.icmp,
+      &e.icmp_limited, &e.source,      &n.rx_frames,   &n.rx_dropped,   &n.rx_errors,   &n.tx_frames,
+      &n.tx_dropped,   &n.link_up};
   return fields;
 }
 

@@ -14,15 +14,16 @@
 namespace tandem::net {
 
 struct EndpointConfig {
-  Address local;                // our MAC, IP and UDP port
-  std::uint32_t peer_ip = 0;    // accept datagrams only from this IP (0: any unicast)
-  std::uint16_t peer_port = 0;  // ... and this port (0: any)
+  Address local;                       // our MAC, IP and UDP port
+  std::uint32_t peer_ip = 0;           // accept datagrams only from this IP (0: any unicast)
+  std::uint16_t peer_port = 0;         // ... and this port (0: any)
+  std::uint32_t echo_interval_ms = 0;  // at most one echo reply per this many ms (0: no limit)
 };
 
 enum class Received {
   kNothing,    // dropped (counted) or nothing to do
   kReply,      // reply() holds an ARP reply or ICMP echo reply to transmit
-  kDatagram,   // payload() holds a UDP payload for us; its sender is now the peer
+  kDatagram,   // payload() holds a UDP payload for us, from sender()
   kNeighbour,  // an ARP reply to us: neighbour() is its sender
 };
 
@@ -30,8 +31,8 @@ class UdpEndpoint {
  public:
   explicit UdpEndpoint(const EndpointConfig& config) : config_(config) {}
 
-  // Validates one Ethernet frame (without its FCS).
-  Received receive(const std::uint8_t* frame, std::size_t size);
+  // Validates one Ethernet frame (without its FCS), received at `now_ms` (for the echo limit).
+  Received receive(const std::uint8_t* frame, std::size_t size, std::uint32_t now_ms = 0);
   // Wraps `payload` in Ethernet, IPv4 and UDP to the peer; returns the frame's size, or 0
   // without a peer or if it does not fit.
   std::size_t wrap(const std::uint8_t* payload, std::size_t length, std::uint8_t* out, std::size_t capacity);
@@ -42,6 +43,10 @@ class UdpEndpoint {
     peer_ = peer;
     has_peer_ = true;
   }
+  // The last datagram's sender becomes the peer (once the datagram's content is accepted:
+  // an address is never learned from a datagram that is dropped above this layer).
+  void acceptSender() { setPeer(sender_); }
+  const Address& sender() const { return sender_; }
   bool hasPeer() const { return has_peer_; }
   const Address& peer() const { return peer_; }
   const Address& local() const { return config_.local; }
@@ -64,7 +69,11 @@ class UdpEndpoint {
 
   EndpointConfig config_;
   Address peer_;
+  Address sender_;
   bool has_peer_ = false;
+  std::uint32_t now_ms_ = 0;
+  std::uint32_t last_echo_ms_ = 0;
+  bool have_echo_ = false;
   Address neighbour_;
   std::uint16_t ip_id_ = 0;
   const std::uint8_t* payload_ = nullptr;

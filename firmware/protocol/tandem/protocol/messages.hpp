@@ -12,6 +12,7 @@
 #include "tandem/net/net_counters.hpp"
 #include "tandem/protocol/frame.hpp"
 #include "tandem/protocol/frame_parser.hpp"
+#include "tandem/protocol/session.hpp"
 
 namespace tandem::protocol {
 
@@ -24,24 +25,61 @@ enum BoardStatus : std::uint32_t {
 
 // The board's link counters, reported in every command frame.
 struct LinkCounters {
-  ParserCounters parser;             // the board's frame parser
-  std::uint32_t malformed = 0;       // valid frame, but wrong type, length or content
-  std::uint32_t watchdog_trips = 0;  // times the watchdog put the controller in its safe state
+  ParserCounters parser;              // the frame parser (unauthenticated link)
+  std::uint32_t malformed = 0;        // valid frame, but wrong type, length or content
+  std::uint32_t watchdog_trips = 0;   // times the watchdog put the controller in its safe state
+  SessionCounters session;            // the session (authenticated link), by reason
+  std::uint32_t too_early = 0;        // measurements sooner than the tick interval after the last tick
+  std::uint32_t late = 0;             // measurements older than the allowed age when served
+  std::uint32_t send_failed = 0;      // frames the board could not hand to its interface
+  std::uint32_t max_idle_gap_ms = 0;  // longest time between two watchdog checks (idle())
 };
-constexpr int kLinkCounterCount = 11;
+constexpr int kLinkCounterCount = 27;
 static_assert(sizeof(LinkCounters) == 4 * kLinkCounterCount,
               "every counter is on the wire (linkCounterFields)");
 
-// The counters in their order on the wire (const or not).
+// The counters in their order on the wire (const or not), and their names.
 template <class Counters>
 auto linkCounterFields(Counters& k) {
   using Field = decltype(&k.malformed);
+  auto& p = k.parser;
+  auto& s = k.session;
   const std::array<Field, kLinkCounterCount> fields = {
-      &k.parser.frames,          &k.parser.corrupted,    &k.parser.truncated, &k.parser.oversized,
-      &k.parser.bad_version,     &k.parser.out_of_order, &k.parser.replayed,  &k.parser.lost,
-      &k.parser.discarded_bytes, &k.malformed,           &k.watchdog_trips};
+      &p.frames,         &p.corrupted,         &p.truncated,     &p.oversized,       &p.bad_version,
+      &p.out_of_order,   &p.replayed,          &p.lost,          &p.discarded_bytes, &k.malformed,
+      &k.watchdog_trips, &s.accepted,          &s.handshakes,    &s.datagram_size,   &s.bad_sync,
+      &s.bad_version,    &s.unknown_key,       &s.wrong_session, &s.auth_failed,     &s.replayed,
+      &s.out_of_order,   &s.handshake_refused, &s.malformed,     &k.too_early,       &k.late,
+      &k.send_failed,    &k.max_idle_gap_ms};
   return fields;
 }
+constexpr std::array<const char*, kLinkCounterCount> kLinkCounterNames = {"frames",
+                                                                          "corrupted",
+                                                                          "truncated",
+                                                                          "oversized",
+                                                                          "bad_version",
+                                                                          "out_of_order",
+                                                                          "replayed",
+                                                                          "lost",
+                                                                          "discarded_bytes",
+                                                                          "malformed",
+                                                                          "watchdog_trips",
+                                                                          "session_accepted",
+                                                                          "handshakes",
+                                                                          "datagram_size",
+                                                                          "bad_sync",
+                                                                          "session_bad_version",
+                                                                          "unknown_key",
+                                                                          "wrong_session",
+                                                                          "auth_failed",
+                                                                          "session_replayed",
+                                                                          "session_out_of_order",
+                                                                          "handshake_refused",
+                                                                          "session_malformed",
+                                                                          "too_early",
+                                                                          "late",
+                                                                          "send_failed",
+                                                                          "max_idle_gap_ms"};
 
 // What the board answers: the controller's command plus the board's view of the link.
 template <int N>

@@ -22,6 +22,13 @@
 
 namespace tandem::protocol {
 
+// A provisioned key: the 128-bit key a link's sessions are derived from, and its id (1 .. 255)
+// as frames carry it.
+struct ProvisionedKey {
+  std::uint8_t id = 0;
+  SipHashKey key;
+};
+
 // Datagrams dropped, by reason, and what was accepted.
 struct SessionCounters {
   std::uint32_t accepted = 0;       // session frames delivered
@@ -101,8 +108,9 @@ class HostSession : public SessionLink {
  public:
   HostSession(const SipHashKey& master, std::uint8_t key_id) : SessionLink(master, key_id) {}
 
-  // Begins a handshake with a fresh random nonce: the hello to send (its size), after which
-  // the old session, if any, takes no more frames.
+  // Begins a handshake with a fresh random nonce: the hello to send (its size). A live
+  // session goes on until the welcome to this hello (a board whose session lives refuses
+  // the hello, and the two carry on).
   std::size_t hello(std::uint64_t host_nonce, std::uint8_t* out, std::size_t capacity);
   enum class Event { kDropped, kLive, kFrame };
   // One datagram as received. kLive: the welcome to the latest hello; the session is live.
