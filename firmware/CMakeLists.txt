@@ -105,6 +105,15 @@ target_link_libraries(tandem-cost PRIVATE tandem_board tandem_board_setup tandem
 target_link_options(tandem-cost PRIVATE ${board_link_options})
 set_target_properties(tandem-cost PROPERTIES SUFFIX .elf)
 
+# The link's costs (instructions under -icount): firmware.LinkCost checks the budgets.
+add_executable(tandem-link-cost app/link_cost_main.cpp)
+target_compile_definitions(tandem-link-cost PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
+                           TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp")
+target_link_libraries(tandem-link-cost PRIVATE tandem_board tandem_link_server tandem_board_setup tandem_protocol
+                      tandem_task_${TANDEM_FIRMWARE_TASK} tandem_robot_Fr3)
+target_link_options(tandem-link-cost PRIVATE ${board_link_options})
+set_target_properties(tandem-link-cost PROPERTIES SUFFIX .elf)
+
 # Static worst-case stack of the tick and of the main loop (with an interrupt on top), from
 # the objects' call graphs; the build fails above the budgets (the linker reserves 64 KiB).
 set(TANDEM_STACK_BUDGET_TICK 10240 CACHE STRING "worst-case stack of one tick (bytes)")

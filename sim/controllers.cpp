@@ -1,6 +1,8 @@
 #include "controllers.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <thread>
 
 #include "fr3_setup.hpp"
 #include "tandem/so3.hpp"
@@ -60,12 +62,14 @@ constexpr std::uint64_t kHoldPeriods = 10;
 }  // namespace
 
 FirmwareController::FirmwareController(const std::string& image, const std::string& faults,
-                                       std::uint32_t watchdog_ms)
+                                       std::uint32_t watchdog_ms, double period_s)
     : board_(firmwareOptions(image, watchdog_ms)),
       injector_(faults.empty()
                     ? nullptr
                     : std::make_unique<host::FaultInjector>(board_, host::parseFaultRates(faults))),
-      link_(injector_ ? static_cast<host::Transport&>(*injector_) : board_, board_.key()) {
+      link_(injector_ ? static_cast<host::Transport&>(*injector_) : board_, board_.key()),
+      period_s_(period_s),
+      next_send_(std::chrono::steady_clock::now()) {
   held_.tau.setZero();
   // The session opens past the injector: its faults are the run's measurements'.
   if (injector_) injector_->setActive(false);
@@ -77,6 +81,12 @@ FirmwareController::FirmwareController(const std::string& image, const std::stri
 void FirmwareController::exchange(const Measurement<7>& m, Command<7>& cmd) {
   ++exchanges_;
   last_measurement_ = m;
+  if (period_s_ > 0) {  // a real host's rate: the next period, never a burst to catch up
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_send_) std::this_thread::sleep_until(next_send_);
+    next_send_ = std::max(next_send_, now) + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                 std::chrono::duration<double>(period_s_));
+  }
   const auto reply = link_.tryExchange(m, kReplyTimeoutS);
   if (reply) {
     consecutive_missed_ = 0;
@@ -109,6 +119,7 @@ LinkReport FirmwareController::finish() {
   r.stale_answers = link_.staleAnswers();
   r.heartbeats = link_.heartbeats();
   r.handshakes = link_.handshakes();
+  r.host_session = link_.sessionCounters();
   r.recovering = recovering_;
   r.safe = safe_;
   r.last_status = held_.status;

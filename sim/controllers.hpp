@@ -7,6 +7,7 @@
 //             through a seeded fault injector.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -76,18 +77,19 @@ class GuidingController : public Controller {
 
 // What the firmware-in-the-loop link did over a run.
 struct LinkReport {
-  std::uint64_t exchanges = 0;       // measurements sent
-  std::uint64_t missed = 0;          // steps without an answer (the last command held, then zero)
-  std::uint64_t answers = 0;         // answers to the measurement just sent
-  std::uint64_t stale_answers = 0;   // answers to an earlier measurement (a stale frame that acted)
-  std::uint64_t heartbeats = 0;      // heartbeats received (board in its safe state)
-  std::uint64_t handshakes = 0;      // sessions the host opened
-  std::uint64_t recovering = 0;      // answers with kStatusRecovering
-  std::uint64_t safe = 0;            // answers with kStatusSafeState
-  std::uint32_t last_status = 0;     // the last answer's controller status
-  std::uint64_t closing_answer = 0;  // 1 if the closing exchange (past the injector) ran
-  host::FaultCounts faults;          // what the injector did
-  protocol::LinkCounters board;      // the board's counters, from its last command frame
+  std::uint64_t exchanges = 0;             // measurements sent
+  std::uint64_t missed = 0;                // steps without an answer (the last command held, then zero)
+  std::uint64_t answers = 0;               // answers to the measurement just sent
+  std::uint64_t stale_answers = 0;         // answers to an earlier measurement (a stale frame that acted)
+  std::uint64_t heartbeats = 0;            // heartbeats received (board in its safe state)
+  std::uint64_t handshakes = 0;            // sessions the host opened
+  std::uint64_t recovering = 0;            // answers with kStatusRecovering
+  std::uint64_t safe = 0;                  // answers with kStatusSafeState
+  std::uint32_t last_status = 0;           // the last answer's controller status
+  std::uint64_t closing_answer = 0;        // 1 if the closing exchange (past the injector) ran
+  host::FaultCounts faults;                // what the injector did
+  protocol::SessionCounters host_session;  // what the host's session took and dropped
+  protocol::LinkCounters board;            // the board's counters, from its last command frame
   net::NetCounters board_net;
 };
 
@@ -95,7 +97,10 @@ class FirmwareController : public Controller {
  public:
   // `faults`: the injector's settings (parseFaultRates), empty for none; `watchdog_ms` the
   // board's (its clock is the host's real time: see firmware/README.md).
-  FirmwareController(const std::string& image, const std::string& faults, std::uint32_t watchdog_ms);
+  // `period_s` > 0: measurements go out no sooner than one period apart in wall time (a
+  // real host's rate); 0: as soon as the last one is answered.
+  FirmwareController(const std::string& image, const std::string& faults, std::uint32_t watchdog_ms,
+                     double period_s = 0.0);
   void exchange(const Measurement<7>& m, Command<7>& cmd) override;
   // Ends the run: one more exchange of the last measurement past the fault injector (the
   // board's counters then cover every faulted datagram), and what the link did.
@@ -107,6 +112,8 @@ class FirmwareController : public Controller {
   host::FirmwareLink<7> link_;
   Command<7> held_;
   Measurement<7> last_measurement_;
+  double period_s_;
+  std::chrono::steady_clock::time_point next_send_;
   std::uint64_t exchanges_ = 0, missed_ = 0, consecutive_missed_ = 0, recovering_ = 0, safe_ = 0;
 };
 

@@ -105,7 +105,13 @@ nlohmann::json linkReportJson(const LinkReport& r) {
     board[protocol::kLinkCounterNames[i++]] = *v;
   const net::EndpointCounters& e = r.board_net.endpoint;
   const net::NicCounters& n = r.board_net.nic;
+  nlohmann::json host;
+  std::size_t k = 0;
+  for (const std::uint32_t* v : protocol::sessionCounterFields(r.host_session))
+    host[protocol::kSessionCounterNames[k++]] = *v;
   return {{"exchanges", r.exchanges},
+          {"answered_fraction", r.exchanges > 0 ? static_cast<double>(r.answers) / r.exchanges : 0.0},
+          {"host", host},
           {"missed", r.missed},
           {"answers", r.answers},
           {"stale_answers", r.stale_answers},
@@ -123,7 +129,17 @@ nlohmann::json linkReportJson(const LinkReport& r) {
             {"reordered", r.faults.reordered},
             {"delayed", r.faults.delayed},
             {"bursts", r.faults.bursts},
-            {"burst_dropped", r.faults.burst_dropped}}},
+            {"burst_dropped", r.faults.burst_dropped},
+            {"forged", r.faults.forged},
+            {"seq_jumps", r.faults.seq_jumps},
+            {"forged_commands", r.faults.forged_commands},
+            {"second_host", r.faults.second_host},
+            {"parser_bombs", r.faults.parser_bombs},
+            {"replayed_after_trip", r.faults.replayed_after_trip},
+            {"flooded", r.faults.flooded},
+            {"flood_refused", r.faults.flood_refused},
+            {"pings", r.faults.pings},
+            {"pings_refused", r.faults.pings_refused}}},
           {"board", board},
           {"board_network",
            {{"received", e.received},
@@ -131,6 +147,8 @@ nlohmann::json linkReportJson(const LinkReport& r) {
             {"dropped", e.frame_size + e.mac_address + e.ethertype + e.arp + e.ip_header + e.ip_checksum +
                             e.ip_fragment + e.ip_address + e.ip_protocol + e.udp_header + e.udp_checksum +
                             e.udp_port + e.icmp + e.icmp_limited + e.source},
+            {"echo_replies", e.echo_replies},
+            {"icmp_limited", e.icmp_limited},
             {"rx_frames", n.rx_frames},
             {"rx_dropped", n.rx_dropped},
             {"rx_errors", n.rx_errors},
@@ -146,6 +164,7 @@ struct RunRequest {
   std::uint32_t watchdog_ms = 200;
   double seconds = -1.0;
   bool no_figures = false;
+  bool real_time = false;
 };
 
 // Runs the scenario, writes its outputs to `out` and returns its summary. A scenario that is
@@ -206,13 +225,14 @@ nlohmann::json simulate(const RunRequest& q, const std::string& out) {
     summary["core"] = {{"real_time_factor", core_run.realTimeFactor()}, {"wall_s", core_run.wall_seconds}};
   }
   if (q.controller == "firmware" || q.controller == "both") {
-    FirmwareController f(q.image, q.link_faults, q.watchdog_ms);
+    FirmwareController f(q.image, q.link_faults, q.watchdog_ms, q.real_time ? task.params.dt : 0.0);
     options.label = "tandem-sim firmware";
     firmware_run = runScenario(sc, task, f, options);
     summary["firmware"] = {{"real_time_factor", firmware_run.realTimeFactor()},
                            {"wall_s", firmware_run.wall_seconds},
                            {"image", q.image},
                            {"watchdog_ms", q.watchdog_ms},
+                           {"real_time", q.real_time},
                            {"link", linkReportJson(f.finish())}};
   }
   const RunResult& run = q.controller == "firmware" ? firmware_run : core_run;
@@ -288,9 +308,14 @@ int main(int argc, char** argv) {
   app.add_option(
       "--link-faults", q.link_faults,
       "faults on the firmware's link: drop=,corrupt=,duplicate=,reorder=,delay= (rates), delay_s=, "
-      "burst_every=, burst_length=, burst_s=, seed=");
+      "burst_every=, burst_length=, burst_s=, seed=; attacks: forge=, seq_jump=, forge_command=, "
+      "second_host=, "
+      "parser_bomb= (rates), replay_after_trip=1, flood=, ping_flood= (per second)");
   app.add_option("--watchdog-ms", q.watchdog_ms, "the image's watchdog (its clock is the host's real time)")
-      ->check(CLI::Range(1u, 100000u));
+      ->check(CLI::Range(2u, 1000u));
+  app.add_flag("--real-time", q.real_time,
+               "the host sends its measurements one period apart in wall time, as a real 1 kHz host "
+               "(--controller firmware; otherwise as fast as the image answers)");
   app.add_option("--out", out, "output folder (created)")->required();
   app.add_option("--seconds", q.seconds, "simulated time instead of the scenario's (s)")
       ->check(CLI::Range(0.01, 3600.0));

@@ -123,6 +123,10 @@ echo \"$out\"; [ $code -eq 2 ] && echo \"$out\" | grep -q 'Errors (2 failures, 3
 add_test(NAME firmware.SelfCheckEqualsHost
          COMMAND sh -c "target=$(${qemu_line} ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-self-check.elf | tr -d '\\r'); \
 host=$($<TARGET_FILE:tandem_host_self_check>); echo \"$target\"; [ -n \"$host\" ] && [ \"$target\" = \"$host\" ]")
+# The link's costs on the M7 (instructions under -icount): a forged frame, the worst datagram
+# and the authentication's added cost per exchange within their budgets.
+add_test(NAME firmware.LinkCost COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_link_cost.py
+         ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-link-cost.elf)
 # The image itself refuses a setting out of its range (the host refuses them before QEMU
 # starts, so the image is started here directly): it names the setting and exits with 2.
 add_test(NAME firmware.ImageRefusesSettingsOutOfRange

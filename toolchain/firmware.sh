@@ -97,6 +97,8 @@ if [ "$cost" = "--cost" ]; then
   "$host/firmware/host/tandem-replay" --image "$image" --recording "$out/button_press_10s.tlog" --count \
     --csv "$out/tick_cost.csv" --summary "$out/tick_cost.json"
   gnuplot -e "dir='$out'" toolchain/plot_tick_cost.gp
+  echo "== the link's costs on the M7 (instructions under -icount; budgets checked):"
+  python3 tests/firmware/check_link_cost.py build/firmware/firmware/tandem-link-cost.elf --out "$out/link_cost.txt"
   echo "== exchanges per second and round trips on the emulated Ethernet (no -icount; a benchmark, not a test):"
   "$host/firmware/host/tandem-replay" --image "$image" --recording "$out/button_press_10s.tlog" \
     --csv "$out/link_round_trip.csv" --summary "$out/link_round_trip.json"

@@ -8,6 +8,7 @@
 // whether it tripped on a loaded machine (heartbeats are skipped, sequence numbers live
 // across a trip). Needs the firmware build (TANDEM_FIRMWARE_IMAGE).
 #include "ready_measurement.hpp"
+#include "tandem/host/fault_injector.hpp"
 #include "tandem/host/firmware_link.hpp"
 #include "tandem/host/key_file.hpp"
 #include "tandem/host/qemu_board.hpp"
@@ -15,6 +16,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <vector>
 
 #include <CppUTest/TestHarness.h>
@@ -378,6 +382,51 @@ TEST(FirmwareLink, WatchdogHoldsTheSafeStateUntilMeasurementsReturn) {
   LONGS_EQUAL(p.input.recovery_ticks - 1, recovering);
   CHECK((reply.command.status & kStatusSafeState) == 0);
   LONGS_EQUAL(1, reply.counters.watchdog_trips);
+}
+
+// A flood of forged datagrams beside the link, then the host falls silent: the board's
+// watchdog still trips and its heartbeats come (the service loop runs idle() after a bounded
+// number of frames); the flood stops, and the link takes measurements again in the same
+// session. Under the flood QEMU's LAN9118 may drop a frame when its receive FIFO is full
+// (uncounted: the model has no RX_DROP), the host's too: so the flood phase asks for 50
+// answers, not for every measurement answered. The heartbeats' spacing and the answered
+// share are printed (figures: they depend on QEMU's speed).
+TEST(FirmwareLink, AFloodStopsNeitherTheWatchdogNorTheLink) {
+  host::QemuBoard board(options("watchdog_ms=50"));
+  host::FaultInjector flood(board, host::parseFaultRates("flood=5000,seed=3"));
+  host::FirmwareLink<7> link(flood, board.key());
+  int k = 0;
+  for (; link.answers() < 50 && k < 5000; ++k) link.tryExchange(measurement(k), 1.0);
+  LONGS_EQUAL(50, link.answers());
+  CommandMessage<7> beat;
+  int heartbeats = 0;
+  double longest_s = 0;
+  auto last = std::chrono::steady_clock::now();
+  while (heartbeats < 10 && link.receive(beat, 10.0)) {
+    if ((beat.board_status & kBoardHeartbeat) == 0) continue;  // an answer that came late
+    const auto now = std::chrono::steady_clock::now();
+    if (heartbeats > 0) longest_s = std::max(longest_s, std::chrono::duration<double>(now - last).count());
+    last = now;
+    CHECK((beat.command.status & kStatusSafeState) != 0);
+    ++heartbeats;
+  }
+  LONGS_EQUAL(10, heartbeats);
+  flood.setActive(false);
+  const std::uint64_t session = link.sessionId();
+  ControllerParams<7> p;
+  CommandMessage<7> reply;
+  for (int j = 0; j < p.input.recovery_ticks + 2; ++j, ++k) reply = link.exchange(measurement(k));
+  CHECK((reply.command.status & kStatusSafeState) == 0);
+  CHECK(link.sessionId() == session);
+  CHECK(reply.counters.session.auth_failed > 0);
+  LONGS_EQUAL(0, reply.counters.session.handshake_refused);
+  LONGS_EQUAL(0, link.sessionCounters().auth_failed);
+  std::printf(
+      "\n  flood: 50 answers in %d measurements; %llu forged datagrams taken by the wire, %u failed their "
+      "tag at the board; heartbeats every 50 ms, the longest gap %.1f ms; the board's longest pass "
+      "between watchdog checks %u ms\n",
+      k - p.input.recovery_ticks - 2, static_cast<unsigned long long>(flood.counts().flooded),
+      reply.counters.session.auth_failed, 1e3 * longest_s, reply.counters.max_idle_gap_ms);
 }
 
 TEST(FirmwareLink, NamesAMissingImage) {

@@ -148,9 +148,6 @@ set(link_run --scenario ${scenarios}/button_press.yaml --controller firmware --s
     --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
 set(l firmware.link)
 set(link_identities
-  --sum ${l}.board.auth_failed == ${l}.injected.corrupted
-  --sum ${l}.board.session_replayed == ${l}.injected.duplicated
-  --sum ${l}.board.session_out_of_order == ${l}.injected.reordered
   --sum ${l}.board.session_accepted == ${l}.answers+${l}.closing_answer
   --sum ${l}.answers+${l}.missed == ${l}.exchanges
   --sum ${l}.board.session_accepted+${l}.injected.dropped+${l}.injected.corrupted+${l}.injected.reordered+${l}.injected.burst_dropped
@@ -159,9 +156,9 @@ set(link_identities
   --check ${l}.board.handshakes == 1
   --check ${l}.board.frames == 0
   --check ${l}.stale_answers == 0
-  --check ${l}.board.malformed == 0
-  --check ${l}.board_network.dropped == 0
-  --check ${l}.board_network.rx_dropped == 0)
+  --check ${l}.board.malformed == 0)
+# Nothing dropped below the link (frames, headers), for the runs without network attacks.
+set(link_network_clean --check ${l}.board_network.dropped == 0 --check ${l}.board_network.rx_dropped == 0)
 foreach(rates "1:0.01:0.001" "10:0.1:0.01")  # percent: drop rate, rate of the other faults
   string(REPLACE ":" ";" rates ${rates})
   list(GET rates 0 loss)
@@ -169,21 +166,63 @@ foreach(rates "1:0.01:0.001" "10:0.1:0.01")  # percent: drop rate, rate of the o
   list(GET rates 2 other)
   add_test(NAME sim.FirmwareLinkLoss${loss} COMMAND ${check} --out ${out}/link_loss${loss}
     ${link_identities}
+    ${link_network_clean}
+    --sum ${l}.board.auth_failed == ${l}.injected.corrupted
+    --sum ${l}.board.session_replayed == ${l}.injected.duplicated
+    --sum ${l}.board.session_out_of_order == ${l}.injected.reordered
     --sum ${l}.recovering_answers == 9*${l}.board.watchdog_trips
     --check ${l}.injected.dropped ">" 0
     --check ${l}.injected.corrupted ">" 0
     -- ${link_run} --watchdog-ms 1000
        --link-faults drop=${drop},corrupt=${other},duplicate=${other},reorder=${other},delay=${other},seed=${loss})
 endforeach()
+# ... and after each burst (each trip) the 15 datagrams sent before it again: all old.
 add_test(NAME sim.FirmwareLinkBursts COMMAND ${check} --out ${out}/link_bursts
   ${link_identities}
+  ${link_network_clean}
+  --sum ${l}.board.session_replayed+${l}.board.session_out_of_order == ${l}.injected.replayed_after_trip
+  --check ${l}.injected.replayed_after_trip == 45
+  --check ${l}.board.auth_failed == 0
   --sum ${l}.board.watchdog_trips == ${l}.injected.bursts
   --check ${l}.injected.bursts == 3
   --sum ${l}.heartbeats ">=" 2*${l}.injected.bursts
   --sum ${l}.recovering_answers == 9*${l}.injected.bursts
   --check ${l}.last_status == 0
   --check metrics.pressed == true
-  -- ${link_run} --watchdog-ms 500 --link-faults burst_every=3000,burst_length=200,burst_s=1.6,seed=4)
+  -- ${link_run} --watchdog-ms 500 --link-faults burst_every=3000,burst_length=200,burst_s=1.6,replay_after_trip=1,seed=4)
+
+# Attacks without the key, beside the image in the loop: forged measurements, sequence jumps,
+# forged commands to the host, a second host replaying from another port, parser bombs, an
+# echo flood. Each is counted by its reason where it lands and none is answered or acts.
+add_test(NAME sim.FirmwareLinkAttacks COMMAND ${check} --out ${out}/link_attacks
+  ${link_identities}
+  --sum ${l}.board_network.dropped == ${l}.board_network.icmp_limited
+  --check ${l}.board_network.rx_dropped == 0
+  --sum ${l}.board.auth_failed == ${l}.injected.forged+${l}.injected.seq_jumps
+  --sum ${l}.board.datagram_size == ${l}.injected.parser_bombs
+  --sum ${l}.board.session_replayed == ${l}.injected.second_host
+  --sum ${l}.host.auth_failed == ${l}.injected.forged_commands
+  --check ${l}.board.handshake_refused == 0
+  --check ${l}.injected.forged ">" 0
+  --check ${l}.injected.seq_jumps ">" 0
+  --check ${l}.injected.forged_commands ">" 0
+  --check ${l}.injected.second_host ">" 0
+  --check ${l}.injected.parser_bombs ">" 0
+  --sum ${l}.board_network.echo_replies+${l}.board_network.icmp_limited "<=" ${l}.injected.pings
+  --check ${l}.board_network.icmp_limited ">" 0
+  -- ${link_run} --watchdog-ms 1000
+     --link-faults forge=0.01,seq_jump=0.01,forge_command=0.01,second_host=0.01,parser_bomb=0.01,ping_flood=200,seed=6)
+# A flood of forged datagrams (5,000 a second, copies of the host's latest with a random tag)
+# beside a host at its real 1 kHz: no forged datagram acts or is answered. How many reach
+# the board (QEMU drops some when its queue is full), the answered share and the board's
+# longest pass between watchdog checks depend on the machine: figures, not verdicts
+# (firmware/README.md).
+add_test(NAME sim.FirmwareLinkFlood COMMAND ${check} --out ${out}/link_flood
+  ${link_identities}
+  --sum ${l}.board.auth_failed "<=" ${l}.injected.flooded
+  --check ${l}.board.auth_failed ">" 0
+  --check ${l}.host.auth_failed == 0
+  -- ${link_run} --watchdog-ms 1000 --real-time --link-faults flood=5000,seed=7)
 
 # A bad scenario file: the error names the file, the line and the key.
 add_test(NAME sim.ScenarioErrorNamesLine COMMAND tandem-sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml

@@ -264,3 +264,25 @@ TEST(Net, RateLimitsEchoReplies) {
   LONGS_EQUAL(990, board.counters().icmp_limited);
   LONGS_EQUAL(10, board.counters().echo_replies);
 }
+
+// The word-wise sum against RFC 1071's definition summed here byte pair by byte pair, on
+// random data of every length up to 70 at every alignment, split into two calls (the UDP
+// pseudo-header's way) at every even point.
+TEST(Net, ChecksumEqualsItsDefinitionAtEveryLengthAndAlignment) {
+  std::uint8_t data[80];
+  std::uint32_t x = 12345;
+  for (std::uint8_t& b : data) b = static_cast<std::uint8_t>((x = x * 1103515245u + 12345u) >> 24);
+  for (std::size_t offset = 0; offset < 4; ++offset) {
+    for (std::size_t size = 0; size <= 70; ++size) {
+      const std::uint8_t* p = data + offset;
+      std::uint32_t sum = 0;
+      for (std::size_t i = 0; i < size; i += 2)
+        sum += static_cast<std::uint32_t>(p[i] << 8 | (i + 1 < size ? p[i + 1] : 0));
+      while (sum >> 16) sum = (sum & 0xFFFFu) + (sum >> 16);
+      const std::uint16_t expected = static_cast<std::uint16_t>(~sum);
+      LONGS_EQUAL(expected, internetChecksum(p, size));
+      for (std::size_t split = 0; split <= size; split += 2)
+        LONGS_EQUAL(expected, checksumFinish(checksumAdd(checksumAdd(0, p, split), p + split, size - split)));
+    }
+  }
+}

@@ -205,3 +205,38 @@ TEST(Session, ASessionWhoseNumbersRanOutTakesNoMoreFrames) {
   Datagram none;
   LONGS_EQUAL(0, tired.seal(FrameType::kMeasurement, payload, sizeof payload, none.bytes, sizeof none.bytes));
 }
+
+TEST(Session, AForgedFrameFarAheadDoesNotSilenceTheHost) {
+  handshake(21, 31);
+  Datagram first;
+  first.size = board.seal(FrameType::kCommand, payload, sizeof payload, first.bytes, sizeof first.bytes);
+  Datagram jump = first;
+  putU32(jump.bytes + 16, 0x80000001u);  // sequence 2^31 + 1: its tag no longer verifies
+  LONGS_EQUAL(static_cast<int>(HostSession::Event::kDropped),
+              static_cast<int>(host.receive(jump.bytes, jump.size, frame)));
+  LONGS_EQUAL(1, host.counters().auth_failed);
+  // The board's frames go on being taken.
+  LONGS_EQUAL(static_cast<int>(HostSession::Event::kFrame),
+              static_cast<int>(host.receive(first.bytes, first.size, frame)));
+  Datagram second;
+  second.size = board.seal(FrameType::kCommand, payload, sizeof payload, second.bytes, sizeof second.bytes);
+  LONGS_EQUAL(static_cast<int>(HostSession::Event::kFrame),
+              static_cast<int>(host.receive(second.bytes, second.size, frame)));
+  LONGS_EQUAL(2, frame.sequence);
+}
+
+TEST(Session, AHelloOnALiveLinkLeavesTheHostsSessionUntilItsWelcome) {
+  handshake(41, 51);
+  Datagram hello;
+  hello.size = host.hello(42, hello.bytes, sizeof hello.bytes);
+  CHECK(host.live());  // the old session goes on while the hello is out
+  LONGS_EQUAL(static_cast<int>(BoardSession::Event::kDropped), static_cast<int>(toBoard(hello)));  // refused
+  LONGS_EQUAL(static_cast<int>(BoardSession::Event::kFrame), static_cast<int>(toBoard(measurement())));
+  // Taken where the board may begin a session: both sides move to the new one.
+  LONGS_EQUAL(static_cast<int>(BoardSession::Event::kWelcome), static_cast<int>(toBoard(hello, true, 52)));
+  LONGS_EQUAL(static_cast<int>(HostSession::Event::kLive),
+              static_cast<int>(host.receive(board.welcome(), board.welcomeSize(), frame)));
+  CHECK(host.id() == 52 && board.id() == 52);
+  LONGS_EQUAL(static_cast<int>(BoardSession::Event::kFrame), static_cast<int>(toBoard(measurement())));
+  LONGS_EQUAL(1, frame.sequence);
+}

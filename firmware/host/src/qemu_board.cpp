@@ -21,6 +21,7 @@
 
 #include "link_settings.hpp"
 #include "tandem/host/key_file.hpp"
+#include "tandem/net/internet_checksum.hpp"
 #include "tandem/protocol/test_key.hpp"
 #include "wait_readable.hpp"
 
@@ -241,6 +242,49 @@ void QemuBoard::send(const std::uint8_t* data, std::size_t size) {
   if (n == 0)
     throw std::runtime_error("a datagram of " + std::to_string(size) + " bytes does not fit a frame");
   sendFrame(frame, n);
+}
+
+bool QemuBoard::trySendFrame(const std::uint8_t* frame, std::size_t size) {
+  for (;;) {
+    if (::send(socket_, frame, size, MSG_DONTWAIT) == static_cast<ssize_t>(size)) return true;
+    if (errno == EINTR) continue;
+    if (errno == ENOBUFS || errno == EAGAIN) return false;
+    throw std::runtime_error("QEMU's network socket is gone (" + std::string(std::strerror(errno)) + "); " +
+                             diagnostics());
+  }
+}
+
+bool QemuBoard::trySend(const std::uint8_t* data, std::size_t size) {
+  std::uint8_t frame[net::kMaxFrame];
+  const std::size_t n = endpoint_.wrap(data, size, frame, sizeof frame);
+  return n > 0 && trySendFrame(frame, n);
+}
+
+bool QemuBoard::trySendFrom(std::uint16_t source_port, const std::uint8_t* data, std::size_t size) {
+  net::Address from = endpoint_.local();
+  from.port = source_port;
+  std::uint8_t frame[net::kMaxFrame];
+  const std::size_t n = net::writeUdpFrame(from, endpoint_.peer(), 1, data, size, frame, sizeof frame);
+  return n > 0 && trySendFrame(frame, n);
+}
+
+bool QemuBoard::trySendEcho(std::uint16_t sequence) {
+  constexpr std::size_t kData = 56;
+  std::uint8_t e[net::kMaxFrame] = {};
+  const net::Address& host = endpoint_.local();
+  const net::Address& board = endpoint_.peer();
+  net::putMac(e, board.mac);
+  net::putMac(e + 6, host.mac);
+  net::put16(e + 12, net::kEtherTypeIpv4);
+  std::uint8_t* icmp = e + net::kEthernetHeader + net::kIpv4Header;
+  icmp[0] = 8;  // echo request
+  net::put16(icmp + 4, 0x7467);
+  net::put16(icmp + 6, sequence);
+  for (std::size_t i = 0; i < kData; ++i) icmp[8 + i] = static_cast<std::uint8_t>(i);
+  net::put16(icmp + 2, net::internetChecksum(icmp, net::kIcmpHeader + kData));
+  net::writeIpv4Header(e + net::kEthernetHeader, host.ip, board.ip, net::kProtocolIcmp,
+                       net::kIcmpHeader + kData, sequence);
+  return trySendFrame(e, net::kEthernetHeader + net::kIpv4Header + net::kIcmpHeader + kData);
 }
 
 std::size_t QemuBoard::receive(std::uint8_t* data, std::size_t capacity, double timeout_s) {

@@ -1,11 +1,25 @@
 #include "tandem/protocol/siphash.hpp"
 
+#include <cstring>
+
 #include "tandem/protocol/frame.hpp"  // getU64
 
 namespace tandem::protocol {
 namespace {
 
 std::uint64_t rotateLeft(std::uint64_t x, int bits) { return (x << bits) | (x >> (64 - bits)); }
+
+// A little-endian word: one unaligned load where the machine is little-endian (the M7 and
+// x86-64; byte by byte it is five times slower on the M7), else byte by byte.
+std::uint64_t loadWord(const std::uint8_t* p) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  std::uint64_t v;
+  __builtin_memcpy(&v, p, sizeof v);  // inlined also where the build is freestanding
+  return v;
+#else
+  return getU64(p);
+#endif
+}
 
 // SipRound: the paper's ARX network on the four state words.
 void sipRound(std::uint64_t& v0, std::uint64_t& v1, std::uint64_t& v2, std::uint64_t& v3) {
@@ -48,18 +62,28 @@ void SipHash24::compress(std::uint64_t word) {
 void SipHash24::update(const std::uint8_t* data, std::size_t size) {
   length_ += size;
   std::size_t i = 0;
-  while (i < size) {
-    if (pending_size_ == 0 && size - i >= 8) {  // a whole word in place
-      compress(getU64(data + i));
-      i += 8;
-      continue;
-    }
-    pending_[pending_size_ % 8] = data[i++];
+  for (; i < size && pending_size_ != 0; ++i) {  // complete a word begun by an earlier call
+    pending_[pending_size_] = data[i];
     if (++pending_size_ == 8) {
-      compress(getU64(pending_));
+      compress(loadWord(pending_));
       pending_size_ = 0;
     }
   }
+  // Whole words in place, the state in locals: a store to it cannot alias `data`, so that
+  // the compiler keeps it in registers.
+  std::uint64_t v0 = v0_, v1 = v1_, v2 = v2_, v3 = v3_;
+  for (; size - i >= 8; i += 8) {
+    const std::uint64_t word = loadWord(data + i);
+    v3 ^= word;
+    sipRound(v0, v1, v2, v3);
+    sipRound(v0, v1, v2, v3);
+    v0 ^= word;
+  }
+  v0_ = v0;
+  v1_ = v1;
+  v2_ = v2;
+  v3_ = v3;
+  for (; i < size; ++i) pending_[pending_size_++] = data[i];
 }
 
 // The last word: the remaining bytes and the length's low byte in the top byte; then

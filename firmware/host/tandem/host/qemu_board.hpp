@@ -50,6 +50,9 @@ class QemuBoard : public Transport {
   void send(const std::uint8_t* data, std::size_t size) override;
   std::size_t receive(std::uint8_t* data, std::size_t capacity, double timeout_s) override;
   std::string diagnostics() const override { return "console: " + console(); }
+  bool trySend(const std::uint8_t* data, std::size_t size) override;
+  bool trySendFrom(std::uint16_t source_port, const std::uint8_t* data, std::size_t size) override;
+  bool trySendEcho(std::uint16_t sequence) override;
 
   // One raw Ethernet frame out (throws if QEMU takes none for kSendTimeout_s); the next
   // frame in within `timeout_s` (0: none), whatever it is.
@@ -66,6 +69,8 @@ class QemuBoard : public Transport {
 
  private:
   void resolve(double timeout_s);  // ARP for the board's MAC
+
+  bool trySendFrame(const std::uint8_t* frame, std::size_t size);  // one non-blocking try
 
   std::string directory_;
   std::optional<protocol::ProvisionedKey> key_;

@@ -22,6 +22,22 @@ class Transport {
   virtual bool lastSendDelivered() const { return true; }
   // What helps explain a silent board (the image's console), for error messages.
   virtual std::string diagnostics() const { return {}; }
+
+  // For the fault injector's attacks. One try, never waiting: false if the wire did not take
+  // it now (a flood does not wait for room).
+  virtual bool trySend(const std::uint8_t* data, std::size_t size) {
+    send(data, size);
+    return true;
+  }
+  // One datagram from another UDP source port of the same host (a second host on the
+  // network); false where the transport cannot.
+  virtual bool trySendFrom(std::uint16_t /*source_port*/, const std::uint8_t* /*data*/,
+                           std::size_t /*size*/) {
+    return false;
+  }
+  // One ICMP echo request to the board (56 bytes of data, as ping's); false where the
+  // transport cannot or the wire did not take it now.
+  virtual bool trySendEcho(std::uint16_t /*sequence*/) { return false; }
 };
 
 }  // namespace tandem::host

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 
 #include "tandem/controller.hpp"
 #include "tandem/net/net_counters.hpp"
@@ -43,14 +44,13 @@ template <class Counters>
 auto linkCounterFields(Counters& k) {
   using Field = decltype(&k.malformed);
   auto& p = k.parser;
-  auto& s = k.session;
-  const std::array<Field, kLinkCounterCount> fields = {
-      &p.frames,         &p.corrupted,         &p.truncated,     &p.oversized,       &p.bad_version,
-      &p.out_of_order,   &p.replayed,          &p.lost,          &p.discarded_bytes, &k.malformed,
-      &k.watchdog_trips, &s.accepted,          &s.handshakes,    &s.datagram_size,   &s.bad_sync,
-      &s.bad_version,    &s.unknown_key,       &s.wrong_session, &s.auth_failed,     &s.replayed,
-      &s.out_of_order,   &s.handshake_refused, &s.malformed,     &k.too_early,       &k.late,
-      &k.send_failed,    &k.max_idle_gap_ms};
+  std::array<Field, kLinkCounterCount> fields{};
+  std::size_t i = 0;
+  for (Field f : {&p.frames, &p.corrupted, &p.truncated, &p.oversized, &p.bad_version, &p.out_of_order,
+                  &p.replayed, &p.lost, &p.discarded_bytes, &k.malformed, &k.watchdog_trips})
+    fields[i++] = f;
+  for (Field f : sessionCounterFields(k.session)) fields[i++] = f;
+  for (Field f : {&k.too_early, &k.late, &k.send_failed, &k.max_idle_gap_ms}) fields[i++] = f;
   return fields;
 }
 constexpr std::array<const char*, kLinkCounterCount> kLinkCounterNames = {"frames",

@@ -15,6 +15,7 @@
 // A rejected datagram changes nothing but its counter.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -44,6 +45,23 @@ struct SessionCounters {
   std::uint32_t handshake_refused = 0;  // board: a hello on a live link; host: a welcome to another nonce
   std::uint32_t malformed = 0;          // a verified frame of a type or size the receiver does not take
 };
+constexpr int kSessionCounterCount = 12;
+static_assert(sizeof(SessionCounters) == 4 * kSessionCounterCount,
+              "every counter is listed (sessionCounterFields)");
+
+// The counters in their order (on the wire, in reports), const or not, and their names.
+template <class Counters>
+auto sessionCounterFields(Counters& s) {
+  using Field = decltype(&s.accepted);
+  const std::array<Field, kSessionCounterCount> fields = {
+      &s.accepted,    &s.handshakes,   &s.datagram_size,     &s.bad_sync,
+      &s.bad_version, &s.unknown_key,  &s.wrong_session,     &s.auth_failed,
+      &s.replayed,    &s.out_of_order, &s.handshake_refused, &s.malformed};
+  return fields;
+}
+constexpr std::array<const char*, kSessionCounterCount> kSessionCounterNames = {
+    "accepted",      "handshakes",  "datagram_size", "bad_sync",     "bad_version",       "unknown_key",
+    "wrong_session", "auth_failed", "replayed",      "out_of_order", "handshake_refused", "malformed"};
 
 // One session's keys and sequence numbers, either side.
 class SessionLink {
