@@ -28,7 +28,7 @@ using namespace tandem;
 
 int main(int argc, char** argv) {
   std::string image, recording, csv, summary, pcap;
-  std::vector<std::string> settings = {"watchdog_ms=10000"};
+  std::vector<std::string> settings = {"watchdog_ms=1000"};
   bool count = false;
   double tolerance = 0.0;
   int limit = 0;
@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv, "per-tick output (CSV)");
   app.add_option("--summary", summary, "summary (JSON)");
   app.add_option("--pcap", pcap, "every Ethernet frame on QEMU's wire (pcap, QEMU's filter-dump)");
-  app.add_option("--setting", settings, "key=value for the image (default watchdog_ms=10000)");
+  app.add_option("--setting", settings,
+                 "key=value for the image (default watchdog_ms=1000, the top of its range)");
   app.add_flag("--count", count, "count executed instructions per tick (-icount)");
   app.add_option("--tolerance", tolerance, "largest difference allowed to the host core")
       ->check(CLI::Range(0.0, 1.0));
