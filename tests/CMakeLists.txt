@@ -9,7 +9,7 @@ set(unit_groups
   Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
   ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties Contact
   ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
-  RobotDescription Protocol SipHash SipHashOpenSsl AuthenticatedFrame Session KeyFile LinkSettings LinkServer AuthenticatedLink Net Elementary)
+  RobotDescription Protocol SipHash SipHashOpenSsl AuthenticatedFrame Session KeyFile LinkSettings LinkServer AuthenticatedLink HostLink Net Elementary)
 
 find_package(orocos_kdl REQUIRED)
 find_package(OpenSSL REQUIRED)  # an independent SipHash (unit.SipHashOpenSsl)
@@ -46,6 +46,7 @@ add_executable(tandem_unit_tests
   unit/test_link_settings.cpp
   unit/test_link_server.cpp
   unit/test_authenticated_link.cpp
+  unit/test_host_link.cpp
   unit/test_net.cpp
   unit/test_elementary.cpp
   support/fr3_terms.cpp
@@ -60,10 +61,11 @@ target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_
 target_link_libraries(tandem_unit_tests PRIVATE tandem_link_server tandem_board_setup)
 target_link_libraries(tandem_unit_tests PRIVATE tandem_protocol tandem_firmware_host OpenSSL::Crypto)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${PROJECT_BINARY_DIR}/model/tandem_tasks")
-# The core is exception-free; its tests are too (only the file-format tests catch errors),
+# The core is exception-free; its tests are too (only the file-format tests and the host
+# link's, which throws, are not),
 # so that coverage measures the core's own branches, not exception landing pads.
 get_target_property(unit_sources tandem_unit_tests SOURCES)
-list(REMOVE_ITEM unit_sources unit/main.cpp unit/test_demonstration_csv.cpp unit/test_task_file.cpp unit/test_lasa.cpp
+list(REMOVE_ITEM unit_sources unit/main.cpp unit/test_demonstration_csv.cpp unit/test_task_file.cpp unit/test_lasa.cpp unit/test_host_link.cpp
             unit/test_robot_description.cpp unit/test_robot_dynamics_simbody.cpp)
 set_source_files_properties(${unit_sources} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
 # Debian's Simbody is built without NDEBUG and its headers' inline code depends on it: a

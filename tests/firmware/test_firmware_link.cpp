@@ -181,6 +181,9 @@ TEST(FirmwareLink, TheReleaseImageTakesNoTestKeyAndNoUnauthenticatedLink) {
   };
   host::QemuOptions o;
   o.image = TANDEM_FIRMWARE_RELEASE_IMAGE;
+  // Its tick interval and frame age off: under QEMU on a loaded machine a frame can wait
+  // longer than a real board's 1 ms (they are tested in unit.AuthenticatedLink).
+  o.settings = {"min_tick_us=0", "max_age_us=0"};
   refused(o, "key id 255 is the test key's");  // QemuOptions gives the test key without a key file
   o.authenticated = false;
   refused(o, "no unauthenticated link");  // auth=off

@@ -147,16 +147,19 @@ set(link_run --scenario ${scenarios}/button_press.yaml --controller firmware --s
     --task ${PROJECT_SOURCE_DIR}/model/tasks/button_press/task.yaml
     --image ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf)
 set(l firmware.link)
-set(link_identities
+set(link_answers
   --sum ${l}.board.session_accepted == ${l}.answers+${l}.closing_answer
   --sum ${l}.answers+${l}.missed == ${l}.exchanges
-  --sum ${l}.board.session_accepted+${l}.injected.dropped+${l}.injected.corrupted+${l}.injected.reordered+${l}.injected.burst_dropped
-        == ${l}.injected.sent+1
   --check ${l}.handshakes == 1
   --check ${l}.board.handshakes == 1
   --check ${l}.board.frames == 0
   --check ${l}.stale_answers == 0
   --check ${l}.board.malformed == 0)
+# ... and every datagram sent is taken or one of the injector's faults (not under a flood:
+# QEMU's LAN9118 model drops frames, uncounted, when its receive FIFO is full).
+set(link_identities ${link_answers}
+  --sum ${l}.board.session_accepted+${l}.injected.dropped+${l}.injected.corrupted+${l}.injected.reordered+${l}.injected.burst_dropped
+        == ${l}.injected.sent+1)
 # Nothing dropped below the link (frames, headers), for the runs without network attacks.
 set(link_network_clean --check ${l}.board_network.dropped == 0 --check ${l}.board_network.rx_dropped == 0)
 foreach(rates "1:0.01:0.001" "10:0.1:0.01")  # percent: drop rate, rate of the other faults
@@ -218,7 +221,7 @@ add_test(NAME sim.FirmwareLinkAttacks COMMAND ${check} --out ${out}/link_attacks
 # longest pass between watchdog checks depend on the machine: figures, not verdicts
 # (firmware/README.md).
 add_test(NAME sim.FirmwareLinkFlood COMMAND ${check} --out ${out}/link_flood
-  ${link_identities}
+  ${link_answers}
   --sum ${l}.board.auth_failed "<=" ${l}.injected.flooded
   --check ${l}.board.auth_failed ">" 0
   --check ${l}.host.auth_failed == 0
