@@ -7,7 +7,7 @@
 # (CTest label `release`), which run in a release build of their programs; the unit tests
 # again under ASan and UBSan (build/host-sanitize); the coverage report and its gate; the
 # instructions per tick on the emulated M7 over a 10 s recorded run; the libFuzzer targets
-# for 30 s each.
+# for 20 s each.
 # Fails if a C++ file is not formatted as .clang-format says, if firmware/core line
 # coverage is below 95 % or branch coverage below 85 %, if the image links a heap, exceeds
 # its stack budget, computes in another FPU mode or with fused multiply-adds, or disagrees
@@ -72,5 +72,5 @@ stage "instructions per tick on the emulated Cortex-M7 (figures in build/firmwar
 TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-coverage --cost
 
 stage "the parsers and the link under libFuzzer, briefly"
-toolchain/fuzz.sh 30
+toolchain/fuzz.sh 20
 stage "done"

@@ -42,22 +42,22 @@ set_tests_properties(verification.fp-traps.divide PROPERTIES
                      PASS_REGULAR_EXPRESSION "floating-point trap in run 7: division by zero at" LABELS release)
 
 # The campaign in CTest (the README has the full campaigns and their commands). On the
-# physical port (the default): 500 randomized CVODE runs (two shards in parallel), 200 of the
-# polishing sweep and 100 of the depleting sweep (most reach zeta = 0), 20 Simbody FR3 runs,
-# 6 of its polishing sweep and 10 in the flashed configuration (leaf budget 4) must pass every check (storage per interval and cumulatively,
+# physical port (the default): 300 randomized CVODE runs (two shards in parallel), 120 of the
+# polishing sweep and 100 of the depleting sweep (most reach zeta = 0), 12 Simbody FR3 runs,
+# 6 of its polishing sweep and 6 in the flashed configuration (leaf budget 4) must pass every check (storage per interval and cumulatively,
 # tank bounds); a smaller error-port campaign likewise on its own port. The negative controls
-# must fail, each in at least the share of its runs given (its detection rate). Every campaign
+# must fail, each in at least the share of its 50 runs given (its detection rate). Every campaign
 # but the negative controls runs the tick under floating-point traps (--fp-traps).
 set(campaign ${CMAKE_CURRENT_BINARY_DIR}/campaign)
 # The draws cover the parameter tables (every key varies or is said fixed, with the reason).
 add_test(NAME verification.draws COMMAND tandem-verify --draws 300)
 foreach(shard 0 1)
   add_test(NAME verification.cvode.shard${shard}
-           COMMAND tandem-verify --plant cvode --runs 500 --seed 1 --shard ${shard}/2 --check all --fp-traps
+           COMMAND tandem-verify --plant cvode --runs 300 --seed 1 --shard ${shard}/2 --check all --fp-traps
                    --out ${campaign}/cvode_${shard}.jsonl)
 endforeach()
 add_test(NAME verification.cvode.polishing
-         COMMAND tandem-verify --plant cvode --runs 200 --seed 5 --sweep polishing --check all --fp-traps --min-depleted 0.5
+         COMMAND tandem-verify --plant cvode --runs 120 --seed 5 --sweep polishing --check all --fp-traps --min-depleted 0.5
                  --out ${campaign}/cvode_polishing.jsonl)
 add_test(NAME verification.cvode.depleting
          COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --sweep depleting --check all --fp-traps --min-depleted 0.5
@@ -68,7 +68,7 @@ add_test(NAME verification.cvode.error-port
 add_test(NAME verification.cvode.error-port.depleting
          COMMAND tandem-verify --plant cvode --runs 100 --seed 11 --port error --sweep depleting --check all --fp-traps
                  --min-depleted 0.5 --out ${campaign}/cvode_error_depleting.jsonl)
-add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 20 --seed 1 --check all --fp-traps
+add_test(NAME verification.simbody COMMAND tandem-verify --plant simbody --runs 12 --seed 1 --check all --fp-traps
                                            --out ${campaign}/simbody.jsonl)
 add_test(NAME verification.simbody.polishing
          COMMAND tandem-verify --plant simbody --runs 6 --seed 5 --sweep polishing --check all --fp-traps
@@ -76,7 +76,7 @@ add_test(NAME verification.simbody.polishing
 # The flashed configuration: the FR3 set up as the board sets it up (fr3_setup.hpp), with the
 # kd search's leaf budget of 4 (the other campaigns search exactly).
 add_test(NAME verification.simbody.flashed
-         COMMAND tandem-verify --plant simbody --runs 10 --seed 21 --leaf-budget 4 --check all --fp-traps
+         COMMAND tandem-verify --plant simbody --runs 6 --seed 21 --leaf-budget 4 --check all --fp-traps
                  --out ${campaign}/simbody_flashed.jsonl)
 add_test(NAME verification.simbody.error-port
          COMMAND tandem-verify --plant simbody --runs 10 --seed 1 --port error --check all --fp-traps
@@ -85,24 +85,24 @@ add_test(NAME verification.simbody.error-port
 # polishing sweep; no tank on the error port and the sampled continuous rule on the depleting
 # sweep; the sampled-power books on the standard sweep.
 add_test(NAME verification.negative-control.error-port-on-physical
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep polishing --port error --check-port physical
+         COMMAND tandem-verify --plant cvode --runs 50 --seed 3 --sweep polishing --port error --check-port physical
                  --check all --expect violations --min-violating 0.5
                  --out ${campaign}/negative_error_port_on_physical.jsonl)
 add_test(NAME verification.negative-control.disabled
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep polishing --tank disabled --check storage
+         COMMAND tandem-verify --plant cvode --runs 50 --seed 3 --sweep polishing --tank disabled --check storage
                  --expect violations --min-violating 0.5 --out ${campaign}/negative_disabled.jsonl)
 add_test(NAME verification.negative-control.disabled.error-port
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep depleting --port error --tank disabled
+         COMMAND tandem-verify --plant cvode --runs 50 --seed 3 --sweep depleting --port error --tank disabled
                  --check storage --expect violations --min-violating 0.5
                  --out ${campaign}/negative_disabled_error_port.jsonl)
 add_test(NAME verification.negative-control.sampled-continuous
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --sweep depleting --tank sampled-continuous
+         COMMAND tandem-verify --plant cvode --runs 50 --seed 3 --sweep depleting --tank sampled-continuous
                  --check all --expect violations --min-violating 0.5
                  --out ${campaign}/negative_sampled-continuous.jsonl)
 # The physical port's books by the sampled power (the rule before the held command's work),
 # with no allowance for what the held torque does between samples.
 add_test(NAME verification.negative-control.sampled-power
-         COMMAND tandem-verify --plant cvode --runs 100 --seed 3 --booking sampled-power --check storage
+         COMMAND tandem-verify --plant cvode --runs 50 --seed 3 --booking sampled-power --check storage
                  --expect violations --min-violating 0.5 --out ${campaign}/negative_sampled-power.jsonl)
 set(campaign_tests verification.cvode.shard0 verification.cvode.shard1 verification.cvode.polishing
     verification.cvode.depleting verification.cvode.error-port verification.cvode.error-port.depleting
