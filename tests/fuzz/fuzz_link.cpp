@@ -7,13 +7,12 @@
 // infinity from whatever the link delivers.
 #include <cstdint>
 #include <cstdlib>
-#include <memory>
 
 #include "fp_traps.hpp"
+#include "gantry_controller.hpp"
 #include "link_server.hpp"
 #include "tandem/plants/gantry.hpp"
 #include "tandem/protocol/crc32.hpp"
-#include "tandem_codegen/task_tables.hpp"
 
 using namespace tandem;
 
@@ -45,17 +44,6 @@ struct CheckingBoard {
 };
 protocol::FrameParser* CheckingBoard::parser = nullptr;
 
-std::unique_ptr<codegen::TaskTables> line() {
-  codegen::DemonstrationRecording r;
-  for (int i = 0; i < 50; ++i) {
-    r.time.push_back(0.1 * i);
-    r.position.push_back({0.01 * i, 0.0, 0.3});
-    r.orientation.push_back({1, 0, 0, 0});
-    r.wrench.push_back({0, 0, i == 49 ? -5.0 : 0.0, 0, 0, 0});
-  }
-  return std::make_unique<codegen::TaskTables>(std::move(r), false);
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -64,16 +52,10 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::unique_ptr<codegen::TaskTables> tables = line();
-  static const plants::Gantry<N> robot;
-  ControllerParams<N> params;
-  ControllerState<N> state;
-  ControllerModel<plants::Gantry<N>> model;
-  Placement placement;
-  if (!initialize(robot, params, tables->demonstration(), placement, model, state).ok()) std::abort();
+  fuzz::GantryController c;
   protocol::FrameParser host_parser;
   CheckingBoard::parser = &host_parser;
-  link::LinkServer<plants::Gantry<N>, CheckingBoard> server(model, state);
+  link::LinkServer<plants::Gantry<N>, CheckingBoard> server(c.model, c.state);
   server.configure(link::LinkConfig{});
 
   // The parser on its own: what it delivers is intact and in order.

@@ -13,14 +13,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <memory>
 #include <vector>
 
 #include "fp_traps.hpp"
+#include "gantry_controller.hpp"
 #include "link_server.hpp"
 #include "tandem/plants/gantry.hpp"
 #include "tandem/protocol/test_key.hpp"
-#include "tandem_codegen/task_tables.hpp"
 
 using namespace tandem;
 
@@ -65,17 +64,6 @@ struct CheckingBoard {
   static net::NetCounters netCounters() { return {}; }
   static std::uint32_t linkCost() { return 0; }
 };
-
-std::unique_ptr<codegen::TaskTables> line() {
-  codegen::DemonstrationRecording r;
-  for (int i = 0; i < 50; ++i) {
-    r.time.push_back(0.1 * i);
-    r.position.push_back({0.01 * i, 0.0, 0.3});
-    r.orientation.push_back({1, 0, 0, 0});
-    r.wrench.push_back({0, 0, i == 49 ? -5.0 : 0.0, 0, 0, 0});
-  }
-  return std::make_unique<codegen::TaskTables>(std::move(r), false);
-}
 
 const Genuine& genuine() {
   static const Genuine g = [] {
@@ -131,14 +119,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::unique_ptr<codegen::TaskTables> tables = line();
-  static const plants::Gantry<N> robot;
-  ControllerParams<N> params;
-  ControllerState<N> state;
-  ControllerModel<plants::Gantry<N>> model;
-  Placement placement;
-  if (!initialize(robot, params, tables->demonstration(), placement, model, state).ok()) std::abort();
-  link::LinkServer<plants::Gantry<N>, CheckingBoard> server(model, state, protocol::kTestKey);
+  fuzz::GantryController c;
+  link::LinkServer<plants::Gantry<N>, CheckingBoard> server(c.model, c.state, protocol::kTestKey);
   server.configure(link::LinkConfig{});
 
   std::uint32_t now = 0;
