@@ -47,6 +47,7 @@ add_executable(tandem_unit_tests
   unit/test_link_server.cpp
   unit/test_authenticated_link.cpp
   unit/test_host_link.cpp
+  support/in_process_board.cpp
   unit/test_net.cpp
   unit/test_elementary.cpp
   support/fr3_terms.cpp
