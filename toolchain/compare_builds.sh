@@ -45,7 +45,7 @@ path = sys.argv[1]
 def clean(d):
     if isinstance(d, dict):
         return {k: clean(v) for k, v in d.items()
-                if not any(w in k for w in ("wall", "real_time_factor", "runs_per_s", "recorded_demonstration"))}
+                if not any(w in k for w in ("wall", "real_time_factor", "runs_per_s", "recorded_demonstration", "taught_demonstration"))}
     return d
 if path.endswith(".jsonl"):
     for line in open(path):

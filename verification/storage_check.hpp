@@ -55,7 +55,7 @@ struct StorageSample {
 // The controller's task wrench in the parts the storage accounts apart: the model terms of
 // eq (21) (feed-forward, Coriolis, gravity: the task wrench less the impedance wrench), the
 // Kbar spring, the Dbar damper, u of eq (22) (the rest of the impedance wrench), and the
-// torque limits' share of the applied wrench (which the tank pays, controller.hpp).
+// torque limits' share of the applied wrench (which the tank pays, tank_books.hpp: payLimits).
 struct WrenchParts {
   static constexpr int kParts = 5;
   Vec6 part[kParts];

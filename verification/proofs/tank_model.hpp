@@ -32,7 +32,7 @@ inline z3::expr tankNext(const FpModel& m, const TankTerms& t, TankRule rule = T
 }
 inline z3::expr discreteTankNext(const FpModel& m, const TankTerms& t) { return tankNext(m, t); }
 
-// payWork (controller.hpp) on the tank after its step: the core's payWorkStep.
+// payWork (tank_books.hpp) on the tank after its step: the core's payWorkStep.
 inline z3::expr payWorkNext(const FpModel& m, const TankTerms& t, const z3::expr& power) {
   return payWorkStep(m, TankRule::kDiscrete, t.psi_low, t.psi_high, t.psi, t.dt, power).psi_next;
 }

@@ -47,4 +47,13 @@ double updateAuthority(const ArbitratorParams& p, double alpha_previous, double 
                        alpha_target);  // eqs (18)-(19)
 }
 
+AuthorityUpdate arbitrate(const ArbitratorParams& p, double dt, const Vec6& w_s, const Vec6& w_est,
+                          const Vec6& w_ref, double tool_difference_previous, double alpha_previous) {
+  AuthorityUpdate u;
+  u.tool_difference = filterToolSide(p, dt, tool_difference_previous, toolSideDifference(p, w_s, w_ref));
+  u.alpha_target = authorityTarget(p, humanSideDifference(p, w_s, w_est) + u.tool_difference);
+  u.alpha_h = updateAuthority(p, alpha_previous, u.alpha_target);
+  return u;
+}
+
 }  // namespace tandem

@@ -51,4 +51,14 @@ double authorityTarget(const ArbitratorParams& p, double w_diff);
 // A non-finite alpha_target (NaN or +-Inf) gives 1 too.
 double updateAuthority(const ArbitratorParams& p, double alpha_previous, double alpha_target);
 
+// One tick of the arbitrator, eqs (17)-(19), from the last tick's filtered tool side and
+// alpha_h: the tool side low-passed (an impact is not a hand), the target and alpha_h.
+struct AuthorityUpdate {
+  double tool_difference = 0.0;  // eq (17)'s tool-side term, low-passed
+  double alpha_target = 0.0;     // alpha_hat; non-finite: the tick faults (alpha_h is then 1)
+  double alpha_h = 0.0;
+};
+AuthorityUpdate arbitrate(const ArbitratorParams& p, double dt, const Vec6& w_s, const Vec6& w_est,
+                          const Vec6& w_ref, double tool_difference_previous, double alpha_previous);
+
 }  // namespace tandem

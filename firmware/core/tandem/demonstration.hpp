@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "tandem/kd_tree.hpp"
+#include "tandem/types.hpp"
 
 namespace tandem {
 
@@ -26,6 +27,11 @@ struct Demonstration {
 // nullptr if the tables are present, finite, their orientations unit quaternions, and the
 // kd-tree valid (kdCheck) and built over `position`; else what is wrong.
 const char* demonstrationError(const Demonstration& demo);
+
+// Sample i's position x_d^i, in the demonstration's frame.
+inline Vec3 samplePosition(const Demonstration& demo, std::int32_t i) {
+  return Vec3(demo.position[i][0], demo.position[i][1], demo.position[i][2]);
+}
 
 // demonstrationError(demo) == nullptr.
 bool isValid(const Demonstration& demo);

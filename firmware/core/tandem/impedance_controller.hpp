@@ -8,9 +8,9 @@
 // K(t) = (1 - alpha_h) K_max, D(t) = 2 d sqrt(K(t)), the integral's output faded with the
 // authority as eq (16) fades w_ref (firmware/core/README.md), and the tank's flows of its parts
 // (tank_flows.hpp) on the tank's port. The stiffness terms act through spatial_spring.hpp
-// (they derive from a potential). The tick (controller.hpp) adds the model terms
-// M_x xi_ddot_ref + C_x xi_dot_ref of eq (21), decides zeta with the tank and, when the tank
-// cannot pay, runs the low-impedance wrench instead.
+// (they derive from a potential). The tick's modes (impedance_modes.hpp) add the
+// model terms M_x xi_ddot_ref + C_x xi_dot_ref of eq (21), decide zeta with the tank and,
+// when the tank cannot pay, run the low-impedance wrench instead.
 #pragma once
 
 #include "tandem/energy_tank.hpp"

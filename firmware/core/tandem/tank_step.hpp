@@ -50,7 +50,7 @@ struct PaymentOf {
 };
 
 // Work that goes out after the tank decided, `power` (W) into the robot over the period by
-// the rectangle rule (controller.hpp: payWork): drawn if the tank holds it above psi_low,
+// the rectangle rule (tank_books.hpp: payWork): drawn if the tank holds it above psi_low,
 // else all it holds (psi ends at psi_low) and the rest unpaid; taken away, it flows in up to
 // psi_high. A power that is not finite is not known: nothing booked, all of it unpaid.
 template <class A, class S = typename A::Scalar>
