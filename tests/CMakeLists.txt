@@ -3,88 +3,68 @@ pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
 add_library(tandem_test_support INTERFACE)
 target_include_directories(tandem_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tandem_test_support INTERFACE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(tandem_test_support INTERFACE tandem_core tandem_codegen tandem_plants)
-
-set(unit_groups
-  Placement KdTree BoundedSearch MotionGenerator AuthorityArbitrator EnergyTank SpatialSpring
-  ImpedanceController ReferenceIntegrator TaskSpace NullSpaceCoupling TankPort Controller ControllerProperties Contact
-  ClosedLoop DemonstrationCsv TaskFile GeneratedTask Lasa RobotDynamics RobotDynamicsSimbody
-  RobotDescription Protocol SipHash SipHashOpenSsl AuthenticatedFrame Session KeyFile LinkSettings LinkServer AuthenticatedLink HostLink Net Elementary)
 
 find_package(orocos_kdl REQUIRED)
 find_package(OpenSSL REQUIRED)  # an independent SipHash (unit.SipHashOpenSsl)
 find_package(Simbody REQUIRED)
 
-add_executable(tandem_unit_tests
-  unit/main.cpp
-  unit/test_placement.cpp
-  unit/test_kd_tree.cpp
-  unit/test_bounded_search.cpp
-  unit/test_motion_generator.cpp
-  unit/test_authority_arbitrator.cpp
-  unit/test_energy_tank.cpp
-  unit/test_spatial_spring.cpp
-  unit/test_impedance_controller.cpp
-  unit/test_reference_integrator.cpp
-  unit/test_task_space.cpp
-  unit/test_null_space_coupling.cpp
-  unit/test_tank_port.cpp
-  unit/test_controller.cpp
-  unit/test_controller_properties.cpp
-  unit/test_contact.cpp
-  unit/test_closed_loop.cpp
-  unit/test_demonstration_csv.cpp
-  unit/test_task_file.cpp
-  unit/test_generated_task.cpp
-  unit/test_lasa.cpp
-  unit/test_protocol.cpp
-  unit/test_siphash.cpp
-  unit/test_siphash_openssl.cpp
-  unit/test_authenticated_frame.cpp
-  unit/test_session.cpp
-  unit/test_key_file.cpp
-  unit/test_link_settings.cpp
-  unit/test_link_server.cpp
-  unit/test_authenticated_link.cpp
-  unit/test_host_link.cpp
-  support/in_process_board.cpp
-  unit/test_net.cpp
-  unit/test_elementary.cpp
-  support/fr3_terms.cpp
-  unit/test_robot_dynamics.cpp
-  unit/test_robot_description.cpp
-  unit/test_robot_dynamics_simbody.cpp
-)
-target_link_libraries(tandem_unit_tests PRIVATE tandem_test_support tandem_task_button_press tandem_task_leaf_polish
-                                                tandem_task_lasa_leaf_2 tandem_robot_Fr3 ${orocos_kdl_LIBRARIES}
-                                                tandem_simbody_arm yaml-cpp
-                                                PkgConfig::CPPUTEST)
-target_link_libraries(tandem_unit_tests PRIVATE tandem_link_server tandem_board_setup)
-target_link_libraries(tandem_unit_tests PRIVATE tandem_protocol tandem_firmware_host OpenSSL::Crypto)
-target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_GENERATED_DIR="${PROJECT_BINARY_DIR}/model/tandem_tasks")
-# The core is exception-free; its tests are too (only the file-format tests and the host
-# link's, which throws, are not),
-# so that coverage measures the core's own branches, not exception landing pads.
-get_target_property(unit_sources tandem_unit_tests SOURCES)
-list(REMOVE_ITEM unit_sources unit/main.cpp unit/test_demonstration_csv.cpp unit/test_task_file.cpp unit/test_lasa.cpp unit/test_host_link.cpp
-            unit/test_robot_description.cpp unit/test_robot_dynamics_simbody.cpp)
-set_source_files_properties(${unit_sources} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
+# The unit tests: one program per library under test, each linking only what that library
+# needs; the groups are registered once each in unit/groups.cmake. Each test is labelled
+# with its program (the sanitizer build leaves out `robot`, whose oracles are KDL and
+# Simbody; the generated dynamics it checks run under the sanitizers in `core`).
+#   tandem_unit_test_program(PROGRAM [SUPPORT file...] LINK target...)
+# SUPPORT: the program's shared test code, built -fno-exceptions.
+function(tandem_unit_test_program program)
+  cmake_parse_arguments(arg "" "" "SUPPORT;LINK" ${ARGN})
+  set(name tandem_${program}_tests)
+  add_executable(${name} unit/main.cpp ${arg_SUPPORT})
+  target_link_libraries(${name} PRIVATE tandem_test_support ${arg_LINK} PkgConfig::CPPUTEST)
+  if(arg_SUPPORT)
+    set_source_files_properties(${arg_SUPPORT} TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
+  endif()
+  # ... and every group its binary has is registered (CppUTest's -lg lists them).
+  add_test(NAME unit.${program}.EveryGroupHasATest
+           COMMAND sh -c "for g in $($<TARGET_FILE:${name}> -lg); do case ' $<JOIN:$<TARGET_PROPERTY:${name},TANDEM_GROUPS>, > ' in \
+*\" $g \"*) ;; *) echo \"test group $g of ${name} is not registered (tests/unit/groups.cmake)\"; exit 1;; esac; done")
+  set_tests_properties(unit.${program}.EveryGroupHasATest PROPERTIES LABELS ${program})
+  add_dependencies(tandem_unit_tests ${name})
+endfunction()
+
+function(tandem_unit_group group program)
+  cmake_parse_arguments(arg "ON_TARGET;EXCEPTIONS" "" "" ${ARGN})
+  set(name tandem_${program}_tests)
+  list(TRANSFORM arg_UNPARSED_ARGUMENTS PREPEND unit/ OUTPUT_VARIABLE sources)
+  target_sources(${name} PRIVATE ${sources})
+  if(NOT arg_EXCEPTIONS)
+    set_source_files_properties(${sources} TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
+  endif()
+  set_property(TARGET ${name} APPEND PROPERTY TANDEM_GROUPS ${group})
+  add_test(NAME unit.${group} COMMAND ${name} -sg ${group})
+  set_tests_properties(unit.${group} PROPERTIES LABELS ${program})
+endfunction()
+
+add_custom_target(tandem_unit_tests)  # all of them
+set(generated_tasks tandem_task_button_press tandem_task_leaf_polish tandem_task_lasa_leaf_2)
+tandem_unit_test_program(core LINK tandem_core tandem_task_tables tandem_plants tandem_robot_Fr3 ${generated_tasks})
+tandem_unit_test_program(codegen LINK tandem_codegen tandem_plants yaml-cpp ${generated_tasks})
+target_compile_definitions(tandem_codegen_tests PRIVATE TANDEM_GENERATED_DIR="${PROJECT_BINARY_DIR}/model/tandem_tasks"
+                                                        TANDEM_TESTS_USE_YAML)
+tandem_unit_test_program(robot SUPPORT support/fr3_terms.cpp
+                         LINK tandem_codegen tandem_plants tandem_robot_Fr3 tandem_simbody_arm ${orocos_kdl_LIBRARIES})
+tandem_unit_test_program(protocol LINK tandem_protocol OpenSSL::Crypto)
+tandem_unit_test_program(link SUPPORT support/in_process_board.cpp
+                         LINK tandem_link_server tandem_board_setup tandem_firmware_host tandem_protocol tandem_task_tables
+                              tandem_plants)
+include(${CMAKE_CURRENT_SOURCE_DIR}/unit/groups.cmake)
 # Debian's Simbody is built without NDEBUG and its headers' inline code depends on it: a
 # file that includes them and defines NDEBUG crashes inside Simbody (seen in realizeTopology).
-set_source_files_properties(unit/test_robot_dynamics_simbody.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
-foreach(group IN LISTS unit_groups)
-  add_test(NAME unit.${group} COMMAND tandem_unit_tests -sg ${group})
-endforeach()
-# ... and none is left out (CppUTest's -lg lists the groups the binary has).
-list(JOIN unit_groups " " unit_group_line)
-add_test(NAME unit.EveryGroupHasATest
-         COMMAND sh -c "for g in $($<TARGET_FILE:tandem_unit_tests> -lg); do case ' ${unit_group_line} ' in \
-*\" $g \"*) ;; *) echo \"test group $g has no CTest test (tests/CMakeLists.txt unit_groups)\"; exit 1;; esac; done")
+set_source_files_properties(unit/test_robot_dynamics_simbody.cpp TARGET_DIRECTORY tandem_robot_tests
+                            PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 
 # Counts heap allocations during ticks through replaced operator new and malloc; no
 # CppUTest here, because CppUTest replaces operator new itself.
 add_executable(tandem_tick_allocations alloc/tick_allocations.cpp)
-target_link_libraries(tandem_tick_allocations PRIVATE tandem_test_support)
+target_link_libraries(tandem_tick_allocations PRIVATE tandem_test_support tandem_core tandem_task_tables tandem_plants)
 target_compile_options(tandem_tick_allocations PRIVATE -fno-exceptions)
 add_test(NAME alloc.TickAllocations COMMAND tandem_tick_allocations)
 

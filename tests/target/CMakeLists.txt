@@ -1,12 +1,15 @@
-# The core's unit tests on the target (all but those that read files): the host's test sources, built against the project's
-# own CppUTest-compatible harness, run under QEMU (registered as a host CTest test).
-set(target_test_sources
-  ../unit/test_placement.cpp ../unit/test_kd_tree.cpp ../unit/test_motion_generator.cpp
-  ../unit/test_authority_arbitrator.cpp ../unit/test_energy_tank.cpp ../unit/test_spatial_spring.cpp
-  ../unit/test_impedance_controller.cpp ../unit/test_reference_integrator.cpp ../unit/test_task_space.cpp
-  ../unit/test_controller.cpp ../unit/test_controller_properties.cpp
-  ../unit/test_protocol.cpp ../unit/test_siphash.cpp ../unit/test_authenticated_frame.cpp
-  ../unit/test_session.cpp ../unit/test_link_settings.cpp ../unit/test_link_server.cpp ../unit/test_authenticated_link.cpp ../unit/test_net.cpp ../unit/test_elementary.cpp)
+# The unit tests on the target: the host's test sources of the groups registered ON_TARGET,
+# built against the project's own CppUTest-compatible harness, run under QEMU (registered as
+# a host CTest test).
+set(target_test_sources "")
+function(tandem_unit_group group program)
+  cmake_parse_arguments(arg "ON_TARGET;EXCEPTIONS" "" "" ${ARGN})
+  if(arg_ON_TARGET)
+    list(TRANSFORM arg_UNPARSED_ARGUMENTS PREPEND ../unit/ OUTPUT_VARIABLE sources)
+    set(target_test_sources ${target_test_sources} ${sources} PARENT_SCOPE)
+  endif()
+endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/../unit/groups.cmake)
 add_executable(tandem-target-tests harness.cpp ${target_test_sources})
 # The harness's header first, so that <CppUTest/TestHarness.h> is this one.
 target_include_directories(tandem-target-tests BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
