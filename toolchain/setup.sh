@@ -18,7 +18,7 @@ packages=(
   libssl-dev                # SHA-256 of code generation inputs
   libmatio-dev              # the LASA dataset's MATLAB files
   clang libclang-rt-14-dev  # libFuzzer targets of the parsers
-  clang-format              # the test command's format check (.clang-format)
+  clang-format clang-tidy   # the test command's lint (.clang-format, .clang-tidy)
   liburdfdom-dev            # robot descriptions (URDF)
   liborocos-kdl-dev         # independent reference for the generated dynamics
   libsimbody-dev            # the second reference, and the simulated plant

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The test command: set-up; the format check (clang-format, .clang-format); coverage build;
+# The test command: set-up; coverage build; lint (clang-format on every tracked C++ file,
+# clang-tidy on the core: toolchain/lint.sh);
 # the firmware images (heap-free link, stack budget, FPU mode, no fused multiply-add,
 # self-check under QEMU equal to the host); all tests, the host's and those that run the
 # image under QEMU (the core's unit tests on the target, the link, the replay of a recorded
@@ -8,7 +9,8 @@
 # again under ASan and UBSan (build/host-sanitize); the coverage report and its gate; the
 # instructions per tick on the emulated M7 over a 10 s recorded run; the libFuzzer targets
 # for 20 s each.
-# Fails if a C++ file is not formatted as .clang-format says, if firmware/core line
+# Fails if a C++ file is not formatted as .clang-format says or clang-tidy finds something
+# in the core, if firmware/core line
 # coverage is below 95 % or branch coverage below 85 %, if the image links a heap, exceeds
 # its stack budget, computes in another FPU mode or with fused multiply-adds, or disagrees
 # with the host, if fuzzing finds a failing input, or if a sanitizer reports.
@@ -20,18 +22,14 @@ stage() { echo "== test.sh at $((SECONDS / 60)) min $((SECONDS % 60)) s: $*"; }
 
 toolchain/setup.sh
 jobs=$(nproc)
-stage "format check: every C++ source and header as .clang-format has it (clang-format -i to fix)"
-if git rev-parse --is-inside-work-tree > /dev/null 2>&1; then
-  git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run --Werror
-else
-  find . -path ./build -prune -o -path '*/node_modules' -prune -o \( -name '*.cpp' -o -name '*.hpp' \) -print0 |
-    xargs -0 clang-format --dry-run --Werror
-fi
 stage "coverage build (the programs of the tests CTest runs there)"
 cmake --preset host-coverage > /dev/null
 cmake --build --preset host-coverage -j "$jobs" --target tandem_unit_tests tandem_tick_allocations \
   tandem_host_self_check tandem_firmware_tests tandem-record tandem-replay tandem_lasa_tests tandem-lasa \
   tandem-prove tandem-codegen
+
+stage "lint: clang-format on every tracked C++ file, clang-tidy on the core (toolchain/lint.sh)"
+toolchain/lint.sh build/host-coverage
 
 stage "release build of the passivity campaigns and the scenarios (label release; its tandem-sim teaches the firmware build)"
 cmake --preset host-release > /dev/null
@@ -51,7 +49,9 @@ ctest --preset host-release -j "$jobs" --label-regex release
 # Any sanitizer report fails the test that made it (and two planted defects must be reported).
 stage "the unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
 cmake --preset host-sanitize > /dev/null
-cmake --build --preset host-sanitize -j "$jobs" --target tandem_unit_tests tandem_sanitizer_probe
+# (all unit test programs but the robot dynamics' against KDL and Simbody: CMakePresets.json)
+cmake --build --preset host-sanitize -j "$jobs" --target tandem_core_tests tandem_codegen_tests \
+  tandem_protocol_tests tandem_link_tests tandem_sanitizer_probe
 ctest --preset host-sanitize -j "$jobs"
 
 stage "coverage report"

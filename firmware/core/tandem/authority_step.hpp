@@ -29,7 +29,8 @@ S authorityStep(const A& a, const S& g_plus, const S& g_minus, const S& alpha_pr
                                   a.select(known, alpha_target, zero));  // no arithmetic on Inf
   const S above_zero = a.select(zero < alpha, alpha, zero);
   const S clamped = a.select(above_zero < one, above_zero, one);
-  return a.select(known && alpha == alpha, clamped, one);  // alpha == alpha is false for NaN
+  // alpha == alpha is false for NaN (the generic arithmetic has no isnan).
+  return a.select(known && alpha == alpha, clamped, one);  // NOLINT(misc-redundant-expression)
 }
 
 }  // namespace tandem
