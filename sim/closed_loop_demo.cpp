@@ -1,7 +1,7 @@
 // The main job's demonstration of the core: loads a demonstration, places it with a new
 // start and goal, and runs the closed loop against the gantry plant, with an obstacle on
 // the way, a human push, and a stiff surface to press on (a button, or a table). Writes CSV (path, field,
-// placed demonstration) and a JSON summary; toolchain/plot_closed_loop_demo.gp draws PNGs.
+// placed demonstration) and a JSON summary; sim/plot_closed_loop_demo.gp draws PNGs.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>

@@ -96,13 +96,13 @@ if [ "$cost" = "--cost" ]; then
   echo "== instructions per tick on the emulated M7 (10 s of button_press, -icount shift=7):"
   "$host/firmware/host/tandem-replay" --image "$image" --recording "$out/button_press_10s.tlog" --count \
     --csv "$out/tick_cost.csv" --summary "$out/tick_cost.json"
-  gnuplot -e "dir='$out'" toolchain/plot_tick_cost.gp
+  gnuplot -e "dir='$out'" firmware/host/plot_tick_cost.gp
   echo "== the link's costs on the M7 (instructions under -icount; budgets checked):"
   python3 tests/firmware/check_link_cost.py build/firmware/firmware/tandem-link-cost.elf --out "$out/link_cost.txt"
   echo "== exchanges per second and round trips on the emulated Ethernet (no -icount; a benchmark, not a test):"
   "$host/firmware/host/tandem-replay" --image "$image" --recording "$out/button_press_10s.tlog" \
     --csv "$out/link_round_trip.csv" --summary "$out/link_round_trip.json"
-  gnuplot -e "dir='$out'" toolchain/plot_link_round_trip.gp
+  gnuplot -e "dir='$out'" firmware/host/plot_link_round_trip.gp
   echo "== the parts of a tick (worst of 200 ticks far from the path, instructions):"
   timeout 300 qemu-system-arm -M mps2-an500 -display none -monitor none -serial none \
     -chardev stdio,id=semi -semihosting-config enable=on,target=native,chardev=semi \

@@ -40,6 +40,6 @@ for run in "reach:model/tasks/sample_reach/demonstration.csv:10:" \
   echo "== gantry demonstration $name: $demo"
   # shellcheck disable=SC2086  # $flag is empty or one flag
   build/host-release/sim/tandem-demo --demo "$demo" --out "$demo_out" --duration "$duration" $flag
-  gnuplot -e "dir='$demo_out'" toolchain/plot_closed_loop_demo.gp
+  gnuplot -e "dir='$demo_out'" sim/plot_closed_loop_demo.gp
 done
 echo "main job: $out/summary.json, $out/path.png, $out/timeseries.png"

@@ -1,5 +1,5 @@
 # Press an emergency-stop button (about 15 N) and keep pressing it. The demonstration named
-# here is the synthetic sample (toolchain/make_sample_demonstrations.py); the paper's task is
+# here is the synthetic sample (model/make_sample_demonstrations.py); the paper's task is
 # these parameters on the demonstration taught in simulation (sim/scenarios/
 # kinesthetic_button.yaml), placed where it was taught: tandem-codegen --demonstration, as
 # the firmware build's taught image and sim/scenarios/button_press.yaml use it.

@@ -1,5 +1,5 @@
 # Instructions per tick on the emulated Cortex-M7, from tandem-replay --count's CSV.
-# Usage: gnuplot -e "dir='build/firmware/figures'" toolchain/plot_tick_cost.gp
+# Usage: gnuplot -e "dir='build/firmware/figures'" firmware/host/plot_tick_cost.gp
 if (!exists("dir")) dir = 'build/firmware/figures'
 set datafile separator ','
 set terminal pngcairo size 1400,500 font ',10'

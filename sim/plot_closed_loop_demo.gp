@@ -1,5 +1,5 @@
 # Draws the closed-loop demonstration's figures from its CSV files.
-# Usage: gnuplot -e "dir='build/demo'" toolchain/plot_closed_loop_demo.gp
+# Usage: gnuplot -e "dir='build/demo'" sim/plot_closed_loop_demo.gp
 if (!exists("dir")) dir = 'build/demo'
 set datafile separator ','
 set terminal pngcairo size 1400,600 font ',10'

@@ -1,5 +1,5 @@
 # Round trips host -> image -> host through QEMU's emulated Ethernet (tandem-replay's CSV).
-# Usage: gnuplot -e "dir='build/firmware/figures'" toolchain/plot_link_round_trip.gp
+# Usage: gnuplot -e "dir='build/firmware/figures'" firmware/host/plot_link_round_trip.gp
 if (!exists("dir")) dir = 'build/firmware/figures'
 set datafile separator ','
 set terminal pngcairo size 1400,500 font ',10'

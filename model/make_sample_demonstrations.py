@@ -13,7 +13,7 @@ button_press: the reach of sample_reach onto an emergency-stop button (top 0.115
               down as a Franka Research 3's flange does in its ready posture.
 leaf_polish:  the loop of sample_loop (a leaf-shaped, counter-clockwise contour, 5 N),
               tool pointing down.
-Usage: toolchain/make_sample_demonstrations.py  (from the repository root)
+Usage: model/make_sample_demonstrations.py  (from the repository root)
 """
 import math
 import os
@@ -22,7 +22,7 @@ import os
 def write(path, rows):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as f:
-        f.write("# synthetic sample demonstration, written by toolchain/make_sample_demonstrations.py\n")
+        f.write("# synthetic sample demonstration, written by model/make_sample_demonstrations.py\n")
         f.write("t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n")
         for r in rows:
             f.write(",".join("%.9g" % v for v in r) + "\n")
