@@ -11,8 +11,9 @@ if(CMAKE_CROSSCOMPILING)
   return()
 endif()
 
-# Files written whole or not at all, exact double literals (every tool that writes output).
-add_library(tandem_output STATIC src/output.cpp)
+# Files written whole or not at all, exact double literals, files read whole (every tool
+# that reads or writes files).
+add_library(tandem_output STATIC src/output.cpp src/files.cpp)
 target_include_directories(tandem_output PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                 $<INSTALL_INTERFACE:include>)
 set_target_properties(tandem_output PROPERTIES EXPORT_NAME output)

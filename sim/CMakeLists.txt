@@ -1,5 +1,10 @@
 add_subdirectory(plants)
 
+# Figures: gnuplot run without a shell (tandem-sim, tandem-lasa).
+add_library(tandem_gnuplot STATIC gnuplot.cpp)
+target_include_directories(tandem_gnuplot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tandem_gnuplot PRIVATE tandem_output)
+
 add_executable(tandem-demo closed_loop_demo.cpp)
 target_link_libraries(tandem-demo PRIVATE tandem_codegen tandem_plants)
 
@@ -37,5 +42,5 @@ add_dependencies(tandem_sim tandem_replay_page)
 target_compile_definitions(tandem_sim PUBLIC TANDEM_REPLAY_TEMPLATE="${replay_template}")
 
 add_executable(tandem-sim tandem_sim.cpp)
-target_link_libraries(tandem-sim PRIVATE tandem_sim)
+target_link_libraries(tandem-sim PRIVATE tandem_sim tandem_gnuplot)
 add_subdirectory(lasa)

@@ -144,7 +144,7 @@ std::vector<Vec3> placedDemonstration(const TaskSetup& task) {
   std::vector<Vec3> out;
   const Demonstration& d = task.tables->demonstration();
   for (int i = 0; i < d.count; ++i) {
-    out.push_back(task.placement.toWorld(Vec3(d.position[i][0], d.position[i][1], d.position[i][2])));
+    out.push_back(task.placement.toWorld(samplePosition(d, i)));
   }
   return out;
 }

@@ -1,11 +1,10 @@
 #include "replay_page.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "metrics.hpp"
+#include "tandem_codegen/files.hpp"
 
 namespace tandem::sim {
 
@@ -19,11 +18,10 @@ nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 // A file's text; `what` names it in the error.
 std::string readText(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": " + what + " is missing or unreadable");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text;
+  if (!codegen::readFile(path, text))
+    throw std::runtime_error(path + ": " + what + " is missing or unreadable");
+  return text;
 }
 
 }  // namespace

@@ -1,20 +1,13 @@
 #include "scenario.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "tandem/controller.hpp"
+#include "tandem_codegen/files.hpp"
 #include "tandem_codegen/yaml_section.hpp"
 
 namespace tandem::sim {
 namespace {
 
 using Section = codegen::YamlSection<ScenarioError>;
-
-std::string folderOf(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-}
 
 double positive(Section& s, const char* key, double fallback) {
   const double v = s.number(key, fallback);
@@ -99,10 +92,10 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   Section top(path, root, "");
   sc.name = top.text("name");
   const std::string task = top.text("task");
-  sc.task = task[0] == '/' ? task : folderOf(path) + "/" + task;
+  sc.task = codegen::pathBeside(path, task);
   if (top.has("teaching")) {
     const std::string teaching = top.text("teaching");
-    sc.teaching = teaching[0] == '/' ? teaching : folderOf(path) + "/" + teaching;
+    sc.teaching = codegen::pathBeside(path, teaching);
   }
   top.raw("teaching");
   sc.duration = positive(top, "duration", 10.0);
@@ -239,11 +232,9 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
 }
 
 Scenario readScenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), path);
+  std::string text;
+  if (!codegen::readFile(path, text)) throw ScenarioError(path + ": cannot open the scenario file");
+  return parseScenario(text, path);
 }
 
 }  // namespace tandem::sim

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "gnuplot.hpp"
 #include "metrics.hpp"
 #include "replay_page.hpp"
 #include "simulation.hpp"
@@ -270,15 +271,17 @@ nlohmann::json simulate(const RunRequest& q, const std::string& out) {
                  replayData(sc, task, run, mode, robotDescriptionFile(), kTrajectoryStride)));
   std::cout << "tandem-sim: replay " << out << "/replay.html\n";
   if (!q.no_figures) {
-    const std::string command = "gnuplot -e \"dir='" + out + "'; title='" + sc.name + "'\" " +
-                                TANDEM_SOURCE_DIR + "/sim/plot_scenario.gp";
-    if (std::system(command.c_str()) != 0) throw std::runtime_error("gnuplot failed: " + command);
+    GnuplotCall(TANDEM_SOURCE_DIR + std::string("/sim/plot_scenario.gp"))
+        .text("dir", out)
+        .text("title", sc.name)
+        .run();
     std::cout << "tandem-sim: figures " << out << "/path.png " << out << "/timeseries.png\n";
     if (!tank.empty()) {
-      const std::string tank_plot = "gnuplot -e \"dir='" + out + "'; title='" + sc.name +
-                                    "'; psi_low=" + std::to_string(task.params.tank.psi_low) + "\" " +
-                                    TANDEM_SOURCE_DIR + "/sim/plot_tank.gp";
-      if (std::system(tank_plot.c_str()) != 0) throw std::runtime_error("gnuplot failed: " + tank_plot);
+      GnuplotCall(TANDEM_SOURCE_DIR + std::string("/sim/plot_tank.gp"))
+          .text("dir", out)
+          .text("title", sc.name)
+          .number("psi_low", task.params.tank.psi_low)
+          .run();
       std::cout << "tandem-sim: figure " << out << "/tank.png\n";
     }
   }

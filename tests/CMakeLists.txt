@@ -56,6 +56,9 @@ tandem_unit_test_program(link SUPPORT support/in_process_board.cpp
                          LINK tandem_link_server tandem_board_setup tandem_firmware_host tandem_protocol tandem_task_tables
                               tandem_plants)
 include(${CMAKE_CURRENT_SOURCE_DIR}/unit/groups.cmake)
+if(TANDEM_COVERAGE)  # a tenth of the random property sweep there (test_controller_properties.cpp)
+  target_compile_definitions(tandem_core_tests PRIVATE TANDEM_COVERAGE_BUILD)
+endif()
 # Debian's Simbody is built without NDEBUG and its headers' inline code depends on it: a
 # file that includes them and defines NDEBUG crashes inside Simbody (seen in realizeTopology).
 set_source_files_properties(unit/test_robot_dynamics_simbody.cpp TARGET_DIRECTORY tandem_robot_tests

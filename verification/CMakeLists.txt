@@ -7,7 +7,7 @@ add_subdirectory(proofs)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-add_library(tandem_verification STATIC environment.cpp run_config.cpp draw_coverage.cpp passivity_run.cpp
+add_library(tandem_verification STATIC environment.cpp run_config.cpp draw_coverage.cpp cvode_run.cpp demonstration_library.cpp
                                        simbody_run.cpp cvode_plant.cpp fp_traps.cpp)
 target_include_directories(tandem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The plants it shares with the simulation (not the simulation itself), the board's set-up.

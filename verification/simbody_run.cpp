@@ -98,9 +98,9 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
 
   const codegen::DemonstrationRecording rec = library.recording(c.demonstration);
   codegen::TaskTables tables(rec, c.demonstration.closed);
-  const Vec3 first(rec.position[0][0], rec.position[0][1], rec.position[0][2]);
+  const Vec3 first(rec.position[0].data());
   const std::size_t n = rec.position.size() - 1;
-  const Vec3 last(rec.position[n][0], rec.position[n][1], rec.position[n][2]);
+  const Vec3 last(rec.position[n].data());
   Placement placement;
   Vec3 x_goal = flange0 + (last - first) + c.goal_offset;
   PlacementError e = c.demonstration.closed

@@ -1,7 +1,8 @@
 // The campaign's runs on the simulation's Simbody Franka Research 3 (sim/plants).
 #pragma once
 
-#include "passivity_run.hpp"
+#include "campaign_run.hpp"
+#include "demonstration_library.hpp"
 
 namespace tandem::verification {
 

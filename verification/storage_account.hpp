@@ -16,7 +16,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "passivity_run.hpp"
+#include "campaign_run.hpp"
 #include "rounding_bounds.hpp"
 #include "tandem/controller.hpp"
 

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
+#include "cvode_run.hpp"
 #include "draw_coverage.hpp"
 #include "fp_traps.hpp"
-#include "passivity_run.hpp"
 #include "simbody_run.hpp"
 
 using namespace tandem;

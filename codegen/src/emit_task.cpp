@@ -4,13 +4,12 @@
 
 #include <cctype>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
+#include "tandem_codegen/files.hpp"
 #include "tandem_codegen/output.hpp"
 #include "tandem_codegen/task_tables.hpp"
 
@@ -56,9 +55,9 @@ struct EmitKey {
 };
 
 std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read");
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  std::string text;
+  if (!readFile(path, text)) throw std::runtime_error(path + ": cannot read");
+  return text;
 }
 
 }  // namespace

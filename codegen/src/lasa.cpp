@@ -2,7 +2,9 @@
 
 #include <matio.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
@@ -102,6 +104,18 @@ DemonstrationRecording lasaDemonstration(const std::vector<LasaDemo>& demos, con
     rec.wrench.push_back(wrench);
   }
   return rec;
+}
+
+std::vector<std::string> lasaShapes(const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> shapes;
+  std::error_code error;
+  if (!fs::is_directory(folder, error)) return shapes;
+  for (const auto& e : fs::directory_iterator(folder, error)) {
+    if (e.path().extension() == ".mat") shapes.push_back(e.path().stem().string());
+  }
+  std::sort(shapes.begin(), shapes.end());
+  return shapes;
 }
 
 }  // namespace tandem::codegen

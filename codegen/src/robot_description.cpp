@@ -3,7 +3,8 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
-#include <fstream>
+
+#include "tandem_codegen/files.hpp"
 
 namespace tandem::codegen {
 namespace {
@@ -51,9 +52,9 @@ RigidBody combine(const RigidBody& a, const RigidBody& b) {
 
 RobotDescription readRobotDescription(const std::string& urdf_path, const std::string& flange_link,
                                       const ToolParameters& tool) {
-  std::ifstream in(urdf_path);
-  if (!in) throw RobotDescriptionError(urdf_path + ": cannot open the robot description");
-  const std::string xml((std::istreambuf_iterator<char>(in)), {});
+  std::string xml;
+  if (!readFile(urdf_path, xml))
+    throw RobotDescriptionError(urdf_path + ": cannot open the robot description");
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) throw RobotDescriptionError(urdf_path + ": not a valid URDF (urdfdom could not parse it)");
   auto fail = [&](const std::string& what) { throw RobotDescriptionError(urdf_path + ": " + what); };

@@ -3,12 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <type_traits>
 
 #include "tandem/authority_arbitrator.hpp"
+#include "tandem_codegen/files.hpp"
 #include "tandem_codegen/lasa.hpp"
 #include "tandem_codegen/yaml_section.hpp"
 
@@ -31,11 +30,6 @@ struct ReadKey {
         section.choice(key, {"physical", "error"}, fallback) == 0 ? TankPort::kPhysical : TankPort::kError;
   }
 };
-
-std::string folderOf(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-}
 
 }  // namespace
 
@@ -80,11 +74,9 @@ DemonstrationRecording resample(const DemonstrationRecording& in, size_t n) {
 }  // namespace
 
 TaskModel readTaskFile(const std::string& path, const TaskOverrides& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw TaskFileError(path + ": cannot open the task file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseTaskFile(text.str(), path, overrides);
+  std::string text;
+  if (!readFile(path, text)) throw TaskFileError(path + ": cannot open the task file");
+  return parseTaskFile(text, path, overrides);
 }
 
 TaskModel parseTaskFile(const std::string& text, const std::string& path, const TaskOverrides& overrides) {
@@ -110,7 +102,7 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path, const 
       top.failKey("demonstration", "a task has a demonstration file or lasa, not both");
     const std::string shape = lasa.text("shape");
     const std::string fallback =
-        folderOf(path) + "/" + (lasa.has("folder") ? lasa.text("folder") : std::string("."));
+        pathBeside(path, lasa.has("folder") ? lasa.text("folder") : std::string("."));
     task.demonstration_path = lasaFolder(fallback) + "/" + shape + ".mat";
     const YAML::Node which = lasa.raw("demonstrations");
     if (!present(which) || !which.IsSequence() || which.size() == 0) {
@@ -136,7 +128,7 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path, const 
     task.demonstration_path = overrides.demonstration;
   } else {
     const std::string demonstration = top.text("demonstration");
-    task.demonstration_path = demonstration[0] == '/' ? demonstration : folderOf(path) + "/" + demonstration;
+    task.demonstration_path = pathBeside(path, demonstration);
   }
   task.closed = top.flag("closed", false);
   const double capacity = top.number("capacity", task.capacity);

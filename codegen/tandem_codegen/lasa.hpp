@@ -26,6 +26,10 @@ std::vector<LasaDemo> readLasa(const std::string& mat_file);
 // The folder of the dataset: $TANDEM_LASA_DIR if set, else `fallback`.
 std::string lasaFolder(const std::string& fallback);
 
+// The shapes in a LASA folder: its .mat files' names without the extension, sorted; none if
+// it is not a folder.
+std::vector<std::string> lasaShapes(const std::string& folder);
+
 // One demonstration (or the sample-by-sample mean of several, 1-based indices) placed on
 // a plane in 3-D: world = origin + scale * R * (x, y, 0), velocities likewise; time is
 // the (mean) recorded time; orientation identity; wrench `wrench` (exerted) throughout.

@@ -3,7 +3,7 @@
 add_library(tandem_firmware_host STATIC src/qemu_board.cpp src/udp_socket.cpp src/fault_injector.cpp
             src/recording.cpp src/key_file.cpp)
 target_include_directories(tandem_firmware_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tandem_firmware_host PUBLIC tandem_protocol tandem_net tandem_link_server)
+target_link_libraries(tandem_firmware_host PUBLIC tandem_protocol tandem_net tandem_link_server PRIVATE tandem_output)
 
 add_executable(tandem-replay replay_main.cpp)
 target_link_libraries(tandem-replay PRIVATE tandem_firmware_host tandem_board_setup tandem_output tandem_task_button_press

@@ -27,8 +27,10 @@
 #include <thread>
 
 #include "benchmark.hpp"
+#include "gnuplot.hpp"
 #include "published.hpp"
 #include "streamlines.hpp"
+#include "tandem_codegen/lasa.hpp"
 #include "tandem_codegen/output.hpp"
 
 namespace fs = std::filesystem;
@@ -37,11 +39,7 @@ using namespace tandem::lasa;
 namespace {
 
 std::vector<std::string> allShapes(const std::string& folder) {
-  std::vector<std::string> shapes;
-  for (const auto& e : fs::directory_iterator(folder)) {
-    if (e.path().extension() == ".mat") shapes.push_back(e.path().stem().string());
-  }
-  std::sort(shapes.begin(), shapes.end());
+  std::vector<std::string> shapes = tandem::codegen::lasaShapes(folder);
   if (shapes.empty()) throw std::runtime_error(folder + ": no LASA .mat files");
   return shapes;
 }
@@ -362,12 +360,11 @@ void writeFigure(const std::string& dir, const ShapeSplit& split, const std::vec
     if (!fields[m].encoded.empty()) encoded.push_back(fields[m].encoded);
     tandem::codegen::writeAtomically(dir + "/encoded_" + k + ".dat", curvesText(encoded));
   }
-  std::ostringstream cmd;
-  cmd << "gnuplot -e \"dir='" << dir << "'; shape='" << split.shape << "'; xlo=" << low.x()
-      << "; xhi=" << high.x() << "; ylo=" << low.y() << "; yhi=" << high.y();
-  for (std::size_t m = 0; m < fields.size(); ++m) cmd << "; t" << m << "='" << fields[m].method << "'";
-  cmd << "\" " << TANDEM_SOURCE_DIR << "/sim/lasa/plot_fig4.gp";
-  if (std::system(cmd.str().c_str()) != 0) throw std::runtime_error("gnuplot failed: " + cmd.str());
+  tandem::sim::GnuplotCall plot(TANDEM_SOURCE_DIR + std::string("/sim/lasa/plot_fig4.gp"));
+  plot.text("dir", dir).text("shape", split.shape);
+  plot.number("xlo", low.x()).number("xhi", high.x()).number("ylo", low.y()).number("yhi", high.y());
+  for (std::size_t m = 0; m < fields.size(); ++m) plot.text("t" + std::to_string(m), fields[m].method);
+  plot.run();
 }
 
 std::vector<std::string> split(const std::string& list) {

@@ -51,7 +51,7 @@ inline std::unique_ptr<codegen::TaskTables> circleDemonstration(int n = 201, dou
 
 inline Placement identityPlacement(const Demonstration& demo) {
   Placement p;
-  p.demo_origin = Vec3(demo.position[0][0], demo.position[0][1], demo.position[0][2]);
+  p.demo_origin = samplePosition(demo, 0);
   p.world_origin = p.demo_origin;
   return p;
 }

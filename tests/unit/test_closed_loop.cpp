@@ -32,8 +32,7 @@ Metrics runLoop(const Demonstration& demo, const Placement& placement, double se
   ControllerModel<plants::Gantry<N>> model;
   CHECK(initialize(robot, params, demo, placement, model, state).ok());
   plants::GantryPlant<N> plant;
-  plant.q.head<3>() =
-      placement.toWorld(Vec3(demo.position[0][0], demo.position[0][1], demo.position[0][2])) + start_offset;
+  plant.q.head<3>() = placement.toWorld(samplePosition(demo, 0)) + start_offset;
   Measurement<N> m;
   Command<N> cmd;
   Metrics out;
@@ -76,10 +75,7 @@ Metrics runLoop(const Demonstration& demo, const Placement& placement, double se
   const std::int32_t last = demo.count - 1;
   RobotTerms<N> t;
   robot.computeTerms(plant.q, plant.qdot, t);
-  out.final_goal_error =
-      (t.flange.position -
-       placement.toWorld(Vec3(demo.position[last][0], demo.position[last][1], demo.position[last][2])))
-          .norm();
+  out.final_goal_error = (t.flange.position - placement.toWorld(samplePosition(demo, last))).norm();
   return out;
 }
 

@@ -42,9 +42,6 @@ std::unique_ptr<codegen::TaskTables> pressDemonstration(int hold = 30) {
   return std::make_unique<codegen::TaskTables>(std::move(r), false);
 }
 
-Vec3 sample(const Demonstration& d, int i) {
-  return Vec3(d.position[i][0], d.position[i][1], d.position[i][2]);
-}
 Vec3 force(const Demonstration& d, int i) { return Vec3(d.wrench[i][0], d.wrench[i][1], d.wrench[i][2]); }
 
 // The window's definition, written out on its own: the samples last .. last + window (wrapped
@@ -62,21 +59,21 @@ int bruteWindow(const MotionParams& p, const Demonstration& d, int last, const V
     if (!d.closed && last + k > d.count - 1) break;
     if (d.closed && k > d.count - 1) break;
     const int j = (last + k) % d.count;
-    const Vec3 delta = sample(d, j) - x;
+    const Vec3 delta = samplePosition(d, j) - x;
     const double along = delta.dot(n);
     const double m = along * along + w * (delta - along * n).squaredNorm();
     if (m < best_m) best_m = m, best = j, best_k = k;
   }
   const bool clipped = d.closed ? reach > d.count - 1 : last + reach > d.count - 1;
   if (!contact && !clipped && best_k == reach) return -1;
-  if ((sample(d, best) - x).norm() > p.window_distance) return -1;
+  if ((samplePosition(d, best) - x).norm() > p.window_distance) return -1;
   return best;
 }
 
 int bruteGlobal(const Demonstration& d, const Vec3& x) {
   int best = 0;
   for (int j = 1; j < d.count; ++j) {
-    if ((sample(d, j) - x).squaredNorm() < (sample(d, best) - x).squaredNorm()) best = j;
+    if ((samplePosition(d, j) - x).squaredNorm() < (samplePosition(d, best) - x).squaredNorm()) best = j;
   }
   return best;
 }
@@ -107,7 +104,7 @@ TEST(Contact, TheWindowIsABruteForceScanOfItsDefinition) {
       p.lateral_weight = u(0, 1);
       p.window_distance = u(0.001, 0.03);
       const int last = static_cast<int>(u(0, d->count - 1e-9));
-      const Vec3 x = sample(*d, last) + Vec3(u(-0.01, 0.01), u(-0.01, 0.01), u(-0.01, 0.01));
+      const Vec3 x = samplePosition(*d, last) + Vec3(u(-0.01, 0.01), u(-0.01, 0.01), u(-0.01, 0.01));
       const double q[3] = {x.x(), x.y(), x.z()};
       const int expected = bruteWindow(p, *d, last, x);
       LONGS_EQUAL(expected, windowedNearest(p, *d, last, q, 1.0));
@@ -165,8 +162,8 @@ TEST(Contact, OffThePathEq4Rules) {
   LONGS_EQUAL(bruteGlobal(d, x), out.i_min);
   // On a closed loop the window wraps: from the last sample on to the first ones.
   out.i_min = 198;
-  out.x_nearest = sample(d, 198);
-  const Vec3 past_seam = sample(d, 2) + Vec3(0, 0, 0.001);
+  out.x_nearest = samplePosition(d, 198);
+  const Vec3 past_seam = samplePosition(d, 2) + Vec3(0, 0, 0.001);
   evaluateMotion(p, d, test::identityPlacement(d), at(past_seam), 0.0, nullptr, 0, out);
   CHECK(out.windowed);
   LONGS_EQUAL(2, out.i_min);
@@ -180,7 +177,7 @@ TEST(Contact, TheWindowWaitsUntilTheRobotIsNearTheLastNearestSample) {
   const Demonstration& d = circle->demonstration();
   MotionParams p;
   p.contact_force = 5.0;  // free motion
-  const Vec3 x = sample(d, 12) + Vec3(0, 0, 0.001);
+  const Vec3 x = samplePosition(d, 12) + Vec3(0, 0, 0.001);
   MotionOutput out;
   out.i_min = 10;
   out.x_nearest = x + Vec3(0, 0, 2.0 * p.window_distance + 1e-4);
@@ -204,15 +201,16 @@ TEST(Contact, TheApproachSpeedIsBoundedBeforeADemonstratedImpact) {
   const Demonstration& d = press->demonstration();
   MotionParams p;
   const double dist = std::sqrt(0.7e-3 * 0.7e-3 + 0.7e-3 * 0.7e-3);
-  DOUBLES_EQUAL(0.008 + 12.0 * dist, approachSpeedLimit(p, d, test::identityPlacement(d), 20, sample(d, 20)),
-                1e-12);
-  DOUBLES_EQUAL(p.v_th, approachSpeedLimit(p, d, test::identityPlacement(d), 5, sample(d, 5)), 0.0);  // free
-  DOUBLES_EQUAL(p.v_th, approachSpeedLimit(p, d, test::identityPlacement(d), 45, sample(d, 45)),
+  DOUBLES_EQUAL(0.008 + 12.0 * dist,
+                approachSpeedLimit(p, d, test::identityPlacement(d), 20, samplePosition(d, 20)), 1e-12);
+  DOUBLES_EQUAL(p.v_th, approachSpeedLimit(p, d, test::identityPlacement(d), 5, samplePosition(d, 5)),
+                0.0);  // free
+  DOUBLES_EQUAL(p.v_th, approachSpeedLimit(p, d, test::identityPlacement(d), 45, samplePosition(d, 45)),
                 0.0);  // no rise
   MotionOutput out;
   out.i_min = 20;
-  evaluateMotion(p, d, test::identityPlacement(d), at(sample(d, 20) + Vec3(0, 0, 0.01)), 0.0, nullptr, 0,
-                 out);
+  evaluateMotion(p, d, test::identityPlacement(d), at(samplePosition(d, 20) + Vec3(0, 0, 0.01)), 0.0, nullptr,
+                 0, out);
   CHECK(out.windowed);
   CHECK(out.xdot_ref.norm() <= out.speed_limit * (1 + 1e-12));
   // By hand: the index stays at sample 20 (1 cm above it; sample 21 is 0.1 mm deeper), so the

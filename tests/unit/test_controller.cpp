@@ -422,7 +422,7 @@ TEST(Controller, AFaultedTickCommitsNothing) {
   DOUBLES_EQUAL(before.impedance.wrench.norm(), state.impedance.wrench.norm(), 0.0);
   // The restore is not vacuous: that start and goal give another placement (computed apart).
   Placement moved;
-  const Vec3 first(demo.position[0][0], demo.position[0][1], demo.position[0][2]);
+  const Vec3 first = samplePosition(demo, 0);
   const Vec3 last(demo.position[demo.count - 1][0], demo.position[demo.count - 1][1],
                   demo.position[demo.count - 1][2]);
   CHECK(placementFromStartGoal(first, last, m.x_start, m.x_goal, moved) == PlacementError::kNone);

@@ -55,14 +55,22 @@ ControllerParams<N> randomParams(std::mt19937& rng) {
 
 TEST_GROUP(ControllerProperties){};
 
-TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
+// 100 runs of 1,000 ticks; in the coverage build (-O0 with gcov, some 300 times slower) 10
+// runs, which reach the same branches: the sanitizer build and the target run all 100.
+#ifdef TANDEM_COVERAGE_BUILD
+constexpr int kRandomRuns = 10;
+#else
+constexpr int kRandomRuns = 100;
+#endif
+
+TEST(ControllerProperties, BoundsHoldOverOneThousandRandomTicksPerRun) {
   std::mt19937 rng(2024);
   const plants::Gantry<N> robot;
   auto line = test::lineDemonstration(50, 0.4, 0.5);
   auto circle = test::circleDemonstration(120, 0.15);
   int ticks = 0, depleted = 0, human = 0, low_overdrawn = 0;
   double low_unpaid = 0.0;
-  for (int run = 0; run < 100; ++run) {
+  for (int run = 0; run < kRandomRuns; ++run) {
     const ControllerParams<N> p = randomParams(rng);
     const Demonstration& demo = (run % 2 ? circle : line)->demonstration();
     ControllerState<N> s;
@@ -123,7 +131,7 @@ TEST(ControllerProperties, BoundsHoldOverOneHundredThousandRandomTicks) {
   }
   std::printf("\nheld work: %d low-impedance periods overdrew the tank on white noise, by %.3g J in all\n",
               low_overdrawn, low_unpaid);
-  CHECK(ticks >= 100000);
+  CHECK(ticks >= 1000 * kRandomRuns);
   CHECK(depleted > 0);  // the sweep did reach the tank's lower threshold
   CHECK(human > 0);     // and human authority
 }

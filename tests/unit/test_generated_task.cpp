@@ -21,7 +21,7 @@ using namespace tandem;
 
 namespace {
 
-std::string readFile(const std::string& path) {
+std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
@@ -148,8 +148,8 @@ void checkTask(const std::string& name, const Demonstration& generated, const Pl
   // Rerunning the generator changes no byte of what the build generated.
   const codegen::EmittedTask again = codegen::emitTask(task, name);
   const std::string dir = std::string(TANDEM_GENERATED_DIR) + "/" + name + "/" + name + "_task";
-  CHECK(again.header == readFile(dir + ".hpp"));
-  CHECK(again.source == readFile(dir + ".cpp"));
+  CHECK(again.header == readText(dir + ".hpp"));
+  CHECK(again.source == readText(dir + ".cpp"));
   CHECK(again.header.find(again.input_sha256) != std::string::npos);
 }
 
@@ -167,12 +167,9 @@ TEST(GeneratedTask, ButtonPressTablesEqualTheInMemoryOnes) {
   // hand from task.yaml: scale 1, the demonstration's own start and goal).
   const Placement p = tasks::button_press::placement();
   const Demonstration& d = tasks::button_press::demonstration;
-  CHECK((p.toWorld(Vec3(d.position[0][0], d.position[0][1], d.position[0][2])) - Vec3(0.40, -0.20, 0.32))
-            .norm() < 1e-12);
+  CHECK((p.toWorld(samplePosition(d, 0)) - Vec3(0.40, -0.20, 0.32)).norm() < 1e-12);
   const int last = d.count - 1;
-  CHECK((p.toWorld(Vec3(d.position[last][0], d.position[last][1], d.position[last][2])) -
-         Vec3(0.60, 0.20, 0.10))
-            .norm() < 1e-12);
+  CHECK((p.toWorld(samplePosition(d, last)) - Vec3(0.60, 0.20, 0.10)).norm() < 1e-12);
   LONGS_EQUAL(0, tasks::button_press::kObstacles);
 }
 
@@ -217,7 +214,7 @@ TEST(GeneratedTask, ParametersAreTheTaskFilesAndValid) {
   ControllerModel<plants::Gantry<7>> model;
   CHECK(initialize(robot, p, d, placement, model, s).ok());
   Measurement<7> m;
-  m.q.head<3>() = placement.toWorld(Vec3(d.position[0][0], d.position[0][1], d.position[0][2]));
+  m.q.head<3>() = placement.toWorld(samplePosition(d, 0));
   Command<7> cmd;
   for (std::uint32_t k = 1; k <= 200; ++k) {
     m.counter = k;

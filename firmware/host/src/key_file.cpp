@@ -8,10 +8,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include <fstream>
-#include <iterator>
-
 #include "tandem/protocol/key_text.hpp"
+#include "tandem_codegen/files.hpp"
 
 namespace tandem::host {
 namespace {
@@ -31,9 +29,8 @@ KeyFileResult readKeyFile(const std::string& path) {
   if ((st.st_mode & (S_IRWXG | S_IRWXO)) != 0) {
     return failure(path, "the key file may be read or written by others (chmod 600 it)");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return failure(path, "cannot read the key file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  if (!codegen::readFile(path, text)) return failure(path, "cannot read the key file");
   const protocol::KeyTextResult t = protocol::parseKeyText(text.data(), text.size());
   if (t.error != protocol::KeyTextError::kNone) {
     std::string what = protocol::keyTextErrorText(t.error);

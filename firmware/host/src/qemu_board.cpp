@@ -14,8 +14,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -23,6 +21,7 @@
 #include "tandem/host/key_file.hpp"
 #include "tandem/net/internet_checksum.hpp"
 #include "tandem/protocol/test_key.hpp"
+#include "tandem_codegen/files.hpp"
 #include "wait_readable.hpp"
 
 extern char** environ;
@@ -30,11 +29,10 @@ extern char** environ;
 namespace tandem::host {
 namespace {
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+std::string readText(const std::string& path) {  // empty if it cannot be read
+  std::string text;
+  codegen::readFile(path, text);
+  return text;
 }
 
 net::EndpointConfig hostEndpoint() {

@@ -1,18 +1,16 @@
 #include "tandem/host/recording.hpp"
 
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include "tandem/protocol/frame_parser.hpp"
 #include "tandem/protocol/messages.hpp"
+#include "tandem_codegen/files.hpp"
 
 namespace tandem::host {
 
 std::vector<Measurement<7>> readRecording(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the recording");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  if (!codegen::readFile(path, bytes)) throw std::runtime_error(path + ": cannot open the recording");
   protocol::FrameParser parser;
   std::vector<Measurement<7>> out;
   for (char c : bytes) {

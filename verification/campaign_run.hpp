@@ -1,33 +1,15 @@
-// One run of the campaign: the core's tick (the firmware's discrete controller) in closed
-// loop with a plant, checked by StorageCheck.
+// One run of the campaign, on either plant (cvode_run.hpp, simbody_run.hpp): the core's
+// tick (the firmware's discrete controller) in closed loop with the plant, checked by
+// StorageCheck. Its options and its result.
 #pragma once
 
-#include <map>
-#include <memory>
+#include <cstdint>
 #include <string>
-#include <vector>
 
-#include "run_config.hpp"
 #include "storage_check.hpp"
-#include "tandem_codegen/demonstration_csv.hpp"
-#include "tandem_codegen/lasa.hpp"
+#include "tandem/energy_tank.hpp"
 
 namespace tandem::verification {
-
-// Demonstrations by source, loaded once: the project's task CSVs and the LASA shapes.
-class DemonstrationLibrary {
- public:
-  DemonstrationLibrary(std::string task_folder, std::string lasa_folder);
-  // The LASA shapes found in the folder (empty if it is absent).
-  const std::vector<std::string>& lasaShapes() const { return lasa_shapes_; }
-  codegen::DemonstrationRecording recording(const DemonstrationSource& s);
-
- private:
-  std::string task_folder_, lasa_folder_;
-  std::vector<std::string> lasa_shapes_;
-  std::map<std::string, codegen::DemonstrationRecording> tasks_;
-  std::map<std::string, std::vector<codegen::LasaDemo>> lasa_;
-};
 
 struct RunOptions {
   TankRule rule = TankRule::kDiscrete;
@@ -58,8 +40,5 @@ struct RunResult {
   double sampling_error = 0.0;  // J the sampled-power books would miss (physical port, storage_account.hpp)
   double integration_error = 0.0;  // J the plant's integrator allowed (CVODE: its energy residual)
 };
-
-// The CVODE task-space plant (cvode_plant.hpp).
-RunResult runOnCvode(const RunConfig& config, const RunOptions& options, DemonstrationLibrary& library);
 
 }  // namespace tandem::verification

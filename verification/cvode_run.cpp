@@ -1,8 +1,6 @@
-#include "passivity_run.hpp"
-#include "trace_file.hpp"
+#include "cvode_run.hpp"
 
 #include <chrono>
-#include <filesystem>
 #include <fstream>
 #include <random>
 #include <stdexcept>
@@ -15,45 +13,13 @@
 #include "tandem/plants/closed_loop.hpp"
 #include "tandem/spatial_spring.hpp"
 #include "tandem_codegen/task_tables.hpp"
+#include "trace_file.hpp"
 #include "wrench_sensors.hpp"
 
 namespace tandem::verification {
-
-DemonstrationLibrary::DemonstrationLibrary(std::string task_folder, std::string lasa_folder)
-    : task_folder_(std::move(task_folder)), lasa_folder_(std::move(lasa_folder)) {
-  namespace fs = std::filesystem;
-  if (fs::is_directory(lasa_folder_)) {
-    for (const auto& e : fs::directory_iterator(lasa_folder_)) {
-      if (e.path().extension() == ".mat") lasa_shapes_.push_back(e.path().stem().string());
-    }
-  }
-  std::sort(lasa_shapes_.begin(), lasa_shapes_.end());
-}
-
-codegen::DemonstrationRecording DemonstrationLibrary::recording(const DemonstrationSource& s) {
-  if (s.kind == "task") {
-    auto it = tasks_.find(s.name);
-    if (it == tasks_.end()) {
-      it = tasks_
-               .emplace(s.name,
-                        codegen::readDemonstrationCsv(task_folder_ + "/" + s.name + "/demonstration.csv"))
-               .first;
-    }
-    return it->second;
-  }
-  auto it = lasa_.find(s.name);
-  if (it == lasa_.end())
-    it = lasa_.emplace(s.name, codegen::readLasa(lasa_folder_ + "/" + s.name + ".mat")).first;
-  const std::array<double, 6> wrench = {s.wrench_force.x(), s.wrench_force.y(), s.wrench_force.z(), 0, 0, 0};
-  return codegen::lasaDemonstration(it->second, {s.lasa_demo}, s.lasa_scale, Vec3(0.5, 0.0, 0.2),
-                                    Mat3::Identity(), wrench);
-}
-
 namespace {
 
-Vec3 sample(const codegen::DemonstrationRecording& r, std::size_t i) {
-  return Vec3(r.position[i][0], r.position[i][1], r.position[i][2]);
-}
+Vec3 sample(const codegen::DemonstrationRecording& r, std::size_t i) { return Vec3(r.position[i].data()); }
 
 // Everything one run needs, set up from its configuration.
 struct RunSetup {
