@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (task_file.empty()) throw std::invalid_argument("give --task or --robot");
-    const TaskModel task = readTaskFile(task_file, {demonstration});
+    const TaskDescription task = readTaskFile(task_file, {demonstration});
     for (const std::string& w : taskWarnings(task))
       std::fprintf(stderr, "tandem-codegen: warning: %s\n", w.c_str());
     const EmittedTask emitted = emitTask(task, name);

@@ -32,7 +32,7 @@ class Controller {
 
 // The task as the controller sees it: parameters, tables, placement.
 struct TaskSetup {
-  codegen::TaskModel model;
+  codegen::TaskDescription model;
   std::unique_ptr<codegen::TaskTables> tables;
   ControllerParams<7> params;
   Placement placement;

@@ -81,15 +81,13 @@ HumanAction readHuman(Section h, int joints) {
 
 }  // namespace
 
-Scenario parseScenario(const std::string& text, const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": not YAML: " + e.msg);
-  }
-  Scenario sc;
-  Section top(path, root, "");
+namespace {
+
+constexpr int kJoints = 7;
+
+// The name, the task (and the teaching scenario) named beside the file, duration, seed,
+// the initial joint angles.
+void readRun(Section& top, const std::string& path, Scenario& sc) {
   sc.name = top.text("name");
   const std::string task = top.text("task");
   sc.task = codegen::pathBeside(path, task);
@@ -102,10 +100,12 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   const double seed = top.number("seed", 1.0);
   if (seed < 0 || seed != static_cast<unsigned>(seed)) top.failKey("seed", "allowed: a non-negative integer");
   sc.seed = static_cast<unsigned>(seed);
-  constexpr int kJoints = 7;
   if (top.has("initial_q")) sc.initial_q = top.vector<kJoints>("initial_q", JointVector<kJoints>::Zero());
   top.raw("initial_q");
+}
 
+// The simulated FR3: rotor inertia, joint friction, gravity, integration sub-steps.
+void readPlant(Section& top, Scenario& sc) {
   Section plant = top.child("plant");
   sc.plant.armature = nonNegative(plant, "armature", 0.1);
   const bool friction = plant.flag("friction", true);
@@ -120,7 +120,10 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
     const auto f = plants::fr3Friction();
     sc.plant.friction.assign(f.begin(), f.end());
   }
+}
 
+// The wrist sensor's and the joint-torque observer's noise, bias and filters.
+void readSensors(Section& top, Scenario& sc) {
   Section sensors = top.child("sensors");
   Section wrist = sensors.child("wrist");
   sc.wrist.bias = wrist.vector<6>("bias", Vec6::Zero());
@@ -134,7 +137,10 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   sc.joint_torque.cutoff_hz = nonNegative(joint, "cutoff_hz", 0.0);
   joint.finish();
   sensors.finish();
+}
 
+// The world's contact objects: a button, a table, moving spheres.
+void readWorld(Section& top, const std::string& path, Scenario& sc) {
   if (top.has("button")) {
     Section b = top.child("button");
     Button button;
@@ -186,6 +192,10 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
       top.failKey("obstacles", "more than " + std::to_string(kMaxObstacles));
     }
   }
+}
+
+// The human's actions, in order.
+void readHumanActions(Section& top, const std::string& path, Scenario& sc) {
   const YAML::Node human = top.raw("human");
   if (codegen::present(human)) {
     if (!human.IsSequence()) top.failKey("human", "allowed: a list");
@@ -193,6 +203,10 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
       sc.human.push_back(readHuman(Section(path, human[i], "human[" + std::to_string(i) + "]."), kJoints));
     }
   }
+}
+
+// Which metrics the run is scored by.
+void readMetrics(Section& top, Scenario& sc) {
   const std::string metrics = top.has("metrics") ? top.text("metrics") : std::string("none");
   top.raw("metrics");
   if (metrics == "button") {
@@ -206,7 +220,10 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   } else if (metrics != "none") {
     top.failKey("metrics", "found '" + metrics + "', allowed: button, obstacle, polish, teaching or none");
   }
-  sc.compare_unobstructed = top.flag("compare_unobstructed", false);
+}
+
+// Guiding (a human drags the robot, the teaching of a demonstration) and what is recorded.
+void readGuidingAndRecord(Section& top, Scenario& sc) {
   if (top.has("guiding")) {
     Section g = top.child("guiding");
     sc.guiding = true;
@@ -227,6 +244,27 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   } else {
     top.raw("record");
   }
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": not YAML: " + e.msg);
+  }
+  Scenario sc;
+  Section top(path, root, "");
+  readRun(top, path, sc);
+  readPlant(top, sc);
+  readSensors(top, sc);
+  readWorld(top, path, sc);
+  readHumanActions(top, path, sc);
+  readMetrics(top, sc);
+  sc.compare_unobstructed = top.flag("compare_unobstructed", false);
+  readGuidingAndRecord(top, sc);
   top.finish();
   return sc;
 }

@@ -138,173 +138,147 @@ int checkDraws(long draws, const std::vector<std::string>& lasa_shapes) {
   return problems == 0 ? 0 : 1;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Passivity campaign of the discrete controller on CVODE and Simbody plants"};
+// The command line.
+struct Campaign {
   std::string plant = "cvode", shard = "0/1", out, trace, tank = "discrete", expect = "pass", counted = "all";
-  long runs = 100, only = -1;
+  long runs = 100, only = -1, first = 0, draws = 0;
   std::uint64_t seed = 1;
-  double relative = -1.0;  // by the checked port (below)
+  double relative = -1.0;  // by the checked port (runOptions)
   std::string source = TANDEM_SOURCE_DIR;
-  std::string port = "physical", check_port;
-  double min_violating = 0.0;
+  std::string port = "physical", check_port, booking = "held-work", sweep = "standard";
+  double min_violating = 0.0, min_depleted = 0.0;
   int leaf_budget = 0;
-  app.add_option("--port", port, "the controller's tank port: physical (default) or error")
+  bool no_limits = false, fp_traps = false, describe = false;
+  long shard_index = 0, shard_count = 1;  // from `shard`
+};
+
+// Parses and checks the command line; returns -1 to go on, else the exit status.
+int parseCommandLine(int argc, char** argv, Campaign& c) {
+  CLI::App app{"Passivity campaign of the discrete controller on CVODE and Simbody plants"};
+  app.add_option("--port", c.port, "the controller's tank port: physical (default) or error")
       ->check(CLI::IsMember({"physical", "error"}));
-  app.add_option("--check-port", check_port, "the port the storage is checked on (default: --port)")
+  app.add_option("--check-port", c.check_port, "the port the storage is checked on (default: --port)")
       ->check(CLI::IsMember({"physical", "error"}));
-  app.add_option("--min-violating", min_violating,
+  app.add_option("--min-violating", c.min_violating,
                  "with --expect violations: the fraction of runs that must violate (a negative control's "
                  "detection rate)");
-  app.add_option("--plant", plant, "cvode (task-space plant) or simbody (the Franka Research 3)")
+  app.add_option("--plant", c.plant, "cvode (task-space plant) or simbody (the Franka Research 3)")
       ->check(CLI::IsMember({"cvode", "simbody"}));
-  app.add_option("--runs", runs, "runs in the campaign")->check(CLI::PositiveNumber);
-  app.add_option("--seed", seed, "the campaign's seed");
-  app.add_option("--shard", shard, "i/k: this process runs the indices equal to i modulo k");
-  app.add_option("--run", only, "run only this index (reproduces a run of the campaign)");
-  long first = 0;
+  app.add_option("--runs", c.runs, "runs in the campaign")->check(CLI::PositiveNumber);
+  app.add_option("--seed", c.seed, "the campaign's seed");
+  app.add_option("--shard", c.shard, "i/k: this process runs the indices equal to i modulo k");
+  app.add_option("--run", c.only, "run only this index (reproduces a run of the campaign)");
   app.add_option(
-      "--first", first,
+      "--first", c.first,
       "skip the indices below this one (resumes a stopped campaign; its records so far stay theirs)");
-  app.add_option("--out", out, "JSON lines, one per run");
-  app.add_option("--trace", trace, "per-tick CSV of the storage account (with --run)");
-  app.add_option("--tank", tank, "the tank rule")
+  app.add_option("--out", c.out, "JSON lines, one per run");
+  app.add_option("--trace", c.trace, "per-tick CSV of the storage account (with --run)");
+  app.add_option("--tank", c.tank, "the tank rule")
       ->check(CLI::IsMember({"discrete", "sampled-continuous", "disabled"}));
-  std::string booking = "held-work";
-  app.add_option("--booking", booking,
+  app.add_option("--booking", c.booking,
                  "the physical port's books: held-work (the core's) or sampled-power (the negative control)")
       ->check(CLI::IsMember({"held-work", "sampled-power"}));
-  app.add_option("--expect", expect, "pass: no violation; violations: at least one (negative controls)")
+  app.add_option("--expect", c.expect, "pass: no violation; violations: at least one (negative controls)")
       ->check(CLI::IsMember({"pass", "violations"}));
-  app.add_option("--check", counted, "what the exit status counts: tank (bounds), storage (eq 23), all")
+  app.add_option("--check", c.counted, "what the exit status counts: tank (bounds), storage (eq 23), all")
       ->check(CLI::IsMember({"tank", "storage", "all"}));
-  app.add_option("--relative-tolerance", relative,
+  app.add_option("--relative-tolerance", c.relative,
                  "of each interval's energy throughput (default: 0 on the physical port, where the plants' "
                  "integration error is measured; 0.02 on the error port)");
-  std::string sweep_name = "standard";
   app.add_option(
-         "--sweep", sweep_name,
+         "--sweep", c.sweep,
          "standard, depleting (tanks that start nearly empty) or polishing (a moving reference in contact)")
       ->check(CLI::IsMember({"standard", "depleting", "polishing"}));
-  double min_depleted = 0.0;
-  app.add_option("--min-depleted", min_depleted,
+  app.add_option("--min-depleted", c.min_depleted,
                  "fail unless at least this fraction of runs reaches zeta = 0 (the sweep exercises the tank)")
       ->check(CLI::Range(0.0, 1.0));
-  bool no_limits = false, fp_traps = false;
-  app.add_option("--leaf-budget", leaf_budget,
+  app.add_option("--leaf-budget", c.leaf_budget,
                  "kd search leaves per tick (0: exact, the default; 4: the flashed configuration)")
       ->check(CLI::NonNegativeNumber);
-  app.add_flag("--fp-traps", fp_traps,
+  app.add_flag("--fp-traps", c.fp_traps,
                "the tick under floating-point traps (invalid, overflow, division by zero): a NaN or an "
                "infinity born in it stops the campaign with the run and the instruction named (exit 3)");
-  app.add_flag("--no-torque-limits", no_limits, "Simbody FR3: without its torque and torque-rate limits");
-  long draws = 0;
+  app.add_flag("--no-torque-limits", c.no_limits, "Simbody FR3: without its torque and torque-rate limits");
   app.add_option(
-         "--draws", draws,
+         "--draws", c.draws,
          "check the draws instead of running: every key of the parameter tables varies over this many "
          "draws of each sweep, or is a key the campaign keeps fixed (printed with the reason)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--source", source, "the repository (model/tasks and ../shared/data/lasa)");
-  bool describe_campaign = false;
-  app.add_flag("--describe", describe_campaign,
+  app.add_option("--source", c.source, "the repository (model/tasks and ../shared/data/lasa)");
+  app.add_flag("--describe", c.describe,
                "print what every record of this campaign carries and how its verdict is taken (JSON), "
                "and exit (verification/cluster/submit.py)");
-  CLI11_PARSE(app, argc, argv);
-
-  if (!trace.empty() && only < 0) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (!c.trace.empty() && c.only < 0) {
     std::fprintf(stderr, "tandem-verify: --trace needs --run\n");
     return 2;
   }
-  if (first < 0 || first >= runs) {
-    std::fprintf(stderr, "tandem-verify: --first %ld: expected 0 <= first < runs\n", first);
+  if (c.first < 0 || c.first >= c.runs) {
+    std::fprintf(stderr, "tandem-verify: --first %ld: expected 0 <= first < runs\n", c.first);
     return 2;
   }
-  long shard_index = 0, shard_count = 1;
-  if (std::sscanf(shard.c_str(), "%ld/%ld", &shard_index, &shard_count) != 2 || shard_count < 1 ||
-      shard_index < 0 || shard_index >= shard_count) {
-    std::fprintf(stderr, "tandem-verify: --shard %s: expected i/k with 0 <= i < k\n", shard.c_str());
+  if (std::sscanf(c.shard.c_str(), "%ld/%ld", &c.shard_index, &c.shard_count) != 2 || c.shard_count < 1 ||
+      c.shard_index < 0 || c.shard_index >= c.shard_count) {
+    std::fprintf(stderr, "tandem-verify: --shard %s: expected i/k with 0 <= i < k\n", c.shard.c_str());
     return 2;
   }
+  return -1;
+}
+
+RunOptions runOptions(const Campaign& c) {
   RunOptions options;
-  options.rule = tank == "discrete"   ? TankRule::kDiscrete
-                 : tank == "disabled" ? TankRule::kDisabled
-                                      : TankRule::kSampledContinuous;
-  options.booking = booking == "sampled-power" ? TankBooking::kSampledPower : TankBooking::kHeldWork;
-  options.port = port == "error" ? TankPort::kError : TankPort::kPhysical;
+  options.rule = c.tank == "discrete"   ? TankRule::kDiscrete
+                 : c.tank == "disabled" ? TankRule::kDisabled
+                                        : TankRule::kSampledContinuous;
+  options.booking = c.booking == "sampled-power" ? TankBooking::kSampledPower : TankBooking::kHeldWork;
+  options.port = c.port == "error" ? TankPort::kError : TankPort::kPhysical;
   options.check_port =
-      (check_port.empty() ? port : check_port) == "error" ? TankPort::kError : TankPort::kPhysical;
+      (c.check_port.empty() ? c.port : c.check_port) == "error" ? TankPort::kError : TankPort::kPhysical;
   // The physical port's check computes the sampling error exactly (storage_account.hpp); what
   // remains is the plants' integration error, which both plants measure (the residual of the
   // arm's energy balance each interval): no relative term. The error port's bound is to first
   // order, with 2 % of the throughput.
-  options.tolerance.relative = relative >= 0.0                             ? relative
+  options.tolerance.relative = c.relative >= 0.0                           ? c.relative
                                : options.check_port == TankPort::kPhysical ? 0.0
                                                                            : 0.02;
   // And no tuned floor: the physical port's is derived (rounding_bounds.hpp).
   if (options.check_port == TankPort::kPhysical) options.tolerance.absolute = 0.0;
-  options.torque_limits = !no_limits;
-  options.fp_traps = fp_traps;
-  if (fp_traps) installTrapReport();
-  options.search_leaf_budget = leaf_budget;
-  const Sweep sweep = sweep_name == "depleting"   ? Sweep::kDepleting
-                      : sweep_name == "polishing" ? Sweep::kPolishing
-                                                  : Sweep::kStandard;
+  options.torque_limits = !c.no_limits;
+  options.fp_traps = c.fp_traps;
+  options.search_leaf_budget = c.leaf_budget;
+  return options;
+}
 
-  const std::string plant_name = plant == "simbody" && no_limits ? "simbody-no-torque-limits" : plant;
-  if (describe_campaign) {
-    const nlohmann::json campaign = {{"records", campaignFields(plant_name, seed, runs, options, sweep_name)},
-                                     {"verdict",
-                                      {{"check", counted},
-                                       {"expect", expect},
-                                       {"min_violating", min_violating},
-                                       {"min_depleted", min_depleted}}}};
-    std::printf("%s\n", campaign.dump(1).c_str());
-    return 0;
-  }
-  DemonstrationLibrary library(source + "/model/tasks", codegen::lasaFolder(source + "/../shared/data/lasa"));
-  if (draws > 0) return checkDraws(draws, library.lasaShapes());
-  std::ofstream file;
-  const std::string partial = out + ".partial";
-  if (!out.empty()) {
-    const std::filesystem::path parent = std::filesystem::path(out).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent);
-    file.open(partial);
-    if (!file) {
-      std::fprintf(stderr, "tandem-verify: %s: cannot write\n", partial.c_str());
-      return 2;
+Sweep sweepOf(const std::string& name) {
+  return name == "depleting" ? Sweep::kDepleting : name == "polishing" ? Sweep::kPolishing : Sweep::kStandard;
+}
+
+// The campaign's indices in this process: its shard from --first on, or the one --run names.
+std::vector<long> runIndices(const Campaign& c) {
+  std::vector<long> indices;
+  if (c.only >= 0) {
+    indices.push_back(c.only);
+  } else {
+    for (long i = c.shard_index; i < c.runs; i += c.shard_count) {
+      if (i >= c.first) indices.push_back(i);
     }
   }
+  return indices;
+}
 
-  long depleted_runs = 0;
-  long done = 0, violating = 0, violations = 0, planned = 0, tank_violations = 0, storage_violations = 0;
+// The campaign's sums over its runs so far.
+struct Tally {
+  long done = 0, violating = 0, violations = 0, tank_violations = 0, storage_violations = 0,
+       depleted_runs = 0;
   double worst_margin = 1e300, psi_min = 1e300, unpaid = 0.0, friction = 0.0;
   long unpaid_intervals = 0, ticks = 0, inexact_ticks = 0;
-  std::vector<long> indices;
-  if (only >= 0) {
-    indices.push_back(only);
-  } else {
-    for (long i = shard_index; i < runs; i += shard_count) {
-      if (i >= first) indices.push_back(i);
-    }
-  }
-  planned = static_cast<long>(indices.size());
-  const auto start = std::chrono::steady_clock::now();
-  for (const long i : indices) {
-    const RunConfig config =
-        drawRun(runSeed(seed, static_cast<std::uint64_t>(i)), library.lasaShapes(), sweep);
-    if (only >= 0) options.trace_file = trace;
-    setTrapRun(i);
-    RunResult r;
-    try {
-      r = plant == "cvode" ? runOnCvode(config, options, library) : runOnSimbody(config, options, library);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "tandem-verify: run %ld (seed %llu): %s\n", i,
-                   static_cast<unsigned long long>(config.seed), e.what());
-      return 2;
-    }
-    const nlohmann::json j = record(plant_name, seed, runs, i, config, options, r, sweep_name);
-    if (file.is_open()) file << j.dump() << '\n';
+
+  // Adds a run; returns its violations of what the exit status counts (--check).
+  long add(const RunResult& r, const std::string& counted) {
     ++done;
     const long storage = r.check.interval_violations + r.check.cumulative_violations;
     const long counted_here = counted == "tank"      ? r.check.tank_violations
@@ -322,49 +296,117 @@ int main(int argc, char** argv) {
     ticks += r.ticks;
     inexact_ticks += r.inexact_ticks;
     if (r.depleted_ticks > 0) ++depleted_runs;
-    if (only >= 0) std::printf("%s\n", j.dump().c_str());
-    if (counted_here > 0 && only < 0) {
+    return counted_here;
+  }
+};
+
+void printSummary(const Campaign& c, const RunOptions& options, const Tally& t, double elapsed) {
+  std::printf(
+      "%s plant, tank %s, port %s checked on %s: %ld runs, %ld with counted (%s) violations (%.1f %%); "
+      "tank-bound violations %ld, storage violations %ld; worst normalized margin %.4g, smallest psi %.6g J, "
+      "%.2f runs/s\n",
+      c.plant.c_str(), c.tank.c_str(), portName(options.port), portName(options.check_port), t.done,
+      t.violating, c.counted.c_str(), 100.0 * t.violating / t.done, t.tank_violations, t.storage_violations,
+      t.worst_margin, t.psi_min, t.done / elapsed);
+  if (t.friction > 0.0) std::printf("joint friction dissipated %.4g J over the campaign\n", t.friction);
+  if (c.leaf_budget > 0) {
+    std::printf("kd search with a budget of %d leaves: inexact in %ld of %ld ticks (%.3g %%)\n",
+                c.leaf_budget, t.inexact_ticks, t.ticks,
+                100.0 * static_cast<double>(t.inexact_ticks) / static_cast<double>(t.ticks));
+  }
+  std::printf("runs reaching zeta = 0: %ld of %ld (%.1f %%)\n", t.depleted_runs, t.done,
+              100.0 * t.depleted_runs / t.done);
+  std::printf("torque limits' work the tank could not pay (allowed as reported): %ld intervals, %.4g J\n",
+              t.unpaid_intervals, t.unpaid);
+}
+
+// The exit status: 0 iff the outcome is the expected one.
+int verdict(const Campaign& c, const Tally& t) {
+  if (t.depleted_runs < c.min_depleted * static_cast<double>(t.done)) {
+    std::printf("tandem-verify: fewer runs reach zeta = 0 than --min-depleted %.3g asks\n", c.min_depleted);
+    return 1;
+  }
+  const bool pass = t.violations == 0;
+  if (c.expect != "pass" && t.violating < c.min_violating * static_cast<double>(t.done)) {
+    std::printf(
+        "tandem-verify: the negative control is caught in %.1f %% of the runs, fewer than "
+        "--min-violating %.3g asks\n",
+        100.0 * t.violating / t.done, c.min_violating);
+    return 1;
+  }
+  return (c.expect == "pass") == pass ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Campaign c;
+  if (const int status = parseCommandLine(argc, argv, c); status >= 0) return status;
+  RunOptions options = runOptions(c);
+  if (c.fp_traps) installTrapReport();
+  const Sweep sweep = sweepOf(c.sweep);
+  const std::string plant_name = c.plant == "simbody" && c.no_limits ? "simbody-no-torque-limits" : c.plant;
+  if (c.describe) {
+    const nlohmann::json campaign = {
+        {"records", campaignFields(plant_name, c.seed, c.runs, options, c.sweep)},
+        {"verdict",
+         {{"check", c.counted},
+          {"expect", c.expect},
+          {"min_violating", c.min_violating},
+          {"min_depleted", c.min_depleted}}}};
+    std::printf("%s\n", campaign.dump(1).c_str());
+    return 0;
+  }
+  DemonstrationLibrary library(c.source + "/model/tasks",
+                               codegen::lasaFolder(c.source + "/../shared/data/lasa"));
+  if (c.draws > 0) return checkDraws(c.draws, library.lasaShapes());
+  std::ofstream file;  // written whole or not at all: the records go to `partial` until the end
+  const std::string partial = c.out + ".partial";
+  if (!c.out.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(c.out).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    file.open(partial);
+    if (!file) {
+      std::fprintf(stderr, "tandem-verify: %s: cannot write\n", partial.c_str());
+      return 2;
+    }
+  }
+
+  Tally t;
+  const std::vector<long> indices = runIndices(c);
+  const long planned = static_cast<long>(indices.size());
+  const auto start = std::chrono::steady_clock::now();
+  for (const long i : indices) {
+    const RunConfig config =
+        drawRun(runSeed(c.seed, static_cast<std::uint64_t>(i)), library.lasaShapes(), sweep);
+    if (c.only >= 0) options.trace_file = c.trace;
+    setTrapRun(i);
+    RunResult r;
+    try {
+      r = c.plant == "cvode" ? runOnCvode(config, options, library) : runOnSimbody(config, options, library);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tandem-verify: run %ld (seed %llu): %s\n", i,
+                   static_cast<unsigned long long>(config.seed), e.what());
+      return 2;
+    }
+    const nlohmann::json j = record(plant_name, c.seed, c.runs, i, config, options, r, c.sweep);
+    if (file.is_open()) file << j.dump() << '\n';
+    const long counted_here = t.add(r, c.counted);
+    if (c.only >= 0) std::printf("%s\n", j.dump().c_str());
+    if (counted_here > 0 && c.only < 0) {
       std::fprintf(stderr, "\nrun %ld: %ld violations; reproduce: %s\n", i, counted_here,
                    j["reproduce"].get<std::string>().c_str());
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "\r[%ld/%ld] %.1f runs/s, %ld violating, ETA %.0f s   ", done, planned,
-                 done / elapsed, violating, (planned - done) * elapsed / done);
+    std::fprintf(stderr, "\r[%ld/%ld] %.1f runs/s, %ld violating, ETA %.0f s   ", t.done, planned,
+                 t.done / elapsed, t.violating, (planned - t.done) * elapsed / t.done);
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "\n");
   if (file.is_open()) {
     file.close();
-    std::filesystem::rename(partial, out);
+    std::filesystem::rename(partial, c.out);
   }
-  std::printf(
-      "%s plant, tank %s, port %s checked on %s: %ld runs, %ld with counted (%s) violations (%.1f %%); "
-      "tank-bound violations %ld, storage violations %ld; worst normalized margin %.4g, smallest psi %.6g J, "
-      "%.2f runs/s\n",
-      plant.c_str(), tank.c_str(), portName(options.port), portName(options.check_port), done, violating,
-      counted.c_str(), 100.0 * violating / done, tank_violations, storage_violations, worst_margin, psi_min,
-      done / elapsed);
-  if (friction > 0.0) std::printf("joint friction dissipated %.4g J over the campaign\n", friction);
-  if (leaf_budget > 0) {
-    std::printf("kd search with a budget of %d leaves: inexact in %ld of %ld ticks (%.3g %%)\n", leaf_budget,
-                inexact_ticks, ticks,
-                100.0 * static_cast<double>(inexact_ticks) / static_cast<double>(ticks));
-  }
-  std::printf("runs reaching zeta = 0: %ld of %ld (%.1f %%)\n", depleted_runs, done,
-              100.0 * depleted_runs / done);
-  std::printf("torque limits' work the tank could not pay (allowed as reported): %ld intervals, %.4g J\n",
-              unpaid_intervals, unpaid);
-  if (depleted_runs < min_depleted * static_cast<double>(done)) {
-    std::printf("tandem-verify: fewer runs reach zeta = 0 than --min-depleted %.3g asks\n", min_depleted);
-    return 1;
-  }
-  const bool pass = violations == 0;
-  if (expect != "pass" && violating < min_violating * static_cast<double>(done)) {
-    std::printf(
-        "tandem-verify: the negative control is caught in %.1f %% of the runs, fewer than "
-        "--min-violating %.3g asks\n",
-        100.0 * violating / done, min_violating);
-    return 1;
-  }
-  return (expect == "pass") == pass ? 0 : 1;
+  printSummary(c, options, t, elapsed);
+  return verdict(c, t);
 }

@@ -86,7 +86,7 @@ std::string sha256OfFiles(const std::string& first, const std::string& second) {
   return hex;
 }
 
-EmittedTask emitTask(const TaskModel& task, const std::string& name) {
+EmittedTask emitTask(const TaskDescription& task, const std::string& name) {
   if (!isIdentifier(name)) throw std::invalid_argument("task name '" + name + "' is not a C++ identifier");
   std::unique_ptr<TaskTables> made;
   try {  // the limits again, on the velocities differentiated here and on LASA's samples

@@ -73,30 +73,28 @@ DemonstrationRecording resample(const DemonstrationRecording& in, size_t n) {
 
 }  // namespace
 
-TaskModel readTaskFile(const std::string& path, const TaskOverrides& overrides) {
+TaskDescription readTaskFile(const std::string& path, const TaskOverrides& overrides) {
   std::string text;
   if (!readFile(path, text)) throw TaskFileError(path + ": cannot open the task file");
   return parseTaskFile(text, path, overrides);
 }
 
-TaskModel parseTaskFile(const std::string& text, const std::string& path, const TaskOverrides& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw TaskFileError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw TaskFileError(path + ":1: expected a mapping of task keys");
-  Section top(path, root, "");
-  TaskModel task;
-  task.path = path;
-  const bool taught = !overrides.demonstration.empty();
-  const bool from_lasa = top.has("lasa") && !taught;
+namespace {
+
+// A demonstration drawn from the LASA dataset (the task's `lasa` section).
+struct LasaSelection {
+  std::vector<int> demonstrations;
+  double scale = 0.001;
+  Vec3 origin = Vec3::Zero(), rpy = Vec3::Zero();
+  Vec6 wrench = Vec6::Zero();
+};
+
+// Where the demonstration comes from: a CSV file named beside the task file, a LASA shape,
+// or (taught) the recording that overrides both.
+LasaSelection readDemonstrationSource(Section& top, const std::string& path, bool taught, bool from_lasa,
+                                      const TaskOverrides& overrides, TaskDescription& task) {
+  LasaSelection l;
   Section lasa = top.child("lasa");
-  std::vector<int> lasa_demos;
-  double lasa_scale = 0.001;
-  Vec3 lasa_origin = Vec3::Zero(), lasa_rpy = Vec3::Zero();
-  Vec6 lasa_wrench = Vec6::Zero();
   if (from_lasa) {
     if (top.has("demonstration"))
       top.failKey("demonstration", "a task has a demonstration file or lasa, not both");
@@ -114,22 +112,26 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path, const 
       if (!w.IsScalar() || !YAML::convert<int>::decode(w, v) || v < 1 || v > 7) {
         lasa.failKey("demonstrations", "found " + show(w) + ", allowed: numbers 1 to 7");
       }
-      lasa_demos.push_back(v);
+      l.demonstrations.push_back(v);
     }
-    lasa_scale = lasa.number("scale", lasa_scale);
-    if (!(lasa_scale > 0.0)) lasa.failKey("scale", "allowed: > 0 (m per dataset unit)");
-    lasa_origin = lasa.vector<3>("origin", lasa_origin);
-    lasa_rpy = lasa.vector<3>("rpy", lasa_rpy);
-    lasa_wrench = lasa.vector<6>("wrench", lasa_wrench);
+    l.scale = lasa.number("scale", l.scale);
+    if (!(l.scale > 0.0)) lasa.failKey("scale", "allowed: > 0 (m per dataset unit)");
+    l.origin = lasa.vector<3>("origin", l.origin);
+    l.rpy = lasa.vector<3>("rpy", l.rpy);
+    l.wrench = lasa.vector<6>("wrench", l.wrench);
     lasa.finish();
   } else if (taught) {
     top.raw("demonstration");
     top.raw("lasa");
     task.demonstration_path = overrides.demonstration;
   } else {
-    const std::string demonstration = top.text("demonstration");
-    task.demonstration_path = pathBeside(path, demonstration);
+    task.demonstration_path = pathBeside(path, top.text("demonstration"));
   }
+  return l;
+}
+
+// Closed or open, the tables' capacity, resampling, the closure tolerance.
+void readShape(Section& top, TaskDescription& task) {
   task.closed = top.flag("closed", false);
   const double capacity = top.number("capacity", task.capacity);
   if (capacity != std::floor(capacity) || capacity < 2 || capacity > 65536) {
@@ -139,7 +141,10 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path, const 
   task.resample = top.flag("resample", false);
   task.closure_tolerance = top.number("closure_tolerance", task.closure_tolerance);
   if (!(task.closure_tolerance > 0.0)) top.failKey("closure_tolerance", "allowed: > 0 (m)");
+}
 
+// The `limits` a demonstration must keep, and the `contact` it is expected to make.
+void readExpectations(Section& top, TaskDescription& task) {
   Section limits = top.child("limits");
   DemonstrationLimits& l = task.limits;
   l.position_m = limits.number("position_m", l.position_m);
@@ -162,43 +167,47 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path, const 
                                      ? "allowed: >= 0 and below snap_force (N)"
                                      : "allowed: >= 0 (N; 0: none)");
   }
+}
 
-  TaskParams& p = task.params;
+// dt and the parameter sections, each by its struct's table (the core's visit functions).
+void readParameters(Section& top, TaskParams& p) {
   p.dt = top.number("dt", p.dt);
   top.requireValid(validateCommon(p.dt, 0.0), "");
-
-  // The parameter sections, each by its struct's table (the core's visit functions).
   visitTaskSections(p, [&top](const char* name, auto& section) {
     Section keys = top.child(name);
     std::decay_t<decltype(section)>::visit(section, ReadKey{keys});
     keys.finish();
     keys.requireValid(validate(section), name);
   });
+}
 
+std::vector<Obstacle> readObstacles(Section& top, const std::string& path) {
+  std::vector<Obstacle> out;
   const YAML::Node obstacles = top.raw("obstacles");
-  if (present(obstacles)) {
-    if (!obstacles.IsSequence()) top.failKey("obstacles", "found " + show(obstacles) + ", allowed: a list");
-    if (obstacles.size() > static_cast<size_t>(kMaxObstacles)) {
-      top.failKey("obstacles", "found " + std::to_string(obstacles.size()) + " obstacles, allowed: at most " +
-                                   std::to_string(kMaxObstacles));
-    }
-    for (size_t i = 0; i < obstacles.size(); ++i) {
-      Section o(path, obstacles[i], "obstacles[" + std::to_string(i) + "].");
-      Obstacle obstacle;
-      if (!o.has("center")) o.failKey("center", "missing (required)");
-      obstacle.center = o.vector<3>("center", Vec3::Zero());
-      obstacle.radius = o.number("radius", 0.0);
-      if (!(obstacle.radius >= 0.0))
-        o.failKey("radius", "found " + std::to_string(obstacle.radius) + ", allowed: >= 0 (m)");
-      obstacle.active = o.flag("active", true);
-      o.finish();
-      task.obstacles.push_back(obstacle);
-    }
+  if (!present(obstacles)) return out;
+  if (!obstacles.IsSequence()) top.failKey("obstacles", "found " + show(obstacles) + ", allowed: a list");
+  if (obstacles.size() > static_cast<size_t>(kMaxObstacles)) {
+    top.failKey("obstacles", "found " + std::to_string(obstacles.size()) + " obstacles, allowed: at most " +
+                                 std::to_string(kMaxObstacles));
   }
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    Section o(path, obstacles[i], "obstacles[" + std::to_string(i) + "].");
+    Obstacle obstacle;
+    if (!o.has("center")) o.failKey("center", "missing (required)");
+    obstacle.center = o.vector<3>("center", Vec3::Zero());
+    obstacle.radius = o.number("radius", 0.0);
+    if (!(obstacle.radius >= 0.0))
+      o.failKey("radius", "found " + std::to_string(obstacle.radius) + ", allowed: >= 0 (m)");
+    obstacle.active = o.flag("active", true);
+    o.finish();
+    out.push_back(obstacle);
+  }
+  return out;
+}
 
-  Section place = top.child("placement");
-  TaskPlacement& pl = task.placement;
-  if (task.closed) {
+// A closed task is placed by scale, rpy and translation; an open one by start and goal.
+void readPlacement(Section& place, bool closed, TaskPlacement& pl) {
+  if (closed) {
     if (place.has("start") || place.has("goal")) {
       place.failKey(place.has("start") ? "start" : "goal",
                     "a closed task has no start and goal; allowed: scale, rpy, translation");
@@ -221,16 +230,17 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path, const 
     pl.goal = place.vector<3>("goal", Vec3::Zero());
   }
   place.finish();
-  top.finish();
-  if (taught) pl = TaskPlacement{};  // where it was taught
+}
 
-  // The demonstration: read, sized, closed.
+// The demonstration read, sized to the capacity and closed (or checked open).
+DemonstrationRecording loadDemonstration(Section& top, Section& place, bool from_lasa,
+                                         const LasaSelection& lasa, const TaskDescription& task) {
   DemonstrationRecording rec;
   if (from_lasa) {
-    const Mat3 r = rotationFromRpy(lasa_rpy);
-    rec = lasaDemonstration(
-        readLasa(task.demonstration_path), lasa_demos, lasa_scale, lasa_origin, r,
-        {lasa_wrench[0], lasa_wrench[1], lasa_wrench[2], lasa_wrench[3], lasa_wrench[4], lasa_wrench[5]});
+    const Mat3 r = rotationFromRpy(lasa.rpy);
+    const Vec6& w = lasa.wrench;
+    rec = lasaDemonstration(readLasa(task.demonstration_path), lasa.demonstrations, lasa.scale, lasa.origin,
+                            r, {w[0], w[1], w[2], w[3], w[4], w[5]});
   } else {
     rec = readDemonstrationCsv(task.demonstration_path, task.limits);
   }
@@ -256,21 +266,50 @@ TaskModel parseTaskFile(const std::string& text, const std::string& path, const 
     if ((last - first).norm() < kMinPlacementExtent) {
       top.failKey("closed", "the demonstration ends where it starts: make it a closed task");
     }
+    const TaskPlacement& pl = task.placement;
     if (pl.has_start_goal && (pl.goal - pl.start).norm() < kMinPlacementExtent) {
       place.failKey("goal", "start equals goal, allowed: a goal at least 1e-6 m from the start");
     }
   }
-  task.recording = std::move(rec);
+  return rec;
+}
+
+}  // namespace
+
+TaskDescription parseTaskFile(const std::string& text, const std::string& path,
+                              const TaskOverrides& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw TaskFileError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw TaskFileError(path + ":1: expected a mapping of task keys");
+  Section top(path, root, "");
+  TaskDescription task;
+  task.path = path;
+  const bool taught = !overrides.demonstration.empty();
+  const bool from_lasa = top.has("lasa") && !taught;
+  const LasaSelection lasa = readDemonstrationSource(top, path, taught, from_lasa, overrides, task);
+  readShape(top, task);
+  readExpectations(top, task);
+  readParameters(top, task.params);
+  task.obstacles = readObstacles(top, path);
+  Section place = top.child("placement");
+  readPlacement(place, task.closed, task.placement);
+  top.finish();
+  if (taught) task.placement = TaskPlacement{};  // where it was taught
+  task.recording = loadDemonstration(top, place, from_lasa, lasa, task);
   return task;
 }
 
-std::vector<std::string> taskWarnings(const TaskModel& task) {
+std::vector<std::string> taskWarnings(const TaskDescription& task) {
   std::vector<std::string> out = contactWarnings(task.recording, task.contact);
   for (auto& w : out) w = task.path + ": " + w;
   return out;
 }
 
-Placement taskPlacement(const TaskModel& task) {
+Placement taskPlacement(const TaskDescription& task) {
   const auto& rec = task.recording;
   const Vec3 first(rec.position.front().data()), last(rec.position.back().data());
   const TaskPlacement& pl = task.placement;

@@ -18,7 +18,7 @@ struct EmittedTask {
 };
 
 // Renders the files (nothing written). `name` must be a C++ identifier.
-EmittedTask emitTask(const TaskModel& task, const std::string& name);
+EmittedTask emitTask(const TaskDescription& task, const std::string& name);
 
 // Writes <dir>/<name>_task.hpp and .cpp through temporary files and renames.
 void writeTask(const EmittedTask& emitted, const std::string& name, const std::string& dir);

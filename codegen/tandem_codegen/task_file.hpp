@@ -42,7 +42,7 @@ struct TaskParams {
   ReferenceParams reference;
 };
 
-struct TaskModel {
+struct TaskDescription {
   std::string path;                // the task file
   std::string demonstration_path;  // resolved against the task file's folder
   bool closed = false;
@@ -64,20 +64,20 @@ struct TaskOverrides {
   std::string demonstration;
 };
 
-TaskModel readTaskFile(const std::string& path, const TaskOverrides& overrides = {});
+TaskDescription readTaskFile(const std::string& path, const TaskOverrides& overrides = {});
 
 // The task's warnings: contactWarnings of its recording, each prefixed with the task file.
-std::vector<std::string> taskWarnings(const TaskModel& task);
+std::vector<std::string> taskWarnings(const TaskDescription& task);
 
 // The same from the file's text; `path` names it in messages and anchors relative paths.
-TaskModel parseTaskFile(const std::string& text, const std::string& path,
-                        const TaskOverrides& overrides = {});
+TaskDescription parseTaskFile(const std::string& text, const std::string& path,
+                              const TaskOverrides& overrides = {});
 
 // R = Rz(yaw) Ry(pitch) Rx(roll) from (roll, pitch, yaw).
 Mat3 rotationFromRpy(const Vec3& rpy);
 
 // The task's initial placement (eqs 2-3 from start/goal, or the explicit one).
-Placement taskPlacement(const TaskModel& task);
+Placement taskPlacement(const TaskDescription& task);
 
 // Copies the task's parameters into controller parameters for any robot.
 template <int N>

@@ -13,7 +13,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const tandem::codegen::TaskModel task =
+    const tandem::codegen::TaskDescription task =
         tandem::codegen::parseTaskFile(text, std::string(TANDEM_FUZZ_CORPUS) + "/task.yaml");
     tandem::fuzz::trapFloatingPointFaults();
     (void)tandem::codegen::taskPlacement(task);

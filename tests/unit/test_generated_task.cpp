@@ -136,7 +136,7 @@ void checkAgainstTheCsv(const std::string& csv, const Demonstration& d) {
 }
 
 void checkTask(const std::string& name, const Demonstration& generated, const Placement& placement) {
-  const codegen::TaskModel task =
+  const codegen::TaskDescription task =
       codegen::readTaskFile(test::sourcePath("model/tasks/" + name + "/task.yaml"));
   const codegen::TaskTables memory(task.recording, task.closed);
   equalDemonstrations(generated, memory.demonstration());
@@ -197,7 +197,7 @@ TEST(GeneratedTask, ParametersAreTheTaskFilesAndValid) {
   DOUBLES_EQUAL(0.05, p.arbitrator.c2, 0.0);
   DOUBLES_EQUAL(0.3, p.reference.anchor_gain, 0.0);
   CHECK(validate(p).ok());
-  const codegen::TaskModel task =
+  const codegen::TaskDescription task =
       codegen::readTaskFile(test::sourcePath("model/tasks/leaf_polish/task.yaml"));
   ControllerParams<7> q;
   codegen::applyTaskParams(task.params, q);

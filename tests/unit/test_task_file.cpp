@@ -79,7 +79,7 @@ TEST(TaskFile, ReadsAValidTask) {
       << "placement: {start: [1, 0, 0], goal: [1, 1, 0]}\nmotion: {v_th: 0.3, lambda_linear: [1, 2, 3]}\n"
          "obstacles:\n  - {center: [0.2, 0, 0.2], radius: 0.05}\n";
   std::ofstream(f.demo) << demonstrationCsv(20, false);
-  const codegen::TaskModel t = codegen::readTaskFile(f.task);
+  const codegen::TaskDescription t = codegen::readTaskFile(f.task);
   DOUBLES_EQUAL(0.3, t.params.motion.v_th, 0.0);
   DOUBLES_EQUAL(2.0, t.params.motion.lambda_linear.y(), 0.0);
   CHECK(t.params.tank.port == TankPort::kPhysical);  // the default
@@ -96,7 +96,7 @@ TEST(TaskFile, ReadsTheTanksPortAndResumeLevel) {
   std::ofstream(f.task) << kOpen
                         << "tank: {psi_low: 5, psi_high: 30, psi_initial: 20, psi_resume: 12, port: error}\n";
   std::ofstream(f.demo) << demonstrationCsv(20, false);
-  const codegen::TaskModel t = codegen::readTaskFile(f.task);
+  const codegen::TaskDescription t = codegen::readTaskFile(f.task);
   CHECK(t.params.tank.port == TankPort::kError);
   DOUBLES_EQUAL(12.0, t.params.tank.psi_resume, 0.0);
 }
@@ -120,7 +120,7 @@ TEST(TaskFile, ATaughtDemonstrationReplacesTheFilesAtItsOwnStartAndGoal) {
   std::ofstream(f.task) << "demonstration: not_there.csv\n"
                         << "placement: {start: [1, 1, 1], goal: [2, 2, 2]}\nmotion: {v_th: 0.3}\n";
   std::ofstream(f.demo) << demonstrationCsv(20, false);
-  const codegen::TaskModel t = codegen::readTaskFile(f.task, {f.demo});
+  const codegen::TaskDescription t = codegen::readTaskFile(f.task, {f.demo});
   STRCMP_EQUAL(f.demo.c_str(), t.demonstration_path.c_str());
   LONGS_EQUAL(20, t.recording.time.size());
   DOUBLES_EQUAL(0.5, t.recording.position.back()[0], 1e-6);  // the CSV's last x, as written
@@ -154,7 +154,7 @@ TEST(TaskFile, LimitsBoundTheDemonstration) {
   Files f;
   std::ofstream(f.task) << kOpen + "limits: {speed_m_s: 0.4}\n";
   std::ofstream(f.demo) << demonstrationCsv(20, false);
-  const codegen::TaskModel task = codegen::readTaskFile(f.task);
+  const codegen::TaskDescription task = codegen::readTaskFile(f.task);
   DOUBLES_EQUAL(0.4, task.limits.speed_m_s, 0.0);
   try {
     codegen::emitTask(task, "limited");
@@ -176,7 +176,7 @@ TEST(TaskFile, RotateWrenchIsATaskOption) {
   CHECK_FALSE(codegen::readTaskFile(f.task).params.motion.rotate_wrench);
   std::ofstream(f.task)
       << kOpen + "placement: {start: [0, 0, 0], goal: [0, 0.5, 0]}\nmotion: {rotate_wrench: true}\n";
-  const codegen::TaskModel task = codegen::readTaskFile(f.task);
+  const codegen::TaskDescription task = codegen::readTaskFile(f.task);
   CHECK(task.params.motion.rotate_wrench);
   CHECK(contains(codegen::emitTask(task, "rotated").header, "p.motion.rotate_wrench = true;"));
   CHECK(contains(errorOf(kOpen + "motion: {rotate_wrench: 2}\n"),
@@ -189,7 +189,7 @@ TEST(TaskFile, ResamplesWhenAsked) {
   Files f;
   std::ofstream(f.task) << kOpen << "capacity: 10\nresample: true\n";
   std::ofstream(f.demo) << demonstrationCsv(37, false);
-  const codegen::TaskModel t = codegen::readTaskFile(f.task);
+  const codegen::TaskDescription t = codegen::readTaskFile(f.task);
   LONGS_EQUAL(10, t.recording.time.size());
   DOUBLES_EQUAL(0.5, t.recording.position.back()[0], 1e-6);
   DOUBLES_EQUAL(0.5 / 9.0, t.recording.position[1][0], 1e-6);
@@ -199,7 +199,7 @@ TEST(TaskFile, ClosesAClosedDemonstrationWithinTolerance) {
   Files f;
   std::ofstream(f.task) << kClosed << "placement: {scale: 2, rpy: [0, 0, 1.5707963267948966]}\n";
   std::ofstream(f.demo) << demonstrationCsv(50, true, 1e-4);
-  const codegen::TaskModel t = codegen::readTaskFile(f.task);
+  const codegen::TaskDescription t = codegen::readTaskFile(f.task);
   CHECK(t.recording.position.back() == t.recording.position.front());
   const Placement p = codegen::taskPlacement(t);
   CHECK((p.toWorld(Vec3(0.0, 0.1, 0.2)) - Vec3(-0.2, -0.2, 0.2) - Vec3(0.1, 0, 0)).norm() < 1e-9);
