@@ -18,7 +18,7 @@ double secondsSince(Clock::time_point start) {
 std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOptions& options) {
   std::vector<LearnedField> fields;
   // A baseline trained once per training, its seed advanced by the training's index.
-  const auto trained = [&](const char* method, auto learn) {
+  const auto trained = [&](Method method, auto learn) {
     for (int t = 0; t < options.trainings; ++t) {
       const auto start = Clock::now();
       auto result = learn(static_cast<std::uint64_t>(t));
@@ -32,17 +32,17 @@ std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOp
                         {}});
     }
   };
-  trained("SEDS", [&](std::uint64_t t) {
+  trained(Method::kSeds, [&](std::uint64_t t) {
     SedsOptions o = options.seds;
     o.seed += t;
     return std::make_shared<SedsResult>(learnSeds(split.train_x, split.train_v, split.target, o));
   });
-  trained("LPV-DS", [&](std::uint64_t t) {
+  trained(Method::kLpvDs, [&](std::uint64_t t) {
     LpvDsOptions o = options.lpv_ds;
     o.seed += t;
     return std::make_shared<LpvDsResult>(learnLpvDs(split.train_x, split.train_v, split.target, o));
   });
-  trained("LPV-DS (PC-GMM)", [&](std::uint64_t t) {
+  trained(Method::kLpvDsPcGmm, [&](std::uint64_t t) {
     LpvDsOptions o = options.lpv_ds;
     o.mixture = LpvDsMixture::PhysicallyConsistent;
     o.seed += t;
@@ -51,14 +51,14 @@ std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOp
 
   auto start = Clock::now();
   auto mean = std::make_shared<VpfField>(meanTrajectory(split.train), options.vpf);
-  fields.push_back({"VPF (mean)", "mean of demonstrations 1-4", 0,
+  fields.push_back({Method::kVpfMean, "mean of demonstrations 1-4", 0,
                     static_cast<int>(mean->demonstration().x.size()), secondsSince(start),
                     [mean](const Vec2& x) { return mean->velocity(x); }, mean, mean->demonstration().x});
 
   start = Clock::now();
   const int best = bestSingleDemonstration(split, options.vpf);
   auto single = std::make_shared<VpfField>(split.train[static_cast<std::size_t>(best)], options.vpf);
-  fields.push_back({"VPF (best single)", "demonstration " + std::to_string(best + 1), 0,
+  fields.push_back({Method::kVpfBestSingle, "demonstration " + std::to_string(best + 1), 0,
                     static_cast<int>(single->demonstration().x.size()), secondsSince(start),
                     [single](const Vec2& x) { return single->velocity(x); }, single,
                     single->demonstration().x});
@@ -69,7 +69,7 @@ std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOp
   std::ostringstream what;
   what << "mean of demonstrations 1-4; Lambda_L " << chosen.lambda << " 1/s; v_th " << chosen.speed_factor
        << " x top speed";
-  fields.push_back({"VPF (cross-validated mean)", what.str(), 0,
+  fields.push_back({Method::kVpfCrossValidated, what.str(), 0,
                     static_cast<int>(validated->demonstration().x.size()), secondsSince(start),
                     [validated](const Vec2& x) { return validated->velocity(x); }, validated,
                     validated->demonstration().x});

@@ -1,6 +1,7 @@
-// One shape of the LASA benchmark: the four fields learned from the training
-// demonstrations (SEDS, LPV-DS, and the project's generator on the mean demonstration and
-// on the single best one), timed, and scored on the test demonstrations.
+// One shape of the LASA benchmark: the six fields learned from the training demonstrations
+// (method.hpp: SEDS, LPV-DS with two mixtures, and the project's generator on the mean
+// demonstration, on the single best one and cross-validated), timed, and scored on the test
+// demonstrations.
 #pragma once
 
 #include <memory>
@@ -9,6 +10,7 @@
 
 #include "evaluation.hpp"
 #include "lpv_ds.hpp"
+#include "method.hpp"
 #include "seds.hpp"
 #include "vpf_field.hpp"
 
@@ -25,27 +27,27 @@ struct BenchmarkOptions {
 };
 
 struct LearnedField {
-  std::string method;  // "SEDS", "LPV-DS", "VPF (mean)", "VPF (best single)", "VPF (cross-validated mean)"
+  Method method = Method::kSeds;
   std::string demonstration;  // what it was learned from
   int training = 0;           // which of the trainings (0 for the VPF: deterministic, once)
   int components = 0;         // Gaussians (SEDS, LPV-DS); demonstration samples (VPF)
   double train_seconds = 0.0;
   Field field;
   std::shared_ptr<const void> owner;  // keeps what `field` refers to alive
-  std::vector<Vec2>
-      encoded;  // the demonstration a VPF encodes (empty otherwise)  // keeps what `field` refers to alive
+  std::vector<Vec2> encoded;          // the demonstration a VPF encodes (empty otherwise)
 };
 
 struct MethodScores {
-  std::string method, demonstration;
+  Method method = Method::kSeds;
+  std::string demonstration;
   int training = 0;
   int components = 0;
   double train_seconds = 0.0, query_seconds = 0.0;  // learning; one evaluation of f
   TestScores scores;
 };
 
-// The fields of a shape, each timed: SEDS and LPV-DS once per training (their seeds advanced
-// by the training's index), then the two VPFs once.
+// The fields of a shape, each timed: the baselines once per training (their seeds advanced
+// by the training's index), then the three VPFs once.
 std::vector<LearnedField> learnFields(const ShapeSplit& split, const BenchmarkOptions& options);
 
 // Scores and the time per query (mean over repeated passes over the test samples).

@@ -70,6 +70,20 @@ struct TestScores {
   int converged_tests = 0;                       // of the test demonstrations
   double grid_converged = 0.0;                   // fraction of the grid's starts
   int grid_starts = 0;
+
+  // The scores by name, as members (the results' columns, their sums and means: report.hpp).
+  template <class Visitor>
+  static void members(Visitor&& member) {
+    member("rmse", &TestScores::rmse);
+    member("edot", &TestScores::edot);
+    member("dtwd", &TestScores::dtwd);
+    member("rms_error", &TestScores::rms_error);
+    member("dtwd_from_20th", &TestScores::dtwd_from_20th);
+    member("swept_area", &TestScores::swept_area);
+    member("converged_tests", &TestScores::converged_tests);
+    member("grid_converged", &TestScores::grid_converged);
+    member("grid_starts", &TestScores::grid_starts);
+  }
 };
 
 // Every metric on the split's test demonstrations, and convergence from an n x n grid of
