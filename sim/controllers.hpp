@@ -91,6 +91,21 @@ struct LinkReport {
   protocol::SessionCounters host_session;  // what the host's session took and dropped
   protocol::LinkCounters board;            // the board's counters, from its last command frame
   net::NetCounters board_net;
+
+  // The link's own counts by name (the report's; the counters' structs have their own).
+  template <class Self, class Visitor>
+  static void visit(Self& r, Visitor&& count) {
+    count("exchanges", r.exchanges);
+    count("missed", r.missed);
+    count("answers", r.answers);
+    count("stale_answers", r.stale_answers);
+    count("heartbeats", r.heartbeats);
+    count("handshakes", r.handshakes);
+    count("recovering_answers", r.recovering);
+    count("safe_answers", r.safe);
+    count("last_status", r.last_status);
+    count("closing_answer", r.closing_answer);
+  }
 };
 
 class FirmwareController : public Controller {

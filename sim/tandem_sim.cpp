@@ -23,20 +23,51 @@ namespace {
 
 constexpr std::size_t kTrajectoryStride = 10;  // ticks per trajectory.csv row (10 ms)
 
+// trajectory.csv's columns: a tick record's values by name, in order.
+template <class Column>
+void trajectoryColumns(const TickRecord& r, Column&& column) {
+  const auto vector = [&](const char* x, const char* y, const char* z, const Vec3& v) {
+    column(x, v.x());
+    column(y, v.y());
+    column(z, v.z());
+  };
+  column("t", r.t);
+  vector("x", "y", "z", r.x);
+  vector("x_ref", "y_ref", "z_ref", r.x_ref);
+  vector("f_ref_x", "f_ref_y", "f_ref_z", r.f_ref);
+  vector("f_s_x", "f_s_y", "f_s_z", r.f_s);
+  vector("f_est_x", "f_est_y", "f_est_z", r.f_est);
+  column("f_ref", r.f_ref.norm());
+  column("f_s", r.f_s.norm());
+  column("f_est", r.f_est.norm());
+  column("f_human", r.f_human.norm());
+  column("alpha_h", r.alpha_h);
+  column("psi", r.psi);
+  column("status", r.status);
+  column("i_min", r.i_min);
+  column("button_force", r.button_force);
+  column("button_travel", r.button_travel);
+  column("obstacle_clearance", std::min(r.obstacle_clearance, 1.0));
+  column("speed", r.xdot.norm());
+}
+
+// Every kTrajectoryStride-th tick.
 std::string trajectoryCsv(const RunResult& run) {
   std::ostringstream o;
   o.precision(9);
-  o << "t,x,y,z,x_ref,y_ref,z_ref,f_ref_x,f_ref_y,f_ref_z,f_s_x,f_s_y,f_s_z,f_est_x,f_est_y,f_est_z,f_ref,f_"
-       "s,f_est,"
-       "f_human,alpha_h,psi,status,i_min,button_force,button_travel,obstacle_clearance,speed\n";
+  const char* separator = "";
+  trajectoryColumns(TickRecord{}, [&](const char* name, const auto&) {
+    o << separator << name;
+    separator = ",";
+  });
+  o << "\n";
   for (std::size_t i = 0; i < run.ticks.size(); i += kTrajectoryStride) {
-    const TickRecord& r = run.ticks[i];
-    o << r.t;
-    for (const Vec3* v : {&r.x, &r.x_ref, &r.f_ref, &r.f_s, &r.f_est})
-      o << "," << v->x() << "," << v->y() << "," << v->z();
-    o << "," << r.f_ref.norm() << "," << r.f_s.norm() << "," << r.f_est.norm() << "," << r.f_human.norm()
-      << "," << r.alpha_h << "," << r.psi << "," << r.status << "," << r.i_min << "," << r.button_force << ","
-      << r.button_travel << "," << std::min(r.obstacle_clearance, 1.0) << "," << r.xdot.norm() << "\n";
+    separator = "";
+    trajectoryColumns(run.ticks[i], [&](const char*, const auto& value) {
+      o << separator << value;
+      separator = ",";
+    });
+    o << "\n";
   }
   return o.str();
 }
@@ -106,56 +137,33 @@ nlohmann::json linkReportJson(const LinkReport& r) {
     board[protocol::kLinkCounterNames[i++]] = *v;
   const net::EndpointCounters& e = r.board_net.endpoint;
   const net::NicCounters& n = r.board_net.nic;
-  nlohmann::json host;
+  nlohmann::json host_session;
   std::size_t k = 0;
   for (const std::uint32_t* v : protocol::sessionCounterFields(r.host_session))
-    host[protocol::kSessionCounterNames[k++]] = *v;
-  return {{"exchanges", r.exchanges},
-          {"answered_fraction", r.exchanges > 0 ? static_cast<double>(r.answers) / r.exchanges : 0.0},
-          {"host", host},
-          {"missed", r.missed},
-          {"answers", r.answers},
-          {"stale_answers", r.stale_answers},
-          {"heartbeats", r.heartbeats},
-          {"handshakes", r.handshakes},
-          {"recovering_answers", r.recovering},
-          {"safe_answers", r.safe},
-          {"last_status", r.last_status},
-          {"closing_answer", r.closing_answer},
-          {"injected",
-           {{"sent", r.faults.sent},
-            {"dropped", r.faults.dropped},
-            {"corrupted", r.faults.corrupted},
-            {"duplicated", r.faults.duplicated},
-            {"reordered", r.faults.reordered},
-            {"delayed", r.faults.delayed},
-            {"bursts", r.faults.bursts},
-            {"burst_dropped", r.faults.burst_dropped},
-            {"forged", r.faults.forged},
-            {"seq_jumps", r.faults.seq_jumps},
-            {"forged_commands", r.faults.forged_commands},
-            {"second_host", r.faults.second_host},
-            {"parser_bombs", r.faults.parser_bombs},
-            {"replayed_after_trip", r.faults.replayed_after_trip},
-            {"flooded", r.faults.flooded},
-            {"flood_refused", r.faults.flood_refused},
-            {"pings", r.faults.pings},
-            {"pings_refused", r.faults.pings_refused}}},
-          {"board", board},
-          {"board_network",
-           {{"received", e.received},
-            {"delivered", e.delivered},
-            {"dropped", e.frame_size + e.mac_address + e.ethertype + e.arp + e.ip_header + e.ip_checksum +
-                            e.ip_fragment + e.ip_address + e.ip_protocol + e.udp_header + e.udp_checksum +
-                            e.udp_port + e.icmp + e.icmp_limited + e.source},
-            {"echo_replies", e.echo_replies},
-            {"icmp_limited", e.icmp_limited},
-            {"rx_frames", n.rx_frames},
-            {"rx_dropped", n.rx_dropped},
-            {"rx_errors", n.rx_errors},
-            {"tx_frames", n.tx_frames},
-            {"tx_dropped", n.tx_dropped},
-            {"link_up", n.link_up}}}};
+    host_session[protocol::kSessionCounterNames[k++]] = *v;
+  nlohmann::json injected;
+  host::FaultCounts::visit(r.faults, [&](const char* name, std::uint64_t v) { injected[name] = v; });
+  nlohmann::json j = {
+      {"answered_fraction", r.exchanges > 0 ? static_cast<double>(r.answers) / r.exchanges : 0.0},
+      {"host", host_session},
+      {"injected", injected},
+      {"board", board},
+      {"board_network",
+       {{"received", e.received},
+        {"delivered", e.delivered},
+        {"dropped", e.frame_size + e.mac_address + e.ethertype + e.arp + e.ip_header + e.ip_checksum +
+                        e.ip_fragment + e.ip_address + e.ip_protocol + e.udp_header + e.udp_checksum +
+                        e.udp_port + e.icmp + e.icmp_limited + e.source},
+        {"echo_replies", e.echo_replies},
+        {"icmp_limited", e.icmp_limited},
+        {"rx_frames", n.rx_frames},
+        {"rx_dropped", n.rx_dropped},
+        {"rx_errors", n.rx_errors},
+        {"tx_frames", n.tx_frames},
+        {"tx_dropped", n.tx_dropped},
+        {"link_up", n.link_up}}}};
+  LinkReport::visit(r, [&](const char* name, auto v) { j[name] = v; });
+  return j;
 }
 
 // What a run is asked for on the command line.

@@ -56,6 +56,29 @@ struct FaultCounts {
   std::uint64_t replayed_after_trip = 0;
   std::uint64_t flooded = 0, flood_refused = 0;  // taken by the wire, or refused (its queue full)
   std::uint64_t pings = 0, pings_refused = 0;
+
+  // The counts by name (tandem-sim's link report).
+  template <class Self, class Visitor>
+  static void visit(Self& c, Visitor&& count) {
+    count("sent", c.sent);
+    count("dropped", c.dropped);
+    count("corrupted", c.corrupted);
+    count("duplicated", c.duplicated);
+    count("reordered", c.reordered);
+    count("delayed", c.delayed);
+    count("bursts", c.bursts);
+    count("burst_dropped", c.burst_dropped);
+    count("forged", c.forged);
+    count("seq_jumps", c.seq_jumps);
+    count("forged_commands", c.forged_commands);
+    count("second_host", c.second_host);
+    count("parser_bombs", c.parser_bombs);
+    count("replayed_after_trip", c.replayed_after_trip);
+    count("flooded", c.flooded);
+    count("flood_refused", c.flood_refused);
+    count("pings", c.pings);
+    count("pings_refused", c.pings_refused);
+  }
 };
 
 class FaultInjector : public Transport {
