@@ -68,6 +68,129 @@ struct Fr3Model {
   }
 };
 
+// The arm, from its description; joint friction on the physical port (it only dissipates:
+// reported), off on the error port (whose storage does not see it).
+plants::ArmOptions armOptions(bool physical) {
+  plants::ArmOptions arm_options;
+  arm_options.substeps = 1;  // per sub-step of kSupplySubsteps
+  if (physical) {
+    const auto f = plants::fr3Friction();
+    arm_options.friction.assign(f.begin(), f.end());
+  }
+  return arm_options;
+}
+
+// The demonstration placed to start at the arm's flange (closed: as it is, there).
+Placement placeAtFlange(const codegen::DemonstrationRecording& rec, bool closed, const Vec3& flange0,
+                        const Vec3& goal_offset) {
+  const Vec3 first(rec.position[0].data());
+  const Vec3 last(rec.position[rec.position.size() - 1].data());
+  Placement placement;
+  const Vec3 x_goal = flange0 + (last - first) + goal_offset;
+  const PlacementError e = closed ? explicitPlacement(first, 1.0, Mat3::Identity(), flange0, placement)
+                                  : placementFromStartGoal(first, last, flange0, x_goal, placement);
+  if (e != PlacementError::kNone) throw std::runtime_error(std::string("placement: ") + toString(e));
+  return placement;
+}
+
+// The plant side: Simbody's FR3 with the environment on the flange point, the sensors
+// (bias, white noise), and the energies integrated over the sub-steps of each held period.
+struct SimbodySide {
+  const Fr3Model& robot;
+  plants::SimbodyArm& arm;
+  const Environment& environment;
+  const ControllerState<7>& state;
+  bool physical;
+  WrenchSensors sensors;
+  double now = 0.0;
+  RobotTerms<7> terms{};
+  Vec6 twist = Vec6::Zero(), w_env = Vec6::Zero();
+  double supplied = 0.0, throughput = 0.0;
+  double physical_supplied = 0.0, physical_throughput = 0.0, friction = 0.0;
+  // The trapezoidal rule's error on a sub-step is at most h/2 |P_j+1 - P_j| for a power that
+  // is monotone between the sub-steps, a step (a hand's push that starts) included.
+  double supply_error_bound = 0.0;
+  double residual = 0.0;  // RunResult::integration_error
+
+  void sense(long, Measurement<7>& m) {
+    now = arm.time();
+    m.q = arm.q();
+    m.qdot = arm.qdot();
+    robot.computeTerms(m.q, m.qdot, terms);
+    twist = terms.jacobian * m.qdot;
+    EnvironmentWrench w = environment.evaluate(now, arm.flangePosition(), twist);
+    w.human.tail<3>().setZero();  // the plant takes forces on points
+    w.contact.tail<3>().setZero();
+    w_env = w.human + w.contact;
+    sensors.measure(-w.contact, -w_env, m);
+  }
+  PlantSample<7> sample(const Measurement<7>& m) const {
+    PlantSample<7> out;
+    if (physical) {
+      out.supplied = physical_supplied;
+      out.throughput = physical_throughput;
+      out.kinetic = arm.kineticEnergy();  // Simbody's own, rotor inertia included
+      out.q = m.q;
+      out.qdot = m.qdot;
+      out.gravity = arm.gravityTorque();
+      out.gravity_potential = arm.gravityEnergy();
+      out.integration_bound = supply_error_bound + residual;
+    } else {
+      out.supplied = supplied;
+      out.throughput = throughput;
+    }
+    return out;
+  }
+  // The period in sub-steps with the torque held: the supplied energy by the trapezoidal
+  // rule on the sub-steps (xi_dot_ref moves with its held acceleration).
+  void hold(const Command<7>& cmd, double dt) {
+    const Vec6 reference_twist = asVector(state.reference_twist);
+    const Vec6 reference_acceleration = state.reference.acceleration;
+    const JointVector<7> qdot = arm.qdot();                     // the sensed one (m.qdot)
+    const Eigen::VectorXd tau = cmd.tau + arm.gravityTorque();  // the interface's gravity compensation
+    double power = (twist - reference_twist).dot(w_env);
+    throughput += dt * std::abs((twist - reference_twist).dot(state.task_wrench));
+    // The physical port: the point loads' power on the flange point, the controller's
+    // torque on qdot, and the joints' friction.
+    double physical_power = twist.head<3>().dot(w_env.head<3>());
+    double controller_power = std::abs(qdot.dot(cmd.tau));
+    double friction_power = arm.frictionTorque().dot(qdot);
+    const double energy0 = arm.kineticEnergy() + arm.gravityEnergy(), supplied0 = physical_supplied,
+                 friction0 = friction;
+    const Eigen::VectorXd q0 = arm.q();
+    const double h = dt / kSupplySubsteps;
+    for (int j = 1; j <= kSupplySubsteps; ++j) {
+      arm.step(h, tau);
+      RobotTerms<7> sub;
+      robot.computeTerms(arm.q(), arm.qdot(), sub);
+      const Vec6 sub_twist = sub.jacobian * arm.qdot();
+      EnvironmentWrench sw = environment.evaluate(arm.time(), arm.flangePosition(), sub_twist);
+      const Vec6 sub_w_env = (Vec6() << (sw.human + sw.contact).head<3>(), Vec3::Zero()).finished();
+      const double sub_power =
+          (sub_twist - (reference_twist + (j * h) * reference_acceleration)).dot(sub_w_env);
+      supplied += 0.5 * h * (power + sub_power);
+      throughput += 0.5 * h * (std::abs(power) + std::abs(sub_power));
+      power = sub_power;
+      const double sub_physical = sub_twist.head<3>().dot(sub_w_env.head<3>());
+      const double sub_controller = std::abs(arm.qdot().dot(cmd.tau));
+      const double sub_friction = arm.frictionTorque().dot(arm.qdot());
+      physical_supplied += 0.5 * h * (physical_power + sub_physical);
+      supply_error_bound += 0.5 * h * std::abs(sub_physical - physical_power);
+      physical_throughput +=
+          0.5 * h * (std::abs(physical_power) + std::abs(sub_physical) + controller_power + sub_controller);
+      friction += 0.5 * h * (friction_power + sub_friction);
+      physical_power = sub_physical;
+      controller_power = sub_controller;
+      friction_power = sub_friction;
+    }
+    // The interval's residual of the arm's energy balance, d(T + P)/dt = qdot^T tau + the
+    // loads' power - the friction's: Simbody's integration error and the trapezoidal rule's
+    // (on the supply and the friction) together; 0 for exact integration.
+    residual += std::abs(arm.kineticEnergy() + arm.gravityEnergy() - energy0 - tau.dot(arm.q() - q0) -
+                         (physical_supplied - supplied0) + (friction - friction0));
+  }
+};
+
 }  // namespace
 
 // The FR3 of the simulation (sim/plants/simbody_arm.hpp), with its rotor inertia; joint
@@ -81,14 +204,8 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
   const auto wall_start = std::chrono::steady_clock::now();
   static const codegen::RobotDescription description =
       codegen::readRobotDescription(std::string(TANDEM_SOURCE_DIR) + "/model/robots/fr3.urdf", "fr3_flange");
-  plants::ArmOptions arm_options;
-  arm_options.substeps = 1;  // per sub-step of kSupplySubsteps
   const bool physical = options.check_port == TankPort::kPhysical;
-  if (physical) {  // joint friction on: it only dissipates (reported)
-    const auto f = plants::fr3Friction();
-    arm_options.friction.assign(f.begin(), f.end());
-  }
-  plants::SimbodyArm arm(description, arm_options);
+  plants::SimbodyArm arm(description, armOptions(physical));
   const Fr3Model robot(options.torque_limits);
   ControllerParams<7> params = fr3Params(c.params);
   params.motion.search_leaf_budget = options.search_leaf_budget;
@@ -98,15 +215,7 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
 
   const codegen::DemonstrationRecording rec = library.recording(c.demonstration);
   codegen::TaskTables tables(rec, c.demonstration.closed);
-  const Vec3 first(rec.position[0].data());
-  const std::size_t n = rec.position.size() - 1;
-  const Vec3 last(rec.position[n].data());
-  Placement placement;
-  Vec3 x_goal = flange0 + (last - first) + c.goal_offset;
-  PlacementError e = c.demonstration.closed
-                         ? explicitPlacement(first, 1.0, Mat3::Identity(), flange0, placement)
-                         : placementFromStartGoal(first, last, flange0, x_goal, placement);
-  if (e != PlacementError::kNone) throw std::runtime_error(std::string("placement: ") + toString(e));
+  const Placement placement = placeAtFlange(rec, c.demonstration.closed, flange0, c.goal_offset);
 
   params.tank.port = options.port;
   ControllerState<7> state;
@@ -128,104 +237,6 @@ RunResult runOnSimbody(const RunConfig& c, const RunOptions& options, Demonstrat
                  const EnvironmentWrench w = environment.evaluate(t, p, tw);
                  return Vec3((w.human + w.contact).head<3>());
                }});
-
-  // The plant side: Simbody's FR3 with the environment on the flange point, the sensors
-  // (bias, white noise), and the energies integrated over the sub-steps of each held period.
-  struct SimbodySide {
-    const Fr3Model& robot;
-    plants::SimbodyArm& arm;
-    const Environment& environment;
-    const ControllerState<7>& state;
-    bool physical;
-    WrenchSensors sensors;
-    double now = 0.0;
-    RobotTerms<7> terms{};
-    Vec6 twist = Vec6::Zero(), w_env = Vec6::Zero();
-    double supplied = 0.0, throughput = 0.0;
-    double physical_supplied = 0.0, physical_throughput = 0.0, friction = 0.0;
-    // The trapezoidal rule's error on a sub-step is at most h/2 |P_j+1 - P_j| for a power that
-    // is monotone between the sub-steps, a step (a hand's push that starts) included.
-    double supply_error_bound = 0.0;
-    double residual = 0.0;  // RunResult::integration_error
-
-    void sense(long, Measurement<7>& m) {
-      now = arm.time();
-      m.q = arm.q();
-      m.qdot = arm.qdot();
-      robot.computeTerms(m.q, m.qdot, terms);
-      twist = terms.jacobian * m.qdot;
-      EnvironmentWrench w = environment.evaluate(now, arm.flangePosition(), twist);
-      w.human.tail<3>().setZero();  // the plant takes forces on points
-      w.contact.tail<3>().setZero();
-      w_env = w.human + w.contact;
-      sensors.measure(-w.contact, -w_env, m);
-    }
-    PlantSample<7> sample(const Measurement<7>& m) const {
-      PlantSample<7> out;
-      if (physical) {
-        out.supplied = physical_supplied;
-        out.throughput = physical_throughput;
-        out.kinetic = arm.kineticEnergy();  // Simbody's own, rotor inertia included
-        out.q = m.q;
-        out.qdot = m.qdot;
-        out.gravity = arm.gravityTorque();
-        out.gravity_potential = arm.gravityEnergy();
-        out.integration_bound = supply_error_bound + residual;
-      } else {
-        out.supplied = supplied;
-        out.throughput = throughput;
-      }
-      return out;
-    }
-    // The period in sub-steps with the torque held: the supplied energy by the trapezoidal
-    // rule on the sub-steps (xi_dot_ref moves with its held acceleration).
-    void hold(const Command<7>& cmd, double dt) {
-      const Vec6 reference_twist = asVector(state.reference_twist);
-      const Vec6 reference_acceleration = state.reference.acceleration;
-      const JointVector<7> qdot = arm.qdot();                     // the sensed one (m.qdot)
-      const Eigen::VectorXd tau = cmd.tau + arm.gravityTorque();  // the interface's gravity compensation
-      double power = (twist - reference_twist).dot(w_env);
-      throughput += dt * std::abs((twist - reference_twist).dot(state.task_wrench));
-      // The physical port: the point loads' power on the flange point, the controller's
-      // torque on qdot, and the joints' friction.
-      double physical_power = twist.head<3>().dot(w_env.head<3>());
-      double controller_power = std::abs(qdot.dot(cmd.tau));
-      double friction_power = arm.frictionTorque().dot(qdot);
-      const double energy0 = arm.kineticEnergy() + arm.gravityEnergy(), supplied0 = physical_supplied,
-                   friction0 = friction;
-      const Eigen::VectorXd q0 = arm.q();
-      const double h = dt / kSupplySubsteps;
-      for (int j = 1; j <= kSupplySubsteps; ++j) {
-        arm.step(h, tau);
-        RobotTerms<7> sub;
-        robot.computeTerms(arm.q(), arm.qdot(), sub);
-        const Vec6 sub_twist = sub.jacobian * arm.qdot();
-        EnvironmentWrench sw = environment.evaluate(arm.time(), arm.flangePosition(), sub_twist);
-        const Vec6 sub_w_env = (Vec6() << (sw.human + sw.contact).head<3>(), Vec3::Zero()).finished();
-        const double sub_power =
-            (sub_twist - (reference_twist + (j * h) * reference_acceleration)).dot(sub_w_env);
-        supplied += 0.5 * h * (power + sub_power);
-        throughput += 0.5 * h * (std::abs(power) + std::abs(sub_power));
-        power = sub_power;
-        const double sub_physical = sub_twist.head<3>().dot(sub_w_env.head<3>());
-        const double sub_controller = std::abs(arm.qdot().dot(cmd.tau));
-        const double sub_friction = arm.frictionTorque().dot(arm.qdot());
-        physical_supplied += 0.5 * h * (physical_power + sub_physical);
-        supply_error_bound += 0.5 * h * std::abs(sub_physical - physical_power);
-        physical_throughput +=
-            0.5 * h * (std::abs(physical_power) + std::abs(sub_physical) + controller_power + sub_controller);
-        friction += 0.5 * h * (friction_power + sub_friction);
-        physical_power = sub_physical;
-        controller_power = sub_controller;
-        friction_power = sub_friction;
-      }
-      // The interval's residual of the arm's energy balance, d(T + P)/dt = qdot^T tau + the
-      // loads' power - the friction's: Simbody's integration error and the trapezoidal rule's
-      // (on the supply and the friction) together; 0 for exact integration.
-      residual += std::abs(arm.kineticEnergy() + arm.gravityEnergy() - energy0 - tau.dot(arm.q() - q0) -
-                           (physical_supplied - supplied0) + (friction - friction0));
-    }
-  };
 
   StorageAccount<7> account(options.tolerance, options.check_port, options.booking);
   TraceFile trace(options.trace_file);
