@@ -78,15 +78,15 @@ double niwLogMarginal(double n, const Vec2& sum, const Mat2& sum_squares, const 
          0.5 * d * (std::log(kappa0) - std::log(kappa_n));
 }
 
-PcGmmResult fitPcGmm(const std::vector<Vec2>& x, const std::vector<Vec2>& v, const PcGmmOptions& o) {
-  if (x.empty() || x.size() != v.size())
-    throw std::invalid_argument("fitPcGmm: positions and velocities must be non-empty and of one length");
-  if (!(o.alpha > 0.0) || !(o.length_scale > 0.0) || !(o.prior_width > 0.0) || o.sweeps < 1 || o.min_size < 1)
-    throw std::invalid_argument("fitPcGmm: alpha, length_scale, prior_width > 0; sweeps, min_size >= 1");
-  const int n = static_cast<int>(x.size());
+namespace {
 
-  // The ddCRP prior's log weights: log alpha for the self link, log Delta_ij for the others.
-  std::vector<std::vector<std::pair<int, double>>> candidates(static_cast<std::size_t>(n));
+using Links = std::vector<std::vector<std::pair<int, double>>>;  // per sample: (j, log weight)
+
+// The ddCRP prior's log weights: log alpha for the self link, log Delta_ij for the others
+// (the velocities' directional similarity times a Gaussian of the distance).
+Links priorLinks(const std::vector<Vec2>& x, const std::vector<Vec2>& v, const PcGmmOptions& o) {
+  const int n = static_cast<int>(x.size());
+  Links candidates(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     auto& c = candidates[static_cast<std::size_t>(i)];
     c.emplace_back(i, std::log(o.alpha));
@@ -101,152 +101,163 @@ PcGmmResult fitPcGmm(const std::vector<Vec2>& x, const std::vector<Vec2>& v, con
       if (delta > kMinSimilarity) c.emplace_back(j, std::log(delta));
     }
   }
+  return candidates;
+}
 
-  Vec2 mean = Vec2::Zero();
-  for (const Vec2& xi : x) mean += xi / n;
-  const double nu0 = 4.0;  // d + 2: the inverse-Wishart's mean Lambda0 / (nu0 - d - 1) exists
-  const Prior prior{mean, 0.01, nu0, (nu0 - 3.0) * o.prior_width * o.prior_width * Mat2::Identity()};
-
-  // Every sample alone at first.
-  Restaurant r;
-  r.link.resize(static_cast<std::size_t>(n));
-  r.linked_by.resize(static_cast<std::size_t>(n));
-  r.table.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    r.setLink(i, i);
-    r.table[static_cast<std::size_t>(i)] = i;
-    r.members.push_back({i});
-    Stats s;
-    s.add(x[static_cast<std::size_t>(i)]);
-    r.stats.push_back(s);
-    r.log_marginal.push_back(prior.logMarginal(s));
-  }
-  const auto recompute = [&](int t) {
-    Stats s;
-    for (int m : r.members[static_cast<std::size_t>(t)]) s.add(x[static_cast<std::size_t>(m)]);
-    r.stats[static_cast<std::size_t>(t)] = s;
-    r.log_marginal[static_cast<std::size_t>(t)] = prior.logMarginal(s);
-  };
-
-  std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  PcGmmResult best;
-  best.log_posterior = -std::numeric_limits<double>::infinity();
-  std::vector<int> order(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
-  std::vector<int> queue, seen(static_cast<std::size_t>(n), -1);
-  std::vector<double> score;
-  std::vector<double> gain(static_cast<std::size_t>(n));
-  std::vector<int> gain_stamp(static_cast<std::size_t>(n), -1);
-  int stamp = 0;
-  for (int sweep = 0; sweep < o.sweeps; ++sweep) {
-    std::shuffle(order.begin(), order.end(), rng);
-    for (int i : order) {
-      const std::size_t si = static_cast<std::size_t>(i);
-      // Take i's link away; its table may fall in two.
-      if (r.link[si] != i) {
-        r.clearLink(i);
-        const int t = r.table[si];
-        queue.assign(1, i);
-        seen[si] = ++stamp;
-        for (std::size_t q = 0; q < queue.size(); ++q) {
-          const int m = queue[q];
-          const auto visit = [&](int k) {
-            if (seen[static_cast<std::size_t>(k)] != stamp) {
-              seen[static_cast<std::size_t>(k)] = stamp;
-              queue.push_back(k);
-            }
-          };
-          visit(r.link[static_cast<std::size_t>(m)]);
-          for (int k : r.linked_by[static_cast<std::size_t>(m)]) visit(k);
-        }
-        auto& old_members = r.members[static_cast<std::size_t>(t)];
-        if (queue.size() < old_members.size()) {  // split: i's part becomes a new table
-          old_members.erase(std::remove_if(old_members.begin(), old_members.end(),
-                                           [&](int m) { return seen[static_cast<std::size_t>(m)] == stamp; }),
-                            old_members.end());
-          recompute(t);
-          int fresh = 0;
-          while (!r.members[static_cast<std::size_t>(fresh)].empty()) ++fresh;
-          r.members[static_cast<std::size_t>(fresh)] = queue;
-          for (int m : queue) r.table[static_cast<std::size_t>(m)] = fresh;
-          recompute(fresh);
-        }
-      }
-      // Choose i's new link: prior weight times the likelihood gain of any merge it makes.
-      const int ti = r.table[si];
-      ++stamp;
-      const auto& c = candidates[si];
-      score.resize(c.size());
-      double top = -std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < c.size(); ++k) {
-        const int tj = r.table[static_cast<std::size_t>(c[k].first)];
-        double s = c[k].second;
-        if (tj != ti) {
-          if (gain_stamp[static_cast<std::size_t>(tj)] != stamp) {
-            gain_stamp[static_cast<std::size_t>(tj)] = stamp;
-            gain[static_cast<std::size_t>(tj)] =
-                prior.logMarginal(
-                    r.stats[static_cast<std::size_t>(ti)].merged(r.stats[static_cast<std::size_t>(tj)])) -
-                r.log_marginal[static_cast<std::size_t>(ti)] - r.log_marginal[static_cast<std::size_t>(tj)];
-          }
-          s += gain[static_cast<std::size_t>(tj)];
-        }
-        score[k] = s;
-        top = std::max(top, s);
-      }
-      double total = 0.0;
-      for (double& s : score) total += (s = std::exp(s - top));
-      double pick = uniform(rng) * total;
-      std::size_t chosen = 0;
-      while (chosen + 1 < score.size() && (pick -= score[chosen]) > 0.0) ++chosen;
-      const int j = c[chosen].first;
-      if (j != i) {
-        auto& self = r.linked_by[si];
-        self.erase(std::find(self.begin(), self.end(), i));
-        r.setLink(i, j);
-        const int tj = r.table[static_cast<std::size_t>(j)];
-        if (tj != ti) {  // merge i's table into j's
-          auto& into = r.members[static_cast<std::size_t>(tj)];
-          for (int m : r.members[static_cast<std::size_t>(ti)]) {
-            r.table[static_cast<std::size_t>(m)] = tj;
-            into.push_back(m);
-          }
-          r.members[static_cast<std::size_t>(ti)].clear();
-          r.stats[static_cast<std::size_t>(tj)] =
-              r.stats[static_cast<std::size_t>(tj)].merged(r.stats[static_cast<std::size_t>(ti)]);
-          r.log_marginal[static_cast<std::size_t>(tj)] =
-              prior.logMarginal(r.stats[static_cast<std::size_t>(tj)]);
-        }
-      }
+// The Gibbs sampler over the links: the restaurant and its scratch space.
+class LinkSampler {
+ public:
+  LinkSampler(const std::vector<Vec2>& x, const Links& candidates, const Prior& prior)
+      : x_(x), candidates_(candidates), prior_(prior) {
+    const std::size_t n = x.size();
+    r_.link.resize(n);
+    r_.linked_by.resize(n);
+    r_.table.resize(n);
+    for (int i = 0; i < static_cast<int>(n); ++i) {  // every sample alone at first
+      r_.setLink(i, i);
+      r_.table[static_cast<std::size_t>(i)] = i;
+      r_.members.push_back({i});
+      Stats s;
+      s.add(x[static_cast<std::size_t>(i)]);
+      r_.stats.push_back(s);
+      r_.log_marginal.push_back(prior.logMarginal(s));
     }
-    // The draw's log posterior (up to the prior's per-sample normalizers): keep the best.
+    seen_.assign(n, -1);
+    gain_.assign(n, 0.0);
+    gain_stamp_.assign(n, -1);
+  }
+
+  const std::vector<int>& tables() const { return r_.table; }
+
+  // Takes i's link away; its table may fall in two.
+  void unlink(int i) {
+    const std::size_t si = static_cast<std::size_t>(i);
+    if (r_.link[si] == i) return;
+    r_.clearLink(i);
+    const int t = r_.table[si];
+    queue_.assign(1, i);
+    seen_[si] = ++stamp_;
+    for (std::size_t q = 0; q < queue_.size(); ++q) {
+      const int m = queue_[q];
+      const auto visit = [&](int k) {
+        if (seen_[static_cast<std::size_t>(k)] != stamp_) {
+          seen_[static_cast<std::size_t>(k)] = stamp_;
+          queue_.push_back(k);
+        }
+      };
+      visit(r_.link[static_cast<std::size_t>(m)]);
+      for (int k : r_.linked_by[static_cast<std::size_t>(m)]) visit(k);
+    }
+    auto& old_members = r_.members[static_cast<std::size_t>(t)];
+    if (queue_.size() < old_members.size()) {  // split: i's part becomes a new table
+      old_members.erase(std::remove_if(old_members.begin(), old_members.end(),
+                                       [&](int m) { return seen_[static_cast<std::size_t>(m)] == stamp_; }),
+                        old_members.end());
+      recompute(t);
+      int fresh = 0;
+      while (!r_.members[static_cast<std::size_t>(fresh)].empty()) ++fresh;
+      r_.members[static_cast<std::size_t>(fresh)] = queue_;
+      for (int m : queue_) r_.table[static_cast<std::size_t>(m)] = fresh;
+      recompute(fresh);
+    }
+  }
+
+  // Draws i's new link: prior weight times the likelihood gain of any merge it makes.
+  void relink(int i, std::mt19937_64& rng) {
+    const std::size_t si = static_cast<std::size_t>(i);
+    const int ti = r_.table[si];
+    ++stamp_;
+    const auto& c = candidates_[si];
+    score_.resize(c.size());
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const int tj = r_.table[static_cast<std::size_t>(c[k].first)];
+      double s = c[k].second;
+      if (tj != ti) {
+        if (gain_stamp_[static_cast<std::size_t>(tj)] != stamp_) {
+          gain_stamp_[static_cast<std::size_t>(tj)] = stamp_;
+          gain_[static_cast<std::size_t>(tj)] =
+              prior_.logMarginal(
+                  r_.stats[static_cast<std::size_t>(ti)].merged(r_.stats[static_cast<std::size_t>(tj)])) -
+              r_.log_marginal[static_cast<std::size_t>(ti)] - r_.log_marginal[static_cast<std::size_t>(tj)];
+        }
+        s += gain_[static_cast<std::size_t>(tj)];
+      }
+      score_[k] = s;
+      top = std::max(top, s);
+    }
+    double total = 0.0;
+    for (double& s : score_) total += (s = std::exp(s - top));
+    double pick = uniform_(rng) * total;
+    std::size_t chosen = 0;
+    while (chosen + 1 < score_.size() && (pick -= score_[chosen]) > 0.0) ++chosen;
+    const int j = c[chosen].first;
+    if (j == i) return;
+    auto& self = r_.linked_by[si];
+    self.erase(std::find(self.begin(), self.end(), i));
+    r_.setLink(i, j);
+    const int tj = r_.table[static_cast<std::size_t>(j)];
+    if (tj != ti) {  // merge i's table into j's
+      auto& into = r_.members[static_cast<std::size_t>(tj)];
+      for (int m : r_.members[static_cast<std::size_t>(ti)]) {
+        r_.table[static_cast<std::size_t>(m)] = tj;
+        into.push_back(m);
+      }
+      r_.members[static_cast<std::size_t>(ti)].clear();
+      r_.stats[static_cast<std::size_t>(tj)] =
+          r_.stats[static_cast<std::size_t>(tj)].merged(r_.stats[static_cast<std::size_t>(ti)]);
+      r_.log_marginal[static_cast<std::size_t>(tj)] =
+          prior_.logMarginal(r_.stats[static_cast<std::size_t>(tj)]);
+    }
+  }
+
+  // The draw's log posterior (up to the prior's per-sample normalizers).
+  double logPosterior() const {
     double lp = 0.0;
-    for (int i = 0; i < n; ++i) {
-      for (const auto& [j, w] : candidates[static_cast<std::size_t>(i)]) {
-        if (j == r.link[static_cast<std::size_t>(i)]) {
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+      for (const auto& [j, w] : candidates_[i]) {
+        if (j == r_.link[i]) {
           lp += w;
           break;
         }
       }
     }
-    for (std::size_t t = 0; t < r.members.size(); ++t)
-      if (!r.members[t].empty()) lp += r.log_marginal[t];
-    if (lp > best.log_posterior) {
-      best.log_posterior = lp;
-      best.assignment = r.table;
-    }
+    for (std::size_t t = 0; t < r_.members.size(); ++t)
+      if (!r_.members[t].empty()) lp += r_.log_marginal[t];
+    return lp;
   }
 
-  // Clusters of the best draw; the small ones' samples go to the nearest large cluster.
+ private:
+  void recompute(int t) {
+    Stats s;
+    for (int m : r_.members[static_cast<std::size_t>(t)]) s.add(x_[static_cast<std::size_t>(m)]);
+    r_.stats[static_cast<std::size_t>(t)] = s;
+    r_.log_marginal[static_cast<std::size_t>(t)] = prior_.logMarginal(s);
+  }
+
+  const std::vector<Vec2>& x_;
+  const Links& candidates_;
+  const Prior& prior_;
+  Restaurant r_;
+  std::vector<int> queue_, seen_, gain_stamp_;
+  std::vector<double> score_, gain_;
+  int stamp_ = 0;
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+};
+
+// The mixture of a draw's clusters: the small ones' samples go to the nearest large
+// cluster; each cluster the NIW posterior's mean Gaussian.
+PcGmmResult mixtureOf(const std::vector<int>& tables, double log_posterior, const std::vector<Vec2>& x,
+                      const Prior& prior, const PcGmmOptions& o) {
+  const int n = static_cast<int>(x.size());
   std::vector<int> size(static_cast<std::size_t>(n), 0);
-  for (int t : best.assignment) ++size[static_cast<std::size_t>(t)];
+  for (int t : tables) ++size[static_cast<std::size_t>(t)];
   const int largest = *std::max_element(size.begin(), size.end());
   const int keep_from = std::min(o.min_size, largest);
   std::vector<int> index(static_cast<std::size_t>(n), -1);
   std::vector<Stats> clusters;
   for (int i = 0; i < n; ++i) {
-    const int t = best.assignment[static_cast<std::size_t>(i)];
+    const int t = tables[static_cast<std::size_t>(i)];
     if (size[static_cast<std::size_t>(t)] < keep_from) continue;
     if (index[static_cast<std::size_t>(t)] < 0) {
       index[static_cast<std::size_t>(t)] = static_cast<int>(clusters.size());
@@ -257,7 +268,7 @@ PcGmmResult fitPcGmm(const std::vector<Vec2>& x, const std::vector<Vec2>& v, con
   }
   std::vector<int> assignment(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const int t = best.assignment[static_cast<std::size_t>(i)];
+    const int t = tables[static_cast<std::size_t>(i)];
     int k = index[static_cast<std::size_t>(t)];
     if (k < 0) {
       double nearest = std::numeric_limits<double>::infinity();
@@ -277,7 +288,7 @@ PcGmmResult fitPcGmm(const std::vector<Vec2>& x, const std::vector<Vec2>& v, con
         x[static_cast<std::size_t>(i)]);
   PcGmmResult result;
   result.assignment = assignment;
-  result.log_posterior = best.log_posterior;
+  result.log_posterior = log_posterior;
   for (const Stats& s : final_stats) {  // the NIW posterior's mean Gaussian
     const double kappa_n = prior.kappa0 + s.n, nu_n = prior.nu0 + s.n;
     const Mat2 lambda_n = niwPosteriorScale(s.n, s.sum, s.squares, prior.mu0, prior.kappa0, prior.lambda0);
@@ -286,6 +297,41 @@ PcGmmResult fitPcGmm(const std::vector<Vec2>& x, const std::vector<Vec2>& v, con
     result.gmm.covariances.emplace_back(lambda_n / (nu_n - 3.0));
   }
   return result;
+}
+
+}  // namespace
+
+PcGmmResult fitPcGmm(const std::vector<Vec2>& x, const std::vector<Vec2>& v, const PcGmmOptions& o) {
+  if (x.empty() || x.size() != v.size())
+    throw std::invalid_argument("fitPcGmm: positions and velocities must be non-empty and of one length");
+  if (!(o.alpha > 0.0) || !(o.length_scale > 0.0) || !(o.prior_width > 0.0) || o.sweeps < 1 || o.min_size < 1)
+    throw std::invalid_argument("fitPcGmm: alpha, length_scale, prior_width > 0; sweeps, min_size >= 1");
+  const int n = static_cast<int>(x.size());
+  const Links candidates = priorLinks(x, v, o);
+  Vec2 mean = Vec2::Zero();
+  for (const Vec2& xi : x) mean += xi / n;
+  const double nu0 = 4.0;  // d + 2: the inverse-Wishart's mean Lambda0 / (nu0 - d - 1) exists
+  const Prior prior{mean, 0.01, nu0, (nu0 - 3.0) * o.prior_width * o.prior_width * Mat2::Identity()};
+
+  LinkSampler sampler(x, candidates, prior);
+  std::mt19937_64 rng(o.seed);
+  std::vector<int> best_tables;
+  double best = -std::numeric_limits<double>::infinity();
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+  for (int sweep = 0; sweep < o.sweeps; ++sweep) {
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int i : order) {
+      sampler.unlink(i);
+      sampler.relink(i, rng);
+    }
+    const double lp = sampler.logPosterior();  // keep the best draw
+    if (lp > best) {
+      best = lp;
+      best_tables = sampler.tables();
+    }
+  }
+  return mixtureOf(best_tables, best, x, prior, o);
 }
 
 }  // namespace tandem::lasa
