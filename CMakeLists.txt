@@ -20,8 +20,10 @@ if(TANDEM_COVERAGE)
 endif()
 if(TANDEM_SANITIZE)  # any report fails the test that made it; -g1 (after RelWithDebInfo's -g, so it
   # wins): line tables for the reports, no variable tracking (which -g spends minutes on in the
-  # generated dynamics). At -O3 (Release) GCC 12 warns falsely inside Simbody's headers.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
+  # generated dynamics); -O1 (after its -O2): ASan's recommended level, which builds the unit
+  # tests in two thirds of -O2's time and runs them in 20 s (-O0: 4 minutes). At -O3
+  # (Release) GCC 12 warns falsely inside Simbody's headers.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1 -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -40,7 +40,14 @@ target_link_libraries(tandem_codegen PUBLIC tandem_core tandem_task_tables tande
 add_executable(tandem-codegen tandem_codegen_main.cpp)
 target_link_libraries(tandem-codegen PRIVATE tandem_codegen)
 
-# In this build, tandem_add_task uses the targets by their own names.
-set(TANDEM_CODEGEN_COMMAND tandem-codegen CACHE INTERNAL "")
+# In this build, tandem_add_task uses the targets by their own names; or another build's
+# generator (TANDEM_CODEGEN_EXECUTABLE: the sanitizer build generates with the release
+# build's instead of building an instrumented one to run once).
+set(TANDEM_CODEGEN_EXECUTABLE "" CACHE FILEPATH "a tandem-codegen to generate the tasks with (default: this build's)")
+if(TANDEM_CODEGEN_EXECUTABLE)
+  set(TANDEM_CODEGEN_COMMAND ${TANDEM_CODEGEN_EXECUTABLE} CACHE INTERNAL "" FORCE)
+else()
+  set(TANDEM_CODEGEN_COMMAND tandem-codegen CACHE INTERNAL "" FORCE)
+endif()
 set(TANDEM_CORE_TARGET tandem_core CACHE INTERNAL "")
 include(TandemTask.cmake)
