@@ -14,16 +14,39 @@ trap 'rm -rf "$work"' EXIT
 # The authenticated link's seed is made by its target (a session under the test key).
 mkdir -p "$work/session_seed"
 TANDEM_FUZZ_SEED="$work/session_seed/genuine" build/fuzz/tests/fuzz/fuzz_session
-for target in fuzz_task_file:task fuzz_demonstration_csv:csv fuzz_link:link fuzz_session:session fuzz_net:net fuzz_tick:tick; do
-  IFS=: read -r name seeds <<< "$target"
-  mkdir -p "$work/$name"
-  echo "== $name for ${seconds}s"
-  build/fuzz/tests/fuzz/$name -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$work/" \
-    -max_len=4096 "$work/$name" "$(if [ "$seeds" = session ]; then echo "$work/session_seed"; else echo "tests/fuzz/corpus/$seeds"; fi)" 2>&1 | grep -E "^(#[0-9]+.*DONE|stat::number_of_executed_units|==ERROR|SUMMARY)" || true
-  if ls "$work"/crash-* "$work"/leak-* "$work"/timeout-* > /dev/null 2>&1; then
-    echo "fuzz: $name found a failing input:" >&2
-    ls "$work"/crash-* "$work"/leak-* "$work"/timeout-* 2>/dev/null >&2
-    exit 1
-  fi
+# One target: its own corpus folder and artifacts; its summary lines in $work/<name>.log.
+fuzz_one() {
+  local name=$1 seeds=$2
+  mkdir -p "$work/$name" "$work/$name.artifacts"
+  local seed_dir=tests/fuzz/corpus/$seeds
+  [ "$seeds" = session ] && seed_dir=$work/session_seed
+  build/fuzz/tests/fuzz/$name -max_total_time="$seconds" -print_final_stats=1 \
+    -artifact_prefix="$work/$name.artifacts/" -max_len=4096 "$work/$name" "$seed_dir" 2>&1 |
+    grep -E "^(#[0-9]+.*DONE|stat::number_of_executed_units|==ERROR|SUMMARY)" > "$work/$name.log" || true
+}
+# As many targets at a time as the machine has cores (each is one process).
+targets=(fuzz_task_file:task fuzz_demonstration_csv:csv fuzz_link:link fuzz_session:session fuzz_net:net fuzz_tick:tick)
+jobs=$(nproc)
+failed=0
+for ((i = 0; i < ${#targets[@]}; i += jobs)); do
+  batch=("${targets[@]:i:jobs}")
+  for target in "${batch[@]}"; do
+    IFS=: read -r name seeds <<< "$target"
+    echo "== $name for ${seconds}s"
+    fuzz_one "$name" "$seeds" &
+  done
+  wait
+  for target in "${batch[@]}"; do
+    name=${target%%:*}
+    sed "s/^/$name: /" "$work/$name.log"
+    # Any artifact (crash-, leak-, timeout-, oom-...) is a failing input.
+    if [ -n "$(ls -A "$work/$name.artifacts")" ]; then
+      echo "fuzz: $name found a failing input:" >&2
+      mkdir -p build/fuzz/failing && cp "$work/$name.artifacts"/* build/fuzz/failing/
+      ls build/fuzz/failing >&2
+      failed=1
+    fi
+  done
 done
+[ "$failed" -eq 0 ] || exit 1
 echo "fuzz: no failures"

@@ -1,6 +1,7 @@
 // libFuzzer target for the board's network stack: arbitrary Ethernet frames into the
 // UdpEndpoint. Checks that a delivered payload lies inside the frame and came in a datagram
-// whose headers are right (as an independent re-check computes them here), and that every
+// whose headers are right (as an independent re-check computes them here), that its sender
+// becomes the peer only when accepted (acceptSender), and that every
 // reply it builds (ARP, ICMP echo) is well-formed: checksums sum to zero, lengths fit.
 #include <cstdint>
 #include <cstdlib>
@@ -38,8 +39,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       require(get16(udp + 2) == c.local.port && get16(udp + 4) == board.payloadSize() + kUdpHeader);
       require(get16(udp + 6) == 0 ||
               udpChecksum(get32(ip + 12), c.local.ip, udp, board.payloadSize() + kUdpHeader) == 0);
-      // The answer goes back to where it came from.
+      // No address is learned from a datagram before the layer above accepts its content;
+      // then the answer goes back to where it came from.
       std::uint8_t out[kMaxFrame];
+      require(!board.hasPeer() && board.wrap(board.payload(), board.payloadSize(), out, sizeof out) == 0);
+      board.acceptSender();
       const std::size_t n = board.wrap(board.payload(), board.payloadSize(), out, sizeof out);
       require(n >= kMinFrame && n <= kMaxFrame);
       require(internetChecksum(out + kEthernetHeader, kIpv4Header) == 0);
