@@ -44,6 +44,11 @@ if(CMAKE_CROSSCOMPILING)  # the firmware image: the core, a generated task, the 
 endif()
 
 find_package(PkgConfig REQUIRED)
+# Debian's interpreter for the Python tools and the module (its numpy, matplotlib, pytest,
+# scapy and yaml), not another one first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 
 enable_testing()
 
@@ -63,6 +68,11 @@ if(TANDEM_FUZZ)
   return()
 endif()
 
+option(TANDEM_PYTHON "Build the Python module tandem (pybind11; python/)" ON)
+if(TANDEM_PYTHON)  # the libraries link into a shared module
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(firmware/core)
 add_subdirectory(firmware/net)
 add_subdirectory(firmware/protocol)
@@ -73,6 +83,9 @@ add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(verification)
 add_subdirectory(tests)
+if(TANDEM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # `cmake --install` gives a package that find_package(Tandem) finds: the core, the
 # generator (library and command) and tandem_add_task.

@@ -17,10 +17,10 @@ find_package(Simbody REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 add_library(tandem_sim STATIC scenario.cpp controllers.cpp simulation.cpp metrics.cpp
-            tank_account.cpp replay_page.cpp)
+            tank_account.cpp replay_page.cpp scenario_run.cpp)
 target_include_directories(tandem_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tandem_sim PUBLIC tandem_codegen tandem_firmware_host tandem_board_setup tandem_robot_Fr3 tandem_simbody_arm
-                      nlohmann_json::nlohmann_json yaml-cpp)
+                      nlohmann_json::nlohmann_json yaml-cpp PRIVATE tandem_gnuplot)
 target_compile_definitions(tandem_sim PUBLIC TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The replay page's template (sim/replay): the page and its npm libraries, pinned in
@@ -42,5 +42,5 @@ add_dependencies(tandem_sim tandem_replay_page)
 target_compile_definitions(tandem_sim PUBLIC TANDEM_REPLAY_TEMPLATE="${replay_template}")
 
 add_executable(tandem-sim tandem_sim.cpp)
-target_link_libraries(tandem-sim PRIVATE tandem_sim tandem_gnuplot)
+target_link_libraries(tandem-sim PRIVATE tandem_sim)
 add_subdirectory(lasa)

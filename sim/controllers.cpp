@@ -10,8 +10,12 @@
 namespace tandem::sim {
 
 TaskSetup loadTask(const std::string& task_file, const std::string& demonstration) {
+  return taskSetup(codegen::readTaskFile(task_file, {demonstration}));
+}
+
+TaskSetup taskSetup(codegen::TaskDescription task) {
   TaskSetup t;
-  t.model = codegen::readTaskFile(task_file, {demonstration});
+  t.model = std::move(task);
   t.tables = std::make_unique<codegen::TaskTables>(t.model.recording, t.model.closed, t.model.limits);
   codegen::applyTaskParams(t.model.params, t.params);
   firmware::configureForFr3(t.params);

@@ -173,6 +173,8 @@ RunResult runScenario(const Scenario& sc, const TaskSetup& task, Controller& con
       r.i_min = cmd.i_min;
       r.command = cmd;
       result.ticks.push_back(r);
+      if (o.on_progress && ((k + 1) % 1000 == 0 || k + 1 == ticks))
+        o.on_progress(o.label, r.t + dt, duration);
       if (o.progress && ((k + 1) % 1000 == 0 || k + 1 == ticks)) {
         const double t = r.t;
         const double wall =

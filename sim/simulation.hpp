@@ -41,10 +41,15 @@ struct RunResult {
   int rate_limited = 0, effort_limited = 0;
 };
 
+// Called every simulated second and at the end: the run's label, the time simulated and the
+// run's duration (s).
+using ProgressCallback = std::function<void(const std::string& label, double simulated_s, double duration_s)>;
+
 struct RunOptions {
   double duration = -1.0;  // <= 0: the scenario's
   bool without_obstacles = false;
-  bool progress = true;
+  bool progress = true;          // a progress line on stderr
+  ProgressCallback on_progress;  // and/or this
   std::string label = "tandem-sim";
 };
 

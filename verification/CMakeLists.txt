@@ -8,14 +8,14 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 add_library(tandem_verification STATIC environment.cpp run_config.cpp draw_coverage.cpp cvode_run.cpp demonstration_library.cpp
-                                       simbody_run.cpp cvode_plant.cpp fp_traps.cpp)
+                                       simbody_run.cpp cvode_plant.cpp fp_traps.cpp campaign.cpp)
 target_include_directories(tandem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The plants it shares with the simulation (not the simulation itself), the board's set-up.
 # SUNDIALS first: Simbody's SimTKmath exports CVODE symbols of its own (an older copy), and
 # the dynamic linker takes each symbol from the first library that has it (linked after
 # SimTKmath, SUNLinSol_Dense returned NULL).
 target_link_libraries(tandem_verification PUBLIC SUNDIALS::cvode tandem_codegen tandem_plants tandem_simbody_arm
-                                                 tandem_board_setup tandem_robot_Fr3)
+                                                 tandem_board_setup tandem_robot_Fr3 nlohmann_json::nlohmann_json)
 target_compile_definitions(tandem_verification PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(tandem-verify tandem_verify.cpp)

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     host::FirmwareLink<7> link(board, board.key());  // UDP over QEMU's emulated Ethernet
 
     std::ostringstream rows;
+    rows.precision(17);  // every double as it is (the Python module's tests read it back)
     rows << "tick,status,board_status,alpha_h,tank_energy,difference,instructions,link_instructions,round_"
             "trip_us";
     for (int j = 0; j < 7; ++j) rows << ",tau" << j;
