@@ -31,3 +31,10 @@ add_test(NAME python.Tests
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set_tests_properties(python.Tests PROPERTIES LABELS release TIMEOUT 1200
                      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};TANDEM_BUILD_DIR=${CMAKE_BINARY_DIR};TANDEM_FIRMWARE_IMAGE=${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf;MPLBACKEND=Agg")
+# The Python path's overhead against the C++ loop (a benchmark: it reports, asserts nothing
+# on time; python/README.md has the figures).
+add_test(NAME python.Benchmark
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/batch_tick.py --rounds 2
+                 --recording ${PROJECT_BINARY_DIR}/tests/button_press_2s.tlog --out ${CMAKE_CURRENT_BINARY_DIR}/benchmark)
+set_tests_properties(python.Benchmark PROPERTIES LABELS release FIXTURES_REQUIRED recording
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};MPLBACKEND=Agg")

@@ -26,6 +26,8 @@ packages=(
   qemu-system-arm           # runs the firmware image (mps2-an500)
   python3-scapy             # an independent decoder of the frames on the emulated Ethernet
   python3-yaml              # the teaching family writes its scenario variants (sim/teaching_family.py)
+  python3-dev pybind11-dev  # the Python module (python/)
+  python3-numpy python3-matplotlib python3-pandas python3-pytest  # its arrays, figures, tables and tests
   libsundials-dev           # CVODE: the passivity suite's task-space plant
   libz3-dev                 # SMT proofs of the tank and authority bounds
   gappa                     # the proof of the tank step's rounding bound (verification/proofs)

@@ -3,9 +3,10 @@
 # clang-tidy on the core: toolchain/lint.sh);
 # the firmware images (heap-free link, stack budget, FPU mode, no fused multiply-add,
 # self-check under QEMU equal to the host); all tests, the host's and those that run the
-# image under QEMU (the core's unit tests on the target, the link, the replay of a recorded
-# run) in the coverage build, but for the passivity campaigns and the simulation scenarios
-# (CTest label `release`), which run in a release build of their programs; the unit tests
+# image under QEMU (the core's unit tests on the target, the link) in the coverage build, but
+# for the passivity campaigns, the simulation scenarios, the replay of a recorded run to the
+# image and the Python module's tests (CTest label `release`), which run in a release build
+# of their programs; the unit tests
 # again under ASan and UBSan (build/host-sanitize); the coverage report and its gate; the
 # instructions per tick on the emulated M7 over a 10 s recorded run; the libFuzzer targets
 # for 12 s each.
@@ -25,19 +26,18 @@ jobs=$(nproc)
 stage "coverage build (the programs of the tests CTest runs there)"
 cmake --preset host-coverage > /dev/null
 cmake --build --preset host-coverage -j "$jobs" --target tandem_unit_tests tandem_tick_allocations \
-  tandem_host_self_check tandem_firmware_tests tandem-record tandem-replay tandem_lasa_tests tandem-lasa \
-  tandem-prove tandem-codegen
+  tandem_firmware_tests tandem_lasa_tests tandem-lasa tandem-prove tandem-codegen
 
 stage "lint: clang-format on every tracked C++ file, clang-tidy on the core (toolchain/lint.sh)"
 toolchain/lint.sh build/host-coverage
 
-stage "release build of the passivity campaigns and the scenarios (label release; its tandem-sim teaches the firmware build)"
+stage "release build of the passivity campaigns, the scenarios, the recorded run, the firmware's host tools and the Python module (label release)"
 cmake --preset host-release > /dev/null
 cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-fp-trap-probe tandem-sim tandem-codegen \
-  tandem_sim_tests
+  tandem_sim_tests tandem-record tandem-replay tandem_host_self_check _tandem
 
 stage "firmware images (the QEMU tests in CTest run them)"
-TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-coverage
+TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-release
 
 stage "CTest in the coverage build"
 find build/host-coverage -name '*.gcda' -delete
@@ -71,7 +71,7 @@ gcovr --root . --filter 'firmware/core/' \
 echo "coverage report: $out/index.html"
 
 stage "instructions per tick on the emulated Cortex-M7 (figures in build/firmware/figures)"
-TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-coverage --cost
+TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-release --cost
 
 stage "the parsers and the link under libFuzzer, briefly"
 toolchain/fuzz.sh 12
