@@ -132,11 +132,12 @@ add_dependencies(tandem_firmware_tests tandem-link-server)
 add_test(NAME firmware.Link COMMAND tandem_firmware_tests -sg FirmwareLink)
 add_test(NAME firmware.LoopbackLink COMMAND tandem_firmware_tests -sg LoopbackLink)
 set_tests_properties(firmware.Link firmware.LoopbackLink PROPERTIES TIMEOUT 300)
-# A recorded button_press run replayed to the image: commands equal the host core's.
-add_test(NAME firmware.Record COMMAND tandem-record --seconds 10 --out ${CMAKE_CURRENT_BINARY_DIR}/button_press_10s.tlog)
+# A recorded button_press run replayed to the image: commands equal the host core's, the
+# optimized one (label release: the image is compiled optimized too).
+add_test(NAME firmware.Record COMMAND tandem-record --seconds 2 --out ${CMAKE_CURRENT_BINARY_DIR}/button_press_2s.tlog)
 set_tests_properties(firmware.Record PROPERTIES FIXTURES_SETUP recording)
 add_test(NAME firmware.ReplayEqualsHostCore
-         COMMAND tandem-replay --image ${firmware_image} --recording ${CMAKE_CURRENT_BINARY_DIR}/button_press_10s.tlog
+         COMMAND tandem-replay --image ${firmware_image} --recording ${CMAKE_CURRENT_BINARY_DIR}/button_press_2s.tlog
                  --ticks 2000 --tolerance 0 --pcap ${CMAKE_CURRENT_BINARY_DIR}/replay.pcap)
 set_tests_properties(firmware.ReplayEqualsHostCore PROPERTIES FIXTURES_REQUIRED recording FIXTURES_SETUP pcap
                      TIMEOUT 600)
@@ -145,6 +146,7 @@ set_tests_properties(firmware.ReplayEqualsHostCore PROPERTIES FIXTURES_REQUIRED 
 add_test(NAME firmware.PcapChecksByScapy
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_pcap.py ${CMAKE_CURRENT_BINARY_DIR}/replay.pcap 2000)
 set_tests_properties(firmware.PcapChecksByScapy PROPERTIES FIXTURES_REQUIRED pcap)
+set_tests_properties(firmware.Record firmware.ReplayEqualsHostCore firmware.PcapChecksByScapy PROPERTIES LABELS release)
 
 # The simulation scenarios, shortened (sim/; the firmware comparison needs the cross build).
 add_subdirectory(sim)
