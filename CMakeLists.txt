@@ -94,7 +94,7 @@ include(CMakePackageConfigHelpers)
 set_target_properties(tandem-codegen PROPERTIES EXPORT_NAME tandem-codegen)
 install(TARGETS tandem_core tandem_task_tables tandem_output tandem_codegen tandem-codegen EXPORT TandemTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY firmware/core/tandem codegen/tandem_codegen DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY firmware/core/tandem codegen/tandem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})  # tandem/, tandem/codegen/
 set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/Tandem)
 install(EXPORT TandemTargets NAMESPACE Tandem:: DESTINATION ${config_dir})
 configure_package_config_file(cmake/TandemConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/TandemConfig.cmake

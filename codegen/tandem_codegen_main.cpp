@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "tandem_codegen/emit_robot.hpp"
-#include "tandem_codegen/emit_task.hpp"
-#include "tandem_codegen/output.hpp"
-#include "tandem_codegen/robot_description.hpp"
-#include "tandem_codegen/task_file.hpp"
+#include "tandem/codegen/emit_robot.hpp"
+#include "tandem/codegen/emit_task.hpp"
+#include "tandem/codegen/output.hpp"
+#include "tandem/codegen/robot_description.hpp"
+#include "tandem/codegen/task_file.hpp"
 
 namespace {
 

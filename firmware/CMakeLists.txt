@@ -14,7 +14,7 @@ tandem_add_robot(Fr3 ${PROJECT_SOURCE_DIR}/model/robots/fr3.urdf ARMATURE 0.1)
 
 add_library(tandem_board STATIC board/mps2_an500/startup.cpp board/mps2_an500/semihosting.cpp
             board/mps2_an500/lan9118.cpp board/mps2_an500/clock.cpp board/mps2_an500/fpu_mode.cpp)
-target_include_directories(tandem_board PUBLIC board/mps2_an500)
+target_include_directories(tandem_board PUBLIC board/mps2_an500)  # tandem/board/
 target_link_libraries(tandem_board PUBLIC tandem_net)
 
 # The board's network settings (the semihosting command line overrides ip, host_ip, port).
@@ -44,7 +44,7 @@ function(tandem_add_image target task)
   if(image_RELEASE)
     target_compile_definitions(${target} PRIVATE TANDEM_RELEASE_IMAGE)
   endif()
-  target_compile_definitions(${target} PRIVATE TANDEM_TASK_NAME=${task} TANDEM_TASK_HEADER="${task}_task.hpp"
+  target_compile_definitions(${target} PRIVATE TANDEM_TASK_NAME=${task} TANDEM_TASK_HEADER="tandem/tasks/${task}_task.hpp"
                              TANDEM_WATCHDOG_MS=${TANDEM_WATCHDOG_MS} "TANDEM_BOARD_MAC=${TANDEM_BOARD_MAC}"
                              "TANDEM_BOARD_IP=${board_ip}" "TANDEM_HOST_IP=${host_ip}" TANDEM_BOARD_PORT=${TANDEM_BOARD_PORT})
   target_link_libraries(${target} PRIVATE tandem_board tandem_link_server tandem_board_setup tandem_protocol
@@ -100,7 +100,7 @@ target_link_options(tandem-firmware-heap-probe PRIVATE ${board_link_options})
 # The cost breakdown (parts of a tick, instructions under -icount): toolchain/firmware.sh --cost.
 add_executable(tandem-cost app/cost_main.cpp)
 target_compile_definitions(tandem-cost PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
-                           TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp")
+                           TANDEM_TASK_HEADER="tandem/tasks/${TANDEM_FIRMWARE_TASK}_task.hpp")
 target_link_libraries(tandem-cost PRIVATE tandem_board tandem_board_setup tandem_task_${TANDEM_FIRMWARE_TASK} tandem_robot_Fr3)
 target_link_options(tandem-cost PRIVATE ${board_link_options})
 set_target_properties(tandem-cost PROPERTIES SUFFIX .elf)
@@ -108,7 +108,7 @@ set_target_properties(tandem-cost PROPERTIES SUFFIX .elf)
 # The link's costs (instructions under -icount): firmware.LinkCost checks the budgets.
 add_executable(tandem-link-cost app/link_cost_main.cpp)
 target_compile_definitions(tandem-link-cost PRIVATE TANDEM_TASK_NAME=${TANDEM_FIRMWARE_TASK}
-                           TANDEM_TASK_HEADER="${TANDEM_FIRMWARE_TASK}_task.hpp")
+                           TANDEM_TASK_HEADER="tandem/tasks/${TANDEM_FIRMWARE_TASK}_task.hpp")
 target_link_libraries(tandem-link-cost PRIVATE tandem_board tandem_link_server tandem_board_setup tandem_protocol
                       tandem_task_${TANDEM_FIRMWARE_TASK} tandem_robot_Fr3)
 target_link_options(tandem-link-cost PRIVATE ${board_link_options})

@@ -6,7 +6,7 @@ sample_reach: an S-shaped reach to above a button, then a 2 cm press with the ex
 sample_loop:  a closed, counter-clockwise leaf-like curve in a horizontal plane with a
               constant 5 N downward polishing force; the last sample repeats the first.
 button_press: the reach of sample_reach onto an emergency-stop button (top 0.115 m; the
-              simulation's snap-through button, sim/world/button.hpp): the exerted force
+              simulation's snap-through button, sim/tandem/sim/world/button.hpp): the exerted force
               rises with the button's spring to 15 N at 12 mm travel, and the
               demonstrator holds 15 N through the snap to the hard stop at 0.100 m, where
               the demonstration ends (the goal: the robot keeps pressing). The tool points

@@ -11,11 +11,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "tandem/codegen/output.hpp"
+#include "tandem/codegen/task_tables.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/plants/closed_loop.hpp"
 #include "tandem/plants/gantry.hpp"
-#include "tandem_codegen/output.hpp"
-#include "tandem_codegen/task_tables.hpp"
 
 using namespace tandem;
 

@@ -1,10 +1,10 @@
-#include "controllers.hpp"
+#include "tandem/sim/controllers.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 #include <thread>
 
-#include "fr3_setup.hpp"
+#include "tandem/app/fr3_setup.hpp"
 #include "tandem/so3.hpp"
 
 namespace tandem::sim {

@@ -1,11 +1,11 @@
-#include "gnuplot.hpp"
+#include "tandem/sim/gnuplot.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
 
 #include <stdexcept>
 
-#include "tandem_codegen/output.hpp"
+#include "tandem/codegen/output.hpp"
 
 extern char** environ;
 

@@ -1,10 +1,10 @@
-#include "metrics.hpp"
+#include "tandem/sim/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "Fr3_dynamics.hpp"
 #include "tandem/host/command_difference.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 
 namespace tandem::sim {
 namespace {

@@ -8,14 +8,14 @@
 #include <iostream>
 #include <string>
 
-#include "Fr3_dynamics.hpp"
-#include "button_press_task.hpp"
-#include "fr3_setup.hpp"
+#include "tandem/app/fr3_setup.hpp"
+#include "tandem/codegen/output.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/plants/closed_loop.hpp"
 #include "tandem/plants/rigid_body_plant.hpp"
 #include "tandem/protocol/messages.hpp"
-#include "tandem_codegen/output.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
+#include "tandem/tasks/button_press_task.hpp"
 
 using namespace tandem;
 

@@ -1,10 +1,10 @@
-#include "replay_page.hpp"
+#include "tandem/sim/replay_page.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "metrics.hpp"
-#include "tandem_codegen/files.hpp"
+#include "tandem/codegen/files.hpp"
+#include "tandem/sim/metrics.hpp"
 
 namespace tandem::sim {
 

@@ -1,8 +1,8 @@
-#include "scenario.hpp"
+#include "tandem/sim/scenario.hpp"
 
+#include "tandem/codegen/files.hpp"
+#include "tandem/codegen/yaml_section.hpp"
 #include "tandem/controller.hpp"
-#include "tandem_codegen/files.hpp"
-#include "tandem_codegen/yaml_section.hpp"
 
 namespace tandem::sim {
 namespace {

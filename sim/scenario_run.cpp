@@ -1,4 +1,4 @@
-#include "scenario_run.hpp"
+#include "tandem/sim/scenario_run.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,11 +6,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "gnuplot.hpp"
-#include "metrics.hpp"
-#include "replay_page.hpp"
-#include "tandem_codegen/output.hpp"
-#include "tank_account.hpp"
+#include "tandem/codegen/output.hpp"
+#include "tandem/sim/gnuplot.hpp"
+#include "tandem/sim/metrics.hpp"
+#include "tandem/sim/replay_page.hpp"
+#include "tandem/sim/tank_account.hpp"
 
 namespace tandem::sim {
 

@@ -1,13 +1,13 @@
-#include "simulation.hpp"
+#include "tandem/sim/simulation.hpp"
 
 #include <chrono>
 #include <cstdio>
 
-#include "robot_interface.hpp"
-#include "sensors/momentum_observer.hpp"
-#include "sensors/sensor_noise.hpp"
+#include "tandem/codegen/robot_description.hpp"
 #include "tandem/plants/closed_loop.hpp"
-#include "tandem_codegen/robot_description.hpp"
+#include "tandem/sim/robot_interface.hpp"
+#include "tandem/sim/sensors/momentum_observer.hpp"
+#include "tandem/sim/sensors/sensor_noise.hpp"
 
 namespace tandem::sim {
 

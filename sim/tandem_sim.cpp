@@ -9,7 +9,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "scenario_run.hpp"
+#include "tandem/sim/scenario_run.hpp"
 
 using namespace tandem;
 using namespace tandem::sim;

@@ -1,4 +1,4 @@
-#include "tank_account.hpp"
+#include "tandem/sim/tank_account.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "campaign.hpp"
+#include "tandem/verification/campaign.hpp"
 
 #include <stdexcept>
 

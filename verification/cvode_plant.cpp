@@ -1,4 +1,4 @@
-#include "cvode_plant.hpp"
+#include "tandem/verification/cvode_plant.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>

@@ -1,20 +1,20 @@
-#include "cvode_run.hpp"
+#include "tandem/verification/cvode_run.hpp"
 
 #include <chrono>
 #include <fstream>
 #include <random>
 #include <stdexcept>
 
-#include "cvode_plant.hpp"
-#include "fp_traps.hpp"
-#include "storage_observer.hpp"
+#include "tandem/codegen/task_tables.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/negative_controls.hpp"
 #include "tandem/plants/closed_loop.hpp"
 #include "tandem/spatial_spring.hpp"
-#include "tandem_codegen/task_tables.hpp"
-#include "trace_file.hpp"
-#include "wrench_sensors.hpp"
+#include "tandem/verification/cvode_plant.hpp"
+#include "tandem/verification/fp_traps.hpp"
+#include "tandem/verification/storage_observer.hpp"
+#include "tandem/verification/trace_file.hpp"
+#include "tandem/verification/wrench_sensors.hpp"
 
 namespace tandem::verification {
 namespace {

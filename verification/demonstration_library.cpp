@@ -1,4 +1,4 @@
-#include "demonstration_library.hpp"
+#include "tandem/verification/demonstration_library.hpp"
 
 #include <array>
 #include <utility>

@@ -1,9 +1,9 @@
-#include "draw_coverage.hpp"
+#include "tandem/verification/draw_coverage.hpp"
 
 #include <algorithm>
 #include <type_traits>
 
-#include "run_config.hpp"
+#include "tandem/verification/run_config.hpp"
 
 namespace tandem::verification {
 

@@ -1,4 +1,4 @@
-#include "environment.hpp"
+#include "tandem/verification/environment.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "fp_traps.hpp"
+#include "tandem/verification/fp_traps.hpp"
 
 namespace {
 

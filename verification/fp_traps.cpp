@@ -1,4 +1,4 @@
-#include "fp_traps.hpp"
+#include "tandem/verification/fp_traps.hpp"
 
 #include <dlfcn.h>
 #include <signal.h>

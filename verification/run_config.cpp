@@ -1,4 +1,4 @@
-#include "run_config.hpp"
+#include "tandem/verification/run_config.hpp"
 
 #include <cmath>
 #include <random>

@@ -1,22 +1,22 @@
-#include "simbody_run.hpp"
+#include "tandem/verification/simbody_run.hpp"
 
 #include <chrono>
 #include <random>
 #include <stdexcept>
 
-#include "Fr3_dynamics.hpp"
-#include "fp_traps.hpp"
-#include "fr3_setup.hpp"
-#include "storage_observer.hpp"
+#include "tandem/app/fr3_setup.hpp"
+#include "tandem/codegen/robot_description.hpp"
+#include "tandem/codegen/task_tables.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/negative_controls.hpp"
 #include "tandem/plants/closed_loop.hpp"
 #include "tandem/plants/simbody_arm.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 #include "tandem/spatial_spring.hpp"
-#include "tandem_codegen/robot_description.hpp"
-#include "tandem_codegen/task_tables.hpp"
-#include "trace_file.hpp"
-#include "wrench_sensors.hpp"
+#include "tandem/verification/fp_traps.hpp"
+#include "tandem/verification/storage_observer.hpp"
+#include "tandem/verification/trace_file.hpp"
+#include "tandem/verification/wrench_sensors.hpp"
 
 namespace tandem::verification {
 namespace {

@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "campaign.hpp"
-#include "cvode_run.hpp"
-#include "draw_coverage.hpp"
-#include "fp_traps.hpp"
-#include "simbody_run.hpp"
+#include "tandem/verification/campaign.hpp"
+#include "tandem/verification/cvode_run.hpp"
+#include "tandem/verification/draw_coverage.hpp"
+#include "tandem/verification/fp_traps.hpp"
+#include "tandem/verification/simbody_run.hpp"
 
 using namespace tandem;
 using namespace tandem::verification;

@@ -1,10 +1,10 @@
-#include "tandem_codegen/contact_expectation.hpp"
+#include "tandem/codegen/contact_expectation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "tandem_codegen/demonstration_csv.hpp"
+#include "tandem/codegen/demonstration_csv.hpp"
 
 namespace tandem::codegen {
 namespace {

@@ -1,4 +1,4 @@
-#include "tandem_codegen/demonstration_csv.hpp"
+#include "tandem/codegen/demonstration_csv.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -1,10 +1,10 @@
-#include "tandem_codegen/demonstration_limits.hpp"
+#include "tandem/codegen/demonstration_limits.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "tandem_codegen/demonstration_csv.hpp"
+#include "tandem/codegen/demonstration_csv.hpp"
 
 namespace tandem::codegen {
 namespace {

@@ -1,4 +1,4 @@
-#include "tandem_codegen/emit_task.hpp"
+#include "tandem/codegen/emit_task.hpp"
 
 #include <openssl/evp.h>
 
@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "tandem_codegen/files.hpp"
-#include "tandem_codegen/output.hpp"
-#include "tandem_codegen/task_tables.hpp"
+#include "tandem/codegen/files.hpp"
+#include "tandem/codegen/output.hpp"
+#include "tandem/codegen/task_tables.hpp"
 
 namespace tandem::codegen {
 namespace {

@@ -1,4 +1,4 @@
-#include "tandem_codegen/files.hpp"
+#include "tandem/codegen/files.hpp"
 
 #include <fstream>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "tandem_codegen/lasa.hpp"
+#include "tandem/codegen/lasa.hpp"
 
 #include <matio.h>
 

@@ -1,4 +1,4 @@
-#include "tandem_codegen/output.hpp"
+#include "tandem/codegen/output.hpp"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,10 +1,10 @@
-#include "tandem_codegen/robot_description.hpp"
+#include "tandem/codegen/robot_description.hpp"
 
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 
-#include "tandem_codegen/files.hpp"
+#include "tandem/codegen/files.hpp"
 
 namespace tandem::codegen {
 namespace {

@@ -1,4 +1,4 @@
-#include "tandem_codegen/task_file.hpp"
+#include "tandem/codegen/task_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,9 +7,9 @@
 #include <type_traits>
 
 #include "tandem/authority_arbitrator.hpp"
-#include "tandem_codegen/files.hpp"
-#include "tandem_codegen/lasa.hpp"
-#include "tandem_codegen/yaml_section.hpp"
+#include "tandem/codegen/files.hpp"
+#include "tandem/codegen/lasa.hpp"
+#include "tandem/codegen/yaml_section.hpp"
 
 namespace tandem::codegen {
 namespace {

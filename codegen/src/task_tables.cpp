@@ -1,4 +1,4 @@
-#include "tandem_codegen/task_tables.hpp"
+#include "tandem/codegen/task_tables.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -5,11 +5,11 @@
 // `toolchain/firmware.sh <host build> --cost` runs it.
 #include <cstdint>
 
-#include "Fr3_dynamics.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 #include TANDEM_TASK_HEADER
-#include "clock.hpp"
-#include "fr3_setup.hpp"
-#include "semihosting.hpp"
+#include "tandem/app/fr3_setup.hpp"
+#include "tandem/board/clock.hpp"
+#include "tandem/board/semihosting.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/so3.hpp"
 #include "tandem/spatial_spring.hpp"

@@ -2,8 +2,8 @@
 // image's reset does: toolchain/firmware.sh expects `flush_to_zero=1` and `rounding=1..3`
 // to stop it with the FPU-mode exit code (the negative test of the board's mode check), and
 // no setting to pass.
-#include "fpu_mode.hpp"
-#include "semihosting.hpp"
+#include "tandem/board/fpu_mode.hpp"
+#include "tandem/board/semihosting.hpp"
 
 extern "C" int firmware_main() {
   using namespace tandem::board;

@@ -8,12 +8,12 @@
 // firmware.sh --cost writes the figures.
 #include <cstdint>
 
-#include "Fr3_dynamics.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 #include TANDEM_TASK_HEADER
-#include "clock.hpp"
-#include "fr3_setup.hpp"
-#include "link_server.hpp"
-#include "semihosting.hpp"
+#include "tandem/app/fr3_setup.hpp"
+#include "tandem/app/link_server.hpp"
+#include "tandem/board/clock.hpp"
+#include "tandem/board/semihosting.hpp"
 #include "tandem/net/udp_endpoint.hpp"
 #include "tandem/protocol/test_key.hpp"
 

@@ -20,14 +20,14 @@
 #include <cstdint>
 #include <optional>
 
-#include "Fr3_dynamics.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 #include TANDEM_TASK_HEADER
-#include "clock.hpp"
-#include "fr3_setup.hpp"
-#include "lan9118.hpp"
-#include "link_server.hpp"
-#include "link_settings.hpp"
-#include "semihosting.hpp"
+#include "tandem/app/fr3_setup.hpp"
+#include "tandem/app/link_server.hpp"
+#include "tandem/app/link_settings.hpp"
+#include "tandem/board/clock.hpp"
+#include "tandem/board/lan9118.hpp"
+#include "tandem/board/semihosting.hpp"
 #include "tandem/net/udp_endpoint.hpp"
 #include "tandem/protocol/key_text.hpp"
 #ifndef TANDEM_RELEASE_IMAGE

@@ -3,11 +3,11 @@
 // every command is finite and no tick fell into the safe state.
 #include <cstdint>
 
-#include "Fr3_dynamics.hpp"
-#include "button_press_task.hpp"
-#include "self_check.hpp"
-#include "semihosting.hpp"
+#include "tandem/app/self_check.hpp"
+#include "tandem/board/semihosting.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
+#include "tandem/tasks/button_press_task.hpp"
 
 namespace {
 

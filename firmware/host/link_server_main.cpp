@@ -16,15 +16,15 @@
 #include <optional>
 #include <random>
 
-#include "Fr3_dynamics.hpp"
-#include "button_press_task.hpp"
-#include "fr3_setup.hpp"
-#include "link_server.hpp"
-#include "link_settings.hpp"
 #include "src/wait_readable.hpp"
+#include "tandem/app/fr3_setup.hpp"
+#include "tandem/app/link_server.hpp"
+#include "tandem/app/link_settings.hpp"
 #include "tandem/host/key_file.hpp"
 #include "tandem/host/udp_socket.hpp"
 #include "tandem/protocol/test_key.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
+#include "tandem/tasks/button_press_task.hpp"
 
 using namespace tandem;
 

@@ -15,14 +15,14 @@
 #include <string>
 #include <vector>
 
-#include "Fr3_dynamics.hpp"
-#include "button_press_task.hpp"
-#include "fr3_setup.hpp"
+#include "tandem/app/fr3_setup.hpp"
+#include "tandem/codegen/output.hpp"
 #include "tandem/host/command_difference.hpp"
 #include "tandem/host/firmware_link.hpp"
 #include "tandem/host/qemu_board.hpp"
 #include "tandem/host/recording.hpp"
-#include "tandem_codegen/output.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
+#include "tandem/tasks/button_press_task.hpp"
 
 using namespace tandem;
 

@@ -6,13 +6,13 @@
 #include <chrono>
 #include <memory>
 
-#include "Fr3_dynamics.hpp"
 #include "bindings.hpp"
-#include "fr3_setup.hpp"
+#include "tandem/app/fr3_setup.hpp"
+#include "tandem/codegen/task_tables.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/host/recording.hpp"
 #include "tandem/plants/gantry.hpp"
-#include "tandem_codegen/task_tables.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 #include "task.hpp"
 
 namespace tandem::python {

@@ -3,8 +3,8 @@
 
 #include "bindings.hpp"
 #include "demonstrations.hpp"
-#include "tandem_codegen/demonstration_csv.hpp"
-#include "tandem_codegen/lasa.hpp"
+#include "tandem/codegen/demonstration_csv.hpp"
+#include "tandem/codegen/lasa.hpp"
 
 namespace tandem::python {
 

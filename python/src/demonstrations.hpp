@@ -2,7 +2,7 @@
 #pragma once
 
 #include "bindings.hpp"
-#include "tandem_codegen/demonstration_csv.hpp"
+#include "tandem/codegen/demonstration_csv.hpp"
 
 namespace tandem::python {
 

@@ -1,4 +1,4 @@
-// The LASA benchmark's field of the project's generator (sim/lasa/vpf_field.hpp) from
+// The LASA benchmark's field of the project's generator (sim/lasa/tandem/lasa/vpf_field.hpp) from
 // Python: the protocol's split of a shape, the mean demonstration, the field on points and
 // on a grid (Fig. 4's streamlines).
 #include <pybind11/stl.h>
@@ -6,10 +6,10 @@
 #include <memory>
 
 #include "bindings.hpp"
-#include "shape_split.hpp"
-#include "tandem_codegen/lasa.hpp"
-#include "tandem_codegen/output.hpp"
-#include "vpf_field.hpp"
+#include "tandem/codegen/lasa.hpp"
+#include "tandem/codegen/output.hpp"
+#include "tandem/lasa/shape_split.hpp"
+#include "tandem/lasa/vpf_field.hpp"
 
 namespace tandem::python {
 

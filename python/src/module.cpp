@@ -1,7 +1,7 @@
 // The native part of the Python package `tandem` (python/tandem/ holds the rest).
 #include "bindings.hpp"
 
-#include "tandem_codegen/task_file.hpp"
+#include "tandem/codegen/task_file.hpp"
 
 namespace tandem::python {
 

@@ -1,4 +1,4 @@
-// Scenarios from Python: tandem-sim's run (sim/scenario_run.hpp), its summary and every tick
+// Scenarios from Python: tandem-sim's run (sim/tandem/sim/scenario_run.hpp), its summary and every tick
 // of its trajectory in trajectory.csv's columns.
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
@@ -6,7 +6,7 @@
 #include <type_traits>
 
 #include "bindings.hpp"
-#include "scenario_run.hpp"
+#include "tandem/sim/scenario_run.hpp"
 #include "task.hpp"
 
 namespace tandem::python {

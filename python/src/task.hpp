@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "tandem_codegen/task_file.hpp"
+#include "tandem/codegen/task_file.hpp"
 
 namespace tandem::python {
 

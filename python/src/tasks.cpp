@@ -7,7 +7,7 @@
 
 #include "bindings.hpp"
 #include "demonstrations.hpp"
-#include "tandem_codegen/emit_task.hpp"
+#include "tandem/codegen/emit_task.hpp"
 #include "task.hpp"
 
 namespace tandem::python {

@@ -1,13 +1,13 @@
-// Passivity campaigns from Python: tandem-verify's runs (verification/campaign.hpp), one JSON
-// record each, as its --out writes them.
+// Passivity campaigns from Python: tandem-verify's runs (verification/tandem/verification/campaign.hpp), one
+// JSON record each, as its --out writes them.
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "campaign.hpp"
-#include "cvode_run.hpp"
-#include "simbody_run.hpp"
-#include "tandem_codegen/lasa.hpp"
+#include "tandem/codegen/lasa.hpp"
+#include "tandem/verification/campaign.hpp"
+#include "tandem/verification/cvode_run.hpp"
+#include "tandem/verification/simbody_run.hpp"
 
 namespace tandem::python {
 

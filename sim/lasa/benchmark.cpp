@@ -1,4 +1,4 @@
-#include "benchmark.hpp"
+#include "tandem/lasa/benchmark.hpp"
 
 #include <chrono>
 #include <sstream>

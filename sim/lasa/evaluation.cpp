@@ -1,4 +1,4 @@
-#include "evaluation.hpp"
+#include "tandem/lasa/evaluation.hpp"
 
 #include <algorithm>
 #include <cmath>

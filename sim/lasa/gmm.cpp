@@ -1,4 +1,4 @@
-#include "gmm.hpp"
+#include "tandem/lasa/gmm.hpp"
 
 #include <algorithm>
 #include <cmath>

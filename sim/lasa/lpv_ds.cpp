@@ -1,4 +1,4 @@
-#include "lpv_ds.hpp"
+#include "tandem/lasa/lpv_ds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
-#include "cobyla.hpp"
+#include "tandem/lasa/cobyla.hpp"
 
-#include "gmm.hpp"
-#include "scaled_data.hpp"
-#include "stable_least_squares.hpp"
+#include "tandem/lasa/gmm.hpp"
+#include "tandem/lasa/scaled_data.hpp"
+#include "tandem/lasa/stable_least_squares.hpp"
 
 namespace tandem::lasa {
 namespace {

@@ -1,4 +1,4 @@
-#include "mixture_ds.hpp"
+#include "tandem/lasa/mixture_ds.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "pc_gmm.hpp"
+#include "tandem/lasa/pc_gmm.hpp"
 
 #include <algorithm>
 #include <cmath>

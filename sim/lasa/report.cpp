@@ -1,4 +1,4 @@
-#include "report.hpp"
+#include "tandem/lasa/report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <type_traits>
 #include <utility>
 
-#include "evaluation.hpp"
-#include "published.hpp"
+#include "tandem/lasa/evaluation.hpp"
+#include "tandem/lasa/published.hpp"
 
 namespace tandem::lasa {
 

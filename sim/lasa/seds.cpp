@@ -1,4 +1,4 @@
-#include "seds.hpp"
+#include "tandem/lasa/seds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
-#include "gmm.hpp"
-#include "scaled_data.hpp"
-#include "seds_objective.hpp"
+#include "tandem/lasa/gmm.hpp"
+#include "tandem/lasa/scaled_data.hpp"
+#include "tandem/lasa/seds_objective.hpp"
 
 namespace tandem::lasa {
 namespace {

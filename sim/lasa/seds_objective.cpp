@@ -1,4 +1,4 @@
-#include "seds_objective.hpp"
+#include "tandem/lasa/seds_objective.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "shape_split.hpp"
+#include "tandem/lasa/shape_split.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "stable_least_squares.hpp"
+#include "tandem/lasa/stable_least_squares.hpp"
 
 #include <dsdp/dsdp5.h>
 

@@ -1,4 +1,4 @@
-#include "streamlines.hpp"
+#include "tandem/lasa/streamlines.hpp"
 
 #include <sstream>
 

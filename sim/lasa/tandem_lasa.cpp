@@ -26,12 +26,12 @@
 #include <sstream>
 #include <thread>
 
-#include "benchmark.hpp"
-#include "gnuplot.hpp"
-#include "report.hpp"
-#include "streamlines.hpp"
-#include "tandem_codegen/lasa.hpp"
-#include "tandem_codegen/output.hpp"
+#include "tandem/codegen/lasa.hpp"
+#include "tandem/codegen/output.hpp"
+#include "tandem/lasa/benchmark.hpp"
+#include "tandem/lasa/report.hpp"
+#include "tandem/lasa/streamlines.hpp"
+#include "tandem/sim/gnuplot.hpp"
 
 namespace fs = std::filesystem;
 using namespace tandem::lasa;

@@ -1,10 +1,10 @@
-#include "vpf_field.hpp"
+#include "tandem/lasa/vpf_field.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "evaluation.hpp"
+#include "tandem/lasa/evaluation.hpp"
 
 namespace tandem::lasa {
 

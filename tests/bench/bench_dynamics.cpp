@@ -7,9 +7,9 @@
 #include <random>
 #include <vector>
 
-#include "Fr3_dynamics.hpp"
 #include "support/fixtures.hpp"
 #include "support/kdl_chain.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 
 namespace {
 

@@ -2,9 +2,9 @@
 // QEMU, so that toolchain/firmware.sh can compare host and target.
 #include <cstdio>
 
-#include "Fr3_dynamics.hpp"
-#include "button_press_task.hpp"
-#include "self_check.hpp"
+#include "tandem/app/self_check.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
+#include "tandem/tasks/button_press_task.hpp"
 
 int main() {
   using namespace tandem;

@@ -2,7 +2,7 @@
 // k milliseconds along.
 #pragma once
 
-#include "fr3_setup.hpp"
+#include "tandem/app/fr3_setup.hpp"
 
 namespace tandem::test {
 

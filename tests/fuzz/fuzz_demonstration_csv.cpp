@@ -9,8 +9,8 @@
 #include <string>
 
 #include "fp_traps.hpp"
-#include "tandem_codegen/demonstration_csv.hpp"
-#include "tandem_codegen/task_tables.hpp"
+#include "tandem/codegen/demonstration_csv.hpp"
+#include "tandem/codegen/task_tables.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));

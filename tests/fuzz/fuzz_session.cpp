@@ -17,7 +17,7 @@
 
 #include "fp_traps.hpp"
 #include "gantry_controller.hpp"
-#include "link_server.hpp"
+#include "tandem/app/link_server.hpp"
 #include "tandem/plants/gantry.hpp"
 #include "tandem/protocol/test_key.hpp"
 

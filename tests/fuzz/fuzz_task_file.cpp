@@ -8,7 +8,7 @@
 #include <string>
 
 #include "fp_traps.hpp"
-#include "tandem_codegen/task_file.hpp"
+#include "tandem/codegen/task_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

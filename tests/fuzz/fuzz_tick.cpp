@@ -8,11 +8,11 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "Fr3_dynamics.hpp"
-#include "button_press_task.hpp"
 #include "fp_traps.hpp"
-#include "fr3_setup.hpp"
+#include "tandem/app/fr3_setup.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
+#include "tandem/tasks/button_press_task.hpp"
 
 using namespace tandem;
 

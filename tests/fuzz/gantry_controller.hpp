@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <memory>
 
+#include "tandem/codegen/task_tables.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/plants/gantry.hpp"
-#include "tandem_codegen/task_tables.hpp"
 
 namespace tandem::fuzz {
 

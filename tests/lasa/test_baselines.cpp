@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "evaluation.hpp"
-#include "lpv_ds.hpp"
-#include "seds.hpp"
-#include "tandem_codegen/lasa.hpp"
-#include "vpf_field.hpp"
+#include "tandem/codegen/lasa.hpp"
+#include "tandem/lasa/evaluation.hpp"
+#include "tandem/lasa/lpv_ds.hpp"
+#include "tandem/lasa/seds.hpp"
+#include "tandem/lasa/vpf_field.hpp"
 
 // CppUTest last: its leak detector redefines new.
 #include <CppUTest/TestHarness.h>

@@ -2,9 +2,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "evaluation.hpp"
-#include "shape_split.hpp"
-#include "vpf_field.hpp"
+#include "tandem/lasa/evaluation.hpp"
+#include "tandem/lasa/shape_split.hpp"
+#include "tandem/lasa/vpf_field.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "pc_gmm.hpp"
+#include "tandem/lasa/pc_gmm.hpp"
 
 // CppUTest last: its leak detector redefines new.
 #include <CppUTest/TestHarness.h>

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "gmm.hpp"
-#include "scaled_data.hpp"
-#include "seds_objective.hpp"
+#include "tandem/lasa/gmm.hpp"
+#include "tandem/lasa/scaled_data.hpp"
+#include "tandem/lasa/seds_objective.hpp"
 
 // CppUTest last: its leak detector redefines new.
 #include <CppUTest/TestHarness.h>

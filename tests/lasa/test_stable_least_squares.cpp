@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "stable_least_squares.hpp"
+#include "tandem/lasa/stable_least_squares.hpp"
 
 // CppUTest last: its leak detector redefines new.
 #include <CppUTest/TestHarness.h>

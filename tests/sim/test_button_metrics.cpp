@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "metrics.hpp"
+#include "tandem/sim/metrics.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <string>
 
-#include "replay_page.hpp"
+#include "tandem/sim/replay_page.hpp"
 
 #include <CppUTest/TestHarness.h>
 

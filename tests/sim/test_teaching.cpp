@@ -3,9 +3,9 @@
 // keys that make a scenario reproduce what a teaching recorded.
 #include <cmath>
 
-#include "controllers.hpp"
-#include "scenario.hpp"
-#include "world/human.hpp"
+#include "tandem/sim/controllers.hpp"
+#include "tandem/sim/scenario.hpp"
+#include "tandem/sim/world/human.hpp"
 
 #include <CppUTest/TestHarness.h>
 

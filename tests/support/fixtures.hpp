@@ -5,9 +5,9 @@
 #include <memory>
 #include <string>
 
+#include "tandem/codegen/task_tables.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/plants/gantry.hpp"
-#include "tandem_codegen/task_tables.hpp"
 
 namespace tandem::test {
 

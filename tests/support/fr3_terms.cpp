@@ -1,7 +1,7 @@
 #include "support/fr3_terms.hpp"
 
-#include "Fr3_dynamics.hpp"
 #include "support/chain_matrices.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 
 namespace tandem::test {
 

@@ -1,7 +1,7 @@
 #include "support/in_process_board.hpp"
 
-#include "link_server.hpp"
 #include "support/fixtures.hpp"
+#include "tandem/app/link_server.hpp"
 #include "tandem/plants/gantry.hpp"
 #include "tandem/protocol/test_key.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <kdl/chain.hpp>
 
-#include "tandem_codegen/robot_description.hpp"
+#include "tandem/codegen/robot_description.hpp"
 
 namespace tandem::test {
 

@@ -7,9 +7,9 @@
 
 #include <memory>
 
+#include "tandem/codegen/robot_description.hpp"
 #include "tandem/plants/simbody_chain.hpp"
 #include "tandem/robot_model.hpp"
-#include "tandem_codegen/robot_description.hpp"
 
 namespace tandem::test {
 

@@ -9,7 +9,7 @@
 #include <cstring>
 
 #include "CppUTest/TestHarness.h"
-#include "semihosting.hpp"
+#include "tandem/board/semihosting.hpp"
 
 namespace harness {
 namespace {

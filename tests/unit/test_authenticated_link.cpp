@@ -6,8 +6,8 @@
 // watchdog refresh. Runs on the host and on the target.
 #include <cstring>
 
-#include "link_server.hpp"
 #include "support/fixtures.hpp"
+#include "tandem/app/link_server.hpp"
 #include "tandem/plants/gantry.hpp"
 #include "tandem/protocol/test_key.hpp"
 

@@ -10,8 +10,8 @@
 #include <limits>
 #include <random>
 
-#include "button_press_task.hpp"
-#include "leaf_polish_task.hpp"
+#include "tandem/tasks/button_press_task.hpp"
+#include "tandem/tasks/leaf_polish_task.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -6,10 +6,10 @@
 #include <limits>
 #include <random>
 
-#include "Fr3_dynamics.hpp"
 #include "support/fixtures.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/motion_generator.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 
 #include <CppUTest/TestHarness.h>
 

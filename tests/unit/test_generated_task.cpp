@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "button_press_task.hpp"
-#include "lasa_leaf_2_task.hpp"
-#include "leaf_polish_task.hpp"
 #include "support/fixtures.hpp"
-#include "tandem_codegen/emit_task.hpp"
-#include "tandem_codegen/task_file.hpp"
+#include "tandem/codegen/emit_task.hpp"
+#include "tandem/codegen/task_file.hpp"
+#include "tandem/tasks/button_press_task.hpp"
+#include "tandem/tasks/lasa_leaf_2_task.hpp"
+#include "tandem/tasks/leaf_polish_task.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -147,7 +147,7 @@ void checkTask(const std::string& name, const Demonstration& generated, const Pl
   CHECK(expected.demo_origin == placement.demo_origin);
   // Rerunning the generator changes no byte of what the build generated.
   const codegen::EmittedTask again = codegen::emitTask(task, name);
-  const std::string dir = std::string(TANDEM_GENERATED_DIR) + "/" + name + "/" + name + "_task";
+  const std::string dir = std::string(TANDEM_GENERATED_DIR) + "/" + name + "/tandem/tasks/" + name + "_task";
   CHECK(again.header == readText(dir + ".hpp"));
   CHECK(again.source == readText(dir + ".cpp"));
   CHECK(again.header.find(again.input_sha256) != std::string::npos);

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "support/fixtures.hpp"
-#include "tandem_codegen/lasa.hpp"
+#include "tandem/codegen/lasa.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -1,8 +1,8 @@
 // The board's link server with a recording fake board: one tick and one command frame
 // per valid measurement datagram, nothing for rejected frames, the watchdog's safe state,
 // heartbeats and recovery. Runs on the host and on the target.
-#include "link_server.hpp"
 #include "support/fixtures.hpp"
+#include "tandem/app/link_server.hpp"
 #include "tandem/plants/gantry.hpp"
 
 #include <CppUTest/TestHarness.h>

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <initializer_list>
 
-#include "link_settings.hpp"
+#include "tandem/app/link_settings.hpp"
 
 #include <CppUTest/TestHarness.h>
 

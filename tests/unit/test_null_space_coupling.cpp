@@ -4,8 +4,8 @@
 // Mdot_x - 2 C_x is skew for the core's C_x.
 #include <random>
 
-#include "Fr3_dynamics.hpp"
 #include "support/finite_difference_terms.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 #include "tandem/task_space.hpp"
 
 #include <CppUTest/TestHarness.h>

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "support/fixtures.hpp"
-#include "tandem_codegen/robot_description.hpp"
+#include "tandem/codegen/robot_description.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -5,12 +5,12 @@
 #include <kdl/chainjnttojacsolver.hpp>
 #include <random>
 
-#include "Fr3_dynamics.hpp"
 #include "support/chain_matrices.hpp"
 #include "support/fixtures.hpp"
 #include "support/kdl_chain.hpp"
 #include "support/relative_error.hpp"
 #include "tandem/plants/gantry.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 
 #include <CppUTest/TestHarness.h>
 

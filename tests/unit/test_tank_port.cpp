@@ -9,9 +9,9 @@
 // energy go, or where the tank could not pay, are excluded (and counted).
 #include <random>
 
-#include "Fr3_dynamics.hpp"
 #include "support/fixtures.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 #include "tandem/so3.hpp"
 #include "tandem/spatial_spring.hpp"
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "support/fixtures.hpp"
-#include "tandem_codegen/emit_task.hpp"
-#include "tandem_codegen/task_file.hpp"
+#include "tandem/codegen/emit_task.hpp"
+#include "tandem/codegen/task_file.hpp"
 
 #include <CppUTest/TestHarness.h>
 

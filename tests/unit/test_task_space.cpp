@@ -1,10 +1,10 @@
 #include <algorithm>
 #include <random>
 
-#include "Fr3_dynamics.hpp"
 #include "support/chain_matrices.hpp"
 #include "support/finite_difference_terms.hpp"
 #include "tandem/plants/gantry.hpp"
+#include "tandem/robots/Fr3_dynamics.hpp"
 #include "tandem/task_space.hpp"
 
 #include <CppUTest/TestHarness.h>

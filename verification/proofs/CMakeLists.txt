@@ -31,9 +31,9 @@ foreach(proof tank-bounds-continuous-rule held-admission-sampled-rule)
                    ${proof} ${CMAKE_CURRENT_BINARY_DIR}/smt2/${proof} counterexample)
 endforeach()
 
-# The tank step's rounding bound (verification/rounding_bounds.hpp) by Gappa, and not half of it.
+# The tank step's rounding bound (verification/tandem/verification/rounding_bounds.hpp) by Gappa, and not half of it.
 find_program(GAPPA_EXECUTABLE gappa REQUIRED)
 set(rounding ${CMAKE_CURRENT_SOURCE_DIR}/tank_step_rounding.sh ${GAPPA_EXECUTABLE}
-    ${CMAKE_CURRENT_SOURCE_DIR}/tank_step_rounding.g ${PROJECT_SOURCE_DIR}/verification/rounding_bounds.hpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/tank_step_rounding.g ${PROJECT_SOURCE_DIR}/verification/tandem/verification/rounding_bounds.hpp)
 add_test(NAME verification.proof.tank-step-rounding COMMAND sh ${rounding})
 add_test(NAME verification.proof.tank-step-rounding-not-halved COMMAND sh ${rounding} halve)

@@ -5,7 +5,7 @@
 #   candidate = psi + (inflow - dt * P_u)      (the tank after a normal tick, zeta = 1)
 #   kept = psi + inflow                        (after a refused one, zeta = 0)
 # each operation rounded; the cap at psi_high is exact. BOUND (substituted by
-# tank_step_rounding.sh from verification/rounding_bounds.hpp, where the suite reads it) is
+# tank_step_rounding.sh from verification/tandem/verification/rounding_bounds.hpp, where the suite reads it) is
 # what is claimed for both against the exact values; gamma = 0 makes inflow an exact 0,
 # which the ranges cover (P_in = 0).
 @rnd = float<ieee_64, ne>;

@@ -1,4 +1,4 @@
-#include "clock.hpp"
+#include "tandem/board/clock.hpp"
 
 namespace tandem::board {
 namespace {

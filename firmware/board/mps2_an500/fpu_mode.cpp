@@ -1,6 +1,6 @@
-#include "fpu_mode.hpp"
+#include "tandem/board/fpu_mode.hpp"
 
-#include "semihosting.hpp"
+#include "tandem/board/semihosting.hpp"
 
 namespace tandem::board {
 namespace {

@@ -1,6 +1,6 @@
-#include "lan9118.hpp"
+#include "tandem/board/lan9118.hpp"
 
-#include "clock.hpp"
+#include "tandem/board/clock.hpp"
 
 namespace tandem::board {
 namespace {

@@ -1,4 +1,4 @@
-#include "semihosting.hpp"
+#include "tandem/board/semihosting.hpp"
 
 #include <cstdint>
 

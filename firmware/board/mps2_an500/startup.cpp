@@ -3,8 +3,8 @@
 // then firmware_main(); its return value becomes QEMU's exit code through semihosting.
 #include <cstdint>
 
-#include "fpu_mode.hpp"
-#include "semihosting.hpp"
+#include "tandem/board/fpu_mode.hpp"
+#include "tandem/board/semihosting.hpp"
 
 extern "C" {
 extern std::uint32_t __data_start, __data_end, __data_load, __bss_start, __bss_end, __stack_top;

@@ -52,7 +52,7 @@ struct MotionParams {
 
   // The task keys `motion.<name>`, in order (visitTaskSections, controller_params.hpp).
   // Not in it: search_leaf_budget and search_node_budget, the board's real-time bounds
-  // (firmware/app/fr3_setup.hpp).
+  // (firmware/app/tandem/app/fr3_setup.hpp).
   template <class Self, class Visitor>
   static void visit(Self& p, Visitor&& key) {
     key("lambda_linear", p.lambda_linear);

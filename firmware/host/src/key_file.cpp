@@ -8,8 +8,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "tandem/codegen/files.hpp"
 #include "tandem/protocol/key_text.hpp"
-#include "tandem_codegen/files.hpp"
 
 namespace tandem::host {
 namespace {

@@ -17,11 +17,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include "link_settings.hpp"
+#include "tandem/app/link_settings.hpp"
+#include "tandem/codegen/files.hpp"
 #include "tandem/host/key_file.hpp"
 #include "tandem/net/internet_checksum.hpp"
 #include "tandem/protocol/test_key.hpp"
-#include "tandem_codegen/files.hpp"
 #include "wait_readable.hpp"
 
 extern char** environ;

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
+#include "tandem/codegen/files.hpp"
 #include "tandem/protocol/frame_parser.hpp"
 #include "tandem/protocol/messages.hpp"
-#include "tandem_codegen/files.hpp"
 
 namespace tandem::host {
 

@@ -9,7 +9,7 @@ capacity: 2048
 placement:
   start: [0.40, -0.20, 0.32]   # m: the demonstration's own start
   goal: [0.60, 0.20, 0.10]     # m: the demonstration ends on the button's hard stop
-# The button as its data sheet gives it (sim/world/button.hpp models the same one): it gives
+# The button as its data sheet gives it (sim/tandem/sim/world/button.hpp models the same one): it gives
 # way at 15 N and then pushes back with 11 N; a teaching must reach the first and hold with
 # more than the second (tandem-codegen warns).
 contact: {snap_force: 15.0, holding_force: 11.0}

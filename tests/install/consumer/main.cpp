@@ -2,8 +2,8 @@
 // Cartesian model (the identity Jacobian); prints the tank energy and exits 0 if all is well.
 #include <cstdio>
 
-#include "button_press_task.hpp"
 #include "tandem/controller.hpp"
+#include "tandem/tasks/button_press_task.hpp"
 
 struct CartesianRobot {
   static constexpr int kJoints = 6;

@@ -21,8 +21,8 @@
 #include <memory>
 #include <vector>
 
+#include "tandem/codegen/robot_description.hpp"
 #include "tandem/types.hpp"
-#include "tandem_codegen/robot_description.hpp"
 
 namespace tandem::plants {
 

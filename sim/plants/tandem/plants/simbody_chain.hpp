@@ -8,8 +8,8 @@
 
 #include <vector>
 
+#include "tandem/codegen/robot_description.hpp"
 #include "tandem/types.hpp"
-#include "tandem_codegen/robot_description.hpp"
 
 namespace tandem::plants {
 
