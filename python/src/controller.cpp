@@ -3,6 +3,7 @@
 // whole array at once (the loop in C++, without the GIL).
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <chrono>
 #include <memory>
 
@@ -60,6 +61,24 @@ class Controller {
   virtual const ControllerState<kJoints>& state() const = 0;
   virtual const ControllerParams<kJoints>& params() const = 0;
   std::uint32_t next_counter = 1;  // the counter tick() sends when none is given
+  std::atomic<bool> busy{false};   // a tick under way (a batch runs without the GIL)
+};
+
+// One thread at a time per controller: a second one raises instead of racing (checked with
+// the GIL held, so it never waits for the first).
+class Exclusive {
+ public:
+  explicit Exclusive(Controller& c) : c_(c) {
+    if (c_.busy.exchange(true)) {
+      throw std::runtime_error("Controller: in use by another thread (one thread ticks a controller)");
+    }
+  }
+  ~Exclusive() { c_.busy = false; }
+  Exclusive(const Exclusive&) = delete;
+  Exclusive& operator=(const Exclusive&) = delete;
+
+ private:
+  Controller& c_;
 };
 
 template <class Robot>
@@ -204,6 +223,7 @@ py::dict tickBatch(Controller& c, const Array& q, const Array& qdot, const py::o
   const double* pe = w_est_in.is_none() ? nullptr : w_est.data();
   const double* ps = w_s_in.is_none() ? nullptr : w_s.data();
   const std::int64_t* pc = counter_in.is_none() ? nullptr : counter.data();
+  const Exclusive exclusive(c);
   {
     py::gil_scoped_release release;
     JointMeasurement m;
@@ -242,6 +262,7 @@ py::dict tickRecording(Controller& c, const Recording& r) {
   const auto n = static_cast<py::ssize_t>(r.measurements.size());
   Outputs out(n);
   const Outputs::Rows rows = out.rows();
+  const Exclusive exclusive(c);
   {
     py::gil_scoped_release release;
     JointCommand cmd;
@@ -256,6 +277,7 @@ py::dict tickRecording(Controller& c, const Recording& r) {
 // The C++ loop the batch call is measured against: the recording's measurements ticked from
 // memory into a vector of commands, no arrays on either side. Ticks per second.
 double cppLoopTicksPerSecond(Controller& c, const Recording& r, int repeats) {
+  const Exclusive exclusive(c);
   py::gil_scoped_release release;
   std::vector<JointCommand> commands(r.measurements.size());
   const auto start = std::chrono::steady_clock::now();
@@ -340,6 +362,7 @@ void bindController(py::module_& m) {
           [](Controller& c, const py::object& q, const py::object& qdot, const py::object& w_est,
              const py::object& w_s, const py::object& counter, const py::object& obstacles,
              const py::object& start, const py::object& goal) {
+            const Exclusive exclusive(c);
             const JointMeasurement meas =
                 measurementOf(c, q, qdot, w_est, w_s, counter, obstacles, start, goal);
             JointCommand cmd;
@@ -358,7 +381,13 @@ void bindController(py::module_& m) {
            "x_ref (T, 3), w_ref (T, 6).")
       .def("tick_recording", &tickRecording, "recording"_a,
            "tick() over a recorded run's measurements (counters, obstacles and placements as recorded).")
-      .def("reset", &Controller::reset, "initialize() again.")
+      .def(
+          "reset",
+          [](Controller& c) {
+            const Exclusive exclusive(c);
+            c.reset();
+          },
+          "initialize() again.")
       .def_property_readonly(
           "state", &stateDict,
           "psi, alpha_h, the reference, the mode (normal, low-impedance, safe), the nearest "

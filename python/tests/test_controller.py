@@ -117,3 +117,32 @@ def test_the_controller_takes_the_tasks_parameters_as_changed(button_task):
     task["tank.psi_initial"] = 12.5
     c = tandem.Controller(task)
     assert c.dt == 0.002 and c.state["psi"] == 12.5
+
+
+def test_a_controller_ticked_from_two_threads_refuses_the_second(button_task):
+    import threading
+
+    c = tandem.Controller(tandem.Task(button_task))
+    n = 100000
+    q, qdot = np.tile(READY, (n, 1)), np.zeros((n, 7))
+    result, refused, ticked = {}, [], []
+
+    def batch():
+        result.update(c.tick_batch(q, qdot))
+
+    t = threading.Thread(target=batch)
+    t.start()
+    while t.is_alive():  # ticks from this thread while the batch runs without the GIL
+        try:
+            ticked.append(c.tick(READY, np.zeros(7)))
+        except RuntimeError as e:
+            refused.append(str(e))
+    t.join()
+    assert all("in use by another thread" in r for r in refused)
+    # When this thread ticked nothing (every try refused), the batch is the one a controller
+    # that only it ticked computes: nothing disturbed it.
+    if not ticked:
+        fresh = tandem.Controller(tandem.Task(button_task)).tick_batch(q, qdot)
+        for key in ("tau", "tank_energy", "status"):
+            np.testing.assert_array_equal(result[key], fresh[key])
+    c.tick(READY, np.zeros(7))  # and the controller is free again
