@@ -109,6 +109,7 @@ echo \"$out\"; [ $code -eq 2 ] && echo \"$out\" | grep -q 'Errors (2 failures, 3
 add_test(NAME firmware.SelfCheckEqualsHost
          COMMAND sh -c "target=$(${qemu_line} ${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-self-check.elf | tr -d '\\r'); \
 host=$($<TARGET_FILE:tandem_host_self_check>); echo \"$target\"; [ -n \"$host\" ] && [ \"$target\" = \"$host\" ]")
+set_tests_properties(firmware.SelfCheckEqualsHost PROPERTIES LABELS release)  # the optimized host check
 # The link's costs on the M7 (instructions under -icount): a forged frame, the worst datagram
 # and the authentication's added cost per exchange within their budgets.
 add_test(NAME firmware.LinkCost COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_link_cost.py
