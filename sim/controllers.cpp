@@ -13,12 +13,12 @@ TaskSetup loadTask(const std::string& task_file, const std::string& demonstratio
   return taskSetup(codegen::readTaskFile(task_file, {demonstration}));
 }
 
-TaskSetup taskSetup(codegen::TaskDescription task) {
+TaskSetup taskSetup(codegen::TaskDescription task, bool fr3_settings) {
   TaskSetup t;
   t.model = std::move(task);
   t.tables = std::make_unique<codegen::TaskTables>(t.model.recording, t.model.closed, t.model.limits);
   codegen::applyTaskParams(t.model.params, t.params);
-  firmware::configureForFr3(t.params);
+  if (fr3_settings) firmware::configureForFr3(t.params);
   t.placement = codegen::taskPlacement(t.model);
   return t;
 }

@@ -1,5 +1,6 @@
 #include "tandem/verification/campaign.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace tandem::verification {
@@ -143,6 +144,27 @@ nlohmann::json runRecord(const CampaignSpec& spec, long index, const RunConfig& 
                                       : std::string()) +
       (options.fp_traps ? " --fp-traps" : "") + " --trace run" + std::to_string(index) + ".csv";
   return j;
+}
+
+long Tally::add(const RunResult& r, const std::string& counted) {
+  ++done;
+  const long storage = r.check.interval_violations + r.check.cumulative_violations;
+  const long counted_here = counted == "tank"      ? r.check.tank_violations
+                            : counted == "storage" ? storage
+                                                   : storage + r.check.tank_violations;
+  violations += counted_here;
+  violating += counted_here > 0 ? 1 : 0;
+  tank_violations += r.check.tank_violations;
+  storage_violations += storage;
+  worst_margin = std::min({worst_margin, r.check.worst_interval_margin, r.check.worst_cumulative_margin});
+  psi_min = std::min(psi_min, r.check.psi_min);
+  unpaid += r.check.unpaid;
+  friction += r.friction_dissipated;
+  unpaid_intervals += r.check.unpaid_intervals;
+  ticks += r.ticks;
+  inexact_ticks += r.inexact_ticks;
+  if (r.depleted_ticks > 0) ++depleted_runs;
+  return counted_here;
 }
 
 }  // namespace tandem::verification

@@ -33,10 +33,8 @@ std::vector<double> components(const Eigen::Matrix<double, K, 1>& v) {
 // Each table key's components, in the tables' order.
 std::vector<std::pair<std::string, std::vector<double>>> tableValues(const ControllerParams<6>& p) {
   std::vector<std::pair<std::string, std::vector<double>>> values;
-  visitTaskSections(p, [&values](const char* section, const auto& params) {
-    std::decay_t<decltype(params)>::visit(params, [&](const char* key, const auto& value) {
-      values.emplace_back(std::string(section) + "." + key, components(value));
-    });
+  visitTaskKeys(p, [&values](const char* section, const char* key, const auto& value) {
+    values.emplace_back(std::string(section) + "." + key, components(value));
   });
   return values;
 }

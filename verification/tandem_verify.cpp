@@ -156,36 +156,6 @@ std::vector<long> runIndices(const Campaign& c) {
   return indices;
 }
 
-// The campaign's sums over its runs so far.
-struct Tally {
-  long done = 0, violating = 0, violations = 0, tank_violations = 0, storage_violations = 0,
-       depleted_runs = 0;
-  double worst_margin = 1e300, psi_min = 1e300, unpaid = 0.0, friction = 0.0;
-  long unpaid_intervals = 0, ticks = 0, inexact_ticks = 0;
-
-  // Adds a run; returns its violations of what the exit status counts (--check).
-  long add(const RunResult& r, const std::string& counted) {
-    ++done;
-    const long storage = r.check.interval_violations + r.check.cumulative_violations;
-    const long counted_here = counted == "tank"      ? r.check.tank_violations
-                              : counted == "storage" ? storage
-                                                     : storage + r.check.tank_violations;
-    violations += counted_here;
-    violating += counted_here > 0 ? 1 : 0;
-    tank_violations += r.check.tank_violations;
-    storage_violations += storage;
-    worst_margin = std::min({worst_margin, r.check.worst_interval_margin, r.check.worst_cumulative_margin});
-    psi_min = std::min(psi_min, r.check.psi_min);
-    unpaid += r.check.unpaid;
-    friction += r.friction_dissipated;
-    unpaid_intervals += r.check.unpaid_intervals;
-    ticks += r.ticks;
-    inexact_ticks += r.inexact_ticks;
-    if (r.depleted_ticks > 0) ++depleted_runs;
-    return counted_here;
-  }
-};
-
 void printSummary(const Campaign& c, const RunOptions& options, const Tally& t, double elapsed) {
   std::printf(
       "%s plant, tank %s, port %s checked on %s: %ld runs, %ld with counted (%s) violations (%.1f %%); "

@@ -8,12 +8,11 @@
 #include <memory>
 
 #include "bindings.hpp"
-#include "tandem/app/fr3_setup.hpp"
-#include "tandem/codegen/task_tables.hpp"
 #include "tandem/controller.hpp"
 #include "tandem/host/recording.hpp"
 #include "tandem/plants/gantry.hpp"
 #include "tandem/robots/Fr3_dynamics.hpp"
+#include "tandem/sim/controllers.hpp"
 #include "task.hpp"
 
 namespace tandem::python {
@@ -81,41 +80,38 @@ class Exclusive {
   Controller& c_;
 };
 
+// A robot's controller on a task set up for it (sim::TaskSetup: its tables, parameters and
+// placement).
 template <class Robot>
 class RobotController : public Controller {
  public:
-  RobotController(const Task& task, const Robot& robot, bool fr3_settings)
-      : robot_(robot),
-        tables_(task.description.recording, task.description.closed, task.description.limits),
-        placement_(codegen::taskPlacement(task.description)),
-        path_(task.description.path) {
-    codegen::applyTaskParams(task.description.params, params_);
-    if (fr3_settings) firmware::configureForFr3(params_);
+  RobotController(sim::TaskSetup setup, const Robot& robot) : setup_(std::move(setup)), robot_(robot) {
     reset();
   }
   void tick(const JointMeasurement& m, JointCommand& cmd) override { tandem::tick(model_, state_, m, cmd); }
   void reset() override {
-    const Validation c = initialize(robot_, params_, tables_.demonstration(), placement_, model_, state_);
-    if (!c.ok()) throw ParameterError(path_ + ": " + c.field + ": " + c.reason);
+    const Validation c =
+        initialize(robot_, setup_.params, setup_.tables->demonstration(), setup_.placement, model_, state_);
+    if (!c.ok()) throw ParameterError(setup_.model.path + ": " + c.field + ": " + c.reason);
     next_counter = 1;
   }
   const ControllerState<kJoints>& state() const override { return state_; }
-  const ControllerParams<kJoints>& params() const override { return params_; }
+  const ControllerParams<kJoints>& params() const override { return setup_.params; }
 
  private:
+  sim::TaskSetup setup_;
   Robot robot_;
-  codegen::TaskTables tables_;
-  ControllerParams<kJoints> params_;
-  Placement placement_;
-  std::string path_;
   ControllerModel<Robot> model_;
   ControllerState<kJoints> state_;
 };
 
 std::unique_ptr<Controller> makeController(const Task& task, const std::string& robot) {
-  if (robot == "fr3") return std::make_unique<RobotController<robots::Fr3>>(task, robots::Fr3{}, true);
-  if (robot == "gantry") {
-    return std::make_unique<RobotController<plants::Gantry<kJoints>>>(task, plants::Gantry<kJoints>{}, false);
+  if (robot == "fr3") {  // as tandem-sim and the board set it up (firmware::configureForFr3)
+    return std::make_unique<RobotController<robots::Fr3>>(sim::taskSetup(task.description), robots::Fr3{});
+  }
+  if (robot == "gantry") {  // the task's parameters as they are
+    return std::make_unique<RobotController<plants::Gantry<kJoints>>>(sim::taskSetup(task.description, false),
+                                                                      plants::Gantry<kJoints>{});
   }
   throw std::invalid_argument("robot: found '" + robot +
                               "', allowed: 'fr3' (the generated dynamics, as the "

@@ -15,13 +15,12 @@ namespace tandem::python {
 namespace {
 
 // Calls f(key, field) for every parameter key of a task: dt, then "section.key" in the
-// order of the core's tables (visitTaskSections and each struct's visit).
+// order of the core's tables (visitTaskKeys).
 template <class Params, class F>
 void visitParameters(Params& p, F&& f) {
   f(std::string("dt"), p.dt);
-  visitTaskSections(p, [&f](const char* section, auto& s) {
-    std::decay_t<decltype(s)>::visit(
-        s, [&](const char* key, auto& field) { f(std::string(section) + "." + key, field); });
+  visitTaskKeys(p, [&f](const char* section, const char* key, auto& field) {
+    f(std::string(section) + "." + key, field);
   });
 }
 

@@ -26,13 +26,13 @@ void bindVerification(py::module_& m) {
                                       ", allowed: 0 <= first < runs");
         }
         std::vector<std::string> records;
+        verification::Tally tally;
         {
           py::gil_scoped_release release;
           const verification::RunOptions options = verification::runOptions(spec);
           verification::DemonstrationLibrary library(
               sourceDir() + "/model/tasks", codegen::lasaFolder(sourceDir() + "/../shared/data/lasa"));
           const verification::Sweep sweep = verification::sweepOf(spec.sweep);
-          long violating = 0;
           for (long i = first; i < last; ++i) {
             const verification::RunConfig config = verification::drawRun(
                 verification::runSeed(spec.seed, static_cast<std::uint64_t>(i)), library.lasaShapes(), sweep);
@@ -40,18 +40,32 @@ void bindVerification(py::module_& m) {
                                                   ? verification::runOnCvode(config, options, library)
                                                   : verification::runOnSimbody(config, options, library);
             records.push_back(verification::runRecord(spec, i, config, options, r).dump());
-            if (r.check.total_violations() > 0) ++violating;
+            tally.add(r, "all");
             if (progress) {
               py::gil_scoped_acquire gil;
-              progress(i - first + 1, last - first, violating);
+              progress(i - first + 1, last - first, tally.violating);
             }
           }
         }
-        return records;
+        py::dict summary;  // tandem-verify's sums (verification::Tally), every check counted
+        summary["runs"] = tally.done;
+        summary["violating_runs"] = tally.violating;
+        summary["violations"] = tally.violations;
+        summary["tank_violations"] = tally.tank_violations;
+        summary["storage_violations"] = tally.storage_violations;
+        summary["depleted_runs"] = tally.depleted_runs;
+        summary["worst_margin"] = tally.worst_margin;
+        summary["psi_min"] = tally.psi_min;
+        summary["unpaid_intervals"] = tally.unpaid_intervals;
+        summary["unpaid"] = tally.unpaid;
+        summary["friction_dissipated"] = tally.friction;
+        summary["inexact_ticks"] = tally.inexact_ticks;
+        summary["ticks"] = tally.ticks;
+        return py::make_tuple(records, summary);
       },
       "spec"_a, "first"_a = 0, "count"_a = -1, "progress"_a = nullptr,
       "tandem-verify's runs first .. first + count of the campaign (tandem.verification.campaign wraps it): "
-      "their records as JSON.");
+      "their records as JSON and the campaign's sums.");
   py::class_<verification::CampaignSpec>(m, "CampaignSpec", "What a passivity campaign is (campaign.hpp).")
       .def(py::init<>())
       .def_readwrite("plant", &verification::CampaignSpec::plant)

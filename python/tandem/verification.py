@@ -10,21 +10,13 @@ from . import _tandem
 
 class Campaign:
     """A campaign's records (one dict per run, as ``tandem-verify --out`` writes them) and
-    its summary (``summary``: runs, violating runs, violations, runs reaching zeta = 0,
-    the smallest tank energy and the worst margin)."""
+    its summary (``summary``: tandem-verify's sums over the runs: runs, violating runs,
+    violations of every check, tank and storage violations, runs reaching zeta = 0, the
+    smallest tank energy, the worst normalized margin, ...)."""
 
-    def __init__(self, records):
+    def __init__(self, records, summary):
         self.records = records
-        self.summary = {
-            "runs": len(records),
-            "violating_runs": sum(1 for r in records if r["violations"] > 0),
-            "violations": sum(r["violations"] for r in records),
-            "tank_violations": sum(r["tank_violations"] for r in records),
-            "depleted_runs": sum(1 for r in records if r["depleted_ticks"] > 0),
-            "psi_min": min((r["psi_min"] for r in records), default=float("nan")),
-            "worst_interval_margin": min((r["worst_interval_margin"] for r in records),
-                                         default=float("nan")),
-        }
+        self.summary = summary
 
     def passed(self):
         """No run violated a check."""
@@ -69,5 +61,5 @@ def campaign(plant="cvode", runs=10, seed=1, sweep="standard", port="physical",
     spec.no_limits = not torque_limits
     spec.relative = -1.0 if relative_tolerance is None else float(relative_tolerance)
     callback = _print_progress if progress is True else (progress or None)
-    records = _tandem._campaign(spec, int(first), -1 if count is None else int(count), callback)
-    return Campaign([json.loads(r) for r in records])
+    records, summary = _tandem._campaign(spec, int(first), -1 if count is None else int(count), callback)
+    return Campaign([json.loads(r) for r in records], summary)

@@ -1,6 +1,7 @@
 """Passivity campaigns from Python against tandem-verify: the same records, run for run."""
 
 import json
+import re
 
 import pytest
 
@@ -14,8 +15,8 @@ def without_wall_time(record):
 
 def test_cvode_records_equal_tandem_verifys(tmp_path):
     out = tmp_path / "runs.jsonl"
-    run(tool("tandem-verify"), "--plant", "cvode", "--runs", "3", "--seed", "5", "--sweep", "depleting",
-        "--out", out)
+    printed = run(tool("tandem-verify"), "--plant", "cvode", "--runs", "3", "--seed", "5", "--sweep",
+                  "depleting", "--out", out).stdout
     by_cli = [json.loads(line) for line in open(out)]
     progress = []
     campaign = tandem.verification.campaign(plant="cvode", runs=3, seed=5, sweep="depleting",
@@ -24,6 +25,11 @@ def test_cvode_records_equal_tandem_verifys(tmp_path):
     assert [p[:2] for p in progress] == [(1, 3), (2, 3), (3, 3)]
     assert campaign.passed() and campaign.summary["runs"] == 3
     assert campaign.summary["violations"] == sum(r["violations"] for r in by_cli)
+    # The sums tandem-verify prints: the worst margin and the smallest psi.
+    margin, psi = re.search(r"worst normalized margin (\S+), smallest psi (\S+) J", printed).groups()
+    assert "%.4g" % campaign.summary["worst_margin"] == margin and "%.6g" % campaign.summary["psi_min"] == psi
+    depleted = re.search(r"runs reaching zeta = 0: (\d+) of 3", printed).group(1)
+    assert campaign.summary["depleted_runs"] == int(depleted)
 
 
 def test_one_simbody_run_equals_tandem_verifys(tmp_path):

@@ -346,9 +346,8 @@ namespace {
 std::vector<std::string> tableKeys() {
   std::vector<std::string> keys;
   codegen::TaskParams p;
-  visitTaskSections(p, [&keys](const char* section, auto& params) {
-    std::decay_t<decltype(params)>::visit(
-        params, [&](const char* key, auto&) { keys.push_back(std::string(section) + "." + key); });
+  visitTaskKeys(p, [&keys](const char* section, const char* key, auto&) {
+    keys.push_back(std::string(section) + "." + key);
   });
   return keys;
 }
@@ -402,36 +401,34 @@ TEST(TaskFile, EveryTableKeyIsReadAndEmitted) {
   const std::vector<std::string> base = linesOf(codegen::emitTask(codegen::readTaskFile(f.task), "t").header);
   const codegen::TaskParams defaults;
   int keys = 0;
-  visitTaskSections(defaults, [&](const char* section, const auto& params) {
-    std::decay_t<decltype(params)>::visit(params, [&](const char* key, const auto& value) {
-      const Changed c = changed(value);
-      std::ofstream(f.task) << kOpen << section << ": {" << key << ": " << c.yaml << "}\n";
-      const std::vector<std::string> lines =
-          linesOf(codegen::emitTask(codegen::readTaskFile(f.task), "t").header);
-      LONGS_EQUAL(base.size(), lines.size());
-      int differing = 0;
-      for (size_t i = 0; i < lines.size(); ++i) {
-        if (lines[i] == base[i] || lines[i].rfind("//", 0) == 0) continue;  // (the banner: input SHA-256)
-        ++differing;
-        const std::string head = std::string("  p.") + section + "." + key + " ";
-        CHECK(contains(lines[i], head));
-        const std::string rhs = lines[i].substr(lines[i].find_first_of("=<") + 2);
-        if (c.numbers.empty()) {
-          STRCMP_EQUAL((c.word + ";").c_str(), rhs.c_str());
-        } else {
-          const char* at = rhs.c_str();
-          for (double expected : c.numbers) {
-            char* end = nullptr;
-            DOUBLES_EQUAL(expected, std::strtod(at, &end), 0.0);
-            CHECK(end != at);
-            at = end + (*end == ',' ? 1 : 0);
-          }
-          STRCMP_EQUAL(";", at);
+  visitTaskKeys(defaults, [&](const char* section, const char* key, const auto& value) {
+    const Changed c = changed(value);
+    std::ofstream(f.task) << kOpen << section << ": {" << key << ": " << c.yaml << "}\n";
+    const std::vector<std::string> lines =
+        linesOf(codegen::emitTask(codegen::readTaskFile(f.task), "t").header);
+    LONGS_EQUAL(base.size(), lines.size());
+    int differing = 0;
+    for (size_t i = 0; i < lines.size(); ++i) {
+      if (lines[i] == base[i] || lines[i].rfind("//", 0) == 0) continue;  // (the banner: input SHA-256)
+      ++differing;
+      const std::string head = std::string("  p.") + section + "." + key + " ";
+      CHECK(contains(lines[i], head));
+      const std::string rhs = lines[i].substr(lines[i].find_first_of("=<") + 2);
+      if (c.numbers.empty()) {
+        STRCMP_EQUAL((c.word + ";").c_str(), rhs.c_str());
+      } else {
+        const char* at = rhs.c_str();
+        for (double expected : c.numbers) {
+          char* end = nullptr;
+          DOUBLES_EQUAL(expected, std::strtod(at, &end), 0.0);
+          CHECK(end != at);
+          at = end + (*end == ',' ? 1 : 0);
         }
+        STRCMP_EQUAL(";", at);
       }
-      LONGS_EQUAL(1, differing);
-      ++keys;
-    });
+    }
+    LONGS_EQUAL(1, differing);
+    ++keys;
   });
   LONGS_EQUAL(static_cast<long>(tableKeys().size()), keys);
   CHECK(keys >= 30);

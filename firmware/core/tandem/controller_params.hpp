@@ -1,6 +1,8 @@
 // All constant parameters of the controller, validated once before the first tick.
 #pragma once
 
+#include <type_traits>
+
 #include "tandem/authority_arbitrator.hpp"
 #include "tandem/energy_tank.hpp"
 #include "tandem/impedance_controller.hpp"
@@ -54,6 +56,16 @@ void visitTaskSections(Params& p, Visitor&& section) {
   section("impedance", p.impedance);
   section("tank", p.tank);
   section("reference", p.reference);
+}
+
+// Every task key's field, flattened: key(section, name, field) for each key of each section
+// in order (the task key is "<section>.<name>"). For the host's walkers of the tables.
+template <class Params, class Visitor>
+void visitTaskKeys(Params& p, Visitor&& key) {
+  visitTaskSections(p, [&key](const char* section, auto& params) {
+    std::decay_t<decltype(params)>::visit(params,
+                                          [&](const char* name, auto& field) { key(section, name, field); });
+  });
 }
 
 Validation validate(const MotionParams& p);

@@ -42,8 +42,9 @@ struct TaskSetup {
 // the file on any error. `demonstration`: a taught one instead of the file's, at its own
 // start and goal (codegen::TaskOverrides).
 TaskSetup loadTask(const std::string& task_file, const std::string& demonstration = "");
-// The same from a task already read (and perhaps changed since: the Python module's).
-TaskSetup taskSetup(codegen::TaskDescription task);
+// The same from a task already read (and perhaps changed since: the Python module's);
+// `fr3_settings` false leaves the task's parameters as they are (for another robot).
+TaskSetup taskSetup(codegen::TaskDescription task, bool fr3_settings = true);
 
 class CoreController : public Controller {
  public:

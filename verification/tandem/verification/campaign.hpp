@@ -47,4 +47,16 @@ nlohmann::json campaignFields(const CampaignSpec& spec, const RunOptions& option
 nlohmann::json runRecord(const CampaignSpec& spec, long index, const RunConfig& c, const RunOptions& options,
                          const RunResult& r);
 
+// The campaign's sums over its runs so far.
+struct Tally {
+  long done = 0, violating = 0, violations = 0, tank_violations = 0, storage_violations = 0,
+       depleted_runs = 0;
+  double worst_margin = 1e300, psi_min = 1e300, unpaid = 0.0, friction = 0.0;
+  long unpaid_intervals = 0, ticks = 0, inexact_ticks = 0;
+
+  // Adds a run; returns its violations of what the verdict counts (`counted`: tank (the
+  // bounds), storage (eq 23) or all).
+  long add(const RunResult& r, const std::string& counted);
+};
+
 }  // namespace tandem::verification
