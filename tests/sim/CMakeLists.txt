@@ -137,7 +137,9 @@ add_test(NAME sim.CoreEqualsFirmwareSample COMMAND ${check} --out ${out}/both_sa
 # the authenticated link: every fault the injector made is in the board's counters (a
 # corrupted frame fails its tag, a duplicate is a replay, a reordered one arrives out of
 # order, every datagram sent is either taken or one of these), exactly one answer per
-# measurement ticked and none to a stale one; one session for the whole run. Bursts longer than the watchdog trip it once each, the board sends heartbeats in
+# measurement ticked and none to a stale one; one session for the whole run (the host
+# repeats its hello every 50 ms until the welcome: on a loaded machine the board may answer
+# an earlier hello too, which the host refuses, a welcome to another nonce). Bursts longer than the watchdog trip it once each, the board sends heartbeats in
 # its safe state and recovers after recovery_ticks (10) valid measurements each time.
 # The board's watchdog runs on the host's wall clock: the runs without bursts give it 1 s
 # (its range's top) and the burst run 0.5 s against 1.6 s bursts. No verdict depends on
@@ -151,7 +153,7 @@ set(link_answers
   --sum ${l}.board.session_accepted == ${l}.answers+${l}.closing_answer
   --sum ${l}.answers+${l}.missed == ${l}.exchanges
   --check ${l}.handshakes == 1
-  --check ${l}.board.handshakes == 1
+  --sum ${l}.board.handshakes == 1+${l}.host.handshake_refused
   --check ${l}.board.frames == 0
   --check ${l}.stale_answers == 0
   --check ${l}.board.malformed == 0)
