@@ -29,7 +29,7 @@ install(FILES ${package_files} DESTINATION ${TANDEM_PYTHON_INSTALL_DIR}/tandem)
 # tools are their oracles, and the firmware image for the replay).
 add_test(NAME python.Tests
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-set_tests_properties(python.Tests PROPERTIES LABELS release TIMEOUT 1200
+set_tests_properties(python.Tests PROPERTIES LABELS release COST 15 TIMEOUT 1200
                      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};TANDEM_BUILD_DIR=${CMAKE_BINARY_DIR};TANDEM_FIRMWARE_IMAGE=${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware.elf;MPLBACKEND=Agg")
 # The Python path's overhead against the C++ loop (a benchmark: it reports, asserts nothing
 # on time; python/README.md has the figures).

@@ -169,6 +169,14 @@ add_test(NAME lasa.Benchmark
                  $<TARGET_FILE:tandem-lasa> ${CMAKE_CURRENT_BINARY_DIR}/lasa-benchmark)
 set_tests_properties(lasa.Benchmark PROPERTIES TIMEOUT 900)
 
+# The longest first: CTest orders a fresh build's tests by COST (about their seconds here),
+# later runs by the times it recorded, so that no long test starts last.
+set_tests_properties(lasa.Benchmark PROPERTIES COST 45)
+set_tests_properties(unit.ClosedLoop PROPERTIES COST 30)
+set_tests_properties(unit.TankPort PROPERTIES COST 20)
+set_tests_properties(target.UnitTests PROPERTIES COST 15)
+set_tests_properties(install.FindPackage PROPERTIES COST 10)
+
 # In the sanitizer build, the unit tests run under ASan and UBSan; these planted defects
 # show that the sanitizers are on and that a report fails the program.
 if(TANDEM_SANITIZE)

@@ -260,3 +260,7 @@ set_tests_properties(${sim_tests} PROPERTIES LABELS release)
 set_tests_properties(sim.CoreEqualsFirmware sim.CoreEqualsFirmwareSample sim.ButtonPressFirmware
                      sim.FirmwareLinkLoss1 sim.FirmwareLinkLoss10 sim.FirmwareLinkBursts
                      PROPERTIES RESOURCE_LOCK qemu_in_the_loop)
+
+# The longest first (COST: about their seconds here; tests/CMakeLists.txt).
+set_tests_properties(sim.TeachingFamily PROPERTIES COST 45)
+set_tests_properties(sim.ReplayPage sim.ButtonPressFirmware PROPERTIES COST 25)
