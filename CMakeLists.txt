@@ -14,8 +14,9 @@ add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # Same floating-point results on host and target (no fused multiply-add contraction).
 set(TANDEM_FP_CONTRACT off CACHE STRING "-ffp-contract= (off: host and target compute the same bits)")
 add_compile_options(-ffp-contract=${TANDEM_FP_CONTRACT})
-if(TANDEM_COVERAGE)
-  add_compile_options(--coverage -O0 -fno-inline)
+if(TANDEM_COVERAGE)  # -g1 (after Debug's -g, so it wins): line tables, no variable tracking,
+  # a tenth less compile time; debug a failing test in a plain Debug build
+  add_compile_options(--coverage -O0 -fno-inline -g1)
   add_link_options(--coverage)
 endif()
 if(TANDEM_SANITIZE)  # any report fails the test that made it; -g1 (after RelWithDebInfo's -g, so it
@@ -80,6 +81,12 @@ add_subdirectory(firmware/app)
 add_subdirectory(firmware/host)
 add_subdirectory(codegen)
 add_subdirectory(model)
+# The programs and tests from here on compile each target's files together in batches of
+# eight (CMake's unity build: half the build's time; file-local names must differ within a
+# target, CONTRIBUTING.md). The core, the link and code generation above keep one object per
+# file, as the board builds them.
+option(TANDEM_UNITY_BUILD "Compile the programs' and tests' files together in batches" ON)
+set(CMAKE_UNITY_BUILD ${TANDEM_UNITY_BUILD})
 add_subdirectory(sim)
 add_subdirectory(verification)
 add_subdirectory(tests)

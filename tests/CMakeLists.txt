@@ -1,5 +1,13 @@
 pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
 
+# A CppUTest program. Its files are compiled together in batches (the unity build), and
+# CppUTest's leak detector defines `new` as a macro: each file starts without it, so that it
+# cannot reach the standard and Eigen headers a later file of the batch includes.
+function(tandem_cpputest_program target)
+  target_link_libraries(${target} PRIVATE PkgConfig::CPPUTEST)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD_CODE_BEFORE_INCLUDE "#undef new")
+endfunction()
+
 add_library(tandem_test_support INTERFACE)
 target_include_directories(tandem_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tandem_test_support INTERFACE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -13,15 +21,17 @@ find_package(Simbody REQUIRED)
 # with its program (the sanitizer build leaves out `robot`, whose oracles are KDL and
 # Simbody; the generated dynamics it checks run under the sanitizers in `core`).
 #   tandem_unit_test_program(PROGRAM [SUPPORT file...] LINK target...)
-# SUPPORT: the program's shared test code, built -fno-exceptions.
+# SUPPORT: the program's shared test code. A program's files are built -fno-exceptions but
+# for its main and the EXCEPTIONS groups' (-fexceptions, each compiled alone), and together
+# in batches (CMake's unity build: file-local names must differ between a program's files).
 function(tandem_unit_test_program program)
   cmake_parse_arguments(arg "" "" "SUPPORT;LINK" ${ARGN})
   set(name tandem_${program}_tests)
   add_executable(${name} unit/main.cpp ${arg_SUPPORT})
-  target_link_libraries(${name} PRIVATE tandem_test_support ${arg_LINK} PkgConfig::CPPUTEST)
-  if(arg_SUPPORT)
-    set_source_files_properties(${arg_SUPPORT} TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
-  endif()
+  target_link_libraries(${name} PRIVATE tandem_test_support ${arg_LINK})
+  tandem_cpputest_program(${name})
+  target_compile_options(${name} PRIVATE -fno-exceptions)
+  set_source_files_properties(unit/main.cpp TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -fexceptions)
   # ... and every group its binary has is registered (CppUTest's -lg lists them).
   add_test(NAME unit.${program}.EveryGroupHasATest
            COMMAND sh -c "for g in $($<TARGET_FILE:${name}> -lg); do case ' $<JOIN:$<TARGET_PROPERTY:${name},TANDEM_GROUPS>, > ' in \
@@ -35,8 +45,8 @@ function(tandem_unit_group group program)
   set(name tandem_${program}_tests)
   list(TRANSFORM arg_UNPARSED_ARGUMENTS PREPEND unit/ OUTPUT_VARIABLE sources)
   target_sources(${name} PRIVATE ${sources})
-  if(NOT arg_EXCEPTIONS)
-    set_source_files_properties(${sources} TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -fno-exceptions)
+  if(arg_EXCEPTIONS)
+    set_source_files_properties(${sources} TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -fexceptions)
   endif()
   set_property(TARGET ${name} APPEND PROPERTY TANDEM_GROUPS ${group})
   add_test(NAME unit.${group} COMMAND ${name} -sg ${group})
@@ -55,14 +65,22 @@ tandem_unit_test_program(protocol LINK tandem_protocol OpenSSL::Crypto)
 tandem_unit_test_program(link SUPPORT support/in_process_board.cpp
                          LINK tandem_link_server tandem_board_setup tandem_firmware_host tandem_protocol tandem_task_tables
                               tandem_plants)
+# toolchain/lint.sh runs clang-tidy on it (a host file that instantiates the tick): it keeps
+# a compile command of its own.
+set_source_files_properties(support/in_process_board.cpp TARGET_DIRECTORY tandem_link_tests
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 include(${CMAKE_CURRENT_SOURCE_DIR}/unit/groups.cmake)
 if(TANDEM_COVERAGE)  # a tenth of the random property sweep there (test_controller_properties.cpp)
   target_compile_definitions(tandem_core_tests PRIVATE TANDEM_COVERAGE_BUILD)
+  # One object per file: a batch would hold the tick for several robots, and gcov's report
+  # of such an object leaves out the branches of the lines the instantiations share, which
+  # gcovr (5.2) then counts as not taken.
+  set_target_properties(tandem_core_tests PROPERTIES UNITY_BUILD OFF)
 endif()
 # Debian's Simbody is built without NDEBUG and its headers' inline code depends on it: a
 # file that includes them and defines NDEBUG crashes inside Simbody (seen in realizeTopology).
 set_source_files_properties(unit/test_robot_dynamics_simbody.cpp TARGET_DIRECTORY tandem_robot_tests
-                            PROPERTIES COMPILE_OPTIONS -UNDEBUG)
+                            PROPERTIES COMPILE_OPTIONS "-fexceptions;-UNDEBUG")
 
 # Counts heap allocations during ticks through replaced operator new and malloc; no
 # CppUTest here, because CppUTest replaces operator new itself.
@@ -128,7 +146,8 @@ target_link_libraries(tandem_firmware_tests PRIVATE tandem_board_setup)
 target_compile_definitions(tandem_firmware_tests PRIVATE TANDEM_FIRMWARE_IMAGE="${firmware_image}"
                            TANDEM_FIRMWARE_RELEASE_IMAGE="${TANDEM_FIRMWARE_BUILD_DIR}/firmware/tandem-firmware-release.elf"
                            TANDEM_LINK_SERVER="$<TARGET_FILE:tandem-link-server>")
-target_link_libraries(tandem_firmware_tests PRIVATE tandem_firmware_host PkgConfig::CPPUTEST)
+target_link_libraries(tandem_firmware_tests PRIVATE tandem_firmware_host)
+tandem_cpputest_program(tandem_firmware_tests)
 add_dependencies(tandem_firmware_tests tandem-link-server)
 add_test(NAME firmware.Link COMMAND tandem_firmware_tests -sg FirmwareLink)
 add_test(NAME firmware.LoopbackLink COMMAND tandem_firmware_tests -sg LoopbackLink)
@@ -157,7 +176,8 @@ add_subdirectory(sim)
 add_executable(tandem_lasa_tests lasa/main.cpp lasa/test_baselines.cpp lasa/test_evaluation.cpp
                                  lasa/test_seds_objective.cpp lasa/test_stable_least_squares.cpp
                                  lasa/test_pc_gmm.cpp)
-target_link_libraries(tandem_lasa_tests PRIVATE tandem_lasa tandem_codegen PkgConfig::CPPUTEST)
+target_link_libraries(tandem_lasa_tests PRIVATE tandem_lasa tandem_codegen)
+tandem_cpputest_program(tandem_lasa_tests)
 target_compile_definitions(tandem_lasa_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME lasa.Line COMMAND tandem_lasa_tests -v -g LasaLine)
 add_test(NAME lasa.Metrics COMMAND tandem_lasa_tests -v -g LasaMetrics)

@@ -19,6 +19,11 @@ else
 fi
 
 sources=(firmware/core/src/*.cpp tests/support/in_process_board.cpp)
+# Each needs its own compile command (a file compiled in a unity batch has none).
+for f in "${sources[@]}"; do
+  grep -q "\"file\": \"$PWD/$f\"" "$build/compile_commands.json" ||
+    { echo "lint: $f has no compile command of its own in $build/compile_commands.json" >&2; exit 2; }
+done
 echo "lint: clang-tidy on ${#sources[@]} files (the core's sources and headers)"
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git ca-certificates
+  build-essential cmake ninja-build pkg-config git ca-certificates
   libeigen3-dev             # fixed-size linear algebra in the core
   cpputest libcpputest-dev  # unit tests
   gcovr                     # coverage reports

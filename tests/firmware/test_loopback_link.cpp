@@ -49,7 +49,7 @@ class LinkServerProcess {
   pid_t pid_ = -1;
 };
 
-Measurement<7> measurement(int k) { return test::readyMeasurement(k, 0.05); }
+Measurement<7> loopbackMeasurement(int k) { return test::readyMeasurement(k, 0.05); }
 
 // The first answer, the handshake retried while the server starts up.
 protocol::CommandMessage<7> firstAnswer(host::FirmwareLink<7>& link, const Measurement<7>& m) {
@@ -81,7 +81,7 @@ TEST(LoopbackLink, CommandsEqualTheImagesOverAPlainUdpSocket) {
   host::FirmwareLink<7> image(board, board.key());
   double worst = 0;
   for (int k = 0; k < 300; ++k) {
-    const Measurement<7> m = measurement(k);
+    const Measurement<7> m = loopbackMeasurement(k);
     const protocol::CommandMessage<7> reply = k == 0 ? firstAnswer(link, m) : link.exchange(m, 2.0);
     const protocol::CommandMessage<7> expected = image.exchange(m, 10.0);
     LONGS_EQUAL(expected.measurement_sequence, reply.measurement_sequence);
@@ -99,11 +99,11 @@ TEST(LoopbackLink, FaultsAreCountedByTheServer) {
   host::FaultInjector faults(socket, rates);
   host::FirmwareLink<7> link(faults, protocol::kTestKey);
   faults.setActive(false);
-  firstAnswer(link, measurement(0));
+  firstAnswer(link, loopbackMeasurement(0));
   faults.setActive(true);
-  for (int k = 1; k <= 400; ++k) link.tryExchange(measurement(k), 2.0);
+  for (int k = 1; k <= 400; ++k) link.tryExchange(loopbackMeasurement(k), 2.0);
   faults.setActive(false);
-  const protocol::CommandMessage<7> last = link.exchange(measurement(401), 2.0);
+  const protocol::CommandMessage<7> last = link.exchange(loopbackMeasurement(401), 2.0);
   const host::FaultCounts& f = faults.counts();
   CHECK(f.dropped > 0 && f.duplicated > 0 && f.corrupted > 0 && f.reordered > 0);
   // Every corrupted frame fails its tag, every duplicate is a replay, every held-back one

@@ -9,7 +9,8 @@ set(out ${CMAKE_CURRENT_BINARY_DIR})
 # holding, the whole contact), and teaching (the smooth hand, locked rotations, the
 # scenario keys).
 add_executable(tandem_sim_tests main.cpp test_button_metrics.cpp test_teaching.cpp test_replay_page.cpp)
-target_link_libraries(tandem_sim_tests PRIVATE tandem_sim tandem_test_support PkgConfig::CPPUTEST)
+target_link_libraries(tandem_sim_tests PRIVATE tandem_sim tandem_test_support)
+tandem_cpputest_program(tandem_sim_tests)
 target_compile_definitions(tandem_sim_tests PRIVATE TANDEM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME sim.ButtonMetrics COMMAND tandem_sim_tests -sg ButtonMetrics)
 add_test(NAME sim.Teaching COMMAND tandem_sim_tests -sg Teaching)

@@ -11,6 +11,9 @@
 
 namespace tandem::test {
 
+// The joints of the arm most tests drive: seven, as the FR3's.
+constexpr int N = 7;
+
 inline std::string sourcePath(const std::string& relative) {
   return std::string(TANDEM_SOURCE_DIR) + "/" + relative;
 }

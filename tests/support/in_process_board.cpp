@@ -6,9 +6,8 @@
 #include "tandem/protocol/test_key.hpp"
 
 namespace tandem::test {
-namespace {
+namespace in_process {  // named: the board's Impl below holds its types
 
-constexpr int N = 7;
 std::deque<std::vector<std::uint8_t>>* g_sent = nullptr;  // the live board's queue
 std::uint64_t g_nonce = 0;
 
@@ -27,7 +26,9 @@ struct QueueingBoard {
 };
 using Server = link::LinkServer<plants::Gantry<N>, QueueingBoard>;
 
-}  // namespace
+}  // namespace in_process
+using in_process::g_sent;
+using in_process::Server;
 
 struct InProcessBoard::Impl {
   plants::Gantry<N> robot;

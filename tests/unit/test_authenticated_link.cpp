@@ -18,7 +18,7 @@ using namespace tandem::protocol;
 
 namespace {
 
-constexpr int N = 7;
+using test::N;
 
 struct Datagram {
   std::uint8_t bytes[kMaxAuthenticatedFrame] = {};
@@ -52,7 +52,7 @@ int RecordingBoard::senders = 0;
 std::uint32_t RecordingBoard::now = 0;
 std::uint64_t RecordingBoard::nonces = 0;
 
-using Server = link::LinkServer<plants::Gantry<N>, RecordingBoard>;
+using RecordingBoardServer = link::LinkServer<plants::Gantry<N>, RecordingBoard>;
 
 ProvisionedKey otherKey() {
   ProvisionedKey k = kTestKey;
@@ -69,7 +69,7 @@ TEST_GROUP(AuthenticatedLink) {
   ControllerModel<plants::Gantry<N>> model;
   ControllerState<N> state;
   Measurement<N> m;
-  std::unique_ptr<Server> server;
+  std::unique_ptr<RecordingBoardServer> server;
   HostSession host{kTestKey.key, kTestKey.id};
   AuthenticatedFrame frame;
   std::uint64_t host_nonce = 500;
@@ -82,7 +82,7 @@ TEST_GROUP(AuthenticatedLink) {
     CHECK(initialize(robot, params, tables->demonstration(), test::identityPlacement(tables->demonstration()),
                      model, state)
               .ok());
-    server = std::make_unique<Server>(model, state, kTestKey);
+    server = std::make_unique<RecordingBoardServer>(model, state, kTestKey);
     link::LinkConfig config;
     config.watchdog_ms = 20;
     server->configure(config);
@@ -219,7 +219,7 @@ TEST(AuthenticatedLink, ReplaysAndReflectionsAreRejected) {
   rejected(recorded_hello, 103);
   LONGS_EQUAL(1, server->counters().session.handshake_refused);
   // Frames from before a reboot: a new board with the same key knows no session.
-  Server rebooted(model, state, kTestKey);
+  RecordingBoardServer rebooted(model, state, kTestKey);
   rebooted.configure(link::LinkConfig{});
   const int sent = RecordingBoard::sent;
   rebooted.receive(second.bytes, second.size, 0, 0);

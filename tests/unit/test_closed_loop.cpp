@@ -11,7 +11,7 @@ using namespace tandem;
 
 namespace {
 
-constexpr int N = 6;
+constexpr int kGantryJoints = 6;  // the square case: no null space
 
 struct Metrics {
   double max_path_error = 0.0;  // distance to the nearest demonstrated point, after settling
@@ -26,22 +26,22 @@ struct Metrics {
 // `surface_z`, so that the reference wrench has something to push on.
 Metrics runLoop(const Demonstration& demo, const Placement& placement, double seconds, double surface_z,
                 const Vec3& start_offset, double settle) {
-  const plants::Gantry<N> robot;
-  ControllerParams<N> params;
-  ControllerState<N> state;
-  ControllerModel<plants::Gantry<N>> model;
+  const plants::Gantry<kGantryJoints> robot;
+  ControllerParams<kGantryJoints> params;
+  ControllerState<kGantryJoints> state;
+  ControllerModel<plants::Gantry<kGantryJoints>> model;
   CHECK(initialize(robot, params, demo, placement, model, state).ok());
-  plants::GantryPlant<N> plant;
+  plants::GantryPlant<kGantryJoints> plant;
   plant.q.head<3>() = placement.toWorld(samplePosition(demo, 0)) + start_offset;
-  Measurement<N> m;
-  Command<N> cmd;
+  Measurement<kGantryJoints> m;
+  Command<kGantryJoints> cmd;
   Metrics out;
   std::int32_t last_index = -1;
   double progress = 0.0;
   int samples = 0;
   const int ticks = static_cast<int>(seconds / params.dt);
   for (int k = 0; k < ticks; ++k) {
-    RobotTerms<N> t;
+    RobotTerms<kGantryJoints> t;
     robot.computeTerms(plant.q, plant.qdot, t);
     const Vec3 x = t.flange.position;
     Vec6 w_env = Vec6::Zero();
@@ -73,7 +73,7 @@ Metrics runLoop(const Demonstration& demo, const Placement& placement, double se
   out.mean_path_error /= std::max(samples, 1);
   out.loops = progress / (demo.count - 1);
   const std::int32_t last = demo.count - 1;
-  RobotTerms<N> t;
+  RobotTerms<kGantryJoints> t;
   robot.computeTerms(plant.q, plant.qdot, t);
   out.final_goal_error = (t.flange.position - placement.toWorld(samplePosition(demo, last))).norm();
   return out;

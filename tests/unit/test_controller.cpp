@@ -10,7 +10,7 @@ using namespace tandem;
 
 namespace {
 
-constexpr int N = 7;
+using test::N;
 using Robot = plants::Gantry<N>;
 
 // A robot model whose terms turn non-finite on request (to reach the numerical guard).

@@ -8,7 +8,7 @@ using namespace tandem;
 
 namespace {
 
-constexpr int N = 7;
+using test::N;
 
 double uniform(std::mt19937& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);

@@ -12,7 +12,7 @@ using namespace tandem::protocol;
 
 namespace {
 
-constexpr int N = 7;
+using test::N;
 
 // Collects what the server sends and decodes it with the host's parser.
 struct FakeBoard {
@@ -44,7 +44,7 @@ CommandMessage<N> FakeBoard::last;
 int FakeBoard::commands = 0;
 std::uint32_t FakeBoard::counts_now = 0;
 
-using Server = link::LinkServer<plants::Gantry<N>, FakeBoard>;
+using FakeBoardServer = link::LinkServer<plants::Gantry<N>, FakeBoard>;
 
 struct Wire {
   std::uint8_t data[kMaxFrame];
@@ -54,7 +54,7 @@ struct Wire {
     size = encodeFrame(FrameType::kMeasurement, sequence, payload, encodeMeasurement(m, payload), data,
                        sizeof data);
   }
-  void send(Server& server, std::uint32_t now_ms) const { server.receive(data, size, now_ms); }
+  void send(FakeBoardServer& server, std::uint32_t now_ms) const { server.receive(data, size, now_ms); }
 };
 
 }  // namespace
@@ -80,7 +80,7 @@ TEST_GROUP(LinkServer) {
 };
 
 TEST(LinkServer, EveryValidMeasurementGivesOneCommandAndNothingElseDoes) {
-  Server server(model, state);
+  FakeBoardServer server(model, state);
   link::LinkConfig config;
   config.watchdog_ms = 20;
   server.configure(config);
@@ -132,7 +132,7 @@ TEST(LinkServer, EveryValidMeasurementGivesOneCommandAndNothingElseDoes) {
 }
 
 TEST(LinkServer, WatchdogEntersTheSafeStateSendsHeartbeatsAndRecovers) {
-  Server server(model, state);
+  FakeBoardServer server(model, state);
   link::LinkConfig config;
   config.watchdog_ms = 20;
   server.configure(config);

@@ -1,3 +1,4 @@
+#include "support/checks.hpp"
 #include "support/fixtures.hpp"
 #include "tandem/motion_generator.hpp"
 
@@ -7,9 +8,7 @@ using namespace tandem;
 
 namespace {
 
-void checkVec(const Vec3& expected, const Vec3& actual, double tol = 1e-12) {
-  for (int k = 0; k < 3; ++k) DOUBLES_EQUAL(expected[k], actual[k], tol);
-}
+using test::checkVec;
 
 Pose at(double x, double y, double z, double yaw = 0.0) {
   Pose p;

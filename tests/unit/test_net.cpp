@@ -13,6 +13,8 @@ using namespace tandem::net;
 
 namespace {
 
+constexpr std::size_t kMaxEthernetFrame = tandem::net::kMaxFrame;  // (protocol has a kMaxFrame too)
+
 EndpointConfig config(std::uint8_t last, std::uint32_t ip, std::uint16_t port) {
   EndpointConfig c;
   c.local.mac = MacAddress{{0x02, 0, 0, 0, 0, last}};
@@ -49,7 +51,7 @@ TEST(Net, UdpFrameHasTheRfcLayout) {
   Address from{MacAddress{{2, 0, 0, 0, 0, 1}}, ipv4(10, 0, 0, 1), 7701};
   Address to{MacAddress{{2, 0, 0, 0, 0, 2}}, ipv4(10, 0, 0, 2), 7700};
   const std::uint8_t payload[5] = {'h', 'e', 'l', 'l', 'o'};
-  std::uint8_t f[kMaxFrame];
+  std::uint8_t f[kMaxEthernetFrame];
   const std::size_t n = writeUdpFrame(from, to, 0x1234, payload, sizeof payload, f, sizeof f);
   LONGS_EQUAL(kMinFrame, n);  // 47 bytes padded to 60
   const std::uint8_t expected_head[] = {
@@ -66,13 +68,13 @@ TEST(Net, UdpFrameHasTheRfcLayout) {
   // 1e15+1e14+000d, data 6865+6c6c+6f00 (odd byte padded): 19428 -> 9429 -> complement 6bd6.
   LONGS_EQUAL(0x6BD6, get16(f + 40));
   for (std::size_t i = 47; i < n; ++i) LONGS_EQUAL(0, f[i]);
-  LONGS_EQUAL(0, writeUdpFrame(from, to, 0, payload, kMaxFrame, f, sizeof f));  // too long
+  LONGS_EQUAL(0, writeUdpFrame(from, to, 0, payload, kMaxEthernetFrame, f, sizeof f));  // too long
 }
 
 TEST(Net, AnswersArpForItsAddressOnly) {
   UdpEndpoint board(config(2, ipv4(10, 0, 0, 2), 7700));
   UdpEndpoint host(config(1, ipv4(10, 0, 0, 1), 7701));
-  std::uint8_t f[kMaxFrame];
+  std::uint8_t f[kMaxEthernetFrame];
   std::size_t n = host.arpRequest(ipv4(10, 0, 0, 2), f, sizeof f);
   CHECK(getMac(f) == kBroadcastMac);
   LONGS_EQUAL(1, get16(f + 20));  // request
@@ -102,7 +104,7 @@ TEST(Net, DeliversDatagramsAndDropsEveryBadHeader) {
   UdpEndpoint host(config(1, ipv4(10, 0, 0, 1), 7701));
   host.setPeer(board.local());
   const std::uint8_t payload[40] = {1, 2, 3};
-  std::uint8_t f[kMaxFrame];
+  std::uint8_t f[kMaxEthernetFrame];
   std::uint8_t* ip = f + kEthernetHeader;
   std::uint8_t* udp = ip + kIpv4Header;
   auto fresh = [&] { return host.wrap(payload, sizeof payload, f, sizeof f); };
@@ -185,14 +187,14 @@ TEST(Net, DeliversDatagramsAndDropsEveryBadHeader) {
   LONGS_EQUAL(1, board.counters().source);
   CHECK(board.receive(f, 13) == Received::kNothing);
   LONGS_EQUAL(1, board.counters().frame_size);
-  CHECK(board.receive(f, kMaxFrame + 1) == Received::kNothing);
+  CHECK(board.receive(f, kMaxEthernetFrame + 1) == Received::kNothing);
   LONGS_EQUAL(2, board.counters().frame_size);
   LONGS_EQUAL(2, board.counters().delivered);
 }
 
 TEST(Net, AnswersEchoWithTheSameIdentifierSequenceAndData) {
   UdpEndpoint board(config(2, ipv4(10, 0, 0, 2), 7700));
-  std::uint8_t f[kMaxFrame] = {};
+  std::uint8_t f[kMaxEthernetFrame] = {};
   putMac(f, board.local().mac);
   putMac(f + 6, MacAddress{{2, 0, 0, 0, 0, 1}});
   put16(f + 12, kEtherTypeIpv4);
@@ -241,7 +243,7 @@ TEST(Net, RateLimitsEchoReplies) {
   EndpointConfig c = config(2, ipv4(10, 0, 0, 2), 7700);
   c.echo_interval_ms = 100;
   UdpEndpoint board(c);
-  std::uint8_t f[kMaxFrame] = {};
+  std::uint8_t f[kMaxEthernetFrame] = {};
   putMac(f, board.local().mac);
   putMac(f + 6, MacAddress{{2, 0, 0, 0, 0, 1}});
   put16(f + 12, kEtherTypeIpv4);

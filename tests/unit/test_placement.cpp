@@ -1,5 +1,6 @@
 #include <random>
 
+#include "support/checks.hpp"
 #include "tandem/placement.hpp"
 #include "tandem/so3.hpp"
 
@@ -9,9 +10,7 @@ using namespace tandem;
 
 TEST_GROUP(Placement){};
 
-static void checkVec(const Vec3& expected, const Vec3& actual, double tol = 1e-12) {
-  for (int k = 0; k < 3; ++k) DOUBLES_EQUAL(expected[k], actual[k], tol);
-}
+using test::checkVec;
 
 static void checkRotation(const Mat3& r) {
   CHECK((r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-12);

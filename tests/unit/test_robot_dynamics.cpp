@@ -19,7 +19,7 @@ using test::relativeError;
 
 namespace {
 
-constexpr int N = 7;
+using test::N;
 
 }  // namespace
 

@@ -14,7 +14,7 @@ using namespace tandem;
 using test::relativeError;
 
 namespace {
-constexpr int N = 7;
+using test::N;
 }
 
 TEST_GROUP(RobotDynamicsSimbody) {
