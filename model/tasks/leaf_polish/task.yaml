@@ -20,12 +20,12 @@ tank: {psi_low: 10.0, psi_high: 60.0, psi_initial: 40.0, psi_resume: 20.0}
 obstacles:
   - {center: [0.5, 0.1, 0.15], radius: 0.03, active: false}
 # The tool stays on a stiff surface, so a tool-side force error (c2 |w_ref - w_s| of eq 17)
-# is a contact transient, not a hand: at 0.5 each re-contact after the obstacle pass (up
-# to 50 N) gave alpha_h up to 0.85 and started a hopping cycle. A hand takes over by
-# grasping the arm (c1 |w_s - w_est|, unchanged).
+# is a contact transient, not a hand: at the default 0.5 the re-contacts after the obstacle
+# pass (up to 50 N of error) peak at 20 N, at 0.05 at 7.6 N (sim/README.md). A hand takes
+# over by grasping the arm (c1 |w_s - w_est|, unchanged).
 arbitrator: {c2: 0.05}
 # The guidance (+z) lifts the reference over the obstacle; back on the surface the
 # generator's z velocity is zero, so without a pull the reference stays up and its spring
 # cancels the 5 N (contact lost). 0.3 1/s brings it down in seconds and keeps the lead
-# that overcomes the table's friction (2 1/s stalls the arm).
+# that overcomes the table's friction (2 1/s holds the arm back: 2 loops in 120 s).
 reference: {anchor_gain: 0.3}
