@@ -181,7 +181,7 @@ std::string checkOf(const TreeCopy& t) {
 
 // The depth bound, from the split rule by hand: a split keeps at least
 // max(8, n / 4) points on each side. 100 points: 100 -> 75 -> 57 -> 43 -> 33 -> 25 -> 17 -> 9,
-// eight levels; 2^31 - 1 points need 66 levels, more than the 64 the old comment promised.
+// eight levels; 2^31 - 1 points need 66 levels, more than the stacks' 64 hold.
 TEST(KdTree, DepthBoundFollowsTheSplitRule) {
   LONGS_EQUAL(1, kdMaxDepth(16));
   LONGS_EQUAL(2, kdMaxDepth(17));

@@ -167,8 +167,8 @@ TEST(TaskFile, LimitsBoundTheDemonstration) {
   }
 }
 
-// motion.rotate_wrench is read, defaults to false, and reaches the generated parameters; the
-// key it used to have (placement.rotate_wrench) is refused.
+// motion.rotate_wrench is read, defaults to false, and reaches the generated parameters;
+// placement.rotate_wrench (not a key of the placement section) is refused.
 TEST(TaskFile, RotateWrenchIsATaskOption) {
   Files f;
   std::ofstream(f.demo) << demonstrationCsv(20, false);
