@@ -135,7 +135,7 @@ set_tests_properties(verification.cluster PROPERTIES TIMEOUT 1500)
 # measure.
 set_tests_properties(${campaign_tests} verification.report verification.shards-merge verification.draws
                      verification.cluster PROPERTIES LABELS release)
-# The longest first (COST: about their seconds here; see proofs/CMakeLists.txt).
+# The longest first (COST: about their seconds here; tests/CMakeLists.txt).
 set_tests_properties(verification.cluster PROPERTIES COST 70)
 set_tests_properties(verification.cvode.shard0 verification.cvode.shard1 PROPERTIES COST 50)
 set_tests_properties(verification.cvode.polishing verification.simbody PROPERTIES COST 40)

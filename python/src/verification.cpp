@@ -48,19 +48,8 @@ void bindVerification(py::module_& m) {
           }
         }
         py::dict summary;  // tandem-verify's sums (verification::Tally), every check counted
-        summary["runs"] = tally.done;
-        summary["violating_runs"] = tally.violating;
-        summary["violations"] = tally.violations;
-        summary["tank_violations"] = tally.tank_violations;
-        summary["storage_violations"] = tally.storage_violations;
-        summary["depleted_runs"] = tally.depleted_runs;
-        summary["worst_margin"] = tally.worst_margin;
-        summary["psi_min"] = tally.psi_min;
-        summary["unpaid_intervals"] = tally.unpaid_intervals;
-        summary["unpaid"] = tally.unpaid;
-        summary["friction_dissipated"] = tally.friction;
-        summary["inexact_ticks"] = tally.inexact_ticks;
-        summary["ticks"] = tally.ticks;
+        verification::Tally::visit(tally,
+                                   [&summary](const char* name, auto value) { summary[name] = value; });
         return py::make_tuple(records, summary);
       },
       "spec"_a, "first"_a = 0, "count"_a = -1, "progress"_a = nullptr,

@@ -1,7 +1,6 @@
 """Passivity campaigns from Python against tandem-verify: the same records, run for run."""
 
 import json
-import re
 
 import pytest
 
@@ -15,21 +14,33 @@ def without_wall_time(record):
 
 def test_cvode_records_equal_tandem_verifys(tmp_path):
     out = tmp_path / "runs.jsonl"
-    printed = run(tool("tandem-verify"), "--plant", "cvode", "--runs", "3", "--seed", "5", "--sweep",
-                  "depleting", "--out", out).stdout
+    run(tool("tandem-verify"), "--plant", "cvode", "--runs", "3", "--seed", "5", "--sweep", "depleting",
+        "--out", out)
     by_cli = [json.loads(line) for line in open(out)]
     progress = []
     campaign = tandem.verification.campaign(plant="cvode", runs=3, seed=5, sweep="depleting",
                                             progress=lambda *p: progress.append(p))
     assert [without_wall_time(r) for r in campaign.records] == [without_wall_time(r) for r in by_cli]
     assert [p[:2] for p in progress] == [(1, 3), (2, 3), (3, 3)]
-    assert campaign.passed() and campaign.summary["runs"] == 3
-    assert campaign.summary["violations"] == sum(r["violations"] for r in by_cli)
-    # The sums tandem-verify prints: the worst margin and the smallest psi.
-    margin, psi = re.search(r"worst normalized margin (\S+), smallest psi (\S+) J", printed).groups()
-    assert "%.4g" % campaign.summary["worst_margin"] == margin and "%.6g" % campaign.summary["psi_min"] == psi
-    depleted = re.search(r"runs reaching zeta = 0: (\d+) of 3", printed).group(1)
-    assert campaign.summary["depleted_runs"] == int(depleted)
+    assert campaign.passed()
+    # The summary against its definitions over the command's records, field by field.
+    expected = {
+        "runs": len(by_cli),
+        "violating_runs": sum(r["violations"] > 0 for r in by_cli),
+        "violations": sum(r["violations"] for r in by_cli),
+        "tank_violations": sum(r["tank_violations"] for r in by_cli),
+        "storage_violations": sum(r["interval_violations"] + r["cumulative_violations"] for r in by_cli),
+        "depleted_runs": sum(r["depleted_ticks"] > 0 for r in by_cli),
+        "worst_margin": min(min(r["worst_interval_margin"], r["worst_cumulative_margin"]) for r in by_cli),
+        "psi_min": min(r["psi_min"] for r in by_cli),
+        "unpaid": sum(r["unpaid"] for r in by_cli),
+        "friction_dissipated": sum(r["friction_dissipated"] for r in by_cli),
+        "unpaid_intervals": sum(r["unpaid_intervals"] for r in by_cli),
+        "ticks": sum(r["ticks"] for r in by_cli),
+        "inexact_ticks": sum(r["inexact_ticks"] for r in by_cli),
+    }
+    assert campaign.summary == pytest.approx(expected, rel=1e-12)
+    assert expected["depleted_runs"] > 0 and expected["ticks"] > 0  # the sums are not all zero
 
 
 def test_one_simbody_run_equals_tandem_verifys(tmp_path):

@@ -140,8 +140,9 @@ add_test(NAME sim.CoreEqualsFirmwareSample COMMAND ${check} --out ${out}/both_sa
 # order, every datagram sent is either taken or one of these), exactly one answer per
 # measurement ticked and none to a stale one; one session for the whole run (the host
 # repeats its hello every 50 ms until the welcome: on a loaded machine the board may answer
-# an earlier hello too, which the host refuses, a welcome to another nonce). Bursts longer than the watchdog trip it once each, the board sends heartbeats in
-# its safe state and recovers after recovery_ticks (10) valid measurements each time.
+# an earlier hello too, which the host refuses, a welcome to another nonce). Bursts longer
+# than the watchdog trip it once each, the board sends heartbeats in its safe state and
+# recovers after recovery_ticks (10) valid measurements each time.
 # The board's watchdog runs on the host's wall clock: the runs without bursts give it 1 s
 # (its range's top) and the burst run 0.5 s against 1.6 s bursts. No verdict depends on
 # whether a loaded machine's pause tripped it: the sequence numbers live across a trip, and

@@ -38,8 +38,7 @@ set(rounding ${CMAKE_CURRENT_SOURCE_DIR}/tank_step_rounding.sh ${GAPPA_EXECUTABL
 add_test(NAME verification.proof.tank-step-rounding COMMAND sh ${rounding})
 add_test(NAME verification.proof.tank-step-rounding-not-halved COMMAND sh ${rounding} halve)
 
-# The longest first: CTest orders a fresh build's tests by COST (about their seconds here),
-# later runs by the times it recorded, so that no long test starts last.
+# The longest first (COST: about their seconds here; tests/CMakeLists.txt).
 set_tests_properties(verification.proof.mutation.zeta-decided-apart PROPERTIES COST 50)
 set_tests_properties(verification.proof.tank-bounds verification.proof.mutation.no-cap
                      verification.proof.tank-tick-bounds PROPERTIES COST 25)

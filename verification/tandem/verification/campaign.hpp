@@ -57,6 +57,24 @@ struct Tally {
   // Adds a run; returns its violations of what the verdict counts (`counted`: tank (the
   // bounds), storage (eq 23) or all).
   long add(const RunResult& r, const std::string& counted);
+
+  // Each sum by name, as the Python module's summary names them: sum(name, value).
+  template <class Self, class Visitor>
+  static void visit(Self& t, Visitor&& sum) {
+    sum("runs", t.done);
+    sum("violating_runs", t.violating);
+    sum("violations", t.violations);
+    sum("tank_violations", t.tank_violations);
+    sum("storage_violations", t.storage_violations);
+    sum("depleted_runs", t.depleted_runs);
+    sum("worst_margin", t.worst_margin);
+    sum("psi_min", t.psi_min);
+    sum("unpaid", t.unpaid);
+    sum("friction_dissipated", t.friction);
+    sum("unpaid_intervals", t.unpaid_intervals);
+    sum("ticks", t.ticks);
+    sum("inexact_ticks", t.inexact_ticks);
+  }
 };
 
 }  // namespace tandem::verification
