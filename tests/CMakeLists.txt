@@ -171,6 +171,9 @@ set_tests_properties(firmware.Record firmware.ReplayEqualsHostCore firmware.Pcap
 # The simulation scenarios, shortened (sim/; the firmware comparison needs the cross build).
 add_subdirectory(sim)
 
+# The passivity suite's plant (verification/).
+add_subdirectory(verification)
+
 # The LASA benchmark: its metrics, and the three methods on Line (reads ../shared/data/lasa);
 # then the benchmark itself on a few shapes.
 add_executable(tandem_lasa_tests lasa/main.cpp lasa/test_baselines.cpp lasa/test_evaluation.cpp

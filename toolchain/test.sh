@@ -34,7 +34,7 @@ toolchain/lint.sh build/host-coverage
 stage "release build of the passivity campaigns, the scenarios, the recorded run, the firmware's host tools and the Python module (label release)"
 cmake --preset host-release > /dev/null
 cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-fp-trap-probe tandem-sim tandem-codegen \
-  tandem_sim_tests tandem-record tandem-replay tandem_host_self_check _tandem
+  tandem_sim_tests tandem_verification_tests tandem-record tandem-replay tandem_host_self_check _tandem
 
 stage "firmware images (the QEMU tests in CTest run them)"
 TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-release

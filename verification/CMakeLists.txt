@@ -136,8 +136,11 @@ set_tests_properties(verification.cluster PROPERTIES TIMEOUT 1500)
 set_tests_properties(${campaign_tests} verification.report verification.shards-merge verification.draws
                      verification.cluster PROPERTIES LABELS release)
 # The longest first (COST: about their seconds here; tests/CMakeLists.txt).
-set_tests_properties(verification.cluster PROPERTIES COST 70)
-set_tests_properties(verification.cvode.shard0 verification.cvode.shard1 PROPERTIES COST 50)
-set_tests_properties(verification.cvode.polishing verification.simbody PROPERTIES COST 40)
+set_tests_properties(verification.simbody PROPERTIES COST 70)
+set_tests_properties(verification.simbody.error-port PROPERTIES COST 60)
+set_tests_properties(verification.cluster PROPERTIES COST 55)
+set_tests_properties(verification.simbody.polishing verification.simbody.flashed PROPERTIES COST 45)
+set_tests_properties(verification.cvode.shard0 verification.cvode.shard1 verification.cvode.polishing
+                     PROPERTIES COST 35)
 set_tests_properties(verification.cvode.error-port verification.cvode.error-port.depleting
-                     verification.simbody.error-port verification.cvode.depleting PROPERTIES COST 30)
+                     verification.cvode.depleting PROPERTIES COST 20)

@@ -20,6 +20,12 @@ void checkChoice(const char* field, const std::string& value, std::initializer_l
 
 void checkSpec(const CampaignSpec& s) {
   checkChoice("plant", s.plant, {"cvode", "simbody"});
+  checkChoice("integrator", s.integrator, {"adams", "bdf"});
+  if (s.plant == "simbody" && s.integrator != "adams") {
+    throw std::invalid_argument("integrator: found '" + s.integrator +
+                                "' for the Simbody FR3, which steps by classical Runge-Kutta; the integrator "
+                                "is the CVODE plant's");
+  }
   checkChoice("tank", s.tank, {"discrete", "sampled-continuous", "disabled"});
   checkChoice("booking", s.booking, {"held-work", "sampled-power"});
   checkChoice("port", s.port, {"physical", "error"});
@@ -68,6 +74,7 @@ RunOptions runOptions(const CampaignSpec& c) {
   options.torque_limits = !c.no_limits;
   options.fp_traps = c.fp_traps;
   options.search_leaf_budget = c.leaf_budget;
+  options.cvode_method = c.integrator == "bdf" ? CvodeMethod::kBdf : CvodeMethod::kAdams;
   return options;
 }
 
@@ -76,7 +83,9 @@ Sweep sweepOf(const std::string& name) {
 }
 
 std::string plantName(const CampaignSpec& spec) {
-  return spec.plant == "simbody" && spec.no_limits ? "simbody-no-torque-limits" : spec.plant;
+  if (spec.plant == "simbody" && spec.no_limits) return "simbody-no-torque-limits";
+  if (spec.plant == "cvode" && spec.integrator == "bdf") return "cvode-bdf";
+  return spec.plant;
 }
 
 nlohmann::json campaignFields(const CampaignSpec& spec, const RunOptions& options) {
@@ -135,10 +144,11 @@ nlohmann::json runRecord(const CampaignSpec& spec, long index, const RunConfig& 
   const bool simbody = plant.rfind("simbody", 0) == 0;
   j["reproduce"] =
       "tandem-verify --plant " + std::string(simbody ? "simbody" : "cvode") +
-      (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") + " --seed " +
-      std::to_string(spec.seed) + " --runs " + std::to_string(spec.runs) + " --run " + std::to_string(index) +
-      " --tank " + ruleName(rule) + " --booking " + bookingName(options.booking) + " --port " +
-      portName(options.port) + " --check-port " + portName(options.check_port) +
+      (plant == "simbody-no-torque-limits" ? " --no-torque-limits" : "") +
+      (plant == "cvode-bdf" ? " --integrator bdf" : "") + " --seed " + std::to_string(spec.seed) +
+      " --runs " + std::to_string(spec.runs) + " --run " + std::to_string(index) + " --tank " +
+      ruleName(rule) + " --booking " + bookingName(options.booking) + " --port " + portName(options.port) +
+      " --check-port " + portName(options.check_port) +
       (spec.sweep == "standard" ? std::string() : " --sweep " + spec.sweep) +
       (options.search_leaf_budget > 0 ? " --leaf-budget " + std::to_string(options.search_leaf_budget)
                                       : std::string()) +

@@ -4,6 +4,7 @@
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <Eigen/Cholesky>
 #include <cmath>
@@ -27,6 +28,7 @@ struct CvodePlant::Impl {
   N_Vector abs_tol = nullptr;
   SUNMatrix matrix = nullptr;
   SUNLinearSolver solver = nullptr;
+  SUNNonlinearSolver fixed_point = nullptr;
   void* cvode = nullptr;
   double relative = 0.0;
   long rhs = 0;
@@ -51,6 +53,7 @@ struct CvodePlant::Impl {
   ~Impl() {
     if (cvode != nullptr) CVodeFree(&cvode);
     if (solver != nullptr) SUNLinSolFree(solver);
+    if (fixed_point != nullptr) SUNNonlinSolFree(fixed_point);
     if (matrix != nullptr) SUNMatDestroy(matrix);
     if (abs_tol != nullptr) N_VDestroy(abs_tol);
     if (y != nullptr) N_VDestroy(y);
@@ -106,7 +109,7 @@ void require(int flag, const char* call) {
 }  // namespace
 
 CvodePlant::CvodePlant(const plants::Gantry<6>& robot, const Environment& environment,
-                       const CvodeTolerances& tol)
+                       const CvodeTolerances& tol, CvodeMethod method)
     : impl_(std::make_unique<Impl>(robot, environment)) {
   Impl& m = *impl_;
   require(SUNContext_Create(nullptr, &m.context), "SUNContext_Create");
@@ -116,14 +119,20 @@ CvodePlant::CvodePlant(const plants::Gantry<6>& robot, const Environment& enviro
   for (int i = 0; i < kStates; ++i) a[i] = i < 6 ? tol.position : i < 12 ? tol.velocity : tol.energy;
   N_VConst(0.0, m.y);
   m.relative = tol.relative;
-  m.cvode = CVodeCreate(CV_BDF, m.context);
+  m.cvode = CVodeCreate(method == CvodeMethod::kAdams ? CV_ADAMS : CV_BDF, m.context);
   if (m.cvode == nullptr) throw std::runtime_error("CVODE: CVodeCreate failed");
   require(CVodeInit(m.cvode, rightHandSide, 0.0, m.y), "CVodeInit");
   require(CVodeSVtolerances(m.cvode, m.relative, m.abs_tol), "CVodeSVtolerances");
   require(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
-  m.matrix = SUNDenseMatrix(kStates, kStates, m.context);
-  m.solver = SUNLinSol_Dense(m.y, m.matrix, m.context);
-  require(CVodeSetLinearSolver(m.cvode, m.solver, m.matrix), "CVodeSetLinearSolver");
+  if (method == CvodeMethod::kAdams) {
+    m.fixed_point = SUNNonlinSol_FixedPoint(m.y, 0, m.context);  // no Anderson acceleration
+    if (m.fixed_point == nullptr) throw std::runtime_error("CVODE: SUNNonlinSol_FixedPoint failed");
+    require(CVodeSetNonlinearSolver(m.cvode, m.fixed_point), "CVodeSetNonlinearSolver");
+  } else {
+    m.matrix = SUNDenseMatrix(kStates, kStates, m.context);
+    m.solver = SUNLinSol_Dense(m.y, m.matrix, m.context);
+    require(CVodeSetLinearSolver(m.cvode, m.solver, m.matrix), "CVodeSetLinearSolver");
+  }
   require(CVodeSetMaxNumSteps(m.cvode, 100000), "CVodeSetMaxNumSteps");
 }
 

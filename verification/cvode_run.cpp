@@ -86,7 +86,7 @@ RunResult runOnCvode(const RunConfig& c, const RunOptions& options, Demonstratio
   NegativeControls::setTankBooking(model, options.booking);
   const ControllerParams<6>& params = model.params();
 
-  CvodePlant plant(robot, setup.environment, CvodeTolerances{});
+  CvodePlant plant(robot, setup.environment, CvodeTolerances{}, options.cvode_method);
   JointVector<6> qdot0;
   {
     RobotTerms<6> t;

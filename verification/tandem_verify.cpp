@@ -77,6 +77,10 @@ int parseCommandLine(int argc, char** argv, Campaign& c) {
                  "detection rate)");
   app.add_option("--plant", c.spec.plant, "cvode (task-space plant) or simbody (the Franka Research 3)")
       ->check(CLI::IsMember({"cvode", "simbody"}));
+  app.add_option("--integrator", c.spec.integrator,
+                 "the CVODE plant's: adams (Adams-Moulton, fixed-point iteration; the default) or bdf (dense "
+                 "Newton)")
+      ->check(CLI::IsMember({"adams", "bdf"}));
   app.add_option("--runs", c.spec.runs, "runs in the campaign")->check(CLI::PositiveNumber);
   app.add_option("--seed", c.spec.seed, "the campaign's seed");
   app.add_option("--shard", c.shard, "i/k: this process runs the indices equal to i modulo k");
@@ -126,6 +130,12 @@ int parseCommandLine(int argc, char** argv, Campaign& c) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  }
+  try {
+    checkSpec(c.spec);  // what the options' own checks do not see (an integrator for Simbody)
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "tandem-verify: %s\n", e.what());
+    return 2;
   }
   if (!c.trace.empty() && c.only < 0) {
     std::fprintf(stderr, "tandem-verify: --trace needs --run\n");

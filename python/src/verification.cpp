@@ -58,6 +58,7 @@ void bindVerification(py::module_& m) {
   py::class_<verification::CampaignSpec>(m, "CampaignSpec", "What a passivity campaign is (campaign.hpp).")
       .def(py::init<>())
       .def_readwrite("plant", &verification::CampaignSpec::plant)
+      .def_readwrite("integrator", &verification::CampaignSpec::integrator)
       .def_readwrite("tank", &verification::CampaignSpec::tank)
       .def_readwrite("booking", &verification::CampaignSpec::booking)
       .def_readwrite("port", &verification::CampaignSpec::port)

@@ -39,17 +39,19 @@ def _print_progress(done, planned, violating):
 def campaign(plant="cvode", runs=10, seed=1, sweep="standard", port="physical",
              check_port=None, tank="discrete", booking="held-work", leaf_budget=0,
              torque_limits=True, relative_tolerance=None, first=0, count=None,
-             progress=True):
+             progress=True, integrator="adams"):
     """Runs the campaign's runs ``first`` .. ``first + count`` (default: all ``runs``), as
     ``tandem-verify --plant ... --runs ... --seed ...`` does, and returns a Campaign.
 
     The choices are tandem-verify's (plant: cvode or simbody; sweep: standard, depleting or
     polishing; port and check_port: physical or error; tank: discrete, sampled-continuous or
-    disabled; booking: held-work or sampled-power). progress: True (a line on stderr),
+    disabled; booking: held-work or sampled-power; integrator, the CVODE plant's: adams or
+    bdf). progress: True (a line on stderr),
     False, or a callable (done, planned, violating). The GIL is released while it runs.
     """
     spec = _tandem.CampaignSpec()
     spec.plant = plant
+    spec.integrator = integrator
     spec.runs = int(runs)
     spec.seed = int(seed)
     spec.sweep = sweep

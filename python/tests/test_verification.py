@@ -50,6 +50,17 @@ def test_one_simbody_run_equals_tandem_verifys(tmp_path):
     assert [without_wall_time(r) for r in campaign.records] == [without_wall_time(by_cli)]
 
 
+def test_the_bdf_plant_equals_tandem_verifys_and_is_named(tmp_path):
+    out = tmp_path / "runs.jsonl"
+    run(tool("tandem-verify"), "--plant", "cvode", "--integrator", "bdf", "--runs", "2", "--seed", "5",
+        "--out", out)
+    by_cli = [json.loads(line) for line in open(out)]
+    campaign = tandem.verification.campaign(plant="cvode", integrator="bdf", runs=2, seed=5, progress=False)
+    assert [without_wall_time(r) for r in campaign.records] == [without_wall_time(r) for r in by_cli]
+    assert {r["plant"] for r in by_cli} == {"cvode-bdf"}
+    assert all(" --integrator bdf " in r["reproduce"] for r in by_cli)
+
+
 def test_a_negative_control_is_caught():
     # No tank on the polishing sweep: the storage inequality fails (tandem-verify's negative control).
     campaign = tandem.verification.campaign(plant="cvode", runs=50, seed=3, sweep="polishing", tank="disabled",
@@ -61,6 +72,8 @@ def test_a_negative_control_is_caught():
     ({"plant": "mujoco"}, "plant: found 'mujoco', allowed: cvode, simbody"),
     ({"sweep": "random"}, "sweep: found 'random'"),
     ({"runs": 0}, "runs: found 0, allowed: >= 1"),
+    ({"integrator": "euler"}, "integrator: found 'euler', allowed: adams, bdf"),
+    ({"plant": "simbody", "integrator": "bdf"}, "integrator: found 'bdf' for the Simbody FR3"),
     ({"first": 5, "runs": 3}, "first: found 5"),
 ])
 def test_bad_choices_are_value_errors_naming_the_field(kwargs, message):

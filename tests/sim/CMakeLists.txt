@@ -264,5 +264,5 @@ set_tests_properties(sim.CoreEqualsFirmware sim.CoreEqualsFirmwareSample sim.But
                      PROPERTIES RESOURCE_LOCK qemu_in_the_loop)
 
 # The longest first (COST: about their seconds here; tests/CMakeLists.txt).
-set_tests_properties(sim.TeachingFamily PROPERTIES COST 45)
+set_tests_properties(sim.TeachingFamily PROPERTIES COST 75)
 set_tests_properties(sim.ReplayPage sim.ButtonPressFirmware PROPERTIES COST 25)

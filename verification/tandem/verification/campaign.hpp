@@ -14,6 +14,7 @@ namespace tandem::verification {
 
 struct CampaignSpec {
   std::string plant = "cvode";        // cvode (task-space plant) or simbody (the FR3)
+  std::string integrator = "adams";   // the CVODE plant's: adams or bdf (cvode_plant.hpp)
   std::string tank = "discrete";      // discrete, sampled-continuous or disabled
   std::string booking = "held-work";  // the physical port's books: held-work or sampled-power
   std::string port = "physical";      // the controller's tank port: physical or error
@@ -36,7 +37,8 @@ const char* portName(TankPort p);
 
 RunOptions runOptions(const CampaignSpec& spec);
 Sweep sweepOf(const std::string& name);
-// The plant as records name it ("simbody-no-torque-limits" without the FR3's limits).
+// The plant as records name it ("simbody-no-torque-limits" without the FR3's limits,
+// "cvode-bdf" integrated by BDF).
 std::string plantName(const CampaignSpec& spec);
 
 // What every run of a campaign records alike (the merge of its shards checks them:

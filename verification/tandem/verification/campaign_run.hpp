@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tandem/energy_tank.hpp"
+#include "tandem/verification/cvode_plant.hpp"
 #include "tandem/verification/storage_check.hpp"
 
 namespace tandem::verification {
@@ -23,6 +24,8 @@ struct RunOptions {
   // flashed configuration (firmware/app/tandem/app/fr3_setup.hpp).
   int search_leaf_budget = 0;
   bool fp_traps = false;  // the tick under floating-point traps (fp_traps.hpp)
+  // The CVODE plant's integrator (cvode_plant.hpp).
+  CvodeMethod cvode_method = CvodeMethod::kAdams;
 };
 
 struct RunResult {

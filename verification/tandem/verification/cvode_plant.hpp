@@ -2,11 +2,12 @@
 //   M(q) qddot + C(q, qdot) qdot + g(q) = tau + J^T w_env          (eq 20 through J)
 // with the controller's torque held between samples (zero-order hold). The integrator is
 // re-initialized at every sample (the held input is discontinuous there) and stops
-// exactly on it. Alongside the state it integrates the energy supplied on the port of the
-// paper's claim, the integral of e_dot^T w_env with e_dot = xi_dot - xi_dot_ref(t) (the
-// reference's twist moving with its held acceleration, as the controller advances it), the
-// energy supplied on the robot's physical port, the integral of qdot^T J^T w_env, and the
-// energy throughputs that scale the check's relative tolerance.
+// exactly on it. Its method (CvodeMethod): Adams-Moulton with fixed-point iteration, or BDF
+// with a dense Newton solver. Alongside the state it integrates the energy supplied on the
+// port of the paper's claim, the integral of e_dot^T w_env with e_dot = xi_dot -
+// xi_dot_ref(t) (the reference's twist moving with its held acceleration, as the controller
+// advances it), the energy supplied on the robot's physical port, the integral of
+// qdot^T J^T w_env, and the energy throughputs that scale the check's relative tolerance.
 #pragma once
 
 #include <memory>
@@ -15,6 +16,13 @@
 #include "tandem/verification/environment.hpp"
 
 namespace tandem::verification {
+
+// The plant is not stiff at the sample rate: the controller's stiffness and damping reach it
+// only through the held torque, and the surface's spring (1e4 N/m) on kilograms rings at tens
+// of hertz. Adams with fixed-point iteration needs no Jacobian; BDF's Newton solver forms a
+// difference-quotient Jacobian (18 right-hand sides) and its LU at every re-initialization,
+// i.e. every sample: about 2.5 times the work per run for the same tolerances.
+enum class CvodeMethod { kAdams, kBdf };
 
 struct CvodeTolerances {
   double relative = 1e-10;
@@ -50,7 +58,7 @@ struct PlantEnergy {
 class CvodePlant {
  public:
   CvodePlant(const plants::Gantry<6>& robot, const Environment& environment,
-             const CvodeTolerances& tolerances);
+             const CvodeTolerances& tolerances, CvodeMethod method = CvodeMethod::kAdams);
   ~CvodePlant();
   CvodePlant(const CvodePlant&) = delete;
   CvodePlant& operator=(const CvodePlant&) = delete;
