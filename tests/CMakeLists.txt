@@ -191,10 +191,15 @@ add_test(NAME lasa.Benchmark
          COMMAND ${CMAKE_COMMAND} -E env python3 ${CMAKE_CURRENT_SOURCE_DIR}/lasa/check_benchmark.py
                  $<TARGET_FILE:tandem-lasa> ${CMAKE_CURRENT_BINARY_DIR}/lasa-benchmark)
 set_tests_properties(lasa.Benchmark PROPERTIES TIMEOUT 900)
+# In the release build (label `release`; toolchain/test.sh): the benchmark learns and
+# reproduces with the core optimized, and it adds nothing to the core's coverage, which the
+# unit tests measure.
+set_tests_properties(lasa.Line lasa.Metrics lasa.SedsObjective lasa.StableLeastSquares lasa.PcGmm lasa.Benchmark
+                     PROPERTIES LABELS release)
 
 # The longest first: CTest orders a fresh build's tests by COST (about their seconds here),
 # later runs by the times it recorded, so that no long test starts last.
-set_tests_properties(lasa.Benchmark PROPERTIES COST 45)
+set_tests_properties(lasa.Benchmark PROPERTIES COST 45)  # release
 set_tests_properties(unit.ClosedLoop PROPERTIES COST 30)
 set_tests_properties(unit.TankPort PROPERTIES COST 20)
 set_tests_properties(target.UnitTests PROPERTIES COST 15)

@@ -5,8 +5,8 @@
 # self-check under QEMU equal to the host); all tests, the host's and those that run the
 # image under QEMU (the core's unit tests on the target, the link) in the coverage build, but
 # for the passivity campaigns, the simulation scenarios, the replay of a recorded run to the
-# image and the Python module's tests (CTest label `release`), which run in a release build
-# of their programs; the unit tests
+# image, the LASA benchmark and the Python module's tests (CTest label `release`), which run
+# in a release build of their programs; the unit tests
 # again under ASan and UBSan (build/host-sanitize); the coverage report and its gate; the
 # instructions per tick on the emulated M7 over a 10 s recorded run; the libFuzzer targets
 # for 12 s each.
@@ -26,15 +26,16 @@ jobs=$(nproc)
 stage "coverage build (the programs of the tests CTest runs there)"
 cmake --preset host-coverage > /dev/null
 cmake --build --preset host-coverage -j "$jobs" --target tandem_unit_tests tandem_tick_allocations \
-  tandem_firmware_tests tandem_lasa_tests tandem-lasa tandem-prove tandem-codegen
+  tandem_firmware_tests tandem-prove tandem-codegen
 
 stage "lint: clang-format on every tracked C++ file, clang-tidy on the core (toolchain/lint.sh)"
 toolchain/lint.sh build/host-coverage
 
-stage "release build of the passivity campaigns, the scenarios, the recorded run, the firmware's host tools and the Python module (label release)"
+stage "release build of the passivity campaigns, the scenarios, the recorded run, the LASA benchmark, the firmware's host tools and the Python module (label release)"
 cmake --preset host-release > /dev/null
 cmake --build --preset host-release -j "$jobs" --target tandem-verify tandem-fp-trap-probe tandem-sim tandem-codegen \
-  tandem_sim_tests tandem_verification_tests tandem-record tandem-replay tandem_host_self_check _tandem
+  tandem_sim_tests tandem_verification_tests tandem-lasa tandem_lasa_tests tandem-record tandem-replay \
+  tandem_host_self_check _tandem
 
 stage "firmware images (the QEMU tests in CTest run them)"
 TANDEM_SIM=$PWD/build/host-release/sim/tandem-sim toolchain/firmware.sh build/host-release
@@ -43,7 +44,7 @@ stage "CTest in the coverage build"
 find build/host-coverage -name '*.gcda' -delete
 ctest --preset host-coverage -j "$jobs" --label-exclude release
 
-stage "the passivity campaigns and the scenarios, optimized (label release)"
+stage "the passivity campaigns, the scenarios and the LASA benchmark, optimized (label release)"
 ctest --preset host-release -j "$jobs" --label-regex release
 
 # Any sanitizer report fails the test that made it (and two planted defects must be reported).
