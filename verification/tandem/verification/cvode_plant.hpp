@@ -18,10 +18,11 @@
 namespace tandem::verification {
 
 // The plant is not stiff at the sample rate: the controller's stiffness and damping reach it
-// only through the held torque, and the surface's spring (1e4 N/m) on kilograms rings at tens
-// of hertz. Adams with fixed-point iteration needs no Jacobian; BDF's Newton solver forms a
-// difference-quotient Jacobian (18 right-hand sides) and its LU at every re-initialization,
-// i.e. every sample: about 2.5 times the work per run for the same tolerances.
+// only through the held torque, and the surface's spring (1e4 N/m) on the arm's kilograms
+// rings at tens of radians per second. Adams with fixed-point iteration needs no Jacobian;
+// BDF's Newton solver forms a difference-quotient Jacobian (18 right-hand sides) and its LU
+// at every re-initialization, i.e. every sample: about 2.5 times the work per run for the
+// same tolerances.
 enum class CvodeMethod { kAdams, kBdf };
 
 struct CvodeTolerances {
