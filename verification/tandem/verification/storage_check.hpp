@@ -36,7 +36,7 @@ namespace tandem::verification {
 
 struct CheckTolerance {
   double absolute = 1e-9;  // J per interval (the error port; 0 on the physical port, which derives its floor)
-  double relative = 0.02;  // of the interval's energy throughput (tandem-verify: 1e-6 on the physical port)
+  double relative = 0.02;  // of the interval's energy throughput (the error port; 0 on the physical port)
 };
 
 struct StorageSample {
