@@ -174,32 +174,11 @@ add_subdirectory(sim)
 # The passivity suite's plant (verification/).
 add_subdirectory(verification)
 
-# The LASA benchmark: its metrics, and the three methods on Line (reads ../shared/data/lasa);
-# then the benchmark itself on a few shapes.
-add_executable(tandem_lasa_tests lasa/main.cpp lasa/test_baselines.cpp lasa/test_evaluation.cpp
-                                 lasa/test_seds_objective.cpp lasa/test_stable_least_squares.cpp
-                                 lasa/test_pc_gmm.cpp)
-target_link_libraries(tandem_lasa_tests PRIVATE tandem_lasa tandem_codegen)
-tandem_cpputest_program(tandem_lasa_tests)
-target_compile_definitions(tandem_lasa_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME lasa.Line COMMAND tandem_lasa_tests -v -g LasaLine)
-add_test(NAME lasa.Metrics COMMAND tandem_lasa_tests -v -g LasaMetrics)
-add_test(NAME lasa.SedsObjective COMMAND tandem_lasa_tests -v -g SedsObjective -g BicElbow)
-add_test(NAME lasa.StableLeastSquares COMMAND tandem_lasa_tests -v -g StableLeastSquares)
-add_test(NAME lasa.PcGmm COMMAND tandem_lasa_tests -v -g PcGmm)
-add_test(NAME lasa.Benchmark
-         COMMAND ${CMAKE_COMMAND} -E env python3 ${CMAKE_CURRENT_SOURCE_DIR}/lasa/check_benchmark.py
-                 $<TARGET_FILE:tandem-lasa> ${CMAKE_CURRENT_BINARY_DIR}/lasa-benchmark)
-set_tests_properties(lasa.Benchmark PROPERTIES TIMEOUT 900)
-# In the release build (label `release`; toolchain/test.sh): the benchmark learns and
-# reproduces with the core optimized, and it adds nothing to the core's coverage, which the
-# unit tests measure.
-set_tests_properties(lasa.Line lasa.Metrics lasa.SedsObjective lasa.StableLeastSquares lasa.PcGmm lasa.Benchmark
-                     PROPERTIES LABELS release)
+# The LASA benchmark (lasa/).
+add_subdirectory(lasa)
 
 # The longest first: CTest orders a fresh build's tests by COST (about their seconds here),
 # later runs by the times it recorded, so that no long test starts last.
-set_tests_properties(lasa.Benchmark PROPERTIES COST 45)  # release
 set_tests_properties(unit.ClosedLoop PROPERTIES COST 30)
 set_tests_properties(unit.TankPort PROPERTIES COST 20)
 set_tests_properties(target.UnitTests PROPERTIES COST 15)
