@@ -271,7 +271,8 @@ def main():
         budget = f" ({s['search_leaf_budget']}: {100 * s['inexact_tick_fraction']:.1f} % of ticks inexact)" \
             if s["search_leaf_budget"] else ""
         lines.append(f"| {s['plant']} | {s['tank_rule']} | {s['port']}, {s['check_port']} | {s['sweep']}{budget} | {s['runs']} "
-                     f"| {100 * s['violating_fraction']:.1f} % | {s['tank_violations']} "
+                     f"| {round(s['violating_fraction'] * s['runs'])} ({100 * s['violating_fraction']:.3g} %) "
+                     f"| {s['tank_violations']} "
                      f"({s['runs_with_tank_violations']}) | {s['interval_violations']} / {s['cumulative_violations']} "
                      f"({s['runs_with_storage_violations']}) | {fmt(s['worst_interval_margin'])} / "
                      f"{fmt(s['worst_cumulative_margin'])} | {fmt(s['smallest_psi'])} | "
